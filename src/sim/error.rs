@@ -1,0 +1,79 @@
+//! Typed input errors: each names the field to change and says how.
+
+use super::constants::MAX_STEPS;
+use super::format::format_number;
+use super::inputs::Field;
+use thiserror::Error;
+
+/// Why a set of inputs cannot be simulated. [`InputError::field`] names the field to fix.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum InputError {
+    /// A value is NaN or infinite.
+    #[error("{} must be a finite number", field.label())]
+    NotFinite {
+        /// The offending field.
+        field: Field,
+    },
+    /// A value is below zero.
+    #[error("{} must not be negative (got {}{}); enter 0 or more", field.label(), format_number(*value), unit_suffix(*field))]
+    Negative {
+        /// The offending field.
+        field: Field,
+        /// The value entered.
+        value: f64,
+    },
+    /// The fuel would weigh as much as the whole rocket or more.
+    #[error("Fuel mass {} kg must be less than the initial mass {} kg, which includes the fuel", format_number(*fuel_kg), format_number(*initial_mass_kg))]
+    FuelNotLessThanMass {
+        /// Fuel mass entered, kg.
+        fuel_kg: f64,
+        /// Initial mass entered, kg.
+        initial_mass_kg: f64,
+    },
+    /// Fuel that never burns would give thrust for ever.
+    #[error("Burn rate must be more than 0 kg/s when there is fuel to burn")]
+    ZeroBurnRate,
+    /// The time step is not positive.
+    #[error("Time step must be more than 0 s (got {} s)", format_number(*dt_s))]
+    NonPositiveTimeStep {
+        /// Time step entered, s.
+        dt_s: f64,
+    },
+    /// The flight needs more integration steps than one simulation may take.
+    #[error("Time step {} s is too small: this flight needs more than {} steps (stopped at t = {} s); use a larger time step", format_number(*dt_s), format_number(MAX_STEPS as f64), format_number(*stopped_at_s))]
+    TooManySteps {
+        /// Time step entered, s.
+        dt_s: f64,
+        /// Simulated time reached when the budget ran out, s.
+        stopped_at_s: f64,
+    },
+    /// The numbers grew without bound: the integration is unstable at this step.
+    #[error("The flight diverged at t = {} s: time step {} s is too large for this rocket; use a smaller time step or RK4", format_number(*at_s), format_number(*dt_s))]
+    Diverged {
+        /// Time step entered, s.
+        dt_s: f64,
+        /// Simulated time at which a value stopped being finite, s.
+        at_s: f64,
+    },
+}
+
+impl InputError {
+    /// The field the user should change to fix the error.
+    pub fn field(&self) -> Field {
+        match self {
+            InputError::NotFinite { field } | InputError::Negative { field, .. } => *field,
+            InputError::FuelNotLessThanMass { .. } => Field::FuelMass,
+            InputError::ZeroBurnRate => Field::BurnRate,
+            InputError::NonPositiveTimeStep { .. }
+            | InputError::TooManySteps { .. }
+            | InputError::Diverged { .. } => Field::TimeStep,
+        }
+    }
+}
+
+fn unit_suffix(field: Field) -> String {
+    match field.unit() {
+        "" => String::new(),
+        unit => format!(" {unit}"),
+    }
+}

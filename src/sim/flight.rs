@@ -1,0 +1,112 @@
+//! The result of one simulation: time series, events and outcome.
+
+use super::format::format_number;
+use super::inputs::Inputs;
+use super::summary::Summary;
+use std::fmt;
+
+/// The rocket's state and forces at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sample {
+    /// Time since ignition, s.
+    pub t_s: f64,
+    /// Height above the pad, m.
+    pub altitude_m: f64,
+    /// Vertical velocity, m/s, positive upward.
+    pub velocity_m_s: f64,
+    /// Vertical acceleration, m/s², positive upward (0 while held by the pad).
+    pub acceleration_m_s2: f64,
+    /// Total mass, kg.
+    pub mass_kg: f64,
+    /// Thrust, N.
+    pub thrust_n: f64,
+    /// Magnitude of the drag force, N (it acts against the velocity).
+    pub drag_n: f64,
+}
+
+/// The kinds of discrete change in a flight.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum EventKind {
+    /// Thrust first exceeds weight and the rocket leaves the pad.
+    Liftoff,
+    /// The fuel is gone.
+    Burnout,
+    /// Highest point: the velocity turns from up to down.
+    Apogee,
+    /// Back at pad height.
+    Landing,
+}
+
+impl EventKind {
+    /// A name for people.
+    pub fn label(self) -> &'static str {
+        match self {
+            EventKind::Liftoff => "Liftoff",
+            EventKind::Burnout => "Burnout",
+            EventKind::Apogee => "Apogee",
+            EventKind::Landing => "Landing",
+        }
+    }
+}
+
+/// A located event and the state at that instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Event {
+    /// What happened.
+    pub kind: EventKind,
+    /// The state when it happened.
+    pub at: Sample,
+}
+
+/// How the flight ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Outcome {
+    /// The rocket flew and came back to the ground.
+    Landed,
+    /// Thrust never exceeded weight, even with all the fuel burnt.
+    NoLiftoff {
+        /// Engine thrust, N.
+        thrust_n: f64,
+        /// Weight at burnout (the least it gets while the engine burns), N.
+        weight_n: f64,
+    },
+    /// There was no fuel, so no thrust.
+    NoFuel,
+}
+
+impl fmt::Display for Outcome {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Outcome::Landed => write!(f, "Flew and landed"),
+            Outcome::NoLiftoff { thrust_n, weight_n } => write!(
+                f,
+                "Does not lift off: thrust {} N is less than its weight {} N, even with all its fuel burnt",
+                format_number(*thrust_n),
+                format_number(*weight_n)
+            ),
+            Outcome::NoFuel => write!(f, "Does not lift off: there is no fuel to burn"),
+        }
+    }
+}
+
+/// One simulated flight.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Flight {
+    /// The inputs it was simulated from.
+    pub inputs: Inputs,
+    /// The time series: every step's end, plus every event (twice where the acceleration jumps).
+    pub samples: Vec<Sample>,
+    /// The events in time order.
+    pub events: Vec<Event>,
+    /// How it ended.
+    pub outcome: Outcome,
+    /// The figures of merit.
+    pub summary: Summary,
+}
+
+impl Flight {
+    /// The first event of `kind`, if it happened.
+    pub fn event(&self, kind: EventKind) -> Option<&Event> {
+        self.events.iter().find(|event| event.kind == kind)
+    }
+}

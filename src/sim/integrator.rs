@@ -1,0 +1,140 @@
+//! Fixed-step integrators, generic over the state: they know nothing about rockets.
+//!
+//! Sources: explicit Euler and the classical fourth-order Runge–Kutta method as in
+//! Hairer, Nørsett & Wanner, *Solving Ordinary Differential Equations I*, 2nd ed. (1993),
+//! §II.1, eq. (1.8) (RK4 tableau, Table 1.2).
+
+/// A state that an integrator can advance: `y + dt · rate`.
+pub trait OdeState: Copy {
+    /// The time derivative of the state.
+    type Rate: Copy;
+
+    /// The state advanced by `dt_s` seconds at the constant rate `rate`.
+    fn advanced(&self, dt_s: f64, rate: &Self::Rate) -> Self;
+
+    /// Whether every component is finite (neither NaN nor infinite).
+    fn is_finite(&self) -> bool;
+}
+
+/// The integration method.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Integrator {
+    /// Explicit (forward) Euler, first order: the method of the original report.
+    Euler,
+    /// Classical Runge–Kutta, fourth order.
+    #[default]
+    Rk4,
+}
+
+impl Integrator {
+    /// Both methods, for selectors.
+    pub const ALL: [Integrator; 2] = [Integrator::Rk4, Integrator::Euler];
+
+    /// A name for people.
+    pub fn label(self) -> &'static str {
+        match self {
+            Integrator::Euler => "Euler (as in the report)",
+            Integrator::Rk4 => "Runge–Kutta 4",
+        }
+    }
+
+    /// A short stable identifier (for form values and files).
+    pub fn id(self) -> &'static str {
+        match self {
+            Integrator::Euler => "euler",
+            Integrator::Rk4 => "rk4",
+        }
+    }
+
+    /// The method with identifier `id`, if any.
+    pub fn from_id(id: &str) -> Option<Integrator> {
+        Integrator::ALL.into_iter().find(|method| method.id() == id)
+    }
+
+    /// The order of the global error: halving the step divides it by 2^order.
+    pub fn order(self) -> u32 {
+        match self {
+            Integrator::Euler => 1,
+            Integrator::Rk4 => 4,
+        }
+    }
+
+    /// Advances `y` at time `t_s` by `dt_s`, given `rate = f(t_s, y)` (which callers already
+    /// hold, so it is not evaluated twice).
+    pub fn step<S, F>(self, f: &F, t_s: f64, y: &S, dt_s: f64, rate: &S::Rate) -> S
+    where
+        S: OdeState,
+        F: Fn(f64, &S) -> S::Rate,
+    {
+        match self {
+            Integrator::Euler => y.advanced(dt_s, rate),
+            Integrator::Rk4 => rk4_step(f, t_s, y, dt_s, rate),
+        }
+    }
+}
+
+fn rk4_step<S, F>(f: &F, t_s: f64, y: &S, dt_s: f64, k1: &S::Rate) -> S
+where
+    S: OdeState,
+    F: Fn(f64, &S) -> S::Rate,
+{
+    let half_s = 0.5 * dt_s;
+    let k2 = f(t_s + half_s, &y.advanced(half_s, k1));
+    let k3 = f(t_s + half_s, &y.advanced(half_s, &k2));
+    let k4 = f(t_s + dt_s, &y.advanced(dt_s, &k3));
+    y.advanced(dt_s / 6.0, k1)
+        .advanced(dt_s / 3.0, &k2)
+        .advanced(dt_s / 3.0, &k3)
+        .advanced(dt_s / 6.0, &k4)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// y' = y, y(0) = 1: the textbook test problem with exact solution e^t.
+    #[derive(Clone, Copy)]
+    struct Scalar(f64);
+
+    impl OdeState for Scalar {
+        type Rate = f64;
+        fn advanced(&self, dt_s: f64, rate: &f64) -> Scalar {
+            Scalar(self.0 + dt_s * rate)
+        }
+        fn is_finite(&self) -> bool {
+            self.0.is_finite()
+        }
+    }
+
+    fn integrate(method: Integrator, steps: u32) -> f64 {
+        let f = |_t: f64, y: &Scalar| y.0;
+        let dt = 1.0 / f64::from(steps);
+        let mut y = Scalar(1.0);
+        for i in 0..steps {
+            let t = f64::from(i) * dt;
+            y = method.step(&f, t, &y, dt, &f(t, &y));
+        }
+        y.0
+    }
+
+    #[test]
+    fn analytic_exponential_orders() {
+        for method in Integrator::ALL {
+            let error = |n| (integrate(method, n) - std::f64::consts::E).abs();
+            let ratio = error(64) / error(128);
+            let expected = f64::from(1u32 << method.order());
+            assert!(
+                (ratio / expected - 1.0).abs() < 0.1,
+                "{method:?}: ratio {ratio}"
+            );
+        }
+    }
+
+    #[test]
+    fn ids_round_trip() {
+        for method in Integrator::ALL {
+            assert_eq!(Integrator::from_id(method.id()), Some(method));
+        }
+        assert_eq!(Integrator::from_id("leapfrog"), None);
+    }
+}

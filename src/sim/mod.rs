@@ -1,0 +1,28 @@
+//! The simulation core: a rocket flying straight up under thrust, quadratic drag and weight.
+//!
+//! Pure Rust with no web dependencies: the same code runs natively (tests, benchmarks) and in
+//! WebAssembly (the app). All quantities are SI and every dimensional name carries its unit.
+//! The model is the one of the original student report (`shared/reference/original-report.md`)
+//! with its defects fixed: drag opposes velocity, the rocket rests on the pad until thrust
+//! exceeds weight, and liftoff, burnout, apogee and landing are events located in time.
+
+mod constants;
+mod dynamics;
+mod error;
+mod events;
+mod flight;
+mod format;
+mod inputs;
+mod integrator;
+mod simulate;
+mod state;
+mod summary;
+
+pub use constants::{AIR_DENSITY_KG_M3, GRAVITY_M_S2, MAX_STEPS};
+pub use error::InputError;
+pub use flight::{Event, EventKind, Flight, Outcome, Sample};
+pub use format::format_number;
+pub use inputs::{Field, Inputs};
+pub use integrator::{Integrator, OdeState};
+pub use simulate::simulate;
+pub use summary::{EventState, Summary};

@@ -1,0 +1,89 @@
+//! The figures of merit of a flight, read off its samples and events.
+
+use super::flight::{Event, EventKind, Sample};
+
+/// Time, altitude and velocity at one event.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventState {
+    /// Time since ignition, s.
+    pub t_s: f64,
+    /// Altitude, m.
+    pub altitude_m: f64,
+    /// Vertical velocity, m/s, positive upward.
+    pub velocity_m_s: f64,
+}
+
+impl From<&Sample> for EventState {
+    fn from(sample: &Sample) -> Self {
+        EventState {
+            t_s: sample.t_s,
+            altitude_m: sample.altitude_m,
+            velocity_m_s: sample.velocity_m_s,
+        }
+    }
+}
+
+/// The summary of a flight. Figures of events that did not happen are `None`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Summary {
+    /// Highest altitude reached, m (0 if the rocket never left the pad).
+    pub apogee_m: f64,
+    /// Time of apogee, s.
+    pub apogee_time_s: Option<f64>,
+    /// Largest speed (magnitude of velocity), m/s.
+    pub max_speed_m_s: f64,
+    /// Largest upward acceleration, m/s².
+    pub max_acceleration_m_s2: f64,
+    /// Largest deceleration (magnitude of the most negative acceleration), m/s².
+    pub max_deceleration_m_s2: f64,
+    /// State at burnout.
+    pub burnout: Option<EventState>,
+    /// Liftoff time, s.
+    pub liftoff_time_s: Option<f64>,
+    /// Time from liftoff to landing, s.
+    pub flight_time_s: Option<f64>,
+    /// Speed at landing, m/s.
+    pub impact_speed_m_s: Option<f64>,
+}
+
+impl Summary {
+    /// Summarises a flight from its time series and events.
+    pub fn of(samples: &[Sample], events: &[Event]) -> Summary {
+        let at = |kind| events.iter().find(|e| e.kind == kind).map(|e| e.at);
+        let apogee = at(EventKind::Apogee);
+        let liftoff = at(EventKind::Liftoff);
+        let landing = at(EventKind::Landing);
+        let extremes = Extremes::of(samples);
+        Summary {
+            apogee_m: extremes.altitude_m,
+            apogee_time_s: apogee.map(|s| s.t_s),
+            max_speed_m_s: extremes.speed_m_s,
+            max_acceleration_m_s2: extremes.acceleration_m_s2,
+            max_deceleration_m_s2: extremes.deceleration_m_s2,
+            burnout: at(EventKind::Burnout).as_ref().map(EventState::from),
+            liftoff_time_s: liftoff.map(|s| s.t_s),
+            flight_time_s: liftoff.zip(landing).map(|(up, down)| down.t_s - up.t_s),
+            impact_speed_m_s: landing.map(|s| s.velocity_m_s.abs()),
+        }
+    }
+}
+
+/// The largest values over a time series (each at least 0), found in one pass.
+#[derive(Default)]
+struct Extremes {
+    altitude_m: f64,
+    speed_m_s: f64,
+    acceleration_m_s2: f64,
+    deceleration_m_s2: f64,
+}
+
+impl Extremes {
+    fn of(samples: &[Sample]) -> Extremes {
+        samples.iter().fold(Extremes::default(), |max, s| Extremes {
+            altitude_m: max.altitude_m.max(s.altitude_m),
+            speed_m_s: max.speed_m_s.max(s.velocity_m_s.abs()),
+            acceleration_m_s2: max.acceleration_m_s2.max(s.acceleration_m_s2),
+            deceleration_m_s2: max.deceleration_m_s2.max(-s.acceleration_m_s2),
+        })
+    }
+}

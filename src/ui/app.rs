@@ -1,0 +1,55 @@
+//! The whole page: inputs on one side, summary and the three charts on the other.
+
+use super::chart_canvas::ChartCanvas;
+use super::field_control::FieldControl;
+use super::integrator_select::IntegratorSelect;
+use super::state::AppState;
+use super::summary_panel::SummaryPanel;
+use crate::chart::Quantity;
+use crate::sim::Inputs;
+use leptos::prelude::*;
+
+/// The simulator, starting from the report's example.
+#[component]
+pub fn App() -> impl IntoView {
+    let state = AppState::new(Inputs::default());
+    let viewport = RwSignal::new(0u32);
+    let resize = window_event_listener(leptos::ev::resize, move |_| viewport.update(|n| *n += 1));
+    on_cleanup(move || resize.remove());
+    let controls = state.fields.map(|field| {
+        let error = Signal::derive(move || state.error_for(field.spec.field));
+        view! { <FieldControl field=field error=error /> }
+    });
+    let shown = Signal::from(state.shown);
+    let stale = Signal::derive(move || state.showing_stale());
+    let charts = Quantity::ALL.map(|quantity| {
+        view! { <ChartCanvas quantity=quantity flight=shown viewport=viewport.into() /> }
+    });
+    view! {
+        <header class="page-header">
+            <h1>"Rocket flight simulator"</h1>
+            <p class="tagline">
+                "A rocket flying straight up under thrust, air drag and its weight. Move a slider or type a value: the flight is simulated again at once."
+            </p>
+        </header>
+        <main class="layout">
+            <section class="inputs" aria-labelledby="inputs-title">
+                <h2 id="inputs-title">"Rocket and simulation"</h2>
+                {controls}
+                <IntegratorSelect integrator=state.integrator />
+                <button
+                    type="button"
+                    class="reset"
+                    data-testid="reset"
+                    on:click=move |_| state.reset(Inputs::default())
+                >
+                    "Reset to the report's example"
+                </button>
+            </section>
+            <section class="results" aria-label="Results">
+                <SummaryPanel flight=shown stale=stale />
+                <div class="charts">{charts}</div>
+            </section>
+        </main>
+    }
+}

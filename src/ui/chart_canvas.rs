@@ -1,0 +1,49 @@
+//! One chart: a canvas redrawn whenever the flight on show or the window size changes.
+
+use super::canvas::draw_on_canvas;
+use super::panic_banner;
+use super::state::SharedFlight;
+use crate::chart::Quantity;
+use leptos::html::Canvas;
+use leptos::prelude::*;
+
+/// A chart of `quantity` against time.
+#[component]
+pub fn ChartCanvas(
+    /// What to plot.
+    quantity: Quantity,
+    /// The flight to draw (`None` draws nothing).
+    flight: Signal<Option<SharedFlight>>,
+    /// Changes when the window is resized, so the canvas is resized too.
+    viewport: Signal<u32>,
+) -> impl IntoView {
+    let canvas_ref = NodeRef::<Canvas>::new();
+    Effect::new(move |_| {
+        viewport.track();
+        let (Some(canvas), Some(flight)) = (canvas_ref.get(), flight.get()) else {
+            return;
+        };
+        if let Err(message) = draw_on_canvas(&canvas, &flight.0, quantity) {
+            panic_banner::show(&format!(
+                "The {} chart could not be drawn: {message}",
+                quantity.id()
+            ));
+        }
+    });
+    let label = format!(
+        "{} ({}) against time (s)",
+        quantity.title(),
+        quantity.unit()
+    );
+    view! {
+        <figure class="chart">
+            <canvas
+                node_ref=canvas_ref
+                id=format!("chart-{}", quantity.id())
+                data-testid=format!("chart-{}", quantity.id())
+                role="img"
+                aria-label=label
+            ></canvas>
+        </figure>
+    }
+}

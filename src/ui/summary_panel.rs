@@ -1,0 +1,115 @@
+//! The figures of the flight on show, with their units.
+
+use super::state::SharedFlight;
+use crate::sim::{format_number, Outcome, Summary};
+use leptos::prelude::*;
+
+/// One row of the summary: a label, a value with its unit, and a test id.
+struct Figure {
+    id: &'static str,
+    label: &'static str,
+    value: String,
+}
+
+/// "1 234 m", or "—" when the event did not happen.
+fn with_unit(value: Option<f64>, unit: &str) -> String {
+    value.map_or_else(
+        || "—".to_string(),
+        |v| format!("{} {unit}", format_number(v)),
+    )
+}
+
+fn figures(summary: &Summary) -> Vec<Figure> {
+    let burnout = summary.burnout;
+    let row = |id, label, value| Figure { id, label, value };
+    vec![
+        row("apogee", "Apogee", with_unit(Some(summary.apogee_m), "m")),
+        row(
+            "apogee-time",
+            "Time of apogee",
+            with_unit(summary.apogee_time_s, "s"),
+        ),
+        row(
+            "max-speed",
+            "Max speed",
+            with_unit(Some(summary.max_speed_m_s), "m/s"),
+        ),
+        row(
+            "max-acceleration",
+            "Max acceleration",
+            with_unit(Some(summary.max_acceleration_m_s2), "m/s²"),
+        ),
+        row(
+            "max-deceleration",
+            "Max deceleration",
+            with_unit(Some(summary.max_deceleration_m_s2), "m/s²"),
+        ),
+        row(
+            "burnout-time",
+            "Burnout time",
+            with_unit(burnout.map(|b| b.t_s), "s"),
+        ),
+        row(
+            "burnout-altitude",
+            "Burnout altitude",
+            with_unit(burnout.map(|b| b.altitude_m), "m"),
+        ),
+        row(
+            "burnout-speed",
+            "Burnout speed",
+            with_unit(burnout.map(|b| b.velocity_m_s.abs()), "m/s"),
+        ),
+        row(
+            "flight-time",
+            "Flight time",
+            with_unit(summary.flight_time_s, "s"),
+        ),
+        row(
+            "impact-speed",
+            "Impact speed",
+            with_unit(summary.impact_speed_m_s, "m/s"),
+        ),
+    ]
+}
+
+/// The summary of `flight`, with the outcome and a note when it is not the current inputs'.
+#[component]
+pub fn SummaryPanel(
+    /// The flight on show.
+    flight: Signal<Option<SharedFlight>>,
+    /// Whether the inputs have changed to something that cannot be simulated.
+    stale: Signal<bool>,
+) -> impl IntoView {
+    let outcome = move || flight.get().map(|f| f.0.outcome);
+    let rows = move || {
+        let summary = flight.get().map(|f| f.0.summary).unwrap_or_default();
+        figures(&summary)
+            .into_iter()
+            .map(|figure| {
+                view! {
+                    <div class="figure">
+                        <dt>{figure.label}</dt>
+                        <dd data-testid=format!("summary-{}", figure.id)>{figure.value}</dd>
+                    </div>
+                }
+            })
+            .collect_view()
+    };
+    view! {
+        <section class="summary" aria-labelledby="summary-title" data-testid="summary">
+            <h2 id="summary-title">"Flight summary"</h2>
+            <p
+                class="outcome"
+                class:warning=move || !matches!(outcome(), Some(Outcome::Landed))
+                data-testid="outcome"
+                aria-live="polite"
+            >
+                {move || outcome().map(|o| o.to_string())}
+            </p>
+            <p class="stale" data-testid="stale-note" hidden=move || !stale.get()>
+                "Showing the last valid flight: correct the highlighted input to update."
+            </p>
+            <dl class="figures">{rows}</dl>
+        </section>
+    }
+}

@@ -1,0 +1,80 @@
+// Shared by the end-to-end test and the browser benchmark: serve dist/ on loopback and drive
+// Debian's Chromium with playwright-core (no browser download).
+import { createServer } from "node:http";
+import { readFile } from "node:fs/promises";
+import { extname, join, normalize } from "node:path";
+import { chromium } from "playwright-core";
+
+const TYPES = {
+  ".html": "text/html; charset=utf-8",
+  ".js": "text/javascript; charset=utf-8",
+  ".wasm": "application/wasm",
+  ".css": "text/css; charset=utf-8",
+  ".json": "application/json",
+};
+
+/** Serves `dir` on 127.0.0.1 at a free port, as any static file server would. */
+export async function serve(dir) {
+  const server = createServer(async (req, res) => {
+    const path = normalize(decodeURIComponent(new URL(req.url, "http://x").pathname));
+    const file = join(dir, path.endsWith("/") ? join(path, "index.html") : path);
+    if (!file.startsWith(dir)) {
+      res.writeHead(403).end();
+      return;
+    }
+    try {
+      const body = await readFile(file);
+      res.writeHead(200, { "content-type": TYPES[extname(file)] ?? "application/octet-stream" });
+      res.end(body);
+    } catch {
+      res.writeHead(404).end("not found");
+    }
+  });
+  await new Promise((resolve) => server.listen(0, "127.0.0.1", resolve));
+  return { url: `http://127.0.0.1:${server.address().port}/`, close: () => server.close() };
+}
+
+/** Headless Chromium with the flags this closed network needs. */
+export async function launch() {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
+    headless: true,
+    args: [
+      "--no-sandbox",
+      "--disable-gpu",
+      "--disable-quic",
+      "--no-first-run",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--disable-sync",
+    ],
+  });
+}
+
+/** Resolves when all three charts have been drawn at least `count` times. */
+export async function waitForRenders(page, count) {
+  await page.waitForFunction(
+    (n) => {
+      const canvases = [...document.querySelectorAll("canvas[data-testid^=chart-]")];
+      return canvases.length === 3 && canvases.every((c) => Number(c.dataset.renderCount ?? 0) >= n);
+    },
+    count,
+    { timeout: 30000 },
+  );
+}
+
+/** Per chart: render count, a hash of its pixels and how many pixels are not white. */
+export async function chartPixels(page) {
+  return page.evaluate(() =>
+    [...document.querySelectorAll("canvas[data-testid^=chart-]")].map((canvas) => {
+      const { data } = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height);
+      let hash = 2166136261;
+      let inked = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        if (data[i] < 250 || data[i + 1] < 250 || data[i + 2] < 250) inked++;
+        hash = Math.imul(hash ^ (data[i] ^ (data[i + 1] << 8) ^ (data[i + 2] << 16)), 16777619);
+      }
+      return { id: canvas.dataset.testid, renders: Number(canvas.dataset.renderCount), hash, inked, size: data.length / 4 };
+    }),
+  );
+}

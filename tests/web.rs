@@ -1,0 +1,189 @@
+//! Browser tests: the mounted app in headless Chrome (wasm-bindgen-test).
+//!
+//! Run with `cargo test --target wasm32-unknown-unknown --test web` (scripts/check does).
+//! Physics is tested natively; these check the wiring: inputs → simulation → charts/summary.
+#![cfg(target_arch = "wasm32")]
+
+use rocket_sim::ui::App;
+use wasm_bindgen::JsCast;
+use wasm_bindgen_test::{wasm_bindgen_test, wasm_bindgen_test_configure};
+use web_sys::{
+    CanvasRenderingContext2d, Element, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement,
+};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn document() -> web_sys::Document {
+    web_sys::window().unwrap().document().unwrap()
+}
+
+/// Mounts a fresh app in its own 1 100 px wide container and returns the container.
+async fn mount_app() -> Element {
+    let root = document().create_element("div").unwrap();
+    root.set_attribute("style", "width: 1100px").unwrap();
+    document().body().unwrap().append_child(&root).unwrap();
+    leptos::mount::mount_to(root.clone().unchecked_into(), App).forget();
+    settle().await;
+    root
+}
+
+/// Lets effects run and the canvases redraw.
+async fn settle() {
+    for _ in 0..3 {
+        leptos::task::tick().await;
+        let promise = js_sys::Promise::new(&mut |resolve, _| {
+            web_sys::window()
+                .unwrap()
+                .set_timeout_with_callback_and_timeout_and_arguments_0(&resolve, 0)
+                .unwrap();
+        });
+        wasm_bindgen_futures::JsFuture::from(promise).await.unwrap();
+    }
+}
+
+fn by_test_id<T: JsCast>(root: &Element, id: &str) -> T {
+    root.query_selector(&format!("[data-testid='{id}']"))
+        .unwrap()
+        .unwrap_or_else(|| panic!("no element {id}"))
+        .dyn_into::<T>()
+        .unwrap_or_else(|_| panic!("{id} has another type"))
+}
+
+fn text_of(root: &Element, id: &str) -> String {
+    by_test_id::<Element>(root, id)
+        .text_content()
+        .unwrap_or_default()
+}
+
+/// A fingerprint of every chart's pixels.
+fn chart_hashes(root: &Element) -> Vec<u64> {
+    ["altitude", "velocity", "acceleration"]
+        .iter()
+        .map(|id| {
+            let canvas: HtmlCanvasElement = by_test_id(root, &format!("chart-{id}"));
+            let context: CanvasRenderingContext2d = canvas
+                .get_context("2d")
+                .unwrap()
+                .unwrap()
+                .dyn_into()
+                .unwrap();
+            let pixels = context
+                .get_image_data(
+                    0.0,
+                    0.0,
+                    f64::from(canvas.width()),
+                    f64::from(canvas.height()),
+                )
+                .unwrap()
+                .data();
+            assert!(pixels.iter().any(|&byte| byte < 200), "chart {id} is blank");
+            pixels.iter().fold(0xcbf29ce484222325u64, |hash, &byte| {
+                (hash ^ u64::from(byte)).wrapping_mul(0x100000001b3)
+            })
+        })
+        .collect()
+}
+
+async fn type_into(root: &Element, id: &str, text: &str) {
+    let input: HtmlInputElement = by_test_id(root, id);
+    input.set_value(text);
+    input
+        .dispatch_event(&web_sys::Event::new("input").unwrap())
+        .unwrap();
+    settle().await;
+}
+
+async fn select_integrator(root: &Element, id: &str) {
+    let select: HtmlSelectElement = by_test_id(root, "integrator");
+    select.set_value(id);
+    select
+        .dispatch_event(&web_sys::Event::new("change").unwrap())
+        .unwrap();
+    settle().await;
+}
+
+#[wasm_bindgen_test]
+async fn mounts_with_three_painted_charts_and_the_report_summary() {
+    let root = mount_app().await;
+    assert_eq!(chart_hashes(&root).len(), 3);
+    assert_eq!(text_of(&root, "summary-apogee"), "40 070 m");
+    assert_eq!(text_of(&root, "summary-burnout-time"), "100 s");
+    assert_eq!(text_of(&root, "outcome"), "Flew and landed");
+}
+
+#[wasm_bindgen_test]
+async fn every_input_repaints_the_charts_and_updates_the_summary() {
+    let root = mount_app().await;
+    select_integrator(&root, "euler").await;
+    let changes = [
+        ("initial-mass-number", "1100"),
+        ("fuel-mass-number", "450"),
+        ("thrust-number", "25000"),
+        ("burn-rate-number", "4"),
+        ("drag-coefficient-number", "0.3"),
+        ("cross-sectional-area-number", "0.4"),
+        // Under Euler (first order) a coarser step visibly changes the flight.
+        ("time-step-number", "1"),
+    ];
+    for (id, value) in changes {
+        let (charts_before, summary_before) = (chart_hashes(&root), text_of(&root, "summary"));
+        type_into(&root, id, value).await;
+        let charts_after = chart_hashes(&root);
+        assert!(
+            charts_before.iter().zip(&charts_after).all(|(a, b)| a != b),
+            "{id}: charts not repainted"
+        );
+        assert_ne!(
+            text_of(&root, "summary"),
+            summary_before,
+            "{id}: summary not updated"
+        );
+    }
+}
+
+#[wasm_bindgen_test]
+async fn slider_input_events_repaint_and_sync_the_number_box() {
+    let root = mount_app().await;
+    let before = chart_hashes(&root);
+    type_into(&root, "thrust-slider", "400").await;
+    let number: HtmlInputElement = by_test_id(&root, "thrust-number");
+    assert_eq!(number.value(), "10000");
+    assert_ne!(chart_hashes(&root), before);
+}
+
+#[wasm_bindgen_test]
+async fn the_integrator_selector_changes_the_flight() {
+    let root = mount_app().await;
+    type_into(&root, "time-step-number", "1").await;
+    let (before, apogee) = (chart_hashes(&root), text_of(&root, "summary-apogee"));
+    select_integrator(&root, "euler").await;
+    assert_ne!(text_of(&root, "summary-apogee"), apogee);
+    assert_ne!(chart_hashes(&root), before);
+}
+
+#[wasm_bindgen_test]
+async fn invalid_input_shows_its_message_and_keeps_the_charts() {
+    let root = mount_app().await;
+    let before = chart_hashes(&root);
+    type_into(&root, "fuel-mass-number", "2000").await;
+    assert!(text_of(&root, "fuel-mass-error").contains("less than the initial mass"));
+    assert_eq!(
+        chart_hashes(&root),
+        before,
+        "charts must keep the last valid flight"
+    );
+    assert_eq!(text_of(&root, "summary-apogee"), "40 070 m");
+    type_into(&root, "fuel-mass-number", "500").await;
+    type_into(&root, "time-step-number", "").await;
+    assert!(text_of(&root, "time-step-error").contains("Enter a value"));
+    type_into(&root, "time-step-number", "0.00001").await;
+    assert!(
+        text_of(&root, "time-step-error").contains("too small"),
+        "{}",
+        text_of(&root, "time-step-error")
+    );
+    assert_eq!(chart_hashes(&root), before);
+    type_into(&root, "time-step-number", "0.1").await;
+    assert_eq!(text_of(&root, "fuel-mass-error"), "");
+    assert_eq!(text_of(&root, "time-step-error"), "");
+}
