@@ -89,12 +89,9 @@ impl ControlSpec {
             Field::FuelMass => log(0.0, 0.001, 10_000.0),
             Field::Thrust => log(0.0, 1.0, 1_000_000.0),
             Field::BurnRate => log(0.0001, 0.0001, 1_000.0),
-            Field::DragCoefficient => ControlSpec {
-                field,
-                min: 0.0,
-                max: 2.0,
-                scale: Scale::Linear { step: 0.01 },
-            },
+            Field::DragCoefficient => {
+                ControlSpec { field, min: 0.0, max: 2.0, scale: Scale::Linear { step: 0.01 } }
+            }
             Field::Area => log(0.0, 0.00001, 10.0),
             Field::TimeStep => log(0.000001, 0.001, 1.0),
         }
@@ -165,16 +162,11 @@ impl ControlSpec {
         if trimmed.is_empty() {
             return Err(ControlError::Empty { field });
         }
-        let value: f64 = trimmed.parse().map_err(|_| ControlError::NotANumber {
-            field,
-            text: trimmed.to_string(),
-        })?;
+        let value: f64 = trimmed
+            .parse()
+            .map_err(|_| ControlError::NotANumber { field, text: trimmed.to_string() })?;
         if !(self.min..=self.max).contains(&value) {
-            return Err(ControlError::OutOfRange {
-                field,
-                min: self.min,
-                max: self.max,
-            });
+            return Err(ControlError::OutOfRange { field, min: self.min, max: self.max });
         }
         Ok(value)
     }
@@ -229,11 +221,7 @@ mod tests {
                 Scale::Linear { step } => (spec.max - spec.min) / step,
                 Scale::Log { slider_min } => (spec.max / slider_min).log10() * 100.0,
             };
-            assert!(
-                (exact - exact.round()).abs() < 1e-9,
-                "{:?}: {exact} positions",
-                spec.field
-            );
+            assert!((exact - exact.round()).abs() < 1e-9, "{:?}: {exact} positions", spec.field);
             assert!(spec.positions() >= 100, "{:?}", spec.field);
         }
     }
@@ -257,26 +245,13 @@ mod tests {
     #[test]
     fn rejects_empty_garbage_and_out_of_range_text() {
         let spec = ControlSpec::for_field(Field::DragCoefficient);
-        assert_eq!(
-            spec.parse("  "),
-            Err(ControlError::Empty {
-                field: Field::DragCoefficient
-            })
-        );
-        assert!(matches!(
-            spec.parse("abc"),
-            Err(ControlError::NotANumber { .. })
-        ));
+        assert_eq!(spec.parse("  "), Err(ControlError::Empty { field: Field::DragCoefficient }));
+        assert!(matches!(spec.parse("abc"), Err(ControlError::NotANumber { .. })));
         let message = spec.parse("3").unwrap_err().to_string();
         assert_eq!(message, "Drag coefficient must be between 0 and 2");
         assert_eq!(spec.parse(" 0.35 "), Ok(0.35));
-        let thrust = ControlSpec::for_field(Field::Thrust)
-            .parse("-5")
-            .unwrap_err();
-        assert_eq!(
-            thrust.to_string(),
-            "Thrust must be between 0 and 1 000 000 N"
-        );
+        let thrust = ControlSpec::for_field(Field::Thrust).parse("-5").unwrap_err();
+        assert_eq!(thrust.to_string(), "Thrust must be between 0 and 1 000 000 N");
     }
 
     #[test]

@@ -50,9 +50,7 @@ fn by_test_id<T: JsCast>(root: &Element, id: &str) -> T {
 }
 
 fn text_of(root: &Element, id: &str) -> String {
-    by_test_id::<Element>(root, id)
-        .text_content()
-        .unwrap_or_default()
+    by_test_id::<Element>(root, id).text_content().unwrap_or_default()
 }
 
 /// A fingerprint of every chart's pixels.
@@ -61,19 +59,10 @@ fn chart_hashes(root: &Element) -> Vec<u64> {
         .iter()
         .map(|id| {
             let canvas: HtmlCanvasElement = by_test_id(root, &format!("chart-{id}"));
-            let context: CanvasRenderingContext2d = canvas
-                .get_context("2d")
-                .unwrap()
-                .unwrap()
-                .dyn_into()
-                .unwrap();
+            let context: CanvasRenderingContext2d =
+                canvas.get_context("2d").unwrap().unwrap().dyn_into().unwrap();
             let pixels = context
-                .get_image_data(
-                    0.0,
-                    0.0,
-                    f64::from(canvas.width()),
-                    f64::from(canvas.height()),
-                )
+                .get_image_data(0.0, 0.0, f64::from(canvas.width()), f64::from(canvas.height()))
                 .unwrap()
                 .data();
             assert!(pixels.iter().any(|&byte| byte < 200), "chart {id} is blank");
@@ -87,18 +76,14 @@ fn chart_hashes(root: &Element) -> Vec<u64> {
 async fn type_into(root: &Element, id: &str, text: &str) {
     let input: HtmlInputElement = by_test_id(root, id);
     input.set_value(text);
-    input
-        .dispatch_event(&web_sys::Event::new("input").unwrap())
-        .unwrap();
+    input.dispatch_event(&web_sys::Event::new("input").unwrap()).unwrap();
     settle().await;
 }
 
 async fn select_integrator(root: &Element, id: &str) {
     let select: HtmlSelectElement = by_test_id(root, "integrator");
     select.set_value(id);
-    select
-        .dispatch_event(&web_sys::Event::new("change").unwrap())
-        .unwrap();
+    select.dispatch_event(&web_sys::Event::new("change").unwrap()).unwrap();
     settle().await;
 }
 
@@ -133,11 +118,7 @@ async fn every_input_repaints_the_charts_and_updates_the_summary() {
             charts_before.iter().zip(&charts_after).all(|(a, b)| a != b),
             "{id}: charts not repainted"
         );
-        assert_ne!(
-            text_of(&root, "summary"),
-            summary_before,
-            "{id}: summary not updated"
-        );
+        assert_ne!(text_of(&root, "summary"), summary_before, "{id}: summary not updated");
     }
 }
 
@@ -167,11 +148,7 @@ async fn invalid_input_shows_its_message_and_keeps_the_charts() {
     let before = chart_hashes(&root);
     type_into(&root, "fuel-mass-number", "2000").await;
     assert!(text_of(&root, "fuel-mass-error").contains("less than the initial mass"));
-    assert_eq!(
-        chart_hashes(&root),
-        before,
-        "charts must keep the last valid flight"
-    );
+    assert_eq!(chart_hashes(&root), before, "charts must keep the last valid flight");
     assert_eq!(text_of(&root, "summary-apogee"), "40 070 m");
     type_into(&root, "fuel-mass-number", "500").await;
     type_into(&root, "time-step-number", "").await;

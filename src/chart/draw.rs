@@ -1,6 +1,6 @@
 //! Drawing one chart with plotters, generic over the backend.
 
-use super::series::{series, Quantity};
+use super::series::{FlightSeries, Quantity};
 use crate::sim::{format_number, EventKind, Flight};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -11,16 +11,11 @@ use std::ops::Range;
 pub struct ChartStyle {
     /// Device pixels per CSS pixel (`window.devicePixelRatio`): text and lines scale with it.
     pub pixel_ratio: f64,
-    /// Most points drawn per line (about two per device pixel of plot width is plenty).
-    pub max_points: usize,
 }
 
 impl Default for ChartStyle {
     fn default() -> Self {
-        ChartStyle {
-            pixel_ratio: 1.0,
-            max_points: 2000,
-        }
+        ChartStyle { pixel_ratio: 1.0 }
     }
 }
 
@@ -31,24 +26,28 @@ const GRID_COLOR: RGBColor = RGBColor(226, 232, 240);
 const AXIS_COLOR: RGBColor = RGBColor(71, 85, 105);
 const FONT: &str = "sans-serif";
 
-/// Draws `quantity` of `flight` against time on `area`: title, labelled axes with units, grid,
-/// the line, and dashed markers at burnout and apogee.
+/// Draws `quantity` of `flight` against time on `area`: axes titled with their units, grid,
+/// the line (from `series`, the flight's prepared points), and dashed markers at burnout and
+/// apogee.
 pub fn draw_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     flight: &Flight,
+    series: &FlightSeries,
     quantity: Quantity,
     style: &ChartStyle,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let px = |css: f64| (css * style.pixel_ratio).round().max(1.0);
     area.fill(&WHITE)?;
-    let points = series(flight, quantity, style.max_points);
-    let (x_range, y_range) = ranges(&points);
+    let points = series.get(quantity);
+    let (x_range, y_range) = ranges(points);
     let title = format!("{} ({})", quantity.title(), quantity.unit());
+    // The page shows the chart's title above the canvas; the value axis carries it too, so
+    // the canvas spends its height on the plot.
     let mut chart = ChartBuilder::on(area)
-        .caption(title, (FONT, px(17.0)).into_font().color(&AXIS_COLOR))
-        .margin(px(10.0) as i32)
-        .x_label_area_size(px(40.0) as i32)
-        .y_label_area_size(px(64.0) as i32)
+        .margin(px(8.0) as i32)
+        .margin_right(px(16.0) as i32)
+        .x_label_area_size(px(36.0) as i32)
+        .y_label_area_size(px(74.0) as i32)
         .build_cartesian_2d(x_range.clone(), y_range.clone())?;
     let label_font = (FONT, px(13.0)).into_font().color(&AXIS_COLOR);
     chart
@@ -57,7 +56,7 @@ pub fn draw_chart<DB: DrawingBackend>(
         .bold_line_style(GRID_COLOR.mix(0.9))
         .axis_style(AXIS_COLOR)
         .x_desc("Time (s)")
-        .y_desc(format!("{} ({})", quantity.title(), quantity.unit()))
+        .y_desc(title)
         .label_style(label_font.clone())
         .axis_desc_style(label_font)
         .x_label_formatter(&|t| format_number(*t))
@@ -67,25 +66,14 @@ pub fn draw_chart<DB: DrawingBackend>(
         .draw()?;
     if y_range.start < 0.0 && y_range.end > 0.0 {
         let zero = [(x_range.start, 0.0), (x_range.end, 0.0)];
-        chart.draw_series(LineSeries::new(
-            zero,
-            AXIS_COLOR.stroke_width(px(1.0) as u32),
-        ))?;
+        chart.draw_series(LineSeries::new(zero, AXIS_COLOR.stroke_width(px(1.0) as u32)))?;
     }
     let line = LINE_COLOR.stroke_width(px(2.0) as u32);
-    chart.draw_series(LineSeries::new(points, line))?;
-    let markers = [
-        (EventKind::Burnout, BURNOUT_COLOR),
-        (EventKind::Apogee, APOGEE_COLOR),
-    ];
+    chart.draw_series(LineSeries::new(points.iter().copied(), line))?;
+    let markers = [(EventKind::Burnout, BURNOUT_COLOR), (EventKind::Apogee, APOGEE_COLOR)];
     for (row, (kind, color)) in markers.into_iter().enumerate() {
         if let Some(event) = flight.event(kind) {
-            let marker = Marker {
-                t_s: event.at.t_s,
-                label: kind.label(),
-                color,
-                row,
-            };
+            let marker = Marker { t_s: event.at.t_s, label: kind.label(), color, row };
             draw_marker(&mut chart, &marker, &y_range, px)?;
         }
     }
@@ -112,11 +100,7 @@ fn draw_marker<DB: DrawingBackend>(
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let style = marker.color.stroke_width(px(1.5) as u32);
     let dashes = dashed_vertical(marker.t_s, y_range, 24);
-    chart.draw_series(
-        dashes
-            .into_iter()
-            .map(|segment| PathElement::new(segment, style)),
-    )?;
+    chart.draw_series(dashes.into_iter().map(|segment| PathElement::new(segment, style)))?;
     let font = (FONT, px(12.0)).into_font().color(&marker.color);
     let row_height = 0.09 * (y_range.end - y_range.start);
     let top = y_range.end - 0.01 * (y_range.end - y_range.start) - marker.row as f64 * row_height;
@@ -145,9 +129,7 @@ fn ranges(points: &[(f64, f64)]) -> (Range<f64>, Range<f64>) {
         points
             .iter()
             .map(pick)
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-                (lo.min(v), hi.max(v))
-            })
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)))
     };
     let (t_min, t_max) = fold(|p| p.0);
     let (y_min, y_max) = fold(|p| p.1);
@@ -175,7 +157,8 @@ mod tests {
         let mut svg = String::new();
         {
             let area = SVGBackend::with_string(&mut svg, (640, 320)).into_drawing_area();
-            draw_chart(&area, flight, quantity, &ChartStyle::default()).unwrap();
+            let series = FlightSeries::of(flight, 2000);
+            draw_chart(&area, flight, &series, quantity, &ChartStyle::default()).unwrap();
         }
         svg
     }
@@ -198,24 +181,13 @@ mod tests {
     #[test]
     fn different_flights_draw_differently() {
         let base = simulate(&Inputs::default()).unwrap();
-        let heavier = simulate(&Inputs {
-            initial_mass_kg: 1200.0,
-            ..Inputs::default()
-        })
-        .unwrap();
-        assert_ne!(
-            svg_of(&base, Quantity::Velocity),
-            svg_of(&heavier, Quantity::Velocity)
-        );
+        let heavier = simulate(&Inputs { initial_mass_kg: 1200.0, ..Inputs::default() }).unwrap();
+        assert_ne!(svg_of(&base, Quantity::Velocity), svg_of(&heavier, Quantity::Velocity));
     }
 
     #[test]
     fn a_rocket_that_stays_on_the_pad_still_draws() {
-        let flight = simulate(&Inputs {
-            thrust_n: 100.0,
-            ..Inputs::default()
-        })
-        .unwrap();
+        let flight = simulate(&Inputs { thrust_n: 100.0, ..Inputs::default() }).unwrap();
         let svg = svg_of(&flight, Quantity::Altitude);
         assert!(svg.contains("Altitude (m)"));
         assert!(!svg.contains("Apogee"));

@@ -15,11 +15,7 @@ pub enum Quantity {
 
 impl Quantity {
     /// The three charts of the report, in its order.
-    pub const ALL: [Quantity; 3] = [
-        Quantity::Altitude,
-        Quantity::Velocity,
-        Quantity::Acceleration,
-    ];
+    pub const ALL: [Quantity; 3] = [Quantity::Altitude, Quantity::Velocity, Quantity::Acceleration];
 
     /// The chart's title.
     pub fn title(self) -> &'static str {
@@ -58,57 +54,97 @@ impl Quantity {
     }
 }
 
-/// The (time, value) points of `quantity`, at most about `max_points` of them.
-///
-/// When the flight has more samples, time is cut into `max_points / 4` equal columns and each
-/// keeps its first, lowest, highest and last sample in time order, so that peaks, the jumps at
-/// events and the line's ends are all drawn exactly (the usual min–max decimation for line
-/// charts). Columns that hold no sample are skipped.
-pub fn series(flight: &Flight, quantity: Quantity, max_points: usize) -> Vec<(f64, f64)> {
-    let samples = &flight.samples;
-    let point = |s: &Sample| (s.t_s, quantity.of(s));
-    if samples.len() <= max_points.max(4) {
-        return samples.iter().map(point).collect();
-    }
-    let columns = (max_points / 4).max(1);
-    let (t_start_s, t_end_s) = (samples[0].t_s, samples[samples.len() - 1].t_s);
-    let column_s = (t_end_s - t_start_s) / columns as f64;
-    let column_of = |s: &Sample| {
-        let index = ((s.t_s - t_start_s) / column_s) as usize;
-        index.min(columns - 1)
-    };
-    let mut points = Vec::with_capacity(4 * columns);
-    let mut start = 0;
-    while start < samples.len() {
-        let column = column_of(&samples[start]);
-        let end = start
-            + samples[start..]
-                .iter()
-                .take_while(|s| column_of(s) == column)
-                .count();
-        push_column(&samples[start..end], quantity, &mut points);
-        start = end;
-    }
-    points
+/// The points of the three charts of one flight, thinned together in one pass.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FlightSeries {
+    points: [Vec<(f64, f64)>; 3],
 }
 
-/// Pushes a column's first, extreme and last samples, in time order, without repeats.
-fn push_column(column: &[Sample], quantity: Quantity, points: &mut Vec<(f64, f64)>) {
-    let by_value = |a: &&Sample, b: &&Sample| quantity.of(a).total_cmp(&quantity.of(b));
-    let (Some(low), Some(high)) = (
-        column.iter().min_by(by_value),
-        column.iter().max_by(by_value),
-    ) else {
-        return;
-    };
-    let mut picks = [&column[0], low, high, &column[column.len() - 1]];
-    picks.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
-    let mut last: Option<&Sample> = None;
-    for pick in picks {
-        if last.is_none_or(|previous| !std::ptr::eq(previous, pick)) {
-            points.push((pick.t_s, quantity.of(pick)));
+impl FlightSeries {
+    /// The (time, value) points of every quantity, at most about `max_points` per quantity.
+    ///
+    /// When the flight has more samples, time is cut into `max_points / 4` equal columns and
+    /// each keeps, per quantity, its first, lowest, highest and last sample in time order, so
+    /// that peaks, the jumps at events and the line's ends are drawn exactly (the usual min–max
+    /// decimation for line charts). One pass over the samples, since this runs on every
+    /// slider tick.
+    pub fn of(flight: &Flight, max_points: usize) -> FlightSeries {
+        let samples = &flight.samples;
+        if samples.len() <= max_points.max(4) {
+            let all = |q: Quantity| samples.iter().map(|s| (s.t_s, q.of(s))).collect();
+            return FlightSeries { points: Quantity::ALL.map(all) };
         }
-        last = Some(pick);
+        let columns = (max_points / 4).max(1);
+        let t_start_s = samples[0].t_s;
+        let column_s = (samples[samples.len() - 1].t_s - t_start_s) / columns as f64;
+        let mut points = Quantity::ALL.map(|_| Vec::with_capacity(4 * columns + 4));
+        let mut column = Quantity::ALL.map(|q| Column::at(0, q, samples));
+        let mut column_end_s = t_start_s + column_s;
+        for (i, sample) in samples.iter().enumerate().skip(1) {
+            if sample.t_s >= column_end_s {
+                for (q, quantity) in Quantity::ALL.into_iter().enumerate() {
+                    column[q].push_to(&mut points[q], quantity, samples);
+                }
+                column = Quantity::ALL.map(|q| Column::at(i, q, samples));
+                let index = ((sample.t_s - t_start_s) / column_s).floor();
+                column_end_s = t_start_s + (index + 1.0) * column_s;
+                continue;
+            }
+            for (q, quantity) in Quantity::ALL.into_iter().enumerate() {
+                column[q].include(i, quantity.of(sample));
+            }
+        }
+        for (q, quantity) in Quantity::ALL.into_iter().enumerate() {
+            column[q].push_to(&mut points[q], quantity, samples);
+        }
+        FlightSeries { points }
+    }
+
+    /// The points of one quantity, in time order.
+    pub fn get(&self, quantity: Quantity) -> &[(f64, f64)] {
+        let index = Quantity::ALL.iter().position(|&q| q == quantity).unwrap_or(0);
+        &self.points[index]
+    }
+}
+
+/// Indices of the samples a column keeps for one quantity, with the extremes' values.
+#[derive(Clone, Copy)]
+struct Column {
+    first: usize,
+    low: usize,
+    high: usize,
+    last: usize,
+    low_value: f64,
+    high_value: f64,
+}
+
+impl Column {
+    fn at(i: usize, quantity: Quantity, samples: &[Sample]) -> Column {
+        let value = quantity.of(&samples[i]);
+        Column { first: i, low: i, high: i, last: i, low_value: value, high_value: value }
+    }
+
+    fn include(&mut self, i: usize, value: f64) {
+        self.last = i;
+        if value < self.low_value {
+            (self.low, self.low_value) = (i, value);
+        }
+        if value > self.high_value {
+            (self.high, self.high_value) = (i, value);
+        }
+    }
+
+    /// Pushes the kept samples in time order, each once.
+    fn push_to(&self, points: &mut Vec<(f64, f64)>, quantity: Quantity, samples: &[Sample]) {
+        let mut kept = [self.first, self.low, self.high, self.last];
+        kept.sort_unstable();
+        let mut previous = None;
+        for i in kept {
+            if previous != Some(i) {
+                points.push((samples[i].t_s, quantity.of(&samples[i])));
+            }
+            previous = Some(i);
+        }
     }
 }
 
@@ -119,43 +155,28 @@ mod tests {
 
     #[test]
     fn short_flights_keep_every_sample() {
-        let flight = simulate(&Inputs {
-            dt_s: 1.0,
-            ..Inputs::default()
-        })
-        .unwrap();
-        let points = series(&flight, Quantity::Altitude, 10_000);
+        let flight = simulate(&Inputs { dt_s: 1.0, ..Inputs::default() }).unwrap();
+        let points = FlightSeries::of(&flight, 10_000).get(Quantity::Altitude).to_vec();
         assert_eq!(points.len(), flight.samples.len());
     }
 
     #[test]
     fn thinning_bounds_the_points_and_keeps_the_peak_and_ends() {
-        let flight = simulate(&Inputs {
-            dt_s: 0.001,
-            ..Inputs::default()
-        })
-        .unwrap();
-        let points = series(&flight, Quantity::Altitude, 2000);
+        let flight = simulate(&Inputs { dt_s: 0.001, ..Inputs::default() }).unwrap();
+        let points = FlightSeries::of(&flight, 2000).get(Quantity::Altitude).to_vec();
         assert!(points.len() <= 2000, "{} points", points.len());
         let peak = points.iter().map(|p| p.1).fold(f64::MIN, f64::max);
         assert_eq!(peak, flight.summary.apogee_m);
         let last = flight.samples.last().unwrap();
         assert_eq!(points.last(), Some(&(last.t_s, last.altitude_m)));
         assert_eq!(points[0], (0.0, 0.0));
-        assert!(
-            points.windows(2).all(|w| w[0].0 <= w[1].0),
-            "not in time order"
-        );
+        assert!(points.windows(2).all(|w| w[0].0 <= w[1].0), "not in time order");
     }
 
     #[test]
     fn thinning_keeps_the_acceleration_jump_at_burnout() {
-        let flight = simulate(&Inputs {
-            dt_s: 0.001,
-            ..Inputs::default()
-        })
-        .unwrap();
-        let points = series(&flight, Quantity::Acceleration, 1000);
+        let flight = simulate(&Inputs { dt_s: 0.001, ..Inputs::default() }).unwrap();
+        let points = FlightSeries::of(&flight, 1000).get(Quantity::Acceleration).to_vec();
         let highest = points.iter().map(|p| p.1).fold(f64::MIN, f64::max);
         let lowest = points.iter().map(|p| p.1).fold(f64::MAX, f64::min);
         assert_eq!(highest, flight.summary.max_acceleration_m_s2);

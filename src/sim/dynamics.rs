@@ -68,26 +68,19 @@ impl Rocket {
 
     /// The equations of motion in `phase`.
     pub fn rate(&self, phase: Phase, state: &State) -> Rate {
-        let mass_flow_kg_s = if phase.burning() {
-            -self.burn_rate_kg_s
-        } else {
-            0.0
-        };
+        let mass_flow_kg_s = if phase.burning() { -self.burn_rate_kg_s } else { 0.0 };
         if phase == Phase::OnPad {
-            return Rate {
-                climb_m_s: 0.0,
-                acceleration_m_s2: 0.0,
-                mass_flow_kg_s,
-            };
+            return Rate { climb_m_s: 0.0, acceleration_m_s2: 0.0, mass_flow_kg_s };
         }
         let v = state.velocity_m_s;
         let drag_along_velocity_n = -self.drag_factor_kg_m * v * v.abs();
         let weight_n = state.mass_kg * GRAVITY_M_S2;
-        let net_force_n = self.thrust_n(phase) + drag_along_velocity_n - weight_n;
-        Rate {
-            climb_m_s: v,
-            acceleration_m_s2: net_force_n / state.mass_kg,
-            mass_flow_kg_s,
-        }
+        // Thrust − weight does not depend on the velocity: adding drag last shortens the chain.
+        let net_force_n = (self.thrust_n(phase) - weight_n) + drag_along_velocity_n;
+        // Multiplying by 1/m rather than dividing by m keeps the division off the step's
+        // critical path (the mass is known before the velocity-dependent drag): RK4 stages are
+        // serially dependent, so this latency is most of the cost of a step.
+        let inverse_mass_per_kg = 1.0 / state.mass_kg;
+        Rate { climb_m_s: v, acceleration_m_s2: net_force_n * inverse_mass_per_kg, mass_flow_kg_s }
     }
 }

@@ -30,11 +30,7 @@ pub(crate) fn locate_crossing(
         }
         let secant_s = (before_s * g_after - after_s * g_before) / (g_after - g_before);
         let bisect = iteration % 4 == 3 || !(secant_s > before_s && secant_s < after_s);
-        let probe_s = if bisect {
-            0.5 * (before_s + after_s)
-        } else {
-            secant_s
-        };
+        let probe_s = if bisect { 0.5 * (before_s + after_s) } else { secant_s };
         let g_probe = g(probe_s);
         if g_probe > 0.0 {
             (before_s, g_before) = (probe_s, g_probe);

@@ -123,10 +123,7 @@ mod tests {
             let error = |n| (integrate(method, n) - std::f64::consts::E).abs();
             let ratio = error(64) / error(128);
             let expected = f64::from(1u32 << method.order());
-            assert!(
-                (ratio / expected - 1.0).abs() < 0.1,
-                "{method:?}: ratio {ratio}"
-            );
+            assert!((ratio / expected - 1.0).abs() < 0.1, "{method:?}: ratio {ratio}");
         }
     }
 

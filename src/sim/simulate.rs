@@ -18,13 +18,7 @@ pub fn simulate(inputs: &Inputs) -> Result<Flight, InputError> {
     let mut run = Run::new(inputs);
     let outcome = run.fly()?;
     let summary = Summary::of(&run.samples, &run.events);
-    Ok(Flight {
-        inputs: *inputs,
-        samples: run.samples,
-        events: run.events,
-        outcome,
-        summary,
-    })
+    Ok(Flight { inputs: *inputs, samples: run.samples, events: run.events, outcome, summary })
 }
 
 /// A zero-crossing found inside a step.
@@ -53,14 +47,10 @@ struct Run {
 impl Run {
     fn new(inputs: &Inputs) -> Run {
         let rocket = Rocket::new(inputs);
-        let state = State {
-            altitude_m: 0.0,
-            velocity_m_s: 0.0,
-            mass_kg: inputs.initial_mass_kg,
-        };
+        let state = State { altitude_m: 0.0, velocity_m_s: 0.0, mass_kg: inputs.initial_mass_kg };
         let burnout_time_s = inputs.fuel_mass_kg / inputs.burn_rate_kg_s.max(f64::MIN_POSITIVE);
-        // Room for a typical flight (about three burn times) without regrowing, within reason.
-        let expected_samples = (3.0 * burnout_time_s / inputs.dt_s).min(100_000.0) as usize;
+        // Room for a typical flight (about three burn times) without regrowing and copying.
+        let expected_samples = (3.0 * burnout_time_s / inputs.dt_s).min(MAX_STEPS as f64) as usize;
         Run {
             rocket,
             integrator: inputs.integrator,
@@ -90,10 +80,7 @@ impl Run {
         }
         loop {
             if self.steps >= MAX_STEPS {
-                return Err(InputError::TooManySteps {
-                    dt_s: self.dt_s,
-                    stopped_at_s: self.t_s,
-                });
+                return Err(InputError::TooManySteps { dt_s: self.dt_s, stopped_at_s: self.t_s });
             }
             if let Some(outcome) = self.advance()? {
                 return Ok(outcome);
@@ -109,18 +96,11 @@ impl Run {
         let rounding_s = 1e-9 * self.burnout_time_s.max(self.dt_s);
         let reaches_burnout =
             self.phase != Phase::Coasting && until_burnout_s <= self.dt_s + rounding_s;
-        let step_s = if reaches_burnout {
-            until_burnout_s
-        } else {
-            self.dt_s
-        };
+        let step_s = if reaches_burnout { until_burnout_s } else { self.dt_s };
         let end = self.trial_step(step_s);
         self.steps += 1;
         if !end.is_finite() {
-            return Err(InputError::Diverged {
-                dt_s: self.dt_s,
-                at_s: self.t_s,
-            });
+            return Err(InputError::Diverged { dt_s: self.dt_s, at_s: self.t_s });
         }
         if let Some(crossing) = self.earliest_crossing(step_s, &end) {
             self.t_s += crossing.after_s;
@@ -140,8 +120,7 @@ impl Run {
     fn trial_step(&self, step_s: f64) -> State {
         let (rocket, phase) = (self.rocket, self.phase);
         let f = move |_t_s: f64, y: &State| rocket.rate(phase, y);
-        self.integrator
-            .step(&f, self.t_s, &self.state, step_s, &self.rate)
+        self.integrator.step(&f, self.t_s, &self.state, step_s, &self.rate)
     }
 
     /// The first event whose function changes sign from positive to non-positive in the step.
@@ -155,11 +134,7 @@ impl Run {
             }
             let after_s = locate_crossing(|tau| g(&self.trial_step(tau)), step_s, g_start, g_end);
             if earliest.as_ref().is_none_or(|e| after_s < e.after_s) {
-                earliest = Some(Crossing {
-                    kind,
-                    after_s,
-                    state: self.trial_step(after_s),
-                });
+                earliest = Some(Crossing { kind, after_s, state: self.trial_step(after_s) });
             }
         }
         earliest

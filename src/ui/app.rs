@@ -22,8 +22,9 @@ pub fn App() -> impl IntoView {
     });
     let shown = Signal::from(state.shown);
     let stale = Signal::derive(move || state.showing_stale());
+    let plot = Signal::from(state.plot);
     let charts = Quantity::ALL.map(|quantity| {
-        view! { <ChartCanvas quantity=quantity flight=shown viewport=viewport.into() /> }
+        view! { <ChartCanvas quantity=quantity plot=plot viewport=viewport.into() /> }
     });
     view! {
         <header class="page-header">

@@ -1,51 +1,45 @@
 //! Drawing a chart on a `<canvas>`: HiDPI sizing, the plotters canvas backend, and the
 //! attributes that tests and benchmarks read.
 
+use super::state::SharedPlot;
 use crate::chart::{draw_chart, ChartStyle, Quantity};
-use crate::sim::Flight;
 use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
 /// Draws `quantity` of `flight` on `canvas`, sized to its CSS box times the device pixel ratio
 /// so that lines and text stay sharp (plotters-canvas draws in canvas pixels and does not
-/// scale by itself). Afterwards `data-render-count` is incremented and `data-rendered-at` holds
-/// `performance.now()`, for the browser tests and the input-to-redraw benchmark.
+/// scale by itself). Afterwards `data-render-count` is incremented, `data-rendered-at` holds
+/// `performance.now()` and `data-simulate-ms` the core's time for this flight, for the browser
+/// tests and the input-to-redraw benchmark.
 pub fn draw_on_canvas(
     canvas: &HtmlCanvasElement,
-    flight: &Flight,
+    plot: &SharedPlot,
     quantity: Quantity,
 ) -> Result<(), String> {
     let window = web_sys::window().ok_or("no window")?;
     let pixel_ratio = window.device_pixel_ratio().clamp(1.0, 4.0);
     let css_width = f64::from(canvas.client_width().max(200));
     let css_height = f64::from(canvas.client_height().max(150));
-    let (width, height) = (
-        (css_width * pixel_ratio) as u32,
-        (css_height * pixel_ratio) as u32,
-    );
+    let (width, height) = ((css_width * pixel_ratio) as u32, (css_height * pixel_ratio) as u32);
     if canvas.width() != width || canvas.height() != height {
         canvas.set_width(width);
         canvas.set_height(height);
     }
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D context")?;
-    // About two points per device pixel of width keeps every peak and costs little.
-    let style = ChartStyle {
-        pixel_ratio,
-        max_points: 2 * width as usize,
-    };
-    draw_chart(&backend.into_drawing_area(), flight, quantity, &style)
+    let style = ChartStyle { pixel_ratio };
+    let area = backend.into_drawing_area();
+    draw_chart(&area, &plot.flight.flight, &plot.series, quantity, &style)
         .map_err(|e| e.to_string())?;
-    mark_rendered(canvas, &window);
+    mark_rendered(canvas, &window, plot.flight.simulate_ms);
     Ok(())
 }
 
-fn mark_rendered(canvas: &HtmlCanvasElement, window: &web_sys::Window) {
-    let count: u64 = canvas
-        .get_attribute("data-render-count")
-        .and_then(|text| text.parse().ok())
-        .unwrap_or(0);
+fn mark_rendered(canvas: &HtmlCanvasElement, window: &web_sys::Window, simulate_ms: f64) {
+    let count: u64 =
+        canvas.get_attribute("data-render-count").and_then(|text| text.parse().ok()).unwrap_or(0);
     let now_ms = window.performance().map(|p| p.now()).unwrap_or(0.0);
     let _ = canvas.set_attribute("data-render-count", &(count + 1).to_string());
     let _ = canvas.set_attribute("data-rendered-at", &now_ms.to_string());
+    let _ = canvas.set_attribute("data-simulate-ms", &simulate_ms.to_string());
 }

@@ -2,7 +2,7 @@
 
 use super::canvas::draw_on_canvas;
 use super::panic_banner;
-use super::state::SharedFlight;
+use super::state::SharedPlot;
 use crate::chart::Quantity;
 use leptos::html::Canvas;
 use leptos::prelude::*;
@@ -12,31 +12,28 @@ use leptos::prelude::*;
 pub fn ChartCanvas(
     /// What to plot.
     quantity: Quantity,
-    /// The flight to draw (`None` draws nothing).
-    flight: Signal<Option<SharedFlight>>,
+    /// The flight and its points (`None` draws nothing).
+    plot: Signal<Option<SharedPlot>>,
     /// Changes when the window is resized, so the canvas is resized too.
     viewport: Signal<u32>,
 ) -> impl IntoView {
     let canvas_ref = NodeRef::<Canvas>::new();
     Effect::new(move |_| {
         viewport.track();
-        let (Some(canvas), Some(flight)) = (canvas_ref.get(), flight.get()) else {
+        let (Some(canvas), Some(plot)) = (canvas_ref.get(), plot.get()) else {
             return;
         };
-        if let Err(message) = draw_on_canvas(&canvas, &flight.0, quantity) {
+        if let Err(message) = draw_on_canvas(&canvas, &plot, quantity) {
             panic_banner::show(&format!(
                 "The {} chart could not be drawn: {message}",
                 quantity.id()
             ));
         }
     });
-    let label = format!(
-        "{} ({}) against time (s)",
-        quantity.title(),
-        quantity.unit()
-    );
+    let label = format!("{} ({}) against time (s)", quantity.title(), quantity.unit());
     view! {
         <figure class="chart">
+            <figcaption>{format!("{} ({})", quantity.title(), quantity.unit())}</figcaption>
             <canvas
                 node_ref=canvas_ref
                 id=format!("chart-{}", quantity.id())

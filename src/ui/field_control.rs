@@ -34,9 +34,7 @@ pub fn FieldControl(
     });
     let value_text = move || {
         let value = spec.value_at(position.get());
-        format!("{} {unit}", format_number(value))
-            .trim_end()
-            .to_string()
+        format!("{} {unit}", format_number(value)).trim_end().to_string()
     };
     let set_position = move |position: u32| field.set_value(spec.value_at(position));
     let on_keydown = move |ev: KeyboardEvent| {

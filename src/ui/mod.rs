@@ -11,7 +11,7 @@ mod state;
 mod summary_panel;
 
 pub use app::App;
-pub use state::{AppState, SharedFlight};
+pub use state::{AppState, SharedFlight, SharedPlot};
 
 /// Starts the app in the page: installs the panic banner, removes the loading notice and
 /// mounts [`App`] to `<body>`.

@@ -30,9 +30,8 @@ pub fn show(message: &str) {
 
 /// Removes the "loading" notice once the app is about to mount.
 pub fn remove_loading_notice() {
-    let notice = web_sys::window()
-        .and_then(|w| w.document())
-        .and_then(|d| d.get_element_by_id(LOADING_ID));
+    let notice =
+        web_sys::window().and_then(|w| w.document()).and_then(|d| d.get_element_by_id(LOADING_ID));
     if let Some(notice) = notice {
         notice.remove();
     }

@@ -1,6 +1,7 @@
 //! The app's reactive state: one text signal per input, the integrator, and the simulation
 //! derived from them.
 
+use crate::chart::FlightSeries;
 use crate::controls::{ControlError, ControlSpec};
 use crate::sim::{simulate, Field, Flight, InputError, Inputs, Integrator};
 use leptos::prelude::*;
@@ -9,12 +10,44 @@ use std::sync::Arc;
 /// A simulated flight shared between the summary and the charts without copying. Two values
 /// are equal only when they are the same simulation, so comparing is O(1).
 #[derive(Clone, Debug)]
-pub struct SharedFlight(pub Arc<Flight>);
+pub struct SharedFlight {
+    /// The flight.
+    pub flight: Arc<Flight>,
+    /// How long `simulate` took in this browser, ms (shown to the benchmark).
+    pub simulate_ms: f64,
+}
 
 impl PartialEq for SharedFlight {
     fn eq(&self, other: &Self) -> bool {
-        Arc::ptr_eq(&self.0, &other.0)
+        Arc::ptr_eq(&self.flight, &other.flight)
     }
+}
+
+/// A flight with its chart points, prepared once for the three charts.
+#[derive(Clone, Debug)]
+pub struct SharedPlot {
+    /// The flight.
+    pub flight: SharedFlight,
+    /// Its thinned chart points.
+    pub series: Arc<FlightSeries>,
+}
+
+impl PartialEq for SharedPlot {
+    fn eq(&self, other: &Self) -> bool {
+        self.flight == other.flight
+    }
+}
+
+/// Most points per chart line: two per device pixel of a chart up to 2 000 pixels wide, which
+/// keeps every peak visible at any width while bounding the drawing work per slider tick.
+const MAX_PLOT_POINTS: usize = 4000;
+
+/// Simulates `inputs`, timing the core with `performance.now()`.
+fn timed_simulation(inputs: &Inputs) -> Result<SharedFlight, InputError> {
+    let now = || web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now());
+    let started_ms = now();
+    let flight = simulate(inputs)?;
+    Ok(SharedFlight { flight: Arc::new(flight), simulate_ms: now() - started_ms })
 }
 
 /// One input's control state: its spec and the text in its number box.
@@ -49,6 +82,8 @@ pub struct AppState {
     pub simulation: Memo<Option<Result<SharedFlight, InputError>>>,
     /// The flight on show: the current one, or the last valid one while the inputs are not.
     pub shown: Memo<Option<SharedFlight>>,
+    /// The chart points of the flight on show.
+    pub plot: Memo<Option<SharedPlot>>,
 }
 
 impl AppState {
@@ -56,29 +91,24 @@ impl AppState {
     pub fn new(inputs: Inputs) -> AppState {
         let fields = Field::ALL.map(|field| {
             let spec = ControlSpec::for_field(field);
-            FieldState {
-                spec,
-                text: RwSignal::new(spec.format(inputs.get(field))),
-            }
+            FieldState { spec, text: RwSignal::new(spec.format(inputs.get(field))) }
         });
         let integrator = RwSignal::new(inputs.integrator);
         let simulation = Memo::new(move |_| {
             let inputs = current_inputs(&fields, integrator.get())?;
-            Some(simulate(&inputs).map(|flight| SharedFlight(Arc::new(flight))))
+            Some(timed_simulation(&inputs))
         });
         let shown =
-            Memo::new(
-                move |previous: Option<&Option<SharedFlight>>| match simulation.get() {
-                    Some(Ok(flight)) => Some(flight),
-                    _ => previous.cloned().flatten(),
-                },
-            );
-        AppState {
-            fields,
-            integrator,
-            simulation,
-            shown,
-        }
+            Memo::new(move |previous: Option<&Option<SharedFlight>>| match simulation.get() {
+                Some(Ok(flight)) => Some(flight),
+                _ => previous.cloned().flatten(),
+            });
+        let plot = Memo::new(move |_| {
+            let flight = shown.get()?;
+            let series = Arc::new(FlightSeries::of(&flight.flight, MAX_PLOT_POINTS));
+            Some(SharedPlot { flight, series })
+        });
+        AppState { fields, integrator, simulation, shown, plot }
     }
 
     /// Puts every input back to `inputs`.
@@ -109,10 +139,7 @@ impl AppState {
 
 /// The inputs if every field parses.
 fn current_inputs(fields: &[FieldState; 7], integrator: Integrator) -> Option<Inputs> {
-    let mut inputs = Inputs {
-        integrator,
-        ..Inputs::default()
-    };
+    let mut inputs = Inputs { integrator, ..Inputs::default() };
     for field in fields {
         inputs = inputs.with(field.spec.field, field.parsed().ok()?);
     }

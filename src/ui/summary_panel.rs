@@ -13,10 +13,7 @@ struct Figure {
 
 /// "1 234 m", or "—" when the event did not happen.
 fn with_unit(value: Option<f64>, unit: &str) -> String {
-    value.map_or_else(
-        || "—".to_string(),
-        |v| format!("{} {unit}", format_number(v)),
-    )
+    value.map_or_else(|| "—".to_string(), |v| format!("{} {unit}", format_number(v)))
 }
 
 fn figures(summary: &Summary) -> Vec<Figure> {
@@ -24,16 +21,8 @@ fn figures(summary: &Summary) -> Vec<Figure> {
     let row = |id, label, value| Figure { id, label, value };
     vec![
         row("apogee", "Apogee", with_unit(Some(summary.apogee_m), "m")),
-        row(
-            "apogee-time",
-            "Time of apogee",
-            with_unit(summary.apogee_time_s, "s"),
-        ),
-        row(
-            "max-speed",
-            "Max speed",
-            with_unit(Some(summary.max_speed_m_s), "m/s"),
-        ),
+        row("apogee-time", "Time of apogee", with_unit(summary.apogee_time_s, "s")),
+        row("max-speed", "Max speed", with_unit(Some(summary.max_speed_m_s), "m/s")),
         row(
             "max-acceleration",
             "Max acceleration",
@@ -44,31 +33,15 @@ fn figures(summary: &Summary) -> Vec<Figure> {
             "Max deceleration",
             with_unit(Some(summary.max_deceleration_m_s2), "m/s²"),
         ),
-        row(
-            "burnout-time",
-            "Burnout time",
-            with_unit(burnout.map(|b| b.t_s), "s"),
-        ),
-        row(
-            "burnout-altitude",
-            "Burnout altitude",
-            with_unit(burnout.map(|b| b.altitude_m), "m"),
-        ),
+        row("burnout-time", "Burnout time", with_unit(burnout.map(|b| b.t_s), "s")),
+        row("burnout-altitude", "Burnout altitude", with_unit(burnout.map(|b| b.altitude_m), "m")),
         row(
             "burnout-speed",
             "Burnout speed",
             with_unit(burnout.map(|b| b.velocity_m_s.abs()), "m/s"),
         ),
-        row(
-            "flight-time",
-            "Flight time",
-            with_unit(summary.flight_time_s, "s"),
-        ),
-        row(
-            "impact-speed",
-            "Impact speed",
-            with_unit(summary.impact_speed_m_s, "m/s"),
-        ),
+        row("flight-time", "Flight time", with_unit(summary.flight_time_s, "s")),
+        row("impact-speed", "Impact speed", with_unit(summary.impact_speed_m_s, "m/s")),
     ]
 }
 
@@ -80,9 +53,9 @@ pub fn SummaryPanel(
     /// Whether the inputs have changed to something that cannot be simulated.
     stale: Signal<bool>,
 ) -> impl IntoView {
-    let outcome = move || flight.get().map(|f| f.0.outcome);
+    let outcome = move || flight.get().map(|f| f.flight.outcome);
     let rows = move || {
-        let summary = flight.get().map(|f| f.0.summary).unwrap_or_default();
+        let summary = flight.get().map(|f| f.flight.summary).unwrap_or_default();
         figures(&summary)
             .into_iter()
             .map(|figure| {

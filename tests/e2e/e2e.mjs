@@ -140,14 +140,29 @@ try {
     await page.getByTestId("thrust-number").fill("20000");
   });
 
-  await check("no horizontal scroll at 1366×768 and 390×844; screenshots", async () => {
+  await check("no horizontal scroll at 1366×768 and 390×844; charts follow the window; screenshots", async () => {
     for (const [width, height] of [[1366, 768], [390, 844]]) {
       await page.setViewportSize({ width, height });
       await page.waitForTimeout(300);
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
       assert(overflow <= 0, `${width}×${height}: ${overflow} px of horizontal scroll`);
+      const sizes = await page.evaluate(() =>
+        [...document.querySelectorAll("canvas[data-testid^=chart-]")].map((c) => [c.width, c.clientWidth]));
+      assert(sizes.every(([w, css]) => w === css), `canvas not resized with the window: ${JSON.stringify(sizes)}`);
       await page.screenshot({ path: `${screenshots}/app-${width}x${height}.png`, fullPage: true });
     }
+  });
+
+  await check("sharp on HiDPI: canvas pixels = CSS pixels × devicePixelRatio", async () => {
+    const hidpi = await browser.newPage({ viewport: { width: 1366, height: 768 }, deviceScaleFactor: 2 });
+    hidpi.on("pageerror", (error) => consoleErrors.push(String(error)));
+    await hidpi.goto(server.url);
+    await waitForRenders(hidpi, 1);
+    const sizes = await hidpi.evaluate(() =>
+      [...document.querySelectorAll("canvas[data-testid^=chart-]")].map((c) => [c.width, c.clientWidth, c.height, c.clientHeight]));
+    assert(sizes.every(([w, cw, h, ch]) => w === 2 * cw && h === 2 * ch), `not scaled: ${JSON.stringify(sizes)}`);
+    await hidpi.screenshot({ path: `${screenshots}/app-1366x768@2x.png` });
+    await hidpi.close();
   });
 
   await check("no console errors", async () => {

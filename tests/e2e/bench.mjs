@@ -1,0 +1,50 @@
+// Browser benchmark: time from a slider `input` event to the three charts redrawn, on the
+// release build in dist/, in headless Chromium. Run by scripts/bench.
+//
+// Each move sets the thrust slider to a new position and dispatches `input` (as a drag does);
+// the time is from just before the dispatch to the latest `data-rendered-at` of the three
+// canvases (performance.now() after each chart's last drawing call). The charts draw in the
+// reactive effects that the event schedules, before the browser's next frame.
+import { resolve } from "node:path";
+import { serve, launch, waitForRenders } from "./harness.mjs";
+
+const MOVES = Number(process.env.MOVES ?? 150);
+const root = resolve(new URL("../..", import.meta.url).pathname);
+const server = await serve(resolve(root, "dist"));
+const browser = await launch();
+const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+await page.goto(server.url);
+await waitForRenders(page, 1);
+
+console.log("| time step (s) | moves | median | p95 | max | core share (median simulate) |");
+console.log("|---|---|---|---|---|---|");
+for (const dt of ["0.1", "0.001"]) {
+  await page.getByTestId("time-step-number").fill(dt);
+  await page.waitForTimeout(500);
+  const { latencies, simulate } = await page.evaluate(async (moves) => {
+    const slider = document.querySelector('[data-testid="thrust-slider"]');
+    const canvases = [...document.querySelectorAll("canvas[data-testid^=chart-]")];
+    const counts = () => canvases.map((c) => Number(c.dataset.renderCount));
+    const yieldToTasks = () => new Promise((r) => setTimeout(r, 0));
+    const result = [];
+    const simulate = [];
+    for (let i = 0; i < moves; i++) {
+      // Thrust between about 15 and 27 kN: every position flies.
+      const position = 420 + (i % 2 === 0 ? i % 40 : 40 - (i % 40)) ;
+      const before = counts();
+      const t0 = performance.now();
+      slider.value = String(position);
+      slider.dispatchEvent(new Event("input", { bubbles: true }));
+      while (counts().some((n, k) => n <= before[k])) await yieldToTasks();
+      result.push(Math.max(...canvases.map((c) => Number(c.dataset.renderedAt))) - t0);
+      simulate.push(Number(canvases[0].dataset.simulateMs));
+    }
+    return { latencies: result, simulate };
+  }, MOVES);
+  latencies.sort((a, b) => a - b);
+  simulate.sort((a, b) => a - b);
+  const at = (q) => latencies[Math.min(latencies.length - 1, Math.floor(q * latencies.length))];
+  console.log(`| ${dt} | ${latencies.length} | ${at(0.5).toFixed(1)} ms | ${at(0.95).toFixed(1)} ms | ${latencies.at(-1).toFixed(1)} ms | ${simulate[simulate.length >> 1].toFixed(1)} ms |`);
+}
+await browser.close();
+server.close();
