@@ -1,86 +1,156 @@
-//! Forces and equations of motion of the report's rocket, one set per flight phase.
+//! Forces and equations of motion, one set per flight phase.
 //!
 //! Newton's second law for a body of varying mass under thrust T, weight m·g and quadratic
-//! drag D = ½ ρ v² Cd A directed against the velocity (Anderson, *Fundamentals of
-//! Aerodynamics*, 5th ed., §1.5; NASA Glenn, "Rocket Thrust Equation" and "Drag Equation").
-//! Phases change only at located events, never inside these equations.
+//! drag D = ½ ρ v² (Cd A + Cd_p A_p) directed against the velocity (Anderson, *Fundamentals
+//! of Aerodynamics*, 5th ed., §1.5; NASA Glenn, "Rocket Thrust Equation" and "Drag
+//! Equation"). Phases change only at located events, never inside these equations.
 
-use super::constants::{AIR_DENSITY_KG_M3, GRAVITY_M_S2};
-use super::inputs::Inputs;
+use super::atmosphere::{Air, AtmosphereModel};
+use super::flight::Sample;
+use super::gravity::GravityModel;
 use super::state::{Rate, State};
+use super::vehicle::Vehicle;
+
+/// The active stage's motor.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum MotorPhase {
+    /// Burning since `ignited_s`.
+    Burning { ignited_s: f64 },
+    /// Burnt out at `burnout_s`.
+    Spent { burnout_s: f64 },
+}
 
 /// What the rocket is doing between two events.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Phase {
-    /// Engine burning but thrust not yet above weight: held by the pad.
-    OnPad,
-    /// Airborne with the engine burning.
-    Powered,
-    /// Airborne with the fuel gone.
-    Coasting,
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Phase {
+    /// Held by the pad: thrust has not yet exceeded weight.
+    pub held: bool,
+    /// Index of the lowest stage still attached.
+    pub stage: usize,
+    /// Its motor.
+    pub motor: MotorPhase,
+    /// Whether the parachute is open.
+    pub chute_open: bool,
+    /// Mass of the attached stages other than the active motor, kg (fixed within a phase).
+    pub carried_mass_kg: f64,
 }
 
-impl Phase {
-    fn burning(self) -> bool {
-        matches!(self, Phase::OnPad | Phase::Powered)
-    }
-}
-
-/// The constant parameters of one rocket, derived from the inputs.
+/// Forces and flow quantities at one instant, for samples.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Rocket {
+pub(crate) struct Forces {
+    pub mass_kg: f64,
     pub thrust_n: f64,
-    pub burn_rate_kg_s: f64,
-    pub dry_mass_kg: f64,
-    /// ½ ρ Cd A, kg/m: drag force per squared speed.
-    pub drag_factor_kg_m: f64,
+    pub drag_n: f64,
+    pub air: Air,
+    pub acceleration_m_s2: f64,
 }
 
-impl Rocket {
-    pub fn new(inputs: &Inputs) -> Rocket {
-        Rocket {
-            thrust_n: inputs.thrust_n,
-            burn_rate_kg_s: inputs.burn_rate_kg_s,
-            dry_mass_kg: inputs.dry_mass_kg(),
-            drag_factor_kg_m: 0.5 * AIR_DENSITY_KG_M3 * inputs.drag_coefficient * inputs.area_m2,
+/// The vehicle in its environment.
+#[derive(Clone, Debug)]
+pub(crate) struct Model {
+    pub vehicle: Vehicle,
+    pub atmosphere: AtmosphereModel,
+    pub gravity: GravityModel,
+}
+
+impl Model {
+    /// The phase at ignition of stage `stage` at `t_s`, with the parachute as given.
+    pub fn burning(&self, stage: usize, t_s: f64, held: bool, chute_open: bool) -> Phase {
+        let carried_mass_kg = self.vehicle.stack_mass_kg(stage, 0.0);
+        Phase {
+            held,
+            stage,
+            motor: MotorPhase::Burning { ignited_s: t_s },
+            chute_open,
+            carried_mass_kg,
         }
     }
 
-    /// Thrust in `phase`, N.
-    pub fn thrust_n(&self, phase: Phase) -> f64 {
-        if phase.burning() {
-            self.thrust_n
-        } else {
+    /// Thrust (N) and motor mass (kg) of the active stage at `t_s`.
+    #[inline(always)]
+    fn motor_at(&self, phase: &Phase, t_s: f64) -> (f64, f64) {
+        let propulsion = &self.vehicle.stages[phase.stage].propulsion;
+        match phase.motor {
+            MotorPhase::Burning { ignited_s } => {
+                let burning_s = t_s - ignited_s;
+                (propulsion.thrust_n(burning_s), propulsion.mass_kg(burning_s))
+            }
+            MotorPhase::Spent { .. } => (0.0, propulsion.spent_mass_kg()),
+        }
+    }
+
+    /// Thrust at `t_s`, N.
+    pub fn thrust_n(&self, phase: &Phase, t_s: f64) -> f64 {
+        self.motor_at(phase, t_s).0
+    }
+
+    /// Total mass at `t_s`, kg.
+    pub fn mass_kg(&self, phase: &Phase, t_s: f64) -> f64 {
+        phase.carried_mass_kg + self.motor_at(phase, t_s).1
+    }
+
+    /// Weight minus thrust at the pad, N: positive while the pad must hold the rocket (the
+    /// liftoff event function).
+    pub fn weight_excess_n(&self, phase: &Phase, t_s: f64) -> f64 {
+        self.mass_kg(phase, t_s) * self.gravity.at(0.0) - self.thrust_n(phase, t_s)
+    }
+
+    /// Drag area Cd·A of rocket and open parachute at Mach `mach`, m².
+    #[inline(always)]
+    fn drag_area_m2(&self, phase: &Phase, mach: f64) -> f64 {
+        let chute_m2 = match (&self.vehicle.parachute, phase.chute_open) {
+            (Some(chute), true) => chute.drag_area_m2(),
+            _ => 0.0,
+        };
+        self.vehicle.drag.cd_at(mach) * self.vehicle.area_m2 + chute_m2
+    }
+
+    /// Forces and acceleration at `(t_s, state)`.
+    #[inline(always)]
+    pub fn forces(&self, phase: &Phase, t_s: f64, state: &State) -> Forces {
+        let v = state.velocity_m_s;
+        let air = self.atmosphere.air_at(state.altitude_m);
+        let drag_factor_kg_m = 0.5 * air.density_kg_m3 * self.drag_area_m2(phase, air.mach(v));
+        let (thrust_n, motor_mass_kg) = self.motor_at(phase, t_s);
+        let mass_kg = phase.carried_mass_kg + motor_mass_kg;
+        let weight_n = mass_kg * self.gravity.at(state.altitude_m);
+        // Multiplying by 1/m keeps the division off the serial chain of dependent stages (the
+        // mass does not depend on the velocity), and thrust − weight is formed before drag
+        // for the same reason: that latency is most of the cost of a step.
+        let inverse_mass_per_kg = 1.0 / mass_kg;
+        let acceleration_m_s2 = if phase.held {
             0.0
+        } else {
+            ((thrust_n - weight_n) - drag_factor_kg_m * v * v.abs()) * inverse_mass_per_kg
+        };
+        let drag_n = drag_factor_kg_m * v * v;
+        Forces { mass_kg, thrust_n, drag_n, air, acceleration_m_s2 }
+    }
+
+    /// The sample at `(t_s, state)` in `phase`.
+    pub fn sample(&self, phase: &Phase, t_s: f64, state: &State) -> Sample {
+        let forces = self.forces(phase, t_s, state);
+        let v = state.velocity_m_s;
+        Sample {
+            t_s,
+            altitude_m: state.altitude_m,
+            velocity_m_s: v,
+            acceleration_m_s2: forces.acceleration_m_s2,
+            mass_kg: forces.mass_kg,
+            thrust_n: forces.thrust_n,
+            drag_n: forces.drag_n,
+            mach: forces.air.mach(v),
+            dynamic_pressure_pa: forces.air.dynamic_pressure_pa(v),
         }
-    }
-
-    /// Magnitude of the drag force at `velocity_m_s`, N (it acts against the velocity).
-    pub fn drag_n(&self, velocity_m_s: f64) -> f64 {
-        self.drag_factor_kg_m * velocity_m_s * velocity_m_s
-    }
-
-    /// Weight minus thrust, N: positive while the pad must hold the rocket (the liftoff event
-    /// function).
-    pub fn weight_excess_n(&self, state: &State) -> f64 {
-        state.mass_kg * GRAVITY_M_S2 - self.thrust_n
     }
 
     /// The equations of motion in `phase`.
-    pub fn rate(&self, phase: Phase, state: &State) -> Rate {
-        let mass_flow_kg_s = if phase.burning() { -self.burn_rate_kg_s } else { 0.0 };
-        if phase == Phase::OnPad {
-            return Rate { climb_m_s: 0.0, acceleration_m_s2: 0.0, mass_flow_kg_s };
+    #[inline(always)]
+    pub fn rate(&self, phase: &Phase, t_s: f64, state: &State) -> Rate {
+        if phase.held {
+            return Rate::default();
         }
-        let v = state.velocity_m_s;
-        let drag_along_velocity_n = -self.drag_factor_kg_m * v * v.abs();
-        let weight_n = state.mass_kg * GRAVITY_M_S2;
-        // Thrust − weight does not depend on the velocity: adding drag last shortens the chain.
-        let net_force_n = (self.thrust_n(phase) - weight_n) + drag_along_velocity_n;
-        // Multiplying by 1/m rather than dividing by m keeps the division off the step's
-        // critical path (the mass is known before the velocity-dependent drag): RK4 stages are
-        // serially dependent, so this latency is most of the cost of a step.
-        let inverse_mass_per_kg = 1.0 / state.mass_kg;
-        Rate { climb_m_s: v, acceleration_m_s2: net_force_n * inverse_mass_per_kg, mass_flow_kg_s }
+        let acceleration_m_s2 = self.forces(phase, t_s, state).acceleration_m_s2;
+        Rate { climb_m_s: state.velocity_m_s, acceleration_m_s2 }
     }
 }

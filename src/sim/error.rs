@@ -47,6 +47,12 @@ pub enum InputError {
         /// Simulated time reached when the budget ran out, s.
         stopped_at_s: f64,
     },
+    /// Any other problem (only reachable through a scenario the inputs cannot express).
+    #[error("{message}")]
+    Scenario {
+        /// The scenario error's message.
+        message: String,
+    },
     /// The numbers grew without bound: the integration is unstable at this step.
     #[error("The flight diverged at t = {} s: time step {} s is too large for this rocket; use a smaller time step or RK4", format_number(*at_s), format_number(*dt_s))]
     Diverged {
@@ -66,7 +72,8 @@ impl InputError {
             InputError::ZeroBurnRate => Field::BurnRate,
             InputError::NonPositiveTimeStep { .. }
             | InputError::TooManySteps { .. }
-            | InputError::Diverged { .. } => Field::TimeStep,
+            | InputError::Diverged { .. }
+            | InputError::Scenario { .. } => Field::TimeStep,
         }
     }
 }
@@ -75,5 +82,66 @@ fn unit_suffix(field: Field) -> String {
     match field.unit() {
         "" => String::new(),
         unit => format!(" {unit}"),
+    }
+}
+
+/// Why a scenario cannot be simulated. Messages name the scenario member to change.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum ScenarioError {
+    /// The file is of another format version.
+    #[error(
+        "scenario version {found} is not supported: this program reads version {}",
+        super::scenario::SCENARIO_VERSION
+    )]
+    UnsupportedVersion {
+        /// The version found.
+        found: u32,
+    },
+    /// A member has an unusable value.
+    #[error("{path}: {message}")]
+    Invalid {
+        /// The member, e.g. `stages[1].motor.name`.
+        path: String,
+        /// What is wrong and what is accepted.
+        message: String,
+    },
+    /// The flight needs more integration steps or samples than one simulation may take.
+    #[error("integrator.dt_s: time step {} s is too small: this flight needs more than {} steps (stopped at t = {} s); use a larger time step", format_number(*dt_s), format_number(MAX_STEPS as f64), format_number(*stopped_at_s))]
+    TooManySteps {
+        /// Time step (or output interval) given, s.
+        dt_s: f64,
+        /// Simulated time reached when the budget ran out, s.
+        stopped_at_s: f64,
+    },
+    /// The integration became unstable or could not meet its tolerance.
+    #[error("integrator: the flight could not be integrated past t = {} s ({reason}); use a smaller time step, RK4, or a looser tolerance", format_number(*at_s))]
+    Diverged {
+        /// Time step given, s.
+        dt_s: f64,
+        /// Simulated time at which integration failed, s.
+        at_s: f64,
+        /// What went wrong.
+        reason: String,
+    },
+}
+
+impl ScenarioError {
+    /// An [`ScenarioError::Invalid`] for `path`.
+    pub fn invalid(path: impl Into<String>, message: impl Into<String>) -> ScenarioError {
+        ScenarioError::Invalid { path: path.into(), message: message.into() }
+    }
+}
+
+impl From<ScenarioError> for InputError {
+    /// The report-level error for a scenario built from [`Inputs`](super::Inputs) (which
+    /// [`Inputs::validate`](super::Inputs::validate) has already checked).
+    fn from(error: ScenarioError) -> InputError {
+        match error {
+            ScenarioError::TooManySteps { dt_s, stopped_at_s } => {
+                InputError::TooManySteps { dt_s, stopped_at_s }
+            }
+            ScenarioError::Diverged { dt_s, at_s, .. } => InputError::Diverged { dt_s, at_s },
+            other => InputError::Scenario { message: other.to_string() },
+        }
     }
 }

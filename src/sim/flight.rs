@@ -1,7 +1,6 @@
 //! The result of one simulation: time series, events and outcome.
 
 use super::format::format_number;
-use super::inputs::Inputs;
 use super::summary::Summary;
 use std::fmt;
 
@@ -22,6 +21,10 @@ pub struct Sample {
     pub thrust_n: f64,
     /// Magnitude of the drag force, N (it acts against the velocity).
     pub drag_n: f64,
+    /// Mach number: speed over the local speed of sound.
+    pub mach: f64,
+    /// Dynamic pressure ½ρv², Pa.
+    pub dynamic_pressure_pa: f64,
 }
 
 /// The kinds of discrete change in a flight.
@@ -29,10 +32,16 @@ pub struct Sample {
 pub enum EventKind {
     /// Thrust first exceeds weight and the rocket leaves the pad.
     Liftoff,
-    /// The fuel is gone.
+    /// A stage's fuel is gone.
     Burnout,
+    /// The spent stage below is dropped.
+    Separation,
+    /// A stage's motor starts (the first at t = 0 is not logged).
+    Ignition,
     /// Highest point: the velocity turns from up to down.
     Apogee,
+    /// The parachute opens.
+    Deployment,
     /// Back at pad height.
     Landing,
 }
@@ -43,7 +52,10 @@ impl EventKind {
         match self {
             EventKind::Liftoff => "Liftoff",
             EventKind::Burnout => "Burnout",
+            EventKind::Separation => "Separation",
+            EventKind::Ignition => "Ignition",
             EventKind::Apogee => "Apogee",
+            EventKind::Deployment => "Deployment",
             EventKind::Landing => "Landing",
         }
     }
@@ -54,6 +66,9 @@ impl EventKind {
 pub struct Event {
     /// What happened.
     pub kind: EventKind,
+    /// The stage it concerns (0 = the first, bottom stage), for burnout, separation and
+    /// ignition; the active stage otherwise.
+    pub stage: usize,
     /// The state when it happened.
     pub at: Sample,
 }
@@ -63,9 +78,9 @@ pub struct Event {
 pub enum Outcome {
     /// The rocket flew and came back to the ground.
     Landed,
-    /// Thrust never exceeded weight, even with all the fuel burnt.
+    /// Thrust never exceeded weight while the first stage burnt.
     NoLiftoff {
-        /// Engine thrust, N.
+        /// Engine thrust (the peak of a thrust curve), N.
         thrust_n: f64,
         /// Weight at burnout (the least it gets while the engine burns), N.
         weight_n: f64,
@@ -92,8 +107,6 @@ impl fmt::Display for Outcome {
 /// One simulated flight.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Flight {
-    /// The inputs it was simulated from.
-    pub inputs: Inputs,
     /// The time series: every step's end, plus every event (twice where the acceleration jumps).
     pub samples: Vec<Sample>,
     /// The events in time order.

@@ -1,8 +1,11 @@
-//! Fixed-step integrators, generic over the state: they know nothing about rockets.
+//! The integration methods, generic over the state: they know nothing about rockets.
 //!
 //! Sources: explicit Euler and the classical fourth-order Runge–Kutta method as in
 //! Hairer, Nørsett & Wanner, *Solving Ordinary Differential Equations I*, 2nd ed. (1993),
-//! §II.1, eq. (1.8) (RK4 tableau, Table 1.2).
+//! §II.1, eq. (1.8) (RK4 tableau, Table 1.2); the adaptive Dormand–Prince 5(4) method is in
+//! [`super::dopri5`].
+
+use serde::{Deserialize, Serialize};
 
 /// A state that an integrator can advance: `y + dt · rate`.
 pub trait OdeState: Copy {
@@ -17,24 +20,28 @@ pub trait OdeState: Copy {
 }
 
 /// The integration method.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Integrator {
     /// Explicit (forward) Euler, first order: the method of the original report.
     Euler,
-    /// Classical Runge–Kutta, fourth order.
+    /// Classical Runge–Kutta, fourth order, fixed step.
     #[default]
     Rk4,
+    /// Dormand–Prince 5(4) with error control and dense output.
+    Dopri5,
 }
 
 impl Integrator {
-    /// Both methods, for selectors.
-    pub const ALL: [Integrator; 2] = [Integrator::Rk4, Integrator::Euler];
+    /// Every method, for selectors.
+    pub const ALL: [Integrator; 3] = [Integrator::Rk4, Integrator::Dopri5, Integrator::Euler];
 
     /// A name for people.
     pub fn label(self) -> &'static str {
         match self {
             Integrator::Euler => "Euler (as in the report)",
             Integrator::Rk4 => "Runge–Kutta 4",
+            Integrator::Dopri5 => "Dormand–Prince 5(4), adaptive",
         }
     }
 
@@ -43,6 +50,7 @@ impl Integrator {
         match self {
             Integrator::Euler => "euler",
             Integrator::Rk4 => "rk4",
+            Integrator::Dopri5 => "dopri5",
         }
     }
 
@@ -56,11 +64,19 @@ impl Integrator {
         match self {
             Integrator::Euler => 1,
             Integrator::Rk4 => 4,
+            Integrator::Dopri5 => 5,
         }
     }
 
-    /// Advances `y` at time `t_s` by `dt_s`, given `rate = f(t_s, y)` (which callers already
-    /// hold, so it is not evaluated twice).
+    /// Whether the step size is chosen by error control rather than given.
+    pub fn is_adaptive(self) -> bool {
+        self == Integrator::Dopri5
+    }
+
+    /// Advances `y` at time `t_s` by one fixed step `dt_s`, given `rate = f(t_s, y)` (which
+    /// callers already hold, so it is not evaluated twice). Dormand–Prince takes its
+    /// fifth-order step without error control here (see [`super::dopri5::step`] for that).
+    #[inline]
     pub fn step<S, F>(self, f: &F, t_s: f64, y: &S, dt_s: f64, rate: &S::Rate) -> S
     where
         S: OdeState,
@@ -69,10 +85,12 @@ impl Integrator {
         match self {
             Integrator::Euler => y.advanced(dt_s, rate),
             Integrator::Rk4 => rk4_step(f, t_s, y, dt_s, rate),
+            Integrator::Dopri5 => super::dopri5::fixed_step(f, t_s, y, dt_s, rate),
         }
     }
 }
 
+#[inline]
 fn rk4_step<S, F>(f: &F, t_s: f64, y: &S, dt_s: f64, k1: &S::Rate) -> S
 where
     S: OdeState,
@@ -120,8 +138,9 @@ mod tests {
     #[test]
     fn analytic_exponential_orders() {
         for method in Integrator::ALL {
+            // Few enough steps that Dormand–Prince's error stays well above round-off.
             let error = |n| (integrate(method, n) - std::f64::consts::E).abs();
-            let ratio = error(64) / error(128);
+            let ratio = error(16) / error(32);
             let expected = f64::from(1u32 << method.order());
             assert!((ratio / expected - 1.0).abs() < 0.1, "{method:?}: ratio {ratio}");
         }

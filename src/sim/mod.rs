@@ -6,6 +6,14 @@
 //! with its defects fixed: drag opposes velocity, the rocket rests on the pad until thrust
 //! exceeds weight, and liftoff, burnout, apogee and landing are events located in time.
 
+pub mod atmosphere;
+pub mod dopri5;
+pub mod drag;
+pub mod gravity;
+pub mod motor;
+pub mod recovery;
+pub mod scenario;
+
 mod constants;
 mod dynamics;
 mod error;
@@ -16,13 +24,16 @@ mod inputs;
 mod integrator;
 mod simulate;
 mod state;
+mod stepper;
 mod summary;
+mod vehicle;
 
 pub use constants::{AIR_DENSITY_KG_M3, GRAVITY_M_S2, MAX_STEPS};
-pub use error::InputError;
+pub use error::{InputError, ScenarioError};
 pub use flight::{Event, EventKind, Flight, Outcome, Sample};
 pub use format::format_number;
 pub use inputs::{Field, Inputs};
 pub use integrator::{Integrator, OdeState};
-pub use simulate::simulate;
+pub use scenario::{IntegratorSettings, MotorSpec, Scenario, Stage};
+pub use simulate::{simulate, simulate_scenario};
 pub use summary::{EventState, Summary};

@@ -1,86 +1,176 @@
-//! The flight driver: integrates phase by phase, locating every event inside its step.
+//! The flight driver: integrates phase by phase, ending steps at scheduled events (burnout,
+//! thrust-curve knots, ignition, timed deployment) and locating state events (liftoff, apogee,
+//! altitude deployment, landing) inside the step where their event function changes sign.
 
-use super::constants::{GRAVITY_M_S2, MAX_STEPS};
-use super::dynamics::{Phase, Rocket};
-use super::error::InputError;
+use super::constants::MAX_STEPS;
+use super::dynamics::{Model, MotorPhase, Phase};
+use super::error::{InputError, ScenarioError};
 use super::events::locate_crossing;
 use super::flight::{Event, EventKind, Flight, Outcome, Sample};
 use super::inputs::Inputs;
-use super::integrator::{Integrator, OdeState};
+use super::integrator::OdeState;
+use super::recovery::Deployment;
+use super::scenario::{IntegratorSettings, Scenario};
 use super::state::{Rate, State};
+use super::stepper::{Step, Stepper};
 use super::summary::Summary;
+use super::vehicle::Vehicle;
 
-/// Simulates one flight from ignition (t = 0) to landing.
-///
-/// Validates the inputs first; the work is bounded by [`MAX_STEPS`] integration steps.
+/// Simulates the report's rocket from `inputs` (validated first).
 pub fn simulate(inputs: &Inputs) -> Result<Flight, InputError> {
     inputs.validate()?;
-    let mut run = Run::new(inputs);
-    let outcome = run.fly()?;
-    let summary = Summary::of(&run.samples, &run.events);
-    Ok(Flight { inputs: *inputs, samples: run.samples, events: run.events, outcome, summary })
+    simulate_scenario(&Scenario::from(inputs)).map_err(InputError::from)
 }
 
-/// A zero-crossing found inside a step.
+/// Simulates one flight from ignition (t = 0) to landing. The work is bounded by
+/// [`MAX_STEPS`] steps and as many samples.
+pub fn simulate_scenario(scenario: &Scenario) -> Result<Flight, ScenarioError> {
+    check_integrator(&scenario.integrator)?;
+    let vehicle = Vehicle::resolve(scenario)?;
+    let model = Model { vehicle, atmosphere: scenario.atmosphere, gravity: scenario.gravity };
+    let mut run = Run::new(model, &scenario.integrator);
+    let outcome = run.fly()?;
+    let mut summary = Summary::of(&run.samples, &run.events);
+    summary.descent_rate_m_s = run.descent_rate_m_s();
+    Ok(Flight { samples: run.samples, events: run.events, outcome, summary })
+}
+
+fn check_integrator(settings: &IntegratorSettings) -> Result<(), ScenarioError> {
+    let positive = |v: f64| v.is_finite() && v > 0.0;
+    let members = [("dt_s", settings.dt_s), ("rtol", settings.rtol), ("atol", settings.atol)];
+    match members.into_iter().find(|&(_, v)| !positive(v)) {
+        Some((member, value)) => Err(ScenarioError::invalid(
+            format!("integrator.{member}"),
+            format!("must be a finite number > 0, not {value}"),
+        )),
+        None => Ok(()),
+    }
+}
+
+/// A time-known event: steps are cut to end on it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Scheduled {
+    /// A bend of the thrust curve (not logged).
+    Knot,
+    Burnout,
+    Ignition,
+    Deployment,
+}
+
+/// The events ahead, fixed between two events.
+#[derive(Clone, Copy)]
+struct Plan {
+    /// Time of the next scheduled event (∞ if none), s.
+    stop_s: f64,
+    scheduled: Option<Scheduled>,
+    /// The state events to look for.
+    watched: &'static [EventKind],
+    /// Altitude at which the parachute opens on the way down (−∞ if not by altitude), m.
+    deploy_altitude_m: f64,
+}
+
+/// A state event found inside a step.
 struct Crossing {
     kind: EventKind,
-    after_s: f64,
+    t_s: f64,
     state: State,
 }
 
-/// The mutable state of one simulation in progress.
-struct Run {
-    rocket: Rocket,
-    integrator: Integrator,
+/// The adaptive method's evenly spaced output samples (its steps are uneven and long).
+struct Output {
+    enabled: bool,
     dt_s: f64,
-    burnout_time_s: f64,
+    /// Next output time, s.
+    next_s: f64,
+}
+
+impl Output {
+    /// Appends the samples due inside `step` before `until_s`, from its dense output.
+    #[inline]
+    fn fill<F>(
+        &mut self,
+        model: &Model,
+        phase: &Phase,
+        f: &F,
+        step: &Step,
+        until_s: f64,
+        samples: &mut Vec<Sample>,
+    ) where
+        F: Fn(f64, &State) -> Rate,
+    {
+        while self.enabled && self.next_s < until_s && samples.len() < MAX_STEPS {
+            samples.push(model.sample(phase, self.next_s, &step.state_at(f, self.next_s)));
+            self.next_s += self.dt_s;
+        }
+    }
+}
+
+/// One simulation in progress.
+struct Run {
+    model: Model,
+    stepper: Stepper,
+    dt_s: f64,
+    adaptive: bool,
     t_s: f64,
     state: State,
     phase: Phase,
     /// f(t, state) in the current phase, kept so that each step evaluates it once.
     rate: Rate,
+    apogee_s: Option<f64>,
+    /// The events ahead; `None` after an event, until computed again.
+    plan: Option<Plan>,
+    output: Output,
     steps: usize,
     samples: Vec<Sample>,
     events: Vec<Event>,
 }
 
 impl Run {
-    fn new(inputs: &Inputs) -> Run {
-        let rocket = Rocket::new(inputs);
-        let state = State { altitude_m: 0.0, velocity_m_s: 0.0, mass_kg: inputs.initial_mass_kg };
-        let burnout_time_s = inputs.fuel_mass_kg / inputs.burn_rate_kg_s.max(f64::MIN_POSITIVE);
+    fn new(model: Model, settings: &IntegratorSettings) -> Run {
+        let phase = model.burning(0, 0.0, true, false);
+        let burn_s = model.vehicle.stages[0].propulsion.burn_time_s();
         // Room for a typical flight (about three burn times) without regrowing and copying.
-        let expected_samples = (3.0 * burnout_time_s / inputs.dt_s).min(MAX_STEPS as f64) as usize;
+        let expected_samples = (3.0 * burn_s / settings.dt_s).min(MAX_STEPS as f64) as usize;
         Run {
-            rocket,
-            integrator: inputs.integrator,
-            dt_s: inputs.dt_s,
-            burnout_time_s,
+            model,
+            stepper: Stepper::new(settings),
+            dt_s: settings.dt_s,
+            adaptive: settings.method.is_adaptive(),
             t_s: 0.0,
-            state,
-            phase: Phase::OnPad,
-            rate: rocket.rate(Phase::OnPad, &state),
+            state: State::default(),
+            phase,
+            rate: Rate::default(),
+            apogee_s: None,
+            plan: None,
+            output: Output {
+                enabled: settings.method.is_adaptive(),
+                dt_s: settings.dt_s,
+                next_s: settings.dt_s,
+            },
             steps: 0,
             samples: Vec::with_capacity(expected_samples + 8),
-            events: Vec::with_capacity(4),
+            events: Vec::with_capacity(8),
         }
     }
 
-    fn fly(&mut self) -> Result<Outcome, InputError> {
-        if self.burnout_time_s == 0.0 {
+    fn fly(&mut self) -> Result<Outcome, ScenarioError> {
+        if self.model.vehicle.stages[0].propulsion.burn_time_s() == 0.0 {
             self.record();
             return Ok(Outcome::NoFuel);
         }
-        if self.rocket.weight_excess_n(&self.state) < 0.0 {
-            self.switch_to(Phase::Powered);
+        if self.model.weight_excess_n(&self.phase, 0.0) < 0.0 {
+            self.phase.held = false;
             self.record();
             self.log(EventKind::Liftoff);
         } else {
             self.record();
         }
         loop {
-            if self.steps >= MAX_STEPS {
-                return Err(InputError::TooManySteps { dt_s: self.dt_s, stopped_at_s: self.t_s });
+            if self.steps >= MAX_STEPS || self.samples.len() >= MAX_STEPS {
+                return Err(ScenarioError::TooManySteps {
+                    dt_s: self.dt_s,
+                    stopped_at_s: self.t_s,
+                });
             }
             if let Some(outcome) = self.advance()? {
                 return Ok(outcome);
@@ -88,138 +178,146 @@ impl Run {
         }
     }
 
-    /// Takes one step (shortened to end at burnout or at an event) and handles its event.
-    fn advance(&mut self) -> Result<Option<Outcome>, InputError> {
-        let until_burnout_s = self.burnout_time_s - self.t_s;
-        // The tolerance absorbs the rounding of t accumulated over many steps, so that no step
-        // of a few ulps is left before burnout.
-        let rounding_s = 1e-9 * self.burnout_time_s.max(self.dt_s);
-        let reaches_burnout =
-            self.phase != Phase::Coasting && until_burnout_s <= self.dt_s + rounding_s;
-        let step_s = if reaches_burnout { until_burnout_s } else { self.dt_s };
-        let end = self.trial_step(step_s);
-        self.steps += 1;
-        if !end.is_finite() {
-            return Err(InputError::Diverged { dt_s: self.dt_s, at_s: self.t_s });
+    /// Takes one step (ending at the next scheduled event or cut at a state event) and
+    /// handles what happens at its end.
+    fn advance(&mut self) -> Result<Option<Outcome>, ScenarioError> {
+        let plan = self.plan();
+        let (t_stop_s, scheduled) = (plan.stop_s, plan.scheduled);
+        let (model, phase) = (&self.model, self.phase);
+        let f = move |t_s: f64, y: &State| model.rate(&phase, t_s, y);
+        let stepped = self.stepper.step(&f, self.t_s, &self.state, &self.rate, t_stop_s);
+        if let Err(reason) = stepped {
+            return Err(self.diverged(reason));
         }
-        if let Some(crossing) = self.earliest_crossing(step_s, &end) {
-            self.t_s += crossing.after_s;
-            self.state = crossing.state;
+        self.steps += 1;
+        let step = self.stepper.last();
+        if !step.y1.is_finite() {
+            return Err(self.diverged("a value became infinite".into()));
+        }
+        if let Some(crossing) = self.earliest_crossing(&plan, &f, step) {
+            self.output.fill(model, &phase, &f, step, crossing.t_s, &mut self.samples);
+            (self.t_s, self.state) = (crossing.t_s, crossing.state);
             return Ok(self.handle(crossing.kind));
         }
-        self.state = end;
-        if reaches_burnout {
-            self.t_s = self.burnout_time_s;
-            return Ok(self.handle(EventKind::Burnout));
+        self.output.fill(model, &phase, &f, step, step.t1_s, &mut self.samples);
+        let reached_stop = step.t1_s == t_stop_s;
+        (self.t_s, self.state) = (step.t1_s, step.y1);
+        match scheduled {
+            Some(event) if reached_stop => Ok(self.handle_scheduled(event)),
+            _ => {
+                self.record_step_end();
+                Ok(None)
+            }
         }
-        self.t_s += step_s;
-        self.record();
-        Ok(None)
     }
 
-    fn trial_step(&self, step_s: f64) -> State {
-        let (rocket, phase) = (self.rocket, self.phase);
-        let f = move |_t_s: f64, y: &State| rocket.rate(phase, y);
-        self.integrator.step(&f, self.t_s, &self.state, step_s, &self.rate)
+    fn diverged(&self, reason: String) -> ScenarioError {
+        ScenarioError::Diverged { dt_s: self.dt_s, at_s: self.t_s, reason }
     }
 
-    /// The first event whose function changes sign from positive to non-positive in the step.
-    fn earliest_crossing(&self, step_s: f64, end: &State) -> Option<Crossing> {
+    /// The earliest time-known event after now, and its time (∞ if none).
+    fn next_scheduled(&self) -> (f64, Option<Scheduled>) {
+        let mut next = (f64::INFINITY, None);
+        let mut consider = |t_s: f64, kind| {
+            if t_s < next.0 {
+                next = (t_s, Some(kind));
+            }
+        };
+        let stages = &self.model.vehicle.stages;
+        match self.phase.motor {
+            MotorPhase::Burning { ignited_s } => {
+                let propulsion = &stages[self.phase.stage].propulsion;
+                consider(ignited_s + propulsion.burn_time_s(), Scheduled::Burnout);
+                let since_s = self.t_s - ignited_s;
+                if let Some(knot_s) = propulsion.knots_s().iter().find(|&&k| k > since_s + 1e-12) {
+                    consider(ignited_s + knot_s, Scheduled::Knot);
+                }
+            }
+            MotorPhase::Spent { burnout_s } => {
+                if let Some(next_stage) = stages.get(self.phase.stage + 1) {
+                    consider(burnout_s + next_stage.ignition_delay_s, Scheduled::Ignition);
+                }
+            }
+        }
+        if let (Some(apogee_s), Some(Deployment::Apogee { delay_s })) =
+            (self.apogee_s, self.deployment())
+        {
+            consider(apogee_s + delay_s, Scheduled::Deployment);
+        }
+        next
+    }
+
+    /// How the stowed parachute will open, if there is one still to open.
+    fn deployment(&self) -> Option<Deployment> {
+        let chute = self.model.vehicle.parachute.as_ref()?;
+        (!self.phase.chute_open).then_some(chute.deploy)
+    }
+
+    /// The first state event whose function changes sign from positive to non-positive.
+    fn earliest_crossing(
+        &self,
+        plan: &Plan,
+        f: &impl Fn(f64, &State) -> Rate,
+        step: &Step,
+    ) -> Option<Crossing> {
         let mut earliest: Option<Crossing> = None;
-        for &kind in self.watched_events() {
-            let g = |state: &State| self.event_function(kind, state);
-            let (g_start, g_end) = (g(&self.state), g(end));
+        for &kind in plan.watched {
+            let g = |t_s: f64, state: &State| self.event_function(plan, kind, t_s, state);
+            let (g_start, g_end) = (g(step.t0_s, &step.y0), g(step.t1_s, &step.y1));
             if !(g_start > 0.0 && g_end <= 0.0) {
                 continue;
             }
-            let after_s = locate_crossing(|tau| g(&self.trial_step(tau)), step_s, g_start, g_end);
-            if earliest.as_ref().is_none_or(|e| after_s < e.after_s) {
-                earliest = Some(Crossing { kind, after_s, state: self.trial_step(after_s) });
+            let at = |tau_s: f64| step.t0_s + tau_s;
+            let g_of_tau = |tau_s: f64| g(at(tau_s), &step.state_at(f, at(tau_s)));
+            let tau_s = locate_crossing(g_of_tau, step.t1_s - step.t0_s, g_start, g_end);
+            if earliest.as_ref().is_none_or(|e| at(tau_s) < e.t_s) {
+                earliest =
+                    Some(Crossing { kind, t_s: at(tau_s), state: step.state_at(f, at(tau_s)) });
             }
         }
         earliest
     }
 
     fn watched_events(&self) -> &'static [EventKind] {
-        match self.phase {
-            Phase::OnPad => &[EventKind::Liftoff],
-            Phase::Powered | Phase::Coasting => &[EventKind::Apogee, EventKind::Landing],
+        const HELD: &[EventKind] = &[EventKind::Liftoff];
+        const AIRBORNE: &[EventKind] = &[EventKind::Apogee, EventKind::Landing];
+        const DESCENDING_TO_DEPLOY: &[EventKind] =
+            &[EventKind::Apogee, EventKind::Landing, EventKind::Deployment];
+        if self.phase.held {
+            HELD
+        } else if matches!(self.deployment(), Some(Deployment::Altitude { .. }))
+            && self.apogee_s.is_some()
+        {
+            DESCENDING_TO_DEPLOY
+        } else {
+            AIRBORNE
         }
     }
 
     /// Positive before the event, zero or negative from it on.
-    fn event_function(&self, kind: EventKind, state: &State) -> f64 {
+    fn event_function(&self, plan: &Plan, kind: EventKind, t_s: f64, state: &State) -> f64 {
         match kind {
-            EventKind::Liftoff => self.rocket.weight_excess_n(state),
+            EventKind::Liftoff => self.model.weight_excess_n(&self.phase, t_s),
             EventKind::Apogee => state.velocity_m_s,
-            EventKind::Landing => state.altitude_m,
-            EventKind::Burnout => self.burnout_time_s - self.t_s,
+            EventKind::Deployment => state.altitude_m - plan.deploy_altitude_m,
+            _ => state.altitude_m,
         }
     }
 
-    /// Records the event at the current state and switches phase; returns the outcome if the
-    /// flight is over.
-    fn handle(&mut self, kind: EventKind) -> Option<Outcome> {
-        match kind {
-            EventKind::Liftoff => {
-                self.record();
-                self.switch_to(Phase::Powered);
-                self.log(kind);
-                None
-            }
-            EventKind::Burnout => {
-                self.state.mass_kg = self.rocket.dry_mass_kg;
-                self.record();
-                self.log(kind);
-                if self.phase == Phase::OnPad {
-                    return Some(Outcome::NoLiftoff {
-                        thrust_n: self.rocket.thrust_n,
-                        weight_n: self.rocket.dry_mass_kg * GRAVITY_M_S2,
-                    });
-                }
-                self.switch_to(Phase::Coasting);
-                self.record();
-                None
-            }
-            EventKind::Apogee => {
-                self.state.velocity_m_s = 0.0;
-                self.record();
-                self.log(kind);
-                None
-            }
-            EventKind::Landing => {
-                self.state.altitude_m = 0.0;
-                self.record();
-                self.log(kind);
-                Some(Outcome::Landed)
-            }
+    /// What to watch for until the next event (computed once per event, not per step).
+    fn plan(&mut self) -> Plan {
+        if let Some(plan) = self.plan {
+            return plan;
         }
-    }
-
-    fn switch_to(&mut self, phase: Phase) {
-        self.phase = phase;
-        self.rate = self.rocket.rate(phase, &self.state);
-    }
-
-    /// Appends the current state to the time series (and refreshes the cached rate).
-    #[inline]
-    fn record(&mut self) {
-        self.rate = self.rocket.rate(self.phase, &self.state);
-        self.samples.push(Sample {
-            t_s: self.t_s,
-            altitude_m: self.state.altitude_m,
-            velocity_m_s: self.state.velocity_m_s,
-            acceleration_m_s2: self.rate.acceleration_m_s2,
-            mass_kg: self.state.mass_kg,
-            thrust_n: self.rocket.thrust_n(self.phase),
-            drag_n: self.rocket.drag_n(self.state.velocity_m_s),
-        });
-    }
-
-    /// Logs an event at the last recorded sample.
-    fn log(&mut self, kind: EventKind) {
-        if let Some(&at) = self.samples.last() {
-            self.events.push(Event { kind, at });
-        }
+        let (stop_s, scheduled) = self.next_scheduled();
+        let deploy_altitude_m = match self.deployment() {
+            Some(Deployment::Altitude { altitude_m }) => altitude_m,
+            _ => f64::NEG_INFINITY,
+        };
+        let plan = Plan { stop_s, scheduled, watched: self.watched_events(), deploy_altitude_m };
+        self.plan = Some(plan);
+        plan
     }
 }
+
+mod handlers;

@@ -1,4 +1,7 @@
 //! The rocket's state vector and its rate of change.
+//!
+//! The mass is not integrated: within a phase it is a closed-form function of time (see
+//! `vehicle.rs`), so no integrator can drive it below the dry mass.
 
 use super::integrator::OdeState;
 
@@ -9,8 +12,6 @@ pub(crate) struct State {
     pub altitude_m: f64,
     /// Vertical velocity, m/s, positive upward.
     pub velocity_m_s: f64,
-    /// Total mass (dry mass plus fuel left), kg.
-    pub mass_kg: f64,
 }
 
 /// The time derivative of a [`State`].
@@ -20,8 +21,6 @@ pub(crate) struct Rate {
     pub climb_m_s: f64,
     /// d(velocity)/dt, m/s².
     pub acceleration_m_s2: f64,
-    /// d(mass)/dt, kg/s (negative while burning).
-    pub mass_flow_kg_s: f64,
 }
 
 impl OdeState for State {
@@ -31,11 +30,10 @@ impl OdeState for State {
         State {
             altitude_m: self.altitude_m + dt_s * rate.climb_m_s,
             velocity_m_s: self.velocity_m_s + dt_s * rate.acceleration_m_s2,
-            mass_kg: self.mass_kg + dt_s * rate.mass_flow_kg_s,
         }
     }
 
     fn is_finite(&self) -> bool {
-        self.altitude_m.is_finite() && self.velocity_m_s.is_finite() && self.mass_kg.is_finite()
+        self.altitude_m.is_finite() && self.velocity_m_s.is_finite()
     }
 }

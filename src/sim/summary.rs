@@ -24,7 +24,7 @@ impl From<&Sample> for EventState {
 }
 
 /// The summary of a flight. Figures of events that did not happen are `None`.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Summary {
     /// Highest altitude reached, m (0 if the rocket never left the pad).
     pub apogee_m: f64,
@@ -36,10 +36,24 @@ pub struct Summary {
     pub max_acceleration_m_s2: f64,
     /// Largest deceleration (magnitude of the most negative acceleration), m/s².
     pub max_deceleration_m_s2: f64,
-    /// State at burnout.
+    /// Largest Mach number.
+    pub max_mach: f64,
+    /// When the largest Mach number was reached, s.
+    pub max_mach_time_s: f64,
+    /// Largest dynamic pressure ½ρv², Pa.
+    pub max_dynamic_pressure_pa: f64,
+    /// When the largest dynamic pressure was reached, s.
+    pub max_dynamic_pressure_time_s: f64,
+    /// State at the first stage's burnout.
     pub burnout: Option<EventState>,
+    /// State at each stage's burnout, in stage order.
+    pub stage_burnouts: Vec<EventState>,
     /// Liftoff time, s.
     pub liftoff_time_s: Option<f64>,
+    /// Speed when the parachute opened, m/s.
+    pub deployment_speed_m_s: Option<f64>,
+    /// Steady descent speed under the open parachute at the pad, m/s.
+    pub descent_rate_m_s: Option<f64>,
     /// Time from liftoff to landing, s.
     pub flight_time_s: Option<f64>,
     /// Speed at landing, m/s.
@@ -47,43 +61,64 @@ pub struct Summary {
 }
 
 impl Summary {
-    /// Summarises a flight from its time series and events.
+    /// Summarises a flight from its time series and events (the descent rate, which needs
+    /// the model, is left `None` for the caller).
     pub fn of(samples: &[Sample], events: &[Event]) -> Summary {
         let at = |kind| events.iter().find(|e| e.kind == kind).map(|e| e.at);
-        let apogee = at(EventKind::Apogee);
         let liftoff = at(EventKind::Liftoff);
         let landing = at(EventKind::Landing);
         let extremes = Extremes::of(samples);
+        let burnouts =
+            events.iter().filter(|e| e.kind == EventKind::Burnout).map(|e| EventState::from(&e.at));
+        let stage_burnouts: Vec<EventState> = burnouts.collect();
         Summary {
             apogee_m: extremes.altitude_m,
-            apogee_time_s: apogee.map(|s| s.t_s),
+            apogee_time_s: at(EventKind::Apogee).map(|s| s.t_s),
             max_speed_m_s: extremes.speed_m_s,
             max_acceleration_m_s2: extremes.acceleration_m_s2,
             max_deceleration_m_s2: extremes.deceleration_m_s2,
-            burnout: at(EventKind::Burnout).as_ref().map(EventState::from),
+            max_mach: extremes.mach.0,
+            max_mach_time_s: extremes.mach.1,
+            max_dynamic_pressure_pa: extremes.dynamic_pressure_pa.0,
+            max_dynamic_pressure_time_s: extremes.dynamic_pressure_pa.1,
+            burnout: stage_burnouts.first().copied(),
+            stage_burnouts,
             liftoff_time_s: liftoff.map(|s| s.t_s),
+            deployment_speed_m_s: at(EventKind::Deployment).map(|s| s.velocity_m_s.abs()),
+            descent_rate_m_s: None,
             flight_time_s: liftoff.zip(landing).map(|(up, down)| down.t_s - up.t_s),
             impact_speed_m_s: landing.map(|s| s.velocity_m_s.abs()),
         }
     }
 }
 
-/// The largest values over a time series (each at least 0), found in one pass.
+/// The largest values over a time series (each at least 0), found in one pass; Mach and
+/// dynamic pressure with their times.
 #[derive(Default)]
 struct Extremes {
     altitude_m: f64,
     speed_m_s: f64,
     acceleration_m_s2: f64,
     deceleration_m_s2: f64,
+    mach: (f64, f64),
+    dynamic_pressure_pa: (f64, f64),
 }
 
 impl Extremes {
     fn of(samples: &[Sample]) -> Extremes {
+        let later_if_larger =
+            |max: (f64, f64), value: f64, t_s: f64| if value > max.0 { (value, t_s) } else { max };
         samples.iter().fold(Extremes::default(), |max, s| Extremes {
             altitude_m: max.altitude_m.max(s.altitude_m),
             speed_m_s: max.speed_m_s.max(s.velocity_m_s.abs()),
             acceleration_m_s2: max.acceleration_m_s2.max(s.acceleration_m_s2),
             deceleration_m_s2: max.deceleration_m_s2.max(-s.acceleration_m_s2),
+            mach: later_if_larger(max.mach, s.mach, s.t_s),
+            dynamic_pressure_pa: later_if_larger(
+                max.dynamic_pressure_pa,
+                s.dynamic_pressure_pa,
+                s.t_s,
+            ),
         })
     }
 }

@@ -55,7 +55,7 @@ pub fn SummaryPanel(
 ) -> impl IntoView {
     let outcome = move || flight.get().map(|f| f.flight.outcome);
     let rows = move || {
-        let summary = flight.get().map(|f| f.flight.summary).unwrap_or_default();
+        let summary = flight.get().map(|f| f.flight.summary.clone()).unwrap_or_default();
         figures(&summary)
             .into_iter()
             .map(|figure| {

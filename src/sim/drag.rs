@@ -1,0 +1,118 @@
+//! Drag coefficient models: constant, or a piecewise-linear table against Mach number.
+
+use serde::{Deserialize, Serialize};
+
+/// The rocket's drag coefficient (referred to the cross-sectional area).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum DragModel {
+    /// The same Cd at every speed (the report).
+    Constant {
+        /// Drag coefficient, dimensionless.
+        cd: f64,
+    },
+    /// Cd interpolated linearly between `(Mach, Cd)` points, held at the end values outside.
+    MachTable {
+        /// `(Mach, Cd)` pairs with increasing Mach numbers.
+        points: Vec<(f64, f64)>,
+    },
+}
+
+impl Default for DragModel {
+    fn default() -> Self {
+        DragModel::Constant { cd: 0.2 }
+    }
+}
+
+impl DragModel {
+    /// A typical slender-rocket transonic rise (shape after Stine & Stine, *Handbook of Model
+    /// Rocketry*, 7th ed., ch. 16, and OpenRocket's component drag estimates): subsonic 0.45,
+    /// peak 0.75 near Mach 1.05, easing to 0.50 by Mach 3.
+    pub fn transonic_example() -> DragModel {
+        DragModel::MachTable {
+            points: vec![(0.0, 0.45), (0.8, 0.47), (1.05, 0.75), (1.5, 0.62), (3.0, 0.5)],
+        }
+    }
+
+    /// Cd at Mach number `mach`.
+    #[inline]
+    pub fn cd_at(&self, mach: f64) -> f64 {
+        match self {
+            DragModel::Constant { cd } => *cd,
+            DragModel::MachTable { points } => interpolate(points, mach),
+        }
+    }
+
+    /// Why the model cannot be used, if it cannot: non-finite or negative values, Mach numbers
+    /// not increasing, or an empty table.
+    pub fn problem(&self) -> Option<String> {
+        match self {
+            DragModel::Constant { cd } if !(cd.is_finite() && *cd >= 0.0) => {
+                Some(format!("Cd must be a finite number ≥ 0, not {cd}"))
+            }
+            DragModel::Constant { .. } => None,
+            DragModel::MachTable { points } => table_problem(points),
+        }
+    }
+}
+
+fn table_problem(points: &[(f64, f64)]) -> Option<String> {
+    if points.is_empty() {
+        return Some("the Cd–Mach table needs at least one (Mach, Cd) point".into());
+    }
+    for (i, &(mach, cd)) in points.iter().enumerate() {
+        if !(mach.is_finite() && mach >= 0.0 && cd.is_finite() && cd >= 0.0) {
+            return Some(format!("point {}: Mach and Cd must be finite numbers ≥ 0", i + 1));
+        }
+        if i > 0 && mach <= points[i - 1].0 {
+            return Some(format!("point {}: Mach numbers must increase", i + 1));
+        }
+    }
+    None
+}
+
+/// Piecewise-linear interpolation, constant beyond the ends (and for a NaN argument, the first
+/// value).
+fn interpolate(points: &[(f64, f64)], x: f64) -> f64 {
+    let Some(&(x_first, y_first)) = points.first() else {
+        return 0.0;
+    };
+    if x.is_nan() || x <= x_first {
+        return y_first;
+    }
+    let upper = points.partition_point(|&(xi, _)| xi < x);
+    match points.get(upper) {
+        None => points[points.len() - 1].1,
+        Some(&(x1, y1)) => {
+            let (x0, y0) = points[upper - 1];
+            y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_interpolates_and_holds_its_ends() {
+        let table = DragModel::MachTable { points: vec![(0.5, 0.4), (1.0, 0.8), (2.0, 0.6)] };
+        assert_eq!(table.cd_at(0.0), 0.4);
+        assert_eq!(table.cd_at(0.75), 0.6000000000000001);
+        assert_eq!(table.cd_at(1.0), 0.8);
+        assert_eq!(table.cd_at(1.5), 0.7);
+        assert_eq!(table.cd_at(9.0), 0.6);
+        assert_eq!(table.cd_at(f64::NAN), 0.4);
+        assert_eq!(table.problem(), None);
+    }
+
+    #[test]
+    fn bad_tables_are_explained() {
+        let unordered = DragModel::MachTable { points: vec![(1.0, 0.4), (0.5, 0.8)] };
+        assert_eq!(unordered.problem().unwrap(), "point 2: Mach numbers must increase");
+        let empty = DragModel::MachTable { points: vec![] };
+        assert!(empty.problem().unwrap().contains("at least one"));
+        assert!(DragModel::Constant { cd: f64::NAN }.problem().is_some());
+        assert!(DragModel::transonic_example().problem().is_none());
+    }
+}

@@ -1,0 +1,174 @@
+//! The scenario: every input of a simulation in one versioned, serde-(de)serialisable value.
+//!
+//! JSON layout (README, "Scenario files"): `version`, `stages` (bottom first), `area_m2`,
+//! `drag`, `atmosphere`, `gravity`, `parachute`, `integrator`. Omitted optional members take
+//! the report's model (constant drag, air and gravity; no parachute; RK4 at 0.1 s).
+
+use super::atmosphere::AtmosphereModel;
+use super::drag::DragModel;
+use super::gravity::GravityModel;
+use super::inputs::Inputs;
+use super::integrator::Integrator;
+use super::recovery::Parachute;
+use serde::{Deserialize, Serialize};
+
+/// The scenario format version this program reads and writes.
+pub const SCENARIO_VERSION: u32 = 1;
+
+/// Most stages a rocket may have.
+pub const MAX_STAGES: usize = 3;
+
+/// Every input of one simulation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Format version: [`SCENARIO_VERSION`].
+    pub version: u32,
+    /// A name for people (optional).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub name: String,
+    /// One to [`MAX_STAGES`] stages, bottom (first to burn) first.
+    pub stages: Vec<Stage>,
+    /// Cross-sectional (reference) area of the rocket, m².
+    pub area_m2: f64,
+    /// The rocket's drag coefficient.
+    #[serde(default)]
+    pub drag: DragModel,
+    /// The atmosphere.
+    #[serde(default)]
+    pub atmosphere: AtmosphereModel,
+    /// Gravity.
+    #[serde(default)]
+    pub gravity: GravityModel,
+    /// An optional parachute on the last stage.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub parachute: Option<Parachute>,
+    /// The integration method and its step or tolerances.
+    #[serde(default)]
+    pub integrator: IntegratorSettings,
+}
+
+/// One stage: its structure and its motor.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Stage {
+    /// Mass of the stage without its motor's propellant (for a curve motor, without the whole
+    /// motor: the motor's loaded mass is added), kg, > 0. Payload belongs to the last stage.
+    pub dry_mass_kg: f64,
+    /// The motor.
+    pub motor: MotorSpec,
+    /// Seconds between the previous stage's burnout and this stage's ignition (when the spent
+    /// stage is dropped), ≥ 0. Must be 0 for the first stage, which ignites at t = 0.
+    #[serde(default)]
+    pub ignition_delay_s: f64,
+}
+
+/// A motor: the report's constant thrust and burn rate, or a thrust curve.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum MotorSpec {
+    /// Constant thrust while the fuel lasts, burnt at a constant rate (the report).
+    Constant {
+        /// Thrust, N.
+        thrust_n: f64,
+        /// Fuel (propellant) mass, kg.
+        fuel_mass_kg: f64,
+        /// Burn rate, kg/s.
+        burn_rate_kg_s: f64,
+    },
+    /// One of the built-in motors (`shared/data/motors`), by name, e.g. "C6" or "H242T".
+    Builtin {
+        /// Motor name as in its file's header, or the file name without `.eng`.
+        name: String,
+    },
+    /// A motor from the text of a RASP `.eng` file.
+    Eng {
+        /// The file's text.
+        file_text: String,
+        /// Which motor of the file (by name); the first when omitted.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        motor: Option<String>,
+    },
+}
+
+/// The integrator and its parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IntegratorSettings {
+    /// The method.
+    pub method: Integrator,
+    /// Euler and RK4: the time step, s. Dormand–Prince: the interval between output samples
+    /// (steps are chosen by error control, dense output fills in the samples), s.
+    pub dt_s: f64,
+    /// Dormand–Prince relative tolerance.
+    #[serde(default = "default_rtol")]
+    pub rtol: f64,
+    /// Dormand–Prince absolute tolerance (m and m/s).
+    #[serde(default = "default_atol")]
+    pub atol: f64,
+}
+
+fn default_rtol() -> f64 {
+    1e-9
+}
+
+fn default_atol() -> f64 {
+    1e-9
+}
+
+impl Default for IntegratorSettings {
+    fn default() -> Self {
+        IntegratorSettings {
+            method: Integrator::Rk4,
+            dt_s: 0.1,
+            rtol: default_rtol(),
+            atol: default_atol(),
+        }
+    }
+}
+
+impl Default for Scenario {
+    /// The report's example.
+    fn default() -> Self {
+        Scenario::from(&Inputs::default())
+    }
+}
+
+impl From<&Inputs> for Scenario {
+    /// The report's single-stage rocket with the report's models.
+    fn from(inputs: &Inputs) -> Self {
+        let motor = MotorSpec::Constant {
+            thrust_n: inputs.thrust_n,
+            fuel_mass_kg: inputs.fuel_mass_kg,
+            burn_rate_kg_s: inputs.burn_rate_kg_s,
+        };
+        Scenario {
+            version: SCENARIO_VERSION,
+            name: String::new(),
+            stages: vec![Stage { dry_mass_kg: inputs.dry_mass_kg(), motor, ignition_delay_s: 0.0 }],
+            area_m2: inputs.area_m2,
+            drag: DragModel::Constant { cd: inputs.drag_coefficient },
+            atmosphere: AtmosphereModel::Constant,
+            gravity: GravityModel::Constant,
+            parachute: None,
+            integrator: IntegratorSettings {
+                method: inputs.integrator,
+                dt_s: inputs.dt_s,
+                ..Default::default()
+            },
+        }
+    }
+}
+
+impl Scenario {
+    /// Reads a scenario from JSON text.
+    pub fn from_json(text: &str) -> Result<Scenario, serde_json::Error> {
+        serde_json::from_str(text)
+    }
+
+    /// The scenario as pretty-printed JSON.
+    pub fn to_json(&self) -> String {
+        // Serialising plain data with string keys cannot fail.
+        serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+}

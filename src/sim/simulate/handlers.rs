@@ -1,0 +1,143 @@
+//! What happens at each event, and the recording of samples and events.
+
+use super::{Run, Scheduled};
+use crate::sim::dynamics::MotorPhase;
+use crate::sim::flight::{Event, EventKind, Outcome};
+use crate::sim::recovery::Deployment;
+use crate::sim::state::Rate;
+
+impl Run {
+    /// Handles a state event at the current state; returns the outcome if the flight is over.
+    pub(super) fn handle(&mut self, kind: EventKind) -> Option<Outcome> {
+        self.plan = None;
+        match kind {
+            EventKind::Liftoff => {
+                self.record();
+                self.phase.held = false;
+                self.log(kind);
+                self.restart_phase();
+                None
+            }
+            EventKind::Apogee => {
+                self.state.velocity_m_s = 0.0;
+                self.record();
+                self.log(kind);
+                self.apogee_s = Some(self.t_s);
+                if let Some(Deployment::Altitude { altitude_m }) = self.deployment() {
+                    if self.state.altitude_m <= altitude_m {
+                        self.deploy();
+                    }
+                }
+                None
+            }
+            EventKind::Deployment => {
+                self.record();
+                self.deploy();
+                None
+            }
+            _ => {
+                self.state.altitude_m = 0.0;
+                self.record();
+                self.log(EventKind::Landing);
+                Some(Outcome::Landed)
+            }
+        }
+    }
+
+    /// Handles a time-known event reached at the end of a step.
+    pub(super) fn handle_scheduled(&mut self, event: Scheduled) -> Option<Outcome> {
+        self.plan = None;
+        match event {
+            Scheduled::Knot => {
+                self.record_step_end();
+                None
+            }
+            Scheduled::Burnout => self.burn_out(),
+            Scheduled::Ignition => {
+                self.record();
+                self.log(EventKind::Separation);
+                let next = self.phase.stage + 1;
+                self.phase = self.model.burning(next, self.t_s, false, self.phase.chute_open);
+                self.log(EventKind::Ignition);
+                self.restart_phase();
+                self.record();
+                None
+            }
+            Scheduled::Deployment => {
+                self.record();
+                self.deploy();
+                None
+            }
+        }
+    }
+
+    fn burn_out(&mut self) -> Option<Outcome> {
+        self.record();
+        self.log(EventKind::Burnout);
+        let propulsion = &self.model.vehicle.stages[self.phase.stage].propulsion;
+        if self.phase.held {
+            let thrust_n = propulsion.peak_thrust_n();
+            let weight_n = self.model.weight_excess_n(&self.phase, self.t_s)
+                + self.model.thrust_n(&self.phase, self.t_s);
+            return Some(Outcome::NoLiftoff { thrust_n, weight_n });
+        }
+        self.phase.motor = MotorPhase::Spent { burnout_s: self.t_s };
+        self.restart_phase();
+        self.record();
+        None
+    }
+
+    fn deploy(&mut self) {
+        self.phase.chute_open = true;
+        self.log(EventKind::Deployment);
+        self.restart_phase();
+        self.record();
+    }
+
+    /// After a phase change: the rate changes and the adaptive step size is forgotten.
+    fn restart_phase(&mut self) {
+        self.stepper.restart();
+        self.rate = self.model.rate(&self.phase, self.t_s, &self.state);
+    }
+
+    /// Appends the current state to the time series and refreshes the cached rate.
+    pub(super) fn record(&mut self) {
+        let sample = self.model.sample(&self.phase, self.t_s, &self.state);
+        self.rate = if self.phase.held {
+            Rate::default()
+        } else {
+            Rate { climb_m_s: sample.velocity_m_s, acceleration_m_s2: sample.acceleration_m_s2 }
+        };
+        self.samples.push(sample);
+    }
+
+    /// At a step's end: fixed-step methods record every step; the adaptive one records its
+    /// evenly spaced outputs instead and only refreshes the rate.
+    pub(super) fn record_step_end(&mut self) {
+        if self.adaptive {
+            self.rate = self.model.rate(&self.phase, self.t_s, &self.state);
+        } else {
+            self.record();
+        }
+    }
+
+    /// Logs an event at the last recorded sample.
+    pub(super) fn log(&mut self, kind: EventKind) {
+        if let Some(&at) = self.samples.last() {
+            self.events.push(Event { kind, stage: self.phase.stage, at });
+        }
+    }
+
+    /// Steady descent speed under the open canopy at the pad, m/s: √(2 m g / (ρ Cd A)).
+    pub(super) fn descent_rate_m_s(&self) -> Option<f64> {
+        let chute = self.model.vehicle.parachute.as_ref()?;
+        if !self.phase.chute_open {
+            return None;
+        }
+        let air = self.model.atmosphere.air_at(0.0);
+        let drag_area_m2 =
+            chute.drag_area_m2() + self.model.vehicle.drag.cd_at(0.0) * self.model.vehicle.area_m2;
+        let weight_n = self.model.mass_kg(&self.phase, self.t_s) * self.model.gravity.at(0.0);
+        Some((2.0 * weight_n / (air.density_kg_m3 * drag_area_m2)).sqrt())
+    }
+}
