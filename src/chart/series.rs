@@ -11,11 +11,25 @@ pub enum Quantity {
     Velocity,
     /// Vertical acceleration, m/s².
     Acceleration,
+    /// Mach number (dimensionless).
+    Mach,
+    /// Dynamic pressure, Pa.
+    DynamicPressure,
 }
 
 impl Quantity {
     /// The three charts of the report, in its order.
-    pub const ALL: [Quantity; 3] = [Quantity::Altitude, Quantity::Velocity, Quantity::Acceleration];
+    pub const REPORT: [Quantity; 3] =
+        [Quantity::Altitude, Quantity::Velocity, Quantity::Acceleration];
+
+    /// Every quantity: the report's three, then Mach number and dynamic pressure.
+    pub const ALL: [Quantity; 5] = [
+        Quantity::Altitude,
+        Quantity::Velocity,
+        Quantity::Acceleration,
+        Quantity::Mach,
+        Quantity::DynamicPressure,
+    ];
 
     /// The chart's title.
     pub fn title(self) -> &'static str {
@@ -23,6 +37,8 @@ impl Quantity {
             Quantity::Altitude => "Altitude",
             Quantity::Velocity => "Velocity",
             Quantity::Acceleration => "Acceleration",
+            Quantity::Mach => "Mach number",
+            Quantity::DynamicPressure => "Dynamic pressure",
         }
     }
 
@@ -32,6 +48,8 @@ impl Quantity {
             Quantity::Altitude => "m",
             Quantity::Velocity => "m/s",
             Quantity::Acceleration => "m/s²",
+            Quantity::Mach => "–",
+            Quantity::DynamicPressure => "Pa",
         }
     }
 
@@ -41,6 +59,8 @@ impl Quantity {
             Quantity::Altitude => "altitude",
             Quantity::Velocity => "velocity",
             Quantity::Acceleration => "acceleration",
+            Quantity::Mach => "mach",
+            Quantity::DynamicPressure => "dynamic-pressure",
         }
     }
 
@@ -50,14 +70,16 @@ impl Quantity {
             Quantity::Altitude => sample.altitude_m,
             Quantity::Velocity => sample.velocity_m_s,
             Quantity::Acceleration => sample.acceleration_m_s2,
+            Quantity::Mach => sample.mach,
+            Quantity::DynamicPressure => sample.dynamic_pressure_pa,
         }
     }
 }
 
-/// The points of the three charts of one flight, thinned together in one pass.
+/// The points of every chart of one flight, thinned together in one pass.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct FlightSeries {
-    points: [Vec<(f64, f64)>; 3],
+    points: [Vec<(f64, f64)>; 5],
 }
 
 impl FlightSeries {

@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 /// The rocket's drag coefficient (referred to the cross-sectional area).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum DragModel {
     /// The same Cd at every speed (the report).
     Constant {

@@ -9,8 +9,13 @@ use std::f64::consts::PI;
 
 /// When the parachute opens.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "at", rename_all = "snake_case")]
+#[serde(tag = "at", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Deployment {
+    /// `delay_s` seconds after the last stage's burnout, as a motor's ejection charge does.
+    Burnout {
+        /// Delay after the last burnout, s (≥ 0): the motor's delay (5 s for a C6-5).
+        delay_s: f64,
+    },
     /// `delay_s` seconds after apogee.
     Apogee {
         /// Delay after apogee, s (≥ 0).
@@ -56,7 +61,7 @@ impl Parachute {
             ));
         }
         match self.deploy {
-            Deployment::Apogee { delay_s } if bad(delay_s) => {
+            Deployment::Apogee { delay_s } | Deployment::Burnout { delay_s } if bad(delay_s) => {
                 Some(("deploy.delay_s", format!("must be a finite number ≥ 0, not {delay_s}")))
             }
             Deployment::Altitude { altitude_m }

@@ -1,6 +1,6 @@
 //! The scenario: every input of a simulation in one versioned, serde-(de)serialisable value.
 //!
-//! JSON layout (README, "Scenario files"): `version`, `stages` (bottom first), `area_m2`,
+//! JSON layout (`docs/scenario-format.md`): `version`, `stages` (bottom first), `area_m2`,
 //! `drag`, `atmosphere`, `gravity`, `parachute`, `integrator`. Omitted optional members take
 //! the report's model (constant drag, air and gravity; no parachute; RK4 at 0.1 s).
 
@@ -65,7 +65,7 @@ pub struct Stage {
 
 /// A motor: the report's constant thrust and burn rate, or a thrust curve.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum MotorSpec {
     /// Constant thrust while the fuel lasts, burnt at a constant rate (the report).
     Constant {
@@ -95,10 +95,13 @@ pub enum MotorSpec {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct IntegratorSettings {
-    /// The method.
+    /// The method (RK4 when omitted).
+    #[serde(default)]
     pub method: Integrator,
     /// Euler and RK4: the time step, s. Dormand–Prince: the interval between output samples
-    /// (steps are chosen by error control, dense output fills in the samples), s.
+    /// (steps are chosen by error control, dense output fills in the samples), s. 0.1 s when
+    /// omitted.
+    #[serde(default = "default_dt_s")]
     pub dt_s: f64,
     /// Dormand–Prince relative tolerance.
     #[serde(default = "default_rtol")]
@@ -106,6 +109,10 @@ pub struct IntegratorSettings {
     /// Dormand–Prince absolute tolerance (m and m/s).
     #[serde(default = "default_atol")]
     pub atol: f64,
+}
+
+fn default_dt_s() -> f64 {
+    0.1
 }
 
 fn default_rtol() -> f64 {

@@ -195,6 +195,10 @@ impl Run {
             return Err(self.diverged("a value became infinite".into()));
         }
         if let Some(crossing) = self.earliest_crossing(&plan, &f, step) {
+            if crossing.kind == EventKind::Landing && crossing.state.velocity_m_s > 0.0 {
+                // Only an unstable integration reaches the ground moving up.
+                return Err(self.diverged("it reached the ground moving upward".into()));
+            }
             self.output.fill(model, &phase, &f, step, crossing.t_s, &mut self.samples);
             (self.t_s, self.state) = (crossing.t_s, crossing.state);
             return Ok(self.handle(crossing.kind));
@@ -239,12 +243,24 @@ impl Run {
                 }
             }
         }
-        if let (Some(apogee_s), Some(Deployment::Apogee { delay_s })) =
-            (self.apogee_s, self.deployment())
-        {
-            consider(apogee_s + delay_s, Scheduled::Deployment);
+        match (self.deployment(), self.phase.motor) {
+            (Some(Deployment::Apogee { delay_s }), _) => {
+                if let Some(apogee_s) = self.apogee_s {
+                    consider(apogee_s + delay_s, Scheduled::Deployment);
+                }
+            }
+            (Some(Deployment::Burnout { delay_s }), MotorPhase::Spent { burnout_s })
+                if self.on_last_stage() =>
+            {
+                consider(burnout_s + delay_s, Scheduled::Deployment);
+            }
+            _ => {}
         }
         next
+    }
+
+    fn on_last_stage(&self) -> bool {
+        self.phase.stage + 1 == self.model.vehicle.stages.len()
     }
 
     /// How the stowed parachute will open, if there is one still to open.

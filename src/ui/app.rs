@@ -1,12 +1,15 @@
 //! The whole page: inputs on one side, summary and the three charts on the other.
 
+use super::advanced_panel::AdvancedPanel;
 use super::chart_canvas::ChartCanvas;
+use super::events_table::EventsTable;
 use super::field_control::FieldControl;
 use super::integrator_select::IntegratorSelect;
 use super::state::AppState;
 use super::summary_panel::SummaryPanel;
+use super::ui_error::ErrorTarget;
 use crate::chart::Quantity;
-use crate::sim::Inputs;
+use crate::sim::{Field, Inputs};
 use leptos::prelude::*;
 
 /// The simulator, starting from the report's example.
@@ -18,14 +21,22 @@ pub fn App() -> impl IntoView {
     on_cleanup(move || resize.remove());
     let controls = state.fields.map(|field| {
         let error = Signal::derive(move || state.error_for(field.spec.field));
-        view! { <FieldControl field=field error=error /> }
+        let set_by_motor =
+            matches!(field.spec.field, Field::Thrust | Field::FuelMass | Field::BurnRate);
+        let disabled =
+            Signal::derive(move || set_by_motor && !state.choices.with(|c| c.motor.uses_sliders()));
+        view! { <FieldControl field=field error=error disabled=disabled /> }
     });
     let shown = Signal::from(state.shown);
     let stale = Signal::derive(move || state.showing_stale());
     let plot = Signal::from(state.plot);
-    let charts = Quantity::ALL.map(|quantity| {
+    let charts = Quantity::REPORT.map(|quantity| {
         view! { <ChartCanvas quantity=quantity plot=plot viewport=viewport.into() /> }
     });
+    let flow_charts = [Quantity::Mach, Quantity::DynamicPressure].map(|quantity| {
+        view! { <ChartCanvas quantity=quantity plot=plot viewport=viewport.into() /> }
+    });
+    let general_error = move || state.error_at(ErrorTarget::General);
     view! {
         <header class="page-header">
             <h1>"Rocket flight simulator"</h1>
@@ -38,6 +49,10 @@ pub fn App() -> impl IntoView {
                 <h2 id="inputs-title">"Rocket and simulation"</h2>
                 {controls}
                 <IntegratorSelect integrator=state.integrator />
+                <details class="advanced" data-testid="advanced" on:toggle=move |_| viewport.update(|n| *n += 1)>
+                    <summary>"Advanced models: atmosphere, gravity, drag, motor, parachute, files"</summary>
+                    <AdvancedPanel state=state />
+                </details>
                 <button
                     type="button"
                     class="reset"
@@ -48,8 +63,16 @@ pub fn App() -> impl IntoView {
                 </button>
             </section>
             <section class="results" aria-label="Results">
+                <p class="general-error" data-testid="general-error" hidden=move || general_error().is_none()>
+                    {general_error}
+                </p>
                 <SummaryPanel flight=shown stale=stale />
                 <div class="charts">{charts}</div>
+                <details class="more-results" data-testid="more-results" on:toggle=move |_| viewport.update(|n| *n += 1)>
+                    <summary>"Mach number, dynamic pressure and the list of events"</summary>
+                    <div class="charts">{flow_charts}</div>
+                    <EventsTable flight=shown />
+                </details>
             </section>
         </main>
     }

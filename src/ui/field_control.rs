@@ -18,6 +18,9 @@ pub fn FieldControl(
     /// The message to show beside the field, if its value is not acceptable.
     #[prop(into)]
     error: Signal<Option<String>>,
+    /// Whether the field does not apply (e.g. thrust with a thrust-curve motor).
+    #[prop(into)]
+    disabled: Signal<bool>,
 ) -> impl IntoView {
     let spec = field.spec;
     let label = spec.field.label();
@@ -50,7 +53,12 @@ pub fn FieldControl(
     };
     let error_id = format!("{id}-error");
     view! {
-        <div class="control" class:invalid=move || error.get().is_some() data-testid=format!("control-{id}")>
+        <div
+            class="control"
+            class:invalid=move || error.get().is_some()
+            class:disabled=move || disabled.get()
+            data-testid=format!("control-{id}")
+        >
             <label class="control-label" for=format!("{id}-number")>
                 {label}
             </label>
@@ -62,6 +70,7 @@ pub fn FieldControl(
                     min="0"
                     max=spec.positions().to_string()
                     step="1"
+                    disabled=move || disabled.get()
                     aria-label=accessible_name.clone()
                     aria-valuetext=value_text
                     aria-describedby=error_id.clone()
@@ -81,6 +90,7 @@ pub fn FieldControl(
                     id=format!("{id}-number")
                     data-testid=format!("{id}-number")
                     class="number"
+                    disabled=move || disabled.get()
                     aria-label=accessible_name
                     aria-invalid=move || if error.get().is_some() { "true" } else { "false" }
                     aria-describedby=error_id.clone()

@@ -1,9 +1,11 @@
-//! The app's reactive state: one text signal per input, the integrator, and the simulation
-//! derived from them.
+//! The app's reactive state: one text signal per input, the integrator, the advanced model
+//! choices, and the simulation derived from them.
 
+use super::ui_error::{ErrorTarget, UiError};
 use crate::chart::FlightSeries;
 use crate::controls::{ControlError, ControlSpec};
-use crate::sim::{simulate, Field, Flight, InputError, Inputs, Integrator};
+use crate::model_choices::ModelChoices;
+use crate::sim::{simulate_scenario, Field, Flight, Inputs, Integrator};
 use leptos::prelude::*;
 use std::sync::Arc;
 
@@ -42,11 +44,19 @@ impl PartialEq for SharedPlot {
 /// keeps every peak visible at any width while bounding the drawing work per slider tick.
 const MAX_PLOT_POINTS: usize = 4000;
 
-/// Simulates `inputs`, timing the core with `performance.now()`.
-fn timed_simulation(inputs: &Inputs) -> Result<SharedFlight, InputError> {
+/// Simulates `inputs` with `choices`, timing the core with `performance.now()`.
+fn timed_simulation(inputs: &Inputs, choices: &ModelChoices) -> Result<SharedFlight, UiError> {
+    // With a thrust-curve motor the fuel slider does not apply, so it cannot be at fault.
+    let applicable = if choices.motor.uses_sliders() {
+        *inputs
+    } else {
+        Inputs { fuel_mass_kg: 0.0, ..*inputs }
+    };
+    applicable.validate()?;
     let now = || web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now());
     let started_ms = now();
-    let flight = simulate(inputs)?;
+    let flight = simulate_scenario(&choices.scenario(inputs))
+        .map_err(|e| UiError::from_scenario(e, choices))?;
     Ok(SharedFlight { flight: Arc::new(flight), simulate_ms: now() - started_ms })
 }
 
@@ -78,8 +88,10 @@ pub struct AppState {
     pub fields: [FieldState; 7],
     /// The integration method.
     pub integrator: RwSignal<Integrator>,
+    /// The advanced model choices (the report's by default).
+    pub choices: RwSignal<ModelChoices>,
     /// The simulation of the current inputs: `None` while some field does not parse.
-    pub simulation: Memo<Option<Result<SharedFlight, InputError>>>,
+    pub simulation: Memo<Option<Result<SharedFlight, UiError>>>,
     /// The flight on show: the current one, or the last valid one while the inputs are not.
     pub shown: Memo<Option<SharedFlight>>,
     /// The chart points of the flight on show.
@@ -94,9 +106,10 @@ impl AppState {
             FieldState { spec, text: RwSignal::new(spec.format(inputs.get(field))) }
         });
         let integrator = RwSignal::new(inputs.integrator);
+        let choices = RwSignal::new(ModelChoices::default());
         let simulation = Memo::new(move |_| {
             let inputs = current_inputs(&fields, integrator.get())?;
-            Some(timed_simulation(&inputs))
+            Some(choices.with(|choices| timed_simulation(&inputs, choices)))
         });
         let shown =
             Memo::new(move |previous: Option<&Option<SharedFlight>>| match simulation.get() {
@@ -108,15 +121,27 @@ impl AppState {
             let series = Arc::new(FlightSeries::of(&flight.flight, MAX_PLOT_POINTS));
             Some(SharedPlot { flight, series })
         });
-        AppState { fields, integrator, simulation, shown, plot }
+        AppState { fields, integrator, choices, simulation, shown, plot }
     }
 
-    /// Puts every input back to `inputs`.
+    /// Puts every input back to `inputs` and the report's models.
     pub fn reset(&self, inputs: Inputs) {
+        self.apply(inputs, ModelChoices::default());
+    }
+
+    /// Sets every input and choice.
+    pub fn apply(&self, inputs: Inputs, choices: ModelChoices) {
         for field in self.fields {
             field.set_value(inputs.get(field.spec.field));
         }
         self.integrator.set(inputs.integrator);
+        self.choices.set(choices);
+    }
+
+    /// The scenario of the current inputs and choices, if every field parses.
+    pub fn scenario(&self) -> Option<crate::sim::Scenario> {
+        let inputs = current_inputs(&self.fields, self.integrator.get_untracked())?;
+        Some(self.choices.with_untracked(|c| c.scenario(&inputs)))
     }
 
     /// The message to show beside `field`, if any (tracks the inputs).
@@ -125,8 +150,13 @@ impl AppState {
         if let Err(error) = state.parsed() {
             return Some(error.to_string());
         }
+        self.error_at(ErrorTarget::Field(field))
+    }
+
+    /// The simulation's message for `target`, if any (tracks the inputs).
+    pub fn error_at(&self, target: ErrorTarget) -> Option<String> {
         match self.simulation.get() {
-            Some(Err(error)) if error.field() == field => Some(error.to_string()),
+            Some(Err(error)) if error.target == target => Some(error.message),
             _ => None,
         }
     }

@@ -19,7 +19,7 @@ fn with_unit(value: Option<f64>, unit: &str) -> String {
 fn figures(summary: &Summary) -> Vec<Figure> {
     let burnout = summary.burnout;
     let row = |id, label, value| Figure { id, label, value };
-    vec![
+    let mut rows = vec![
         row("apogee", "Apogee", with_unit(Some(summary.apogee_m), "m")),
         row("apogee-time", "Time of apogee", with_unit(summary.apogee_time_s, "s")),
         row("max-speed", "Max speed", with_unit(Some(summary.max_speed_m_s), "m/s")),
@@ -42,7 +42,51 @@ fn figures(summary: &Summary) -> Vec<Figure> {
         ),
         row("flight-time", "Flight time", with_unit(summary.flight_time_s, "s")),
         row("impact-speed", "Impact speed", with_unit(summary.impact_speed_m_s, "m/s")),
-    ]
+        row(
+            "max-mach",
+            "Max Mach",
+            format!(
+                "{} at {} s",
+                format_number(summary.max_mach),
+                format_number(summary.max_mach_time_s)
+            ),
+        ),
+        row(
+            "max-q",
+            "Max dynamic pressure",
+            format!(
+                "{} Pa at {} s",
+                format_number(summary.max_dynamic_pressure_pa),
+                format_number(summary.max_dynamic_pressure_time_s)
+            ),
+        ),
+    ];
+    if summary.deployment_speed_m_s.is_some() {
+        rows.push(row(
+            "deployment-speed",
+            "Speed at deployment",
+            with_unit(summary.deployment_speed_m_s, "m/s"),
+        ));
+        rows.push(row(
+            "descent-rate",
+            "Descent rate under parachute",
+            with_unit(summary.descent_rate_m_s, "m/s"),
+        ));
+    }
+    for (stage, burnout) in summary.stage_burnouts.iter().enumerate().skip(1) {
+        let value =
+            format!("{} s, {} m", format_number(burnout.t_s), format_number(burnout.altitude_m));
+        rows.push(Figure { id: "stage-burnout", label: stage_label(stage), value });
+    }
+    rows
+}
+
+fn stage_label(stage: usize) -> &'static str {
+    match stage {
+        1 => "Stage 2 burnout",
+        2 => "Stage 3 burnout",
+        _ => "Stage burnout",
+    }
 }
 
 /// The summary of `flight`, with the outcome and a note when it is not the current inputs'.

@@ -6,7 +6,7 @@
 // canvases (performance.now() after each chart's last drawing call). The charts draw in the
 // reactive effects that the event schedules, before the browser's next frame.
 import { resolve } from "node:path";
-import { serve, launch, waitForRenders } from "./harness.mjs";
+import { serve, launch, waitForRenders, REPORT_CHARTS } from "./harness.mjs";
 
 const MOVES = Number(process.env.MOVES ?? 150);
 const root = resolve(new URL("../..", import.meta.url).pathname);
@@ -21,9 +21,9 @@ console.log("|---|---|---|---|---|---|");
 for (const dt of ["0.1", "0.001"]) {
   await page.getByTestId("time-step-number").fill(dt);
   await page.waitForTimeout(500);
-  const { latencies, simulate } = await page.evaluate(async (moves) => {
+  const { latencies, simulate } = await page.evaluate(async ([moves, selector]) => {
     const slider = document.querySelector('[data-testid="thrust-slider"]');
-    const canvases = [...document.querySelectorAll("canvas[data-testid^=chart-]")];
+    const canvases = [...document.querySelectorAll(selector)];
     const counts = () => canvases.map((c) => Number(c.dataset.renderCount));
     const yieldToTasks = () => new Promise((r) => setTimeout(r, 0));
     const result = [];
@@ -40,7 +40,7 @@ for (const dt of ["0.1", "0.001"]) {
       simulate.push(Number(canvases[0].dataset.simulateMs));
     }
     return { latencies: result, simulate };
-  }, MOVES);
+  }, [MOVES, REPORT_CHARTS]);
   latencies.sort((a, b) => a - b);
   simulate.sort((a, b) => a - b);
   const at = (q) => latencies[Math.min(latencies.length - 1, Math.floor(q * latencies.length))];

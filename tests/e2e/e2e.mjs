@@ -3,7 +3,7 @@
 // Prints "N passed, N failed" and exits non-zero on any failure.
 import { mkdir } from "node:fs/promises";
 import { resolve } from "node:path";
-import { serve, launch, waitForRenders, chartPixels } from "./harness.mjs";
+import { serve, launch, waitForRenders, chartPixels, REPORT_CHARTS } from "./harness.mjs";
 
 const root = resolve(new URL("../..", import.meta.url).pathname);
 const screenshots = resolve(root, "target/screenshots");
@@ -140,14 +140,59 @@ try {
     await page.getByTestId("thrust-number").fill("20000");
   });
 
+  await check("advanced: built-in C6 motor, US 1976 air and a parachute", async () => {
+    await page.locator("details.advanced > summary").click();
+    await page.locator("details.more-results > summary").click();
+    await page.getByTestId("initial-mass-number").fill("0.06");
+    await page.getByTestId("drag-coefficient-number").fill("0.45");
+    await page.getByTestId("cross-sectional-area-number").fill("0.00048");
+    await page.getByTestId("time-step-number").fill("0.01");
+    await page.getByTestId("motor").selectOption("C6");
+    await page.getByTestId("atmosphere").selectOption("us1976");
+    await page.getByTestId("parachute").check();
+    await page.waitForFunction(() => /Deployment/.test(document.querySelector('[data-testid="events"]').innerText));
+    const apogee = Number((await text(page, "summary-apogee")).replace(/[^0-9.]/g, ""));
+    assert(apogee > 250 && apogee < 600, `C6 apogee ${apogee} m`);
+    const descent = Number((await text(page, "summary-descent-rate")).replace(/[^0-9.]/g, ""));
+    assert(descent > 2 && descent < 8, `descent rate ${descent} m/s`);
+    assert(await page.getByTestId("thrust-slider").isDisabled(), "thrust slider should be disabled with a curve motor");
+    assert((await text(page, "outcome")) === "Flew and landed", await text(page, "outcome"));
+  });
+
+  await check("advanced: own .eng file by the file picker; a malformed one is explained with its line", async () => {
+    const eng = "; test motor\r\nT10 18 70 0 0.01 0.02 Test\r\n 0.1 10\r\n 0.5 10\r\n 1.0 0\r\n";
+    await page.getByTestId("motor-file").setInputFiles({ name: "t10.eng", mimeType: "text/plain", buffer: Buffer.from(eng) });
+    await page.waitForFunction(() => /t10\.eng/.test(document.querySelector('[data-testid="motor"]').selectedOptions[0].innerText));
+    await page.waitForFunction(() => document.querySelector('[data-testid="summary-burnout-time"]').innerText === "1 s");
+    const bad = "T10 18 70 0 0.01 0.02 Test\n 0.1 10\n 0.5 ten\n";
+    await page.getByTestId("motor-file").setInputFiles({ name: "bad.eng", mimeType: "text/plain", buffer: Buffer.from(bad) });
+    await page.waitForFunction(() => /line 3/.test(document.querySelector('[data-testid="motor-error"]').innerText));
+    await page.getByTestId("motor").selectOption("C6");
+  });
+
+  await check("advanced: save the scenario and load it back", async () => {
+    const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save-scenario").click()]);
+    const saved = JSON.parse(await (await import("node:fs/promises")).readFile(await download.path(), "utf8"));
+    assert(saved.version === 1 && saved.stages[0].motor.name === "C6" && saved.atmosphere === "us1976", JSON.stringify(saved).slice(0, 200));
+    await page.getByTestId("reset").click();
+    await page.waitForFunction(() => document.querySelector('[data-testid="summary-apogee"]').innerText === "40 070 m");
+    await page.getByTestId("load-scenario").setInputFiles({ name: "c6.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(saved)) });
+    await page.waitForFunction(() => /Deployment/.test(document.querySelector('[data-testid="events"]').innerText));
+    assert(/Loaded c6\.json/.test(await text(page, "scenario-status")), await text(page, "scenario-status"));
+    await page.getByTestId("load-scenario").setInputFiles({ name: "broken.json", mimeType: "application/json", buffer: Buffer.from("{\"version\": 1,") });
+    await page.waitForFunction(() => /broken\.json/.test(document.querySelector('[data-testid="scenario-status"]').innerText));
+    await page.getByTestId("reset").click();
+    await page.waitForFunction(() => document.querySelector('[data-testid="summary-apogee"]').innerText === "40 070 m");
+  });
+
   await check("no horizontal scroll at 1366×768 and 390×844; charts follow the window; screenshots", async () => {
     for (const [width, height] of [[1366, 768], [390, 844]]) {
       await page.setViewportSize({ width, height });
       await page.waitForTimeout(300);
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
       assert(overflow <= 0, `${width}×${height}: ${overflow} px of horizontal scroll`);
-      const sizes = await page.evaluate(() =>
-        [...document.querySelectorAll("canvas[data-testid^=chart-]")].map((c) => [c.width, c.clientWidth]));
+      const sizes = await page.evaluate((selector) =>
+        [...document.querySelectorAll(selector)].map((c) => [c.width, c.clientWidth]), REPORT_CHARTS);
       assert(sizes.every(([w, css]) => w === css), `canvas not resized with the window: ${JSON.stringify(sizes)}`);
       await page.screenshot({ path: `${screenshots}/app-${width}x${height}.png`, fullPage: true });
     }
@@ -158,8 +203,8 @@ try {
     hidpi.on("pageerror", (error) => consoleErrors.push(String(error)));
     await hidpi.goto(server.url);
     await waitForRenders(hidpi, 1);
-    const sizes = await hidpi.evaluate(() =>
-      [...document.querySelectorAll("canvas[data-testid^=chart-]")].map((c) => [c.width, c.clientWidth, c.height, c.clientHeight]));
+    const sizes = await hidpi.evaluate((selector) =>
+      [...document.querySelectorAll(selector)].map((c) => [c.width, c.clientWidth, c.height, c.clientHeight]), REPORT_CHARTS);
     assert(sizes.every(([w, cw, h, ch]) => w === 2 * cw && h === 2 * ch), `not scaled: ${JSON.stringify(sizes)}`);
     await hidpi.screenshot({ path: `${screenshots}/app-1366x768@2x.png` });
     await hidpi.close();

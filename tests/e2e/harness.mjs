@@ -51,22 +51,25 @@ export async function launch() {
   });
 }
 
+/** CSS selector of the report's three charts (altitude, velocity, acceleration). */
+export const REPORT_CHARTS = ["altitude", "velocity", "acceleration"].map((id) => `canvas[data-testid=chart-${id}]`).join(",");
+
 /** Resolves when all three charts have been drawn at least `count` times. */
 export async function waitForRenders(page, count) {
   await page.waitForFunction(
-    (n) => {
-      const canvases = [...document.querySelectorAll("canvas[data-testid^=chart-]")];
+    ([n, selector]) => {
+      const canvases = [...document.querySelectorAll(selector)];
       return canvases.length === 3 && canvases.every((c) => Number(c.dataset.renderCount ?? 0) >= n);
     },
-    count,
+    [count, REPORT_CHARTS],
     { timeout: 30000 },
   );
 }
 
 /** Per chart: render count, a hash of its pixels and how many pixels are not white. */
 export async function chartPixels(page) {
-  return page.evaluate(() =>
-    [...document.querySelectorAll("canvas[data-testid^=chart-]")].map((canvas) => {
+  return page.evaluate((selector) =>
+    [...document.querySelectorAll(selector)].map((canvas) => {
       const { data } = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height);
       let hash = 2166136261;
       let inked = 0;
@@ -75,6 +78,6 @@ export async function chartPixels(page) {
         hash = Math.imul(hash ^ (data[i] ^ (data[i + 1] << 8) ^ (data[i + 2] << 16)), 16777619);
       }
       return { id: canvas.dataset.testid, renders: Number(canvas.dataset.renderCount), hash, inked, size: data.length / 4 };
-    }),
+    }), REPORT_CHARTS,
   );
 }

@@ -1,0 +1,120 @@
+//! `rocket-sim`: simulates a scenario file from the command line (native only).
+//!
+//! `rocket-sim SCENARIO.json` prints the outcome, the figures of merit and the events;
+//! `--json` prints them as JSON, `--csv FILE` writes the time series. The scenario format is
+//! documented in `docs/scenario-format.md`. Errors go to stderr: exit status 1 for a scenario,
+//! file or simulation problem, 2 for a usage error; nothing panics on any input.
+//!
+//! A crate root finds its modules beside it, so each is named by `#[path]` in `rocket-sim/`.
+
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "rocket-sim/args.rs"]
+mod args;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "rocket-sim/csv.rs"]
+mod csv;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "rocket-sim/input.rs"]
+mod input;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "rocket-sim/json.rs"]
+mod json;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "rocket-sim/text.rs"]
+mod text;
+
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    println!("rocket-sim is a native command-line tool: build it for your machine, not wasm32.");
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() -> std::process::ExitCode {
+    let arguments = std::env::args_os().skip(1);
+    match run(arguments) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(failure) => failure.report(),
+    }
+}
+
+/// Why the program stops early.
+#[cfg(not(target_arch = "wasm32"))]
+#[derive(Debug)]
+enum Failure {
+    /// The command line is wrong: exit status 2, with a pointer to `--help`.
+    Usage(String),
+    /// The scenario or a file cannot be read, written or simulated: exit status 1.
+    Run(String),
+    /// Stdout was closed by its reader (`rocket-sim … | head`): stop quietly.
+    BrokenPipe,
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+impl Failure {
+    /// Says what went wrong on stderr (ignoring a failing stderr) and gives the exit status.
+    fn report(self) -> std::process::ExitCode {
+        use std::io::Write;
+        let mut stderr = std::io::stderr().lock();
+        let code = match self {
+            Failure::Usage(message) => {
+                let _ = writeln!(stderr, "rocket-sim: {message}\n\n{}", args::USAGE);
+                2
+            }
+            Failure::Run(message) => {
+                let _ = writeln!(stderr, "rocket-sim: {message}");
+                1
+            }
+            Failure::BrokenPipe => 0,
+        };
+        std::process::ExitCode::from(code)
+    }
+
+    /// A failure to write to stdout.
+    fn stdout(error: std::io::Error) -> Failure {
+        match error.kind() {
+            std::io::ErrorKind::BrokenPipe => Failure::BrokenPipe,
+            _ => Failure::Run(format!("cannot write to stdout: {error}")),
+        }
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn run(arguments: impl IntoIterator<Item = std::ffi::OsString>) -> Result<(), Failure> {
+    use args::Command;
+    use rocket_sim::sim::Scenario;
+    match args::parse(arguments).map_err(Failure::Usage)? {
+        Command::Help => print(args::USAGE),
+        Command::Version => print(&format!("rocket-sim {}", env!("CARGO_PKG_VERSION"))),
+        Command::Example => print(&Scenario::default().to_json()),
+        Command::Simulate(options) => simulate(&options),
+    }
+}
+
+/// Reads, simulates and reports one scenario. The CSV file is written before the summary is
+/// printed, so that a failure leaves nothing on stdout.
+#[cfg(not(target_arch = "wasm32"))]
+fn simulate(options: &args::Options) -> Result<(), Failure> {
+    let (source, scenario) = input::read_scenario(&options.scenario).map_err(Failure::Run)?;
+    let flight = rocket_sim::sim::simulate_scenario(&scenario)
+        .map_err(|e| Failure::Run(format!("{source}: {e}")))?;
+    if let Some(path) = &options.csv {
+        if args::is_std_stream(path) {
+            let mut stdout = std::io::BufWriter::new(std::io::stdout().lock());
+            return csv::write(&mut stdout, &flight).map_err(Failure::stdout);
+        }
+        input::write_csv(path, &flight).map_err(Failure::Run)?;
+    }
+    if options.json {
+        print(&json::report(&source, &scenario, &flight))
+    } else {
+        print(text::report(&source, &scenario, &flight).trim_end())
+    }
+}
+
+/// Prints `text` and a newline to stdout (without `println!`, which panics on a closed pipe).
+#[cfg(not(target_arch = "wasm32"))]
+fn print(text: &str) -> Result<(), Failure> {
+    use std::io::Write;
+    let mut stdout = std::io::stdout().lock();
+    writeln!(stdout, "{text}").and_then(|()| stdout.flush()).map_err(Failure::stdout)
+}

@@ -1,0 +1,93 @@
+//! Files in and out: reading a scenario (with messages that name the file, the line and the
+//! problem) and writing the CSV time series.
+
+use rocket_sim::sim::{Flight, Scenario};
+use std::fs::File;
+use std::io::{self, BufWriter, Read};
+use std::path::Path;
+
+/// Largest scenario file read, bytes: far more than any scenario (even with `.eng` text
+/// inside), small enough that a wrong file (a disk image, /dev/zero) is refused quickly.
+const MAX_SCENARIO_BYTES: u64 = 16 * 1024 * 1024;
+
+/// Reads and parses the scenario at `path` (`-`: stdin). Returns the name to show for it
+/// and the scenario, or a message naming the file and the problem.
+pub fn read_scenario(path: &Path) -> Result<(String, Scenario), String> {
+    let source = if super::args::is_std_stream(path) { "<stdin>".to_string() } else { shown(path) };
+    let bytes = read_bytes(path).map_err(|e| format!("cannot read {source}: {e}"))?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        let valid = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        let line = 1 + valid.iter().filter(|&&b| b == b'\n').count();
+        format!("{source}: line {line}: the file is not UTF-8 text ({})", e.utf8_error())
+    })?;
+    let scenario = parse(&text).map_err(|problem| format!("{source}{problem}"))?;
+    Ok((source, scenario))
+}
+
+/// Parses scenario text; the error is the message to append to the file name.
+fn parse(text: &str) -> Result<Scenario, String> {
+    // Some editors start UTF-8 files with a byte-order mark, which JSON does not allow.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let start = text.trim_start();
+    if start.is_empty() {
+        return Err(": the file is empty; `rocket-sim --example` prints a scenario".into());
+    }
+    let valid_json = || serde_json::from_str::<serde_json::Value>(text).is_ok();
+    if !start.starts_with('{') && valid_json() {
+        // serde would read a JSON array as the members in order, with confusing messages.
+        return Err(
+            ": not a valid scenario: a scenario is a JSON object, `{ \"version\": 1, … }`; \
+            `rocket-sim --example` prints one"
+                .into(),
+        );
+    }
+    Scenario::from_json(text).map_err(|e| json_message(&e))
+}
+
+/// The path as shown in messages.
+fn shown(path: &Path) -> String {
+    path.display().to_string()
+}
+
+fn read_bytes(path: &Path) -> io::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    if super::args::is_std_stream(path) {
+        io::stdin().lock().take(MAX_SCENARIO_BYTES + 1).read_to_end(&mut bytes)?;
+    } else {
+        let file = File::open(path)?;
+        if file.metadata()?.is_dir() {
+            return Err(io::Error::other("it is a directory, not a scenario file"));
+        }
+        file.take(MAX_SCENARIO_BYTES + 1).read_to_end(&mut bytes)?;
+    }
+    if bytes.len() as u64 > MAX_SCENARIO_BYTES {
+        let limit_mib = MAX_SCENARIO_BYTES / (1024 * 1024);
+        return Err(io::Error::other(format!("it is larger than {limit_mib} MiB")));
+    }
+    Ok(bytes)
+}
+
+/// `:line:column: problem` for a JSON error (serde_json puts the place at the end).
+fn json_message(error: &serde_json::Error) -> String {
+    let (line, column) = (error.line(), error.column());
+    let text = error.to_string();
+    let suffix = format!(" at line {line} column {column}");
+    let problem = text.strip_suffix(&suffix).unwrap_or(&text);
+    let kind = match error.classify() {
+        serde_json::error::Category::Syntax | serde_json::error::Category::Eof => "invalid JSON",
+        _ => "not a valid scenario",
+    };
+    if line == 0 {
+        format!(": {kind}: {problem}")
+    } else {
+        format!(":{line}:{column}: {kind}: {problem}")
+    }
+}
+
+/// Writes the CSV time series of `flight` to the file at `path`.
+pub fn write_csv(path: &Path, flight: &Flight) -> Result<(), String> {
+    let name = shown(path);
+    let file = File::create(path).map_err(|e| format!("cannot create CSV file {name}: {e}"))?;
+    super::csv::write(&mut BufWriter::new(file), flight)
+        .map_err(|e| format!("cannot write CSV file {name}: {e}"))
+}

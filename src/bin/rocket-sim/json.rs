@@ -1,0 +1,105 @@
+//! The JSON report: the outcome, the summary with unit-suffixed names, and the events, in a
+//! fixed member order. Figures of events that did not happen are `null`.
+
+use rocket_sim::sim::{Event, EventKind, Flight, Outcome, Scenario};
+use serde::Serialize;
+
+/// A stable identifier for an event kind: its label in snake case ("burnout", "apogee").
+pub fn kind_id(kind: EventKind) -> String {
+    kind.label().to_ascii_lowercase().replace([' ', '-'], "_")
+}
+
+/// A stable identifier for an outcome.
+fn outcome_id(outcome: &Outcome) -> &'static str {
+    match outcome {
+        Outcome::Landed => "landed",
+        Outcome::NoLiftoff { .. } => "no_liftoff",
+        Outcome::NoFuel => "no_fuel",
+    }
+}
+
+/// One event. Stages count from 1 (the bottom stage), as in the text report.
+#[derive(Serialize)]
+struct EventJson {
+    kind: String,
+    stage: usize,
+    t_s: f64,
+    altitude_m: f64,
+    velocity_m_s: f64,
+    acceleration_m_s2: f64,
+    mass_kg: f64,
+    mach: f64,
+}
+
+impl From<&Event> for EventJson {
+    fn from(event: &Event) -> Self {
+        let s = &event.at;
+        EventJson {
+            kind: kind_id(event.kind),
+            stage: event.stage + 1,
+            t_s: s.t_s,
+            altitude_m: s.altitude_m,
+            velocity_m_s: s.velocity_m_s,
+            acceleration_m_s2: s.acceleration_m_s2,
+            mass_kg: s.mass_kg,
+            mach: s.mach,
+        }
+    }
+}
+
+/// The whole report.
+#[derive(Serialize)]
+struct Report<'a> {
+    scenario_file: &'a str,
+    name: &'a str,
+    outcome: &'static str,
+    outcome_message: String,
+    apogee_m: f64,
+    apogee_time_s: Option<f64>,
+    max_speed_m_s: f64,
+    max_acceleration_m_s2: f64,
+    max_deceleration_m_s2: f64,
+    max_mach: f64,
+    max_mach_time_s: f64,
+    max_dynamic_pressure_pa: f64,
+    max_dynamic_pressure_time_s: f64,
+    liftoff_time_s: Option<f64>,
+    stage_burnouts: Vec<EventJson>,
+    deployment_speed_m_s: Option<f64>,
+    descent_rate_m_s: Option<f64>,
+    flight_time_s: Option<f64>,
+    impact_speed_m_s: Option<f64>,
+    sample_count: usize,
+    events: Vec<EventJson>,
+}
+
+/// The report of `flight`, simulated from `scenario` read from `source`, as pretty JSON.
+pub fn report(source: &str, scenario: &Scenario, flight: &Flight) -> String {
+    let s = &flight.summary;
+    let burnouts = flight.events.iter().filter(|e| e.kind == EventKind::Burnout);
+    let report = Report {
+        scenario_file: source,
+        name: &scenario.name,
+        outcome: outcome_id(&flight.outcome),
+        outcome_message: flight.outcome.to_string(),
+        apogee_m: s.apogee_m,
+        apogee_time_s: s.apogee_time_s,
+        max_speed_m_s: s.max_speed_m_s,
+        max_acceleration_m_s2: s.max_acceleration_m_s2,
+        max_deceleration_m_s2: s.max_deceleration_m_s2,
+        max_mach: s.max_mach,
+        max_mach_time_s: s.max_mach_time_s,
+        max_dynamic_pressure_pa: s.max_dynamic_pressure_pa,
+        max_dynamic_pressure_time_s: s.max_dynamic_pressure_time_s,
+        liftoff_time_s: s.liftoff_time_s,
+        stage_burnouts: burnouts.map(EventJson::from).collect(),
+        deployment_speed_m_s: s.deployment_speed_m_s,
+        descent_rate_m_s: s.descent_rate_m_s,
+        flight_time_s: s.flight_time_s,
+        impact_speed_m_s: s.impact_speed_m_s,
+        sample_count: flight.samples.len(),
+        events: flight.events.iter().map(EventJson::from).collect(),
+    };
+    // Plain numbers and strings always serialise (a non-finite number becomes `null`).
+    serde_json::to_string_pretty(&report).unwrap_or_default()
+}

@@ -1,0 +1,53 @@
+//! Reading dropped or picked files and offering downloads: the browser plumbing the advanced
+//! controls need, kept out of the components.
+
+use wasm_bindgen::JsCast;
+use wasm_bindgen_futures::JsFuture;
+
+/// Reads `file` as text and passes `(name, text)` to `done` (or an error message).
+pub fn read_text(
+    file: web_sys::File,
+    done: impl FnOnce(Result<(String, String), String>) + 'static,
+) {
+    let name = file.name();
+    leptos::task::spawn_local(async move {
+        let result = JsFuture::from(file.text()).await;
+        let text = result.ok().and_then(|value| value.as_string());
+        done(
+            text.map(|text| (name.clone(), text))
+                .ok_or_else(|| format!("{name} could not be read as text")),
+        );
+    });
+}
+
+/// The first file of an `<input type=file>` change event.
+pub fn picked_file(event: &web_sys::Event) -> Option<web_sys::File> {
+    let input = event.target()?.dyn_into::<web_sys::HtmlInputElement>().ok()?;
+    input.files()?.get(0)
+}
+
+/// The first file of a drop event.
+pub fn dropped_file(event: &web_sys::DragEvent) -> Option<web_sys::File> {
+    event.data_transfer()?.files()?.get(0)
+}
+
+/// Offers `text` for download as `file_name` (JSON).
+pub fn download(file_name: &str, text: &str) -> Result<(), String> {
+    let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type("application/json");
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
+        .map_err(|_| "no Blob")?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|_| "no object URL")?;
+    let document = web_sys::window().and_then(|w| w.document()).ok_or("no document")?;
+    let anchor: web_sys::HtmlAnchorElement = document
+        .create_element("a")
+        .map_err(|_| "no anchor")?
+        .dyn_into()
+        .map_err(|_| "no anchor")?;
+    anchor.set_href(&url);
+    anchor.set_download(file_name);
+    anchor.click();
+    let _ = web_sys::Url::revoke_object_url(&url);
+    Ok(())
+}

@@ -1,0 +1,49 @@
+//! Saving the current scenario as JSON and loading one.
+
+use super::files;
+use super::state::AppState;
+use crate::model_choices::from_scenario;
+use crate::sim::Scenario;
+use leptos::prelude::*;
+
+/// "Save scenario" and "Load scenario" buttons with a status line.
+#[component]
+pub fn ScenarioIo(
+    /// The app state.
+    state: AppState,
+) -> impl IntoView {
+    let status = RwSignal::new(String::new());
+    let save = move |_| {
+        let Some(scenario) = state.scenario() else {
+            status.set("Correct the highlighted inputs before saving.".into());
+            return;
+        };
+        match files::download("rocket-scenario.json", &scenario.to_json()) {
+            Ok(()) => status.set("Saved rocket-scenario.json.".into()),
+            Err(message) => status.set(format!("Could not save: {message}")),
+        }
+    };
+    let load = move |ev: leptos::ev::Event| {
+        let Some(file) = files::picked_file(&ev) else { return };
+        files::read_text(file, move |result| {
+            let applied = result.and_then(|(name, text)| {
+                let scenario = Scenario::from_json(&text).map_err(|e| format!("{name}: {e}"))?;
+                let (inputs, choices) =
+                    from_scenario(&scenario).map_err(|e| format!("{name}: {e}"))?;
+                state.apply(inputs, choices);
+                Ok(format!("Loaded {name}."))
+            });
+            status.set(applied.unwrap_or_else(|message| message));
+        });
+    };
+    view! {
+        <div class="scenario-io">
+            <button type="button" data-testid="save-scenario" on:click=save>"Save scenario"</button>
+            <label class="button-like">
+                "Load scenario"
+                <input type="file" accept=".json,application/json" data-testid="load-scenario" on:change=load />
+            </label>
+            <p class="status" data-testid="scenario-status" aria-live="polite">{move || status.get()}</p>
+        </div>
+    }
+}

@@ -1,0 +1,258 @@
+//! Integration tests of the `rocket-sim` command-line tool: the built binary is run on the
+//! example scenarios in `scenarios/` and on broken files, and its stdout, stderr and exit
+//! status are checked. Physics is tested in `tests/sim_*.rs`; here only what the tool adds.
+
+#![cfg(not(target_arch = "wasm32"))]
+
+use rocket_sim::sim::Scenario;
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The example scenarios the repository ships.
+const EXAMPLES: [&str; 4] =
+    ["report-example.json", "estes-c6-parachute.json", "two-stage.json", "transonic-h242.json"];
+
+/// Runs the binary from the repository root; checks that it never panics.
+fn run(args: &[&str]) -> Output {
+    let output = Command::new(env!("CARGO_BIN_EXE_rocket-sim"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the binary runs");
+    assert!(!stderr(&output).contains("panicked"), "panic for {args:?}: {}", stderr(&output));
+    output
+}
+
+fn stdout(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+fn example(name: &str) -> String {
+    format!("scenarios/{name}")
+}
+
+/// Writes `bytes` to a file of its own in the test scratch directory.
+fn scratch_file(name: &str, bytes: &[u8]) -> PathBuf {
+    let path = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-{name}"));
+    std::fs::write(&path, bytes).expect("scratch file written");
+    path
+}
+
+/// The report's example scenario with `from` replaced by `to` in its JSON text.
+fn edited_example(from: &str, to: &str) -> String {
+    let text = Scenario::default().to_json();
+    assert!(text.contains(from), "{from} not in the example");
+    text.replacen(from, to, 1)
+}
+
+/// The report's example scenario changed by `edit`, as JSON text.
+fn example_with(edit: impl FnOnce(&mut Value)) -> String {
+    let mut value: Value = serde_json::from_str(&Scenario::default().to_json()).expect("JSON");
+    edit(&mut value);
+    value.to_string()
+}
+
+/// The `--json` report of an example scenario.
+fn json_report(name: &str) -> Value {
+    let output = run(&["--json", &example(name)]);
+    assert!(output.status.success(), "{name}: {}", stderr(&output));
+    serde_json::from_str(&stdout(&output)).expect("--json prints JSON")
+}
+
+fn event_kinds(report: &Value) -> Vec<String> {
+    let events = report["events"].as_array().expect("events is an array");
+    events.iter().map(|e| e["kind"].as_str().unwrap_or_default().to_string()).collect()
+}
+
+#[test]
+fn every_example_scenario_runs_and_prints_a_summary() {
+    for name in EXAMPLES {
+        let output = run(&[&example(name)]);
+        assert_eq!(output.status.code(), Some(0), "{name}: {}", stderr(&output));
+        let text = stdout(&output);
+        for expected in ["Flew and landed", "Apogee", "Max Mach", "Impact speed", "Events"] {
+            assert!(text.contains(expected), "{name}: no {expected:?} in\n{text}");
+        }
+        assert!(stderr(&output).is_empty(), "{name}: {}", stderr(&output));
+    }
+}
+
+#[test]
+fn example_flag_prints_the_report_example_file() {
+    let output = run(&["--example"]);
+    assert!(output.status.success());
+    let printed = Scenario::from_json(&stdout(&output)).expect("--example prints a scenario");
+    assert_eq!(printed, Scenario::default());
+    let file = std::fs::read_to_string(example("report-example.json")).expect("file exists");
+    assert_eq!(Scenario::from_json(&file).expect("the file parses"), Scenario::default());
+}
+
+#[test]
+fn regress_json_report_of_the_report_example() {
+    let report = json_report("report-example.json");
+    let keys = [
+        "outcome",
+        "outcome_message",
+        "apogee_m",
+        "apogee_time_s",
+        "max_speed_m_s",
+        "max_acceleration_m_s2",
+        "max_deceleration_m_s2",
+        "max_mach",
+        "max_mach_time_s",
+        "max_dynamic_pressure_pa",
+        "max_dynamic_pressure_time_s",
+        "stage_burnouts",
+        "descent_rate_m_s",
+        "flight_time_s",
+        "impact_speed_m_s",
+        "events",
+    ];
+    for key in keys {
+        assert!(report.get(key).is_some(), "no {key} in {report}");
+    }
+    assert_eq!(report["outcome"], "landed");
+    let apogee_m = report["apogee_m"].as_f64().expect("apogee is a number");
+    assert!((apogee_m - 40_070.0).abs() < 5.0, "apogee {apogee_m} m, expected ≈ 40 070 m");
+    assert_eq!(event_kinds(&report), ["liftoff", "burnout", "apogee", "landing"]);
+    let burnout = &report["events"][1];
+    assert_eq!((burnout["stage"].as_u64(), burnout["t_s"].as_f64()), (Some(1), Some(100.0)));
+    assert!(report["descent_rate_m_s"].is_null(), "no parachute, no descent rate");
+}
+
+#[test]
+fn examples_with_parachutes_and_stages_report_them() {
+    let c6 = json_report("estes-c6-parachute.json");
+    let (apogee_m, descent_m_s) = (c6["apogee_m"].as_f64(), c6["descent_rate_m_s"].as_f64());
+    assert!(apogee_m.is_some_and(|a| (200.0..600.0).contains(&a)), "C6 apogee {apogee_m:?}");
+    assert!(descent_m_s.is_some_and(|v| (3.0..6.0).contains(&v)), "descent {descent_m_s:?}");
+    let two_stage = json_report("two-stage.json");
+    let kinds = event_kinds(&two_stage);
+    for kind in ["burnout", "separation", "ignition", "deployment", "landing"] {
+        assert!(kinds.iter().any(|k| k == kind), "two-stage: no {kind} in {kinds:?}");
+    }
+    assert_eq!(two_stage["stage_burnouts"].as_array().map(Vec::len), Some(2));
+    let transonic = json_report("transonic-h242.json");
+    let max_mach = transonic["max_mach"].as_f64().unwrap_or_default();
+    assert!((1.0..1.3).contains(&max_mach), "H242T max Mach {max_mach}");
+}
+
+#[test]
+fn csv_to_stdout_has_units_one_row_per_sample_and_events() {
+    let samples = json_report("report-example.json")["sample_count"].as_u64();
+    let output = run(&["--csv", "-", &example("report-example.json")]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = stdout(&output);
+    let mut lines = text.lines();
+    let header = "t_s,altitude_m,velocity_m_s,acceleration_m_s2,mass_kg,thrust_n,drag_n,mach,\
+                  dynamic_pressure_pa,event";
+    assert_eq!(lines.next(), Some(header));
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(Some(rows.len() as u64), samples);
+    assert!(rows.iter().all(|row| row.split(',').count() == 10));
+    let events: Vec<&str> = rows.iter().filter_map(|row| row.rsplit(',').next()).collect();
+    let named: Vec<&str> = events.into_iter().filter(|e| !e.is_empty()).collect();
+    assert_eq!(named, ["liftoff", "burnout", "apogee", "landing"]);
+    assert!(rows.last().is_some_and(|row| row.starts_with("291.7") && row.ends_with(",landing")));
+}
+
+#[test]
+fn csv_to_a_file_keeps_the_summary_on_stdout() {
+    let path = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli-two-stage.csv");
+    let csv_path = path.to_str().expect("UTF-8 path");
+    let output = run(&[&example("two-stage.json"), "--csv", csv_path]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(stdout(&output).contains("Stage 2 burnout"));
+    let csv = std::fs::read_to_string(&path).expect("the CSV file is written");
+    assert!(csv.contains(",separation ignition\n"), "both events on one row");
+}
+
+/// Runs the tool on `bytes` as a scenario file; expects exit status 1, nothing on stdout, and
+/// every one of `expected` in the message.
+fn assert_rejected(case: &str, bytes: &[u8], expected: &[&str]) {
+    let path = scratch_file(&format!("{case}.json"), bytes);
+    let output = run(&[path.to_str().expect("UTF-8 path")]);
+    let message = stderr(&output);
+    assert_eq!(output.status.code(), Some(1), "{case}: {message}");
+    assert!(output.stdout.is_empty(), "{case}: stdout {}", stdout(&output));
+    assert!(message.contains(&format!("cli-{case}.json")), "{case}: no file name in {message}");
+    for part in expected {
+        assert!(message.contains(part), "{case}: no {part:?} in {message}");
+    }
+}
+
+#[test]
+fn broken_scenarios_are_explained_on_stderr() {
+    assert_rejected("malformed", b"{\n  \"version\": 1,\n", &["invalid JSON", ":3:"]);
+    let unknown = example_with(|v| v["area_m3"] = 0.5.into());
+    assert_rejected("unknown-field", unknown.as_bytes(), &["unknown field `area_m3`", "area_m2"]);
+    let version = example_with(|v| v["version"] = 2.into());
+    assert_rejected("version", version.as_bytes(), &["version 2 is not supported", "version 1"]);
+    let negative = example_with(|v| v["stages"][0]["dry_mass_kg"] = (-5.0).into());
+    assert_rejected("negative-mass", negative.as_bytes(), &["stages[0].dry_mass_kg", "-5"]);
+    let motor =
+        example_with(|v| v["stages"][0]["motor"] = json!({"kind": "builtin", "name": "Z9"}));
+    assert_rejected("unknown-motor", motor.as_bytes(), &["stages[0].motor.name", "Z9"]);
+    let huge = edited_example("\"thrust_n\": 20000.0", "\"thrust_n\": 1e400");
+    assert_rejected("huge-number", huge.as_bytes(), &["number out of range"]);
+    let infinite = edited_example("\"thrust_n\": 20000.0", "\"thrust_n\": 1e308");
+    assert_rejected("infinite-flight", infinite.as_bytes(), &["integrator"]);
+    assert_rejected("not-utf8", b"{\"name\": \"\xff\"}", &["not UTF-8"]);
+    assert_rejected("empty", b"", &["empty"]);
+    assert_rejected("array", b"[1, 2]", &["JSON object"]);
+}
+
+#[test]
+fn unreadable_files_are_explained_on_stderr() {
+    for (path, expected) in [("no/such/file.json", "No such file"), ("scenarios", "directory")] {
+        let output = run(&[path]);
+        assert_eq!(output.status.code(), Some(1), "{path}");
+        assert!(output.stdout.is_empty(), "{path}");
+        let message = stderr(&output);
+        assert!(message.contains(path) && message.contains(expected), "{path}: {message}");
+    }
+    let unwritable = run(&[&example("report-example.json"), "--csv", "no/such/dir/out.csv"]);
+    assert_eq!(unwritable.status.code(), Some(1));
+    assert!(unwritable.stdout.is_empty() && stderr(&unwritable).contains("no/such/dir/out.csv"));
+}
+
+#[test]
+fn usage_errors_exit_with_status_2_and_help_does_not() {
+    let report = example("report-example.json");
+    let cases: [&[&str]; 5] = [
+        &[],
+        &["--fast", &report],
+        &["--json", "--csv", "-", &report],
+        &[&report, &report],
+        &[&report, "--csv"],
+    ];
+    for args in cases {
+        let output = run(args);
+        assert_eq!(output.status.code(), Some(2), "{args:?}");
+        assert!(output.stdout.is_empty(), "{args:?}");
+        assert!(stderr(&output).contains("Usage: rocket-sim"), "{args:?}");
+    }
+    let help = run(&["--help"]);
+    assert_eq!(help.status.code(), Some(0));
+    assert!(stdout(&help).starts_with("Usage: rocket-sim"));
+}
+
+#[test]
+fn docs_examples_are_the_example_files() {
+    let docs =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/scenario-format.md"))
+            .expect("docs/scenario-format.md exists");
+    let blocks: Vec<&str> =
+        docs.split("```json\n").skip(1).filter_map(|b| b.split("```").next()).collect();
+    assert_eq!(blocks.len(), 2, "two complete examples");
+    for (block, file) in blocks.into_iter().zip(["report-example.json", "transonic-h242.json"]) {
+        let documented = Scenario::from_json(block).expect("the documented example parses");
+        let text = std::fs::read_to_string(example(file)).expect("example file exists");
+        assert_eq!(documented, Scenario::from_json(&text).expect("file parses"), "{file}");
+    }
+}
