@@ -6,6 +6,7 @@
 //! Equation"). Phases change only at located events, never inside these equations.
 
 use super::atmosphere::{Air, AtmosphereModel};
+use super::drag::DragModel;
 use super::flight::Sample;
 use super::gravity::GravityModel;
 use super::state::{Rate, State};
@@ -33,6 +34,9 @@ pub(crate) struct Phase {
     pub chute_open: bool,
     /// Mass of the attached stages other than the active motor, kg (fixed within a phase).
     pub carried_mass_kg: f64,
+    /// Cd·A of rocket and open parachute, m², when it does not depend on Mach (constant
+    /// Cd): computed once per phase instead of at every evaluation.
+    pub fixed_drag_area_m2: Option<f64>,
 }
 
 /// Forces and flow quantities at one instant, for samples.
@@ -57,13 +61,24 @@ impl Model {
     /// The phase at ignition of stage `stage` at `t_s`, with the parachute as given.
     pub fn burning(&self, stage: usize, t_s: f64, held: bool, chute_open: bool) -> Phase {
         let carried_mass_kg = self.vehicle.stack_mass_kg(stage, 0.0);
-        Phase {
+        let mut phase = Phase {
             held,
             stage,
             motor: MotorPhase::Burning { ignited_s: t_s },
             chute_open,
             carried_mass_kg,
-        }
+            fixed_drag_area_m2: None,
+        };
+        self.refresh(&mut phase);
+        phase
+    }
+
+    /// Recomputes what `phase` caches after one of its members changed.
+    pub fn refresh(&self, phase: &mut Phase) {
+        phase.fixed_drag_area_m2 = match self.vehicle.drag {
+            DragModel::Constant { .. } => Some(self.drag_area_m2(phase, 0.0)),
+            DragModel::MachTable { .. } => None,
+        };
     }
 
     /// Thrust (N) and motor mass (kg) of the active stage at `t_s`.
@@ -110,7 +125,9 @@ impl Model {
     pub fn forces(&self, phase: &Phase, t_s: f64, state: &State) -> Forces {
         let v = state.velocity_m_s;
         let air = self.atmosphere.air_at(state.altitude_m);
-        let drag_factor_kg_m = 0.5 * air.density_kg_m3 * self.drag_area_m2(phase, air.mach(v));
+        let drag_area_m2 =
+            phase.fixed_drag_area_m2.unwrap_or_else(|| self.drag_area_m2(phase, air.mach(v)));
+        let drag_factor_kg_m = 0.5 * air.density_kg_m3 * drag_area_m2;
         let (thrust_n, motor_mass_kg) = self.motor_at(phase, t_s);
         let mass_kg = phase.carried_mass_kg + motor_mass_kg;
         let weight_n = mass_kg * self.gravity.at(state.altitude_m);

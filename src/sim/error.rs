@@ -47,6 +47,12 @@ pub enum InputError {
         /// Simulated time reached when the budget ran out, s.
         stopped_at_s: f64,
     },
+    /// The adaptive integrator needs more steps than one simulation may take.
+    #[error("This flight needs more than {} adaptive steps (stopped at t = {} s): it is too long or too stiff to simulate; use less drag area, more mass or a looser tolerance", format_number(MAX_STEPS as f64), format_number(*stopped_at_s))]
+    TooLong {
+        /// Simulated time reached when the budget ran out, s.
+        stopped_at_s: f64,
+    },
     /// Any other problem (only reachable through a scenario the inputs cannot express).
     #[error("{message}")]
     Scenario {
@@ -54,7 +60,7 @@ pub enum InputError {
         message: String,
     },
     /// The numbers grew without bound: the integration is unstable at this step.
-    #[error("The flight diverged at t = {} s: time step {} s is too large for this rocket; use a smaller time step or RK4", format_number(*at_s), format_number(*dt_s))]
+    #[error("The flight diverged at t = {} s: time step {} s is too large for this rocket; use a smaller time step or a higher-order integrator", format_number(*at_s), format_number(*dt_s))]
     Diverged {
         /// Time step entered, s.
         dt_s: f64,
@@ -72,6 +78,7 @@ impl InputError {
             InputError::ZeroBurnRate => Field::BurnRate,
             InputError::NonPositiveTimeStep { .. }
             | InputError::TooManySteps { .. }
+            | InputError::TooLong { .. }
             | InputError::Diverged { .. }
             | InputError::Scenario { .. } => Field::TimeStep,
         }
@@ -113,8 +120,14 @@ pub enum ScenarioError {
         /// Simulated time reached when the budget ran out, s.
         stopped_at_s: f64,
     },
+    /// The adaptive integrator needs more steps than one simulation may take.
+    #[error("integrator: this flight needs more than {} adaptive steps (stopped at t = {} s): it is too long or too stiff; use less drag area, more mass or a looser tolerance", format_number(MAX_STEPS as f64), format_number(*stopped_at_s))]
+    TooLong {
+        /// Simulated time reached when the budget ran out, s.
+        stopped_at_s: f64,
+    },
     /// The integration became unstable or could not meet its tolerance.
-    #[error("integrator: the flight could not be integrated past t = {} s ({reason}); use a smaller time step, RK4, or a looser tolerance", format_number(*at_s))]
+    #[error("integrator: the flight could not be integrated past t = {} s ({reason}); use a smaller time step, a higher-order method, or a looser tolerance", format_number(*at_s))]
     Diverged {
         /// Time step given, s.
         dt_s: f64,
@@ -140,6 +153,7 @@ impl From<ScenarioError> for InputError {
             ScenarioError::TooManySteps { dt_s, stopped_at_s } => {
                 InputError::TooManySteps { dt_s, stopped_at_s }
             }
+            ScenarioError::TooLong { stopped_at_s } => InputError::TooLong { stopped_at_s },
             ScenarioError::Diverged { dt_s, at_s, .. } => InputError::Diverged { dt_s, at_s },
             other => InputError::Scenario { message: other.to_string() },
         }

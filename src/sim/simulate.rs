@@ -117,6 +117,8 @@ struct Run {
     /// f(t, state) in the current phase, kept so that each step evaluates it once.
     rate: Rate,
     apogee_s: Option<f64>,
+    /// The step count at the last apogee.
+    apogee_step: Option<usize>,
     /// The events ahead; `None` after an event, until computed again.
     plan: Option<Plan>,
     output: Output,
@@ -141,6 +143,7 @@ impl Run {
             phase,
             rate: Rate::default(),
             apogee_s: None,
+            apogee_step: None,
             plan: None,
             output: Output {
                 enabled: settings.method.is_adaptive(),
@@ -158,7 +161,8 @@ impl Run {
             self.record();
             return Ok(Outcome::NoFuel);
         }
-        if self.model.weight_excess_n(&self.phase, 0.0) < 0.0 {
+        // Thrust equal to the weight at t = 0 lifts off at once: the mass only decreases.
+        if self.model.weight_excess_n(&self.phase, 0.0) <= 0.0 {
             self.phase.held = false;
             self.record();
             self.log(EventKind::Liftoff);
@@ -167,9 +171,11 @@ impl Run {
         }
         loop {
             if self.steps >= MAX_STEPS || self.samples.len() >= MAX_STEPS {
-                return Err(ScenarioError::TooManySteps {
-                    dt_s: self.dt_s,
-                    stopped_at_s: self.t_s,
+                // The adaptive method's dt only spaces its output: a larger one would not help.
+                return Err(if self.adaptive && self.steps >= MAX_STEPS {
+                    ScenarioError::TooLong { stopped_at_s: self.t_s }
+                } else {
+                    ScenarioError::TooManySteps { dt_s: self.dt_s, stopped_at_s: self.t_s }
                 });
             }
             if let Some(outcome) = self.advance()? {
@@ -195,9 +201,19 @@ impl Run {
             return Err(self.diverged("a value became infinite".into()));
         }
         if let Some(crossing) = self.earliest_crossing(&plan, &f, step) {
-            if crossing.kind == EventKind::Landing && crossing.state.velocity_m_s > 0.0 {
+            let crossed_down = crossing.t_s > self.t_s;
+            if crossing.kind == EventKind::Landing
+                && crossed_down
+                && crossing.state.velocity_m_s > 0.0
+            {
                 // Only an unstable integration reaches the ground moving up.
                 return Err(self.diverged("it reached the ground moving upward".into()));
+            }
+            if crossing.kind == EventKind::Apogee
+                && (self.coasted_since_apogee() || self.apogee_just_before())
+            {
+                // Without thrust a second apogee means the velocity oscillates from step to step.
+                return Err(self.diverged("the velocity oscillates from step to step".into()));
             }
             self.output.fill(model, &phase, &f, step, crossing.t_s, &mut self.samples);
             (self.t_s, self.state) = (crossing.t_s, crossing.state);
@@ -259,6 +275,21 @@ impl Run {
         next
     }
 
+    /// Whether the last apogee was only a few steps ago: a flight turns over once per climb,
+    /// an unstable integration every other step.
+    fn apogee_just_before(&self) -> bool {
+        const FEW_STEPS: usize = 3;
+        self.apogee_step.is_some_and(|step| self.steps - step <= FEW_STEPS)
+    }
+
+    /// Whether an apogee was passed with the motor already spent (so no thrust since).
+    fn coasted_since_apogee(&self) -> bool {
+        match (self.apogee_s, self.phase.motor) {
+            (Some(apogee_s), MotorPhase::Spent { burnout_s }) => apogee_s >= burnout_s,
+            _ => false,
+        }
+    }
+
     fn on_last_stage(&self) -> bool {
         self.phase.stage + 1 == self.model.vehicle.stages.len()
     }
@@ -280,6 +311,11 @@ impl Run {
         for &kind in plan.watched {
             let g = |t_s: f64, state: &State| self.event_function(plan, kind, t_s, state);
             let (g_start, g_end) = (g(step.t0_s, &step.y0), g(step.t1_s, &step.y1));
+            if kind == EventKind::Landing && g_start == 0.0 && g_end < 0.0 {
+                // Airborne at pad height and going down (e.g. lifted off just as the fuel ran
+                // out): it lands where it is.
+                return Some(Crossing { kind, t_s: step.t0_s, state: step.y0 });
+            }
             if !(g_start > 0.0 && g_end <= 0.0) {
                 continue;
             }

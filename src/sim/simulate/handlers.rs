@@ -23,6 +23,7 @@ impl Run {
                 self.record();
                 self.log(kind);
                 self.apogee_s = Some(self.t_s);
+                self.apogee_step = Some(self.steps);
                 if let Some(Deployment::Altitude { altitude_m }) = self.deployment() {
                     if self.state.altitude_m <= altitude_m {
                         self.deploy();
@@ -96,6 +97,7 @@ impl Run {
 
     /// After a phase change: the rate changes and the adaptive step size is forgotten.
     fn restart_phase(&mut self) {
+        self.model.refresh(&mut self.phase);
         self.stepper.restart();
         self.rate = self.model.rate(&self.phase, self.t_s, &self.state);
     }

@@ -1,0 +1,396 @@
+//! Input validation: every bad input is an `InputError` naming the field to fix, and no input,
+//! however extreme, makes `simulate` panic or hang.
+
+mod common;
+
+use rocket_sim::sim::{
+    simulate, EventKind, Field, Flight, InputError, Inputs, Integrator, Outcome, Sample,
+    GRAVITY_M_S2, MAX_STEPS,
+};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+
+/// A rejected run of MAX_STEPS steps takes ~0.45 s in a debug build on the development
+/// machine; 5 s is the brief's bound, room for slow CI machines.
+const BUDGET_WALL_TIME: Duration = Duration::from_secs(5);
+
+/// Asserts that `result` is an error for `field` whose message names the field (its label may
+/// start the sentence or sit inside it, hence the case-insensitive match).
+#[track_caller]
+fn assert_rejects(result: Result<Flight, InputError>, field: Field, what: &str) -> InputError {
+    let error = match result {
+        Ok(flight) => panic!("{what}: accepted, outcome {}", flight.outcome),
+        Err(error) => error,
+    };
+    assert_eq!(error.field(), field, "{what}: {error:?} blames the wrong field");
+    let message = error.to_string();
+    let label = field.label().to_lowercase();
+    assert!(message.to_lowercase().contains(&label), "{what}: '{message}' does not name '{label}'");
+    error
+}
+
+#[test]
+fn rejects_non_finite_values_in_every_field() {
+    for field in Field::ALL {
+        for value in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let what = format!("{field:?} = {value}");
+            let result = simulate(&Inputs::default().with(field, value));
+            let error = assert_rejects(result, field, &what);
+            assert_eq!(error, InputError::NotFinite { field }, "{what}");
+        }
+    }
+}
+
+#[test]
+fn rejects_negative_values_in_every_field() {
+    for field in Field::ALL {
+        for value in [-1.0, -1e-300, -1e300, f64::MIN] {
+            let what = format!("{field:?} = {value}");
+            let error =
+                assert_rejects(simulate(&Inputs::default().with(field, value)), field, &what);
+            assert_eq!(error, InputError::Negative { field, value }, "{what}");
+            let unit = field.unit();
+            assert!(error.to_string().contains(unit), "{what}: '{error}' gives the unit '{unit}'");
+        }
+    }
+}
+
+#[test]
+fn rejects_fuel_not_less_than_initial_mass() {
+    for fuel_kg in [1000.0, 1_000.000_001, 5000.0] {
+        let inputs = Inputs { fuel_mass_kg: fuel_kg, ..Inputs::default() };
+        let error = assert_rejects(simulate(&inputs), Field::FuelMass, &format!("fuel {fuel_kg}"));
+        let expected = InputError::FuelNotLessThanMass { fuel_kg, initial_mass_kg: 1000.0 };
+        assert_eq!(error, expected);
+        let message = error.to_string().to_lowercase();
+        assert!(message.contains(&Field::InitialMass.label().to_lowercase()), "{message}");
+    }
+    // A massless rocket with no fuel is the same mistake.
+    let empty = Inputs { initial_mass_kg: 0.0, fuel_mass_kg: 0.0, ..Inputs::default() };
+    assert_rejects(simulate(&empty), Field::FuelMass, "no mass at all");
+}
+
+#[test]
+fn rejects_zero_time_step() {
+    for dt_s in [0.0, -0.0] {
+        let inputs = Inputs { dt_s, ..Inputs::default() };
+        let error = assert_rejects(simulate(&inputs), Field::TimeStep, &format!("dt {dt_s}"));
+        assert!(matches!(error, InputError::NonPositiveTimeStep { .. }), "{error:?}");
+    }
+}
+
+#[test]
+fn rejects_zero_burn_rate_with_fuel() {
+    let inputs = Inputs { burn_rate_kg_s: 0.0, ..Inputs::default() };
+    let error = assert_rejects(simulate(&inputs), Field::BurnRate, "burn rate 0");
+    assert_eq!(error, InputError::ZeroBurnRate);
+    // Without fuel a zero burn rate is fine: nothing burns and nothing flies.
+    let no_fuel = Inputs { fuel_mass_kg: 0.0, ..inputs };
+    let flight = simulate(&no_fuel).expect("no fuel, no burn rate: valid");
+    assert_eq!(flight.outcome, Outcome::NoFuel);
+    assert!(flight.outcome.to_string().to_lowercase().contains("does not lift off"));
+    assert_eq!(flight.samples.len(), 1);
+}
+
+#[test]
+fn rejects_time_step_needing_more_than_max_steps_in_bounded_time() {
+    // The report's ~292 s flight at dt = 5e-5 s needs ~5.8 million steps; dt = 1e-300 s would
+    // need 1e302. Both stop after MAX_STEPS steps, at t = MAX_STEPS · dt.
+    for dt_s in [5e-5, 1e-7, 1e-300] {
+        let inputs = Inputs { dt_s, ..Inputs::default() };
+        let started = Instant::now();
+        let result = simulate(&inputs);
+        let elapsed = started.elapsed();
+        let what = format!("dt {dt_s:e} s");
+        let error = assert_rejects(result, Field::TimeStep, &what);
+        let InputError::TooManySteps { dt_s: reported, stopped_at_s } = error else {
+            panic!("{what}: {error:?}");
+        };
+        assert_eq!(reported, dt_s);
+        let budget_s = MAX_STEPS as f64 * dt_s;
+        common::assert_close(stopped_at_s, budget_s, common::Tol::Rel(1e-6), "stopped at");
+        assert!(elapsed < BUDGET_WALL_TIME, "{what}: took {elapsed:?}");
+    }
+    // Just inside the budget: the report's flight at dt = 0.001 s is ~292 000 steps.
+    assert!(simulate(&Inputs { dt_s: 0.001, ..Inputs::default() }).is_ok());
+}
+
+#[test]
+fn rejects_unstable_euler_step_instead_of_oscillating() {
+    // Terminal speed √(m g/k) = 0.92 m/s: Euler is stable in the descent only for
+    // dt < v_t/g = 0.094 s. At dt = 0.1 s the velocity flips sign from step to step. RK4 at
+    // the same step returns Diverged; Euler must either do so or fly a physical flight (one
+    // apogee). At dt = 0.01 s it does (one apogee, 5.27 m, 7.5 s flight; at 0.1 s: 1.64 m, 3.6 s).
+    let inputs = Inputs {
+        initial_mass_kg: 0.05,
+        fuel_mass_kg: 0.01,
+        thrust_n: 5.0,
+        burn_rate_kg_s: 0.006,
+        drag_coefficient: 1.5,
+        area_m2: 0.5,
+        dt_s: 0.1,
+        integrator: Integrator::Euler,
+    };
+    let resolved = simulate(&Inputs { dt_s: 0.01, ..inputs }).expect("resolved step");
+    assert_eq!(apogee_count(&resolved), 1);
+    match simulate(&inputs) {
+        Err(error) => assert_eq!(error.field(), Field::TimeStep, "{error}"),
+        Ok(flight) => assert_eq!(apogee_count(&flight), 1, "{}", flight.outcome),
+    }
+}
+
+#[test]
+fn rejects_too_many_steps_with_advice_that_helps() {
+    // A stiff flight within the UI's ranges: a 0.05 kg rocket with a 10 m² area (terminal speed
+    // 0.09 m/s) under 1e6 N. The adaptive steps are set by stability, ~0.01 s, whatever dt is.
+    let inputs = Inputs {
+        initial_mass_kg: 0.05,
+        fuel_mass_kg: 0.04,
+        thrust_n: 1e6,
+        burn_rate_kg_s: 0.01,
+        drag_coefficient: 2.0,
+        area_m2: 10.0,
+        dt_s: 0.1,
+        integrator: Integrator::Dopri5,
+    };
+    // Whatever the outcome, the advice must not be to enlarge dt (it does not help), and the
+    // same inputs with a 100× larger dt must end the same way.
+    let outcome = simulate(&inputs);
+    if let Err(error) = &outcome {
+        assert!(!error.to_string().contains("larger time step"), "{error}");
+        assert_eq!(error.field(), Field::TimeStep, "{error}");
+    }
+    let larger = simulate(&Inputs { dt_s: 100.0 * inputs.dt_s, ..inputs });
+    assert_eq!(outcome.is_ok(), larger.is_ok(), "{:?} vs {:?}", outcome.err(), larger.err());
+}
+
+#[test]
+fn rejects_overflowing_drag_instead_of_infinite_samples() {
+    // The report rocket with Cd 1e200 at Euler: the velocity stays finite but k v² overflows.
+    // (An earlier version returned Ok with an infinite drag and acceleration sample.)
+    let inputs =
+        Inputs { drag_coefficient: 1e200, integrator: Integrator::Euler, ..Inputs::default() };
+    match simulate(&inputs) {
+        Err(error) => assert_eq!(error.field(), Field::TimeStep, "{error}"),
+        Ok(flight) => {
+            let bad =
+                flight.samples.iter().find(|s| !sample_values(s).iter().all(|v| v.is_finite()));
+            assert!(bad.is_none(), "non-finite sample {bad:?}");
+        }
+    }
+}
+
+fn apogee_count(flight: &Flight) -> usize {
+    flight.events.iter().filter(|e| e.kind == EventKind::Apogee).count()
+}
+
+fn sample_values(s: &Sample) -> [f64; 9] {
+    [
+        s.t_s,
+        s.altitude_m,
+        s.velocity_m_s,
+        s.mass_kg,
+        s.acceleration_m_s2,
+        s.thrust_n,
+        s.drag_n,
+        s.mach,
+        s.dynamic_pressure_pa,
+    ]
+}
+
+/// xorshift64 (Marsaglia 2003): deterministic and dependency-free.
+struct XorShift(u64);
+
+impl XorShift {
+    fn next_u64(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    /// Uniform in [0, 1).
+    fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn log_uniform(&mut self, low: f64, high: f64) -> f64 {
+        (low.ln() + self.unit() * (high / low).ln()).exp()
+    }
+    fn pick<T: Copy>(&mut self, items: &[T]) -> T {
+        items[(self.next_u64() % items.len() as u64) as usize]
+    }
+}
+
+/// Extreme but valid values; each field draws one of them 10 % of the time.
+const EXTREMES: [f64; 10] =
+    [0.0, 1e-300, f64::MIN_POSITIVE, 1e-12, 1e-3, 1.0, 9.81, 1e3, 1e12, 1e300];
+/// Invalid values and −0, 3 % of the time: the sweep covers the error paths too.
+const ODD: [f64; 5] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -1.0, -0.0];
+/// Most sweep cases get a dt of at least (estimated flight time) / STEP_CAP so that the sweep
+/// stays fast in debug; every thousandth case keeps a tiny dt and runs into MAX_STEPS.
+const STEP_CAP: f64 = 20_000.0;
+const SWEEP_CASES: usize = 2000;
+/// Relative round-off allowed on masses: the mass is (m0 − fuel) + fuel left, which can differ
+/// from m0 by an ulp at t = 0 (seen), and an integrated mass would carry up to MAX_STEPS
+/// roundings (seen in an earlier version: 1 ulp below dry mass for a 1e12 kg rocket).
+const MASS_ROUND_OFF: f64 = 1e-9;
+
+fn sweep_value(rng: &mut XorShift, low: f64, high: f64) -> f64 {
+    match rng.unit() {
+        u if u < 0.10 => rng.pick(&EXTREMES),
+        u if u < 0.13 => rng.pick(&ODD),
+        _ => rng.log_uniform(low, high),
+    }
+}
+
+/// A generous estimate of the flight's duration, s: burn, rise at the vacuum Δv, fall from the
+/// vacuum height in vacuum or at the dry rocket's terminal speed. NaN for invalid inputs.
+fn duration_estimate_s(inputs: &Inputs) -> f64 {
+    let g = GRAVITY_M_S2;
+    let dry_kg = inputs.dry_mass_kg();
+    let burn_s = inputs.fuel_mass_kg / inputs.burn_rate_kg_s;
+    let dv = inputs.thrust_n / inputs.burn_rate_kg_s * (inputs.initial_mass_kg / dry_kg).ln();
+    let height_m = dv * burn_s + dv * dv / (2.0 * g);
+    let k = common::drag_factor_kg_m(inputs);
+    let drag_fall_s = if k > 0.0 { height_m / common::terminal_speed_m_s(dry_kg, k) } else { 0.0 };
+    burn_s + dv / g + (2.0 * height_m / g).sqrt() + drag_fall_s
+}
+
+/// Steps an explicit method needs to stay stable over the flight: duration × the largest
+/// drag rate 2 k v / m (at the vacuum Δv or the terminal speed), over RK-type stability ~3.
+fn stiff_steps_estimate(inputs: &Inputs) -> f64 {
+    let dry_kg = inputs.dry_mass_kg();
+    let k = common::drag_factor_kg_m(inputs);
+    let dv = inputs.thrust_n / inputs.burn_rate_kg_s * (inputs.initial_mass_kg / dry_kg).ln();
+    let speed_m_s = dv.max(0.0) + common::terminal_speed_m_s(dry_kg, k).min(f64::MAX);
+    let rate_per_s = 2.0 * k * speed_m_s / dry_kg;
+    let steps = duration_estimate_s(inputs) * rate_per_s / 3.0;
+    if steps.is_nan() {
+        f64::INFINITY
+    } else {
+        steps
+    }
+}
+
+fn sweep_inputs(rng: &mut XorShift, case: usize) -> Inputs {
+    let initial_mass_kg = sweep_value(rng, 0.01, 1e4);
+    let fuel_mass_kg = match rng.unit() {
+        u if u < 0.9 => initial_mass_kg * rng.unit(),
+        _ => sweep_value(rng, 1e-3, 1e4),
+    };
+    let mut inputs = Inputs {
+        initial_mass_kg,
+        fuel_mass_kg,
+        thrust_n: sweep_value(rng, 1.0, 1e6),
+        burn_rate_kg_s: sweep_value(rng, 1e-4, 1e3),
+        drag_coefficient: sweep_value(rng, 1e-3, 2.0),
+        area_m2: sweep_value(rng, 1e-5, 10.0),
+        dt_s: sweep_value(rng, 1e-3, 1.0),
+        integrator: rng.pick(&Integrator::ALL),
+    };
+    if inputs.integrator == Integrator::Dopri5 && stiff_steps_estimate(&inputs) > STEP_CAP {
+        // The adaptive method's work is set by its tolerances and the problem's stiffness, not
+        // by dt (its output interval): a stiff case runs to MAX_STEPS, ~4 s each in debug.
+        // Those are checked at RK4 instead, whose work dt bounds.
+        inputs.integrator = Integrator::Rk4;
+    }
+    if case % 1000 == 999 {
+        inputs.dt_s = rng.pick(&[1e-9, 1e-300]);
+    } else if inputs.dt_s > 0.0 {
+        let floor_s = duration_estimate_s(&inputs) / STEP_CAP;
+        if floor_s > inputs.dt_s {
+            inputs.dt_s = if floor_s.is_finite() { floor_s } else { f64::MAX };
+        }
+    }
+    inputs
+}
+
+/// What the sweep found, each entry naming the case and its inputs.
+#[derive(Default)]
+struct SweepReport {
+    panics: Vec<String>,
+    /// Errors whose message does not name the field they blame.
+    unnamed_fields: Vec<String>,
+    /// Ok flights whose state is not finite or not physical ([`state_problem`]).
+    bad_states: Vec<String>,
+    /// Ok flights with a non-finite force or acceleration in some sample.
+    non_finite_forces: Vec<String>,
+    elapsed: Duration,
+}
+
+/// The sweep runs once; the tests below read different parts of its report.
+fn sweep_report() -> &'static SweepReport {
+    static REPORT: OnceLock<SweepReport> = OnceLock::new();
+    REPORT.get_or_init(|| {
+        let started = Instant::now();
+        let mut rng = XorShift(0x9E37_79B9_7F4A_7C15);
+        let mut report = SweepReport::default();
+        for case in 0..SWEEP_CASES {
+            let inputs = sweep_inputs(&mut rng, case);
+            let name = |why: &str| format!("case {case}: {why}: {inputs:?}");
+            match catch_unwind(AssertUnwindSafe(|| simulate(&inputs))) {
+                Err(_) => report.panics.push(name("panicked")),
+                Ok(Err(error)) => {
+                    let label = error.field().label().to_lowercase();
+                    if !error.to_string().to_lowercase().contains(&label) {
+                        report.unnamed_fields.push(name(&format!("'{error}' omits '{label}'")));
+                    }
+                }
+                Ok(Ok(flight)) => {
+                    if let Some(why) = state_problem(&inputs, &flight) {
+                        report.bad_states.push(name(&why));
+                    }
+                    let finite = |s: &&Sample| sample_values(s).iter().all(|v| v.is_finite());
+                    if let Some(s) = flight.samples.iter().find(|s| !finite(s)) {
+                        report.non_finite_forces.push(name(&format!("{s:?}")));
+                    }
+                }
+            }
+        }
+        report.elapsed = started.elapsed();
+        report
+    })
+}
+
+/// Whether the state of every sample is finite and physical: time from 0 and never back,
+/// altitude not below the pad, mass between dry and initial (up to round-off).
+fn state_problem(inputs: &Inputs, flight: &Flight) -> Option<String> {
+    let Some(first) = flight.samples.first() else { return Some("no samples".into()) };
+    let slack_kg = MASS_ROUND_OFF * inputs.initial_mass_kg;
+    let initial_mass = (first.mass_kg - inputs.initial_mass_kg).abs() <= slack_kg;
+    if first.t_s != 0.0 || first.altitude_m != 0.0 || !initial_mass {
+        return Some(format!("first sample {first:?}"));
+    }
+    if let Some(pair) = flight.samples.windows(2).find(|p| p[1].t_s < p[0].t_s) {
+        return Some(format!("time goes back: {:?} then {:?}", pair[0], pair[1]));
+    }
+    let (low_kg, high_kg) = (inputs.dry_mass_kg() - slack_kg, inputs.initial_mass_kg + slack_kg);
+    flight.samples.iter().find_map(|s| {
+        let state = [s.t_s, s.altitude_m, s.velocity_m_s, s.mass_kg];
+        let physical = state.iter().all(|v| v.is_finite())
+            && s.altitude_m >= 0.0
+            && (low_kg..=high_kg).contains(&s.mass_kg);
+        (!physical).then(|| format!("sample {s:?}"))
+    })
+}
+
+#[track_caller]
+fn assert_none_found(found: &[String], what: &str) {
+    assert!(found.is_empty(), "{} {what}, first: {:#?}", found.len(), &found[..found.len().min(5)]);
+}
+
+#[test]
+fn sweep_never_panics_and_states_stay_physical() {
+    let report = sweep_report();
+    assert_none_found(&report.panics, "panics");
+    assert_none_found(&report.unnamed_fields, "errors not naming their field");
+    assert_none_found(&report.bad_states, "flights with an unphysical state");
+    // Every case is bounded; in debug the sweep takes ~7 s (the cases that run into MAX_STEPS,
+    // ~0.45 s each, most of it).
+    assert!(report.elapsed < Duration::from_secs(60), "sweep took {:?}", report.elapsed);
+}
+
+#[test]
+fn sweep_ok_flights_have_only_finite_samples() {
+    assert_none_found(&sweep_report().non_finite_forces, "flights with non-finite samples");
+}
