@@ -131,20 +131,22 @@ impl Model {
         let (thrust_n, motor_mass_kg) = self.motor_at(phase, t_s);
         let mass_kg = phase.carried_mass_kg + motor_mass_kg;
         let weight_n = mass_kg * self.gravity.at(state.altitude_m);
-        // Multiplying by 1/m keeps the division off the serial chain of dependent stages (the
-        // mass does not depend on the velocity), and thrust − weight is formed before drag
-        // for the same reason: that latency is most of the cost of a step.
+        // a = (T − W)/m − (k/m)·v|v|. Everything but the last product and difference is
+        // independent of the velocity, so it is computed off the serial chain of dependent
+        // integrator stages, whose latency is most of the cost of a step.
         let inverse_mass_per_kg = 1.0 / mass_kg;
         let acceleration_m_s2 = if phase.held {
             0.0
         } else {
-            ((thrust_n - weight_n) - drag_factor_kg_m * v * v.abs()) * inverse_mass_per_kg
+            let push_m_s2 = (thrust_n - weight_n) * inverse_mass_per_kg;
+            push_m_s2 - (drag_factor_kg_m * inverse_mass_per_kg * v) * v.abs()
         };
         let drag_n = drag_factor_kg_m * v * v;
         Forces { mass_kg, thrust_n, drag_n, air, acceleration_m_s2 }
     }
 
     /// The sample at `(t_s, state)` in `phase`.
+    #[inline(always)]
     pub fn sample(&self, phase: &Phase, t_s: f64, state: &State) -> Sample {
         let forces = self.forces(phase, t_s, state);
         let v = state.velocity_m_s;

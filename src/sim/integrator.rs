@@ -76,7 +76,7 @@ impl Integrator {
     /// Advances `y` at time `t_s` by one fixed step `dt_s`, given `rate = f(t_s, y)` (which
     /// callers already hold, so it is not evaluated twice). Dormand–Prince takes its
     /// fifth-order step without error control here (see [`super::dopri5::step`] for that).
-    #[inline]
+    #[inline(always)]
     pub fn step<S, F>(self, f: &F, t_s: f64, y: &S, dt_s: f64, rate: &S::Rate) -> S
     where
         S: OdeState,
@@ -90,7 +90,7 @@ impl Integrator {
     }
 }
 
-#[inline]
+#[inline(always)]
 fn rk4_step<S, F>(f: &F, t_s: f64, y: &S, dt_s: f64, k1: &S::Rate) -> S
 where
     S: OdeState,

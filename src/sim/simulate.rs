@@ -6,9 +6,10 @@ use super::constants::MAX_STEPS;
 use super::dynamics::{Model, MotorPhase, Phase};
 use super::error::{InputError, ScenarioError};
 use super::events::locate_crossing;
-use super::flight::{Event, EventKind, Flight, Outcome, Sample};
+use super::flight::{Event, EventKind, Flight, Outcome};
 use super::inputs::Inputs;
 use super::integrator::OdeState;
+use super::recorder::Recorder;
 use super::recovery::Deployment;
 use super::scenario::{IntegratorSettings, Scenario};
 use super::state::{Rate, State};
@@ -22,17 +23,27 @@ pub fn simulate(inputs: &Inputs) -> Result<Flight, InputError> {
     simulate_scenario(&Scenario::from(inputs)).map_err(InputError::from)
 }
 
-/// Simulates one flight from ignition (t = 0) to landing. The work is bounded by
-/// [`MAX_STEPS`] steps and as many samples.
+/// Simulates one flight from ignition (t = 0) to landing, keeping every sample. The work is
+/// bounded by [`MAX_STEPS`] steps and as many samples.
 pub fn simulate_scenario(scenario: &Scenario) -> Result<Flight, ScenarioError> {
+    simulate_scenario_keeping(scenario, None)
+}
+
+/// As [`simulate_scenario`], keeping about `max_samples` evenly thinned samples (plus every
+/// event's) when given: for displays, which need far fewer points than a fine step makes. The
+/// summary is taken over every step all the same.
+pub fn simulate_scenario_keeping(
+    scenario: &Scenario,
+    max_samples: Option<usize>,
+) -> Result<Flight, ScenarioError> {
     check_integrator(&scenario.integrator)?;
     let vehicle = Vehicle::resolve(scenario)?;
     let model = Model { vehicle, atmosphere: scenario.atmosphere, gravity: scenario.gravity };
-    let mut run = Run::new(model, &scenario.integrator);
+    let mut run = Run::new(model, &scenario.integrator, max_samples);
     let outcome = run.fly()?;
-    let mut summary = Summary::of(&run.samples, &run.events);
+    let mut summary = Summary::from_extremes(&run.recorder.extremes, &run.events);
     summary.descent_rate_m_s = run.descent_rate_m_s();
-    Ok(Flight { samples: run.samples, events: run.events, outcome, summary })
+    Ok(Flight { samples: run.recorder.into_samples(), events: run.events, outcome, summary })
 }
 
 fn check_integrator(settings: &IntegratorSettings) -> Result<(), ScenarioError> {
@@ -86,7 +97,7 @@ struct Output {
 
 impl Output {
     /// Appends the samples due inside `step` before `until_s`, from its dense output.
-    #[inline]
+    #[inline(always)]
     fn fill<F>(
         &mut self,
         model: &Model,
@@ -94,12 +105,15 @@ impl Output {
         f: &F,
         step: &Step,
         until_s: f64,
-        samples: &mut Vec<Sample>,
+        recorder: &mut Recorder,
     ) where
         F: Fn(f64, &State) -> Rate,
     {
-        while self.enabled && self.next_s < until_s && samples.len() < MAX_STEPS {
-            samples.push(model.sample(phase, self.next_s, &step.state_at(f, self.next_s)));
+        if !self.enabled {
+            return;
+        }
+        while self.next_s < until_s && recorder.offered() < MAX_STEPS {
+            recorder.record(model.sample(phase, self.next_s, &step.state_at(f, self.next_s)));
             self.next_s += self.dt_s;
         }
     }
@@ -123,12 +137,12 @@ struct Run {
     plan: Option<Plan>,
     output: Output,
     steps: usize,
-    samples: Vec<Sample>,
+    recorder: Recorder,
     events: Vec<Event>,
 }
 
 impl Run {
-    fn new(model: Model, settings: &IntegratorSettings) -> Run {
+    fn new(model: Model, settings: &IntegratorSettings, max_samples: Option<usize>) -> Run {
         let phase = model.burning(0, 0.0, true, false);
         let burn_s = model.vehicle.stages[0].propulsion.burn_time_s();
         // Room for a typical flight (about three burn times) without regrowing and copying.
@@ -151,7 +165,7 @@ impl Run {
                 next_s: settings.dt_s,
             },
             steps: 0,
-            samples: Vec::with_capacity(expected_samples + 8),
+            recorder: Recorder::new(max_samples, expected_samples),
             events: Vec::with_capacity(8),
         }
     }
@@ -170,7 +184,7 @@ impl Run {
             self.record();
         }
         loop {
-            if self.steps >= MAX_STEPS || self.samples.len() >= MAX_STEPS {
+            if self.steps >= MAX_STEPS || self.recorder.offered() >= MAX_STEPS {
                 // The adaptive method's dt only spaces its output: a larger one would not help.
                 return Err(if self.adaptive && self.steps >= MAX_STEPS {
                     ScenarioError::TooLong { stopped_at_s: self.t_s }
@@ -215,11 +229,11 @@ impl Run {
                 // Without thrust a second apogee means the velocity oscillates from step to step.
                 return Err(self.diverged("the velocity oscillates from step to step".into()));
             }
-            self.output.fill(model, &phase, &f, step, crossing.t_s, &mut self.samples);
+            self.output.fill(model, &phase, &f, step, crossing.t_s, &mut self.recorder);
             (self.t_s, self.state) = (crossing.t_s, crossing.state);
             return Ok(self.handle(crossing.kind));
         }
-        self.output.fill(model, &phase, &f, step, step.t1_s, &mut self.samples);
+        self.output.fill(model, &phase, &f, step, step.t1_s, &mut self.recorder);
         let reached_stop = step.t1_s == t_stop_s;
         (self.t_s, self.state) = (step.t1_s, step.y1);
         match scheduled {
@@ -301,6 +315,7 @@ impl Run {
     }
 
     /// The first state event whose function changes sign from positive to non-positive.
+    #[inline(always)]
     fn earliest_crossing(
         &self,
         plan: &Plan,
@@ -347,6 +362,7 @@ impl Run {
     }
 
     /// Positive before the event, zero or negative from it on.
+    #[inline(always)]
     fn event_function(&self, plan: &Plan, kind: EventKind, t_s: f64, state: &State) -> f64 {
         match kind {
             EventKind::Liftoff => self.model.weight_excess_n(&self.phase, t_s),

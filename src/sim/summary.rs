@@ -64,10 +64,16 @@ impl Summary {
     /// Summarises a flight from its time series and events (the descent rate, which needs
     /// the model, is left `None` for the caller).
     pub fn of(samples: &[Sample], events: &[Event]) -> Summary {
+        let mut extremes = Extremes::default();
+        samples.iter().for_each(|s| extremes.include(s));
+        Summary::from_extremes(&extremes, events)
+    }
+
+    /// Summarises a flight from extremes gathered while it was simulated, and its events.
+    pub(crate) fn from_extremes(extremes: &Extremes, events: &[Event]) -> Summary {
         let at = |kind| events.iter().find(|e| e.kind == kind).map(|e| e.at);
         let liftoff = at(EventKind::Liftoff);
         let landing = at(EventKind::Landing);
-        let extremes = Extremes::of(samples);
         let burnouts =
             events.iter().filter(|e| e.kind == EventKind::Burnout).map(|e| EventState::from(&e.at));
         let stage_burnouts: Vec<EventState> = burnouts.collect();
@@ -92,10 +98,10 @@ impl Summary {
     }
 }
 
-/// The largest values over a time series (each at least 0), found in one pass; Mach and
-/// dynamic pressure with their times.
-#[derive(Default)]
-struct Extremes {
+/// The largest values over a time series (each at least 0), gathered sample by sample; Mach
+/// and dynamic pressure with their times.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Extremes {
     altitude_m: f64,
     speed_m_s: f64,
     acceleration_m_s2: f64,
@@ -105,20 +111,18 @@ struct Extremes {
 }
 
 impl Extremes {
-    fn of(samples: &[Sample]) -> Extremes {
-        let later_if_larger =
-            |max: (f64, f64), value: f64, t_s: f64| if value > max.0 { (value, t_s) } else { max };
-        samples.iter().fold(Extremes::default(), |max, s| Extremes {
-            altitude_m: max.altitude_m.max(s.altitude_m),
-            speed_m_s: max.speed_m_s.max(s.velocity_m_s.abs()),
-            acceleration_m_s2: max.acceleration_m_s2.max(s.acceleration_m_s2),
-            deceleration_m_s2: max.deceleration_m_s2.max(-s.acceleration_m_s2),
-            mach: later_if_larger(max.mach, s.mach, s.t_s),
-            dynamic_pressure_pa: later_if_larger(
-                max.dynamic_pressure_pa,
-                s.dynamic_pressure_pa,
-                s.t_s,
-            ),
-        })
+    /// Takes `s` into account.
+    #[inline]
+    pub fn include(&mut self, s: &Sample) {
+        self.altitude_m = self.altitude_m.max(s.altitude_m);
+        self.speed_m_s = self.speed_m_s.max(s.velocity_m_s.abs());
+        self.acceleration_m_s2 = self.acceleration_m_s2.max(s.acceleration_m_s2);
+        self.deceleration_m_s2 = self.deceleration_m_s2.max(-s.acceleration_m_s2);
+        if s.mach > self.mach.0 {
+            self.mach = (s.mach, s.t_s);
+        }
+        if s.dynamic_pressure_pa > self.dynamic_pressure_pa.0 {
+            self.dynamic_pressure_pa = (s.dynamic_pressure_pa, s.t_s);
+        }
     }
 }

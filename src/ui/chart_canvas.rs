@@ -23,6 +23,11 @@ pub fn ChartCanvas(
         let (Some(canvas), Some(plot)) = (canvas_ref.get(), plot.get()) else {
             return;
         };
+        // A chart inside a closed <details> has no box: drawing it would be wasted work on
+        // every slider tick. Opening it bumps `viewport`, which draws it then.
+        if canvas.client_width() == 0 {
+            return;
+        }
         if let Err(message) = draw_on_canvas(&canvas, &plot, quantity) {
             panic_banner::show(&format!(
                 "The {} chart could not be drawn: {message}",

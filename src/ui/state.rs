@@ -5,7 +5,7 @@ use super::ui_error::{ErrorTarget, UiError};
 use crate::chart::FlightSeries;
 use crate::controls::{ControlError, ControlSpec};
 use crate::model_choices::ModelChoices;
-use crate::sim::{simulate_scenario, Field, Flight, Inputs, Integrator};
+use crate::sim::{simulate_scenario_keeping, Field, Flight, Inputs, Integrator};
 use leptos::prelude::*;
 use std::sync::Arc;
 
@@ -44,6 +44,10 @@ impl PartialEq for SharedPlot {
 /// keeps every peak visible at any width while bounding the drawing work per slider tick.
 const MAX_PLOT_POINTS: usize = 4000;
 
+/// Samples kept for display (between this and twice as many): several per device pixel of
+/// the widest chart, far fewer than a fine time step makes (the summary still uses every step).
+const DISPLAY_SAMPLES: usize = 8000;
+
 /// Simulates `inputs` with `choices`, timing the core with `performance.now()`.
 fn timed_simulation(inputs: &Inputs, choices: &ModelChoices) -> Result<SharedFlight, UiError> {
     // With a thrust-curve motor the fuel slider does not apply, so it cannot be at fault.
@@ -55,7 +59,8 @@ fn timed_simulation(inputs: &Inputs, choices: &ModelChoices) -> Result<SharedFli
     applicable.validate()?;
     let now = || web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now());
     let started_ms = now();
-    let flight = simulate_scenario(&choices.scenario(inputs))
+    let scenario = choices.scenario(inputs);
+    let flight = simulate_scenario_keeping(&scenario, Some(DISPLAY_SAMPLES))
         .map_err(|e| UiError::from_scenario(e, choices))?;
     Ok(SharedFlight { flight: Arc::new(flight), simulate_ms: now() - started_ms })
 }

@@ -110,7 +110,7 @@ impl Run {
         } else {
             Rate { climb_m_s: sample.velocity_m_s, acceleration_m_s2: sample.acceleration_m_s2 }
         };
-        self.samples.push(sample);
+        self.recorder.record(sample);
     }
 
     /// At a step's end: fixed-step methods record every step; the adaptive one records its
@@ -125,7 +125,8 @@ impl Run {
 
     /// Logs an event at the last recorded sample.
     pub(super) fn log(&mut self, kind: EventKind) {
-        if let Some(&at) = self.samples.last() {
+        if let Some(at) = self.recorder.last() {
+            self.recorder.pin_last();
             self.events.push(Event { kind, stage: self.phase.stage, at });
         }
     }

@@ -1,0 +1,149 @@
+//! Recording the time series: every step, or evenly thinned to a bounded number of samples
+//! for the browser, with the figures of merit taken over every step either way.
+
+use super::flight::Sample;
+use super::summary::Extremes;
+
+/// Keeps the samples of one simulation.
+pub(crate) struct Recorder {
+    /// Most samples to keep (`usize::MAX`: all). Thinning halves the kept samples when it is
+    /// exceeded twice over, so between `max` and `2 max` are kept.
+    max: usize,
+    /// Keep one regular sample in `stride`.
+    stride: usize,
+    /// Regular samples offered so far.
+    offered: usize,
+    kept: Vec<Sample>,
+    /// Whether each kept sample is an event's (never thinned out).
+    pinned: Vec<bool>,
+    last: Option<Sample>,
+    /// Over every sample offered, kept or not.
+    pub extremes: Extremes,
+}
+
+impl Recorder {
+    /// A recorder keeping about `max` samples (all when `None`), with room for `expected`.
+    pub fn new(max: Option<usize>, expected: usize) -> Recorder {
+        let max = max.unwrap_or(usize::MAX).max(16);
+        let capacity = expected.min(max.saturating_mul(2)) + 8;
+        Recorder {
+            max,
+            stride: 1,
+            offered: 0,
+            kept: Vec::with_capacity(capacity),
+            pinned: Vec::with_capacity(if max == usize::MAX { 0 } else { capacity }),
+            last: None,
+            extremes: Extremes::default(),
+        }
+    }
+
+    /// Offers a sample of the time series.
+    #[inline]
+    pub fn record(&mut self, sample: Sample) {
+        self.extremes.include(&sample);
+        self.last = Some(sample);
+        if self.offered % self.stride == 0 {
+            self.push(sample, false);
+        }
+        self.offered += 1;
+    }
+
+    /// Makes sure the last sample offered is kept: an event happened there.
+    pub fn pin_last(&mut self) {
+        let Some(last) = self.last else { return };
+        match self.kept.last() {
+            Some(kept) if *kept == last => {
+                if let Some(flag) = self.pinned.last_mut() {
+                    *flag = true;
+                }
+            }
+            _ => self.push(last, true),
+        }
+    }
+
+    /// The last sample offered.
+    pub fn last(&self) -> Option<Sample> {
+        self.last
+    }
+
+    /// Samples offered so far (kept or not).
+    pub fn offered(&self) -> usize {
+        self.offered
+    }
+
+    /// The kept samples.
+    pub fn into_samples(self) -> Vec<Sample> {
+        self.kept
+    }
+
+    fn push(&mut self, sample: Sample, pinned: bool) {
+        self.kept.push(sample);
+        if self.max == usize::MAX {
+            return;
+        }
+        self.pinned.push(pinned);
+        if self.kept.len() > 2 * self.max {
+            self.thin();
+        }
+    }
+
+    /// Drops every other unpinned sample and doubles the stride.
+    fn thin(&mut self) {
+        let mut kept = Vec::with_capacity(self.kept.capacity());
+        let mut pinned = Vec::with_capacity(self.kept.capacity());
+        let mut regular = 0usize;
+        for (sample, &pin) in self.kept.iter().zip(&self.pinned) {
+            if !pin {
+                regular += 1;
+            }
+            if pin || regular % 2 == 1 {
+                kept.push(*sample);
+                pinned.push(pin);
+            }
+        }
+        (self.kept, self.pinned) = (kept, pinned);
+        self.stride *= 2;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::sim::{simulate_scenario, simulate_scenario_keeping, EventKind, Scenario};
+
+    fn fine_report_scenario() -> Scenario {
+        let mut scenario = Scenario::default();
+        scenario.integrator.dt_s = 0.001;
+        scenario
+    }
+
+    #[test]
+    fn thinned_flights_keep_every_event_and_the_same_summary() {
+        let scenario = fine_report_scenario();
+        let full = simulate_scenario(&scenario).unwrap();
+        let thin = simulate_scenario_keeping(&scenario, Some(5000)).unwrap();
+        assert!(
+            thin.samples.len() <= 10_000 && thin.samples.len() >= 5000,
+            "{}",
+            thin.samples.len()
+        );
+        assert_eq!(thin.summary, full.summary);
+        assert_eq!(thin.events, full.events);
+        for event in &thin.events {
+            assert!(thin.samples.contains(&event.at), "{:?} sample dropped", event.kind);
+        }
+        assert_eq!(thin.samples.first(), full.samples.first());
+        assert_eq!(thin.samples.last(), full.samples.last());
+        assert!(thin.samples.windows(2).all(|w| w[0].t_s <= w[1].t_s));
+        assert!(thin.event(EventKind::Apogee).is_some());
+    }
+
+    #[test]
+    fn thinned_samples_are_evenly_spaced_between_events() {
+        let thin = simulate_scenario_keeping(&fine_report_scenario(), Some(2000)).unwrap();
+        let gaps: Vec<f64> =
+            thin.samples.windows(2).map(|w| w[1].t_s - w[0].t_s).filter(|&g| g > 1e-9).collect();
+        let largest = gaps.iter().copied().fold(0.0, f64::max);
+        let flight_s = thin.samples.last().unwrap().t_s;
+        assert!(largest <= 2.0 * flight_s / 2000.0 + 1e-9, "gap {largest} s");
+    }
+}
