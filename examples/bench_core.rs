@@ -1,36 +1,78 @@
-//! Core benchmark: time per simulation of the report's example at dt = 0.1, 0.01, 0.001 s.
-//!
-//! Run by `scripts/bench` (`cargo run --profile bench-native --example bench_core`), beside the
-//! report's own Python algorithm (`scripts/report_algorithm.py`) on the same machine.
-use rocket_sim::sim::{simulate, Inputs, Integrator};
+//! Core benchmarks, run by `scripts/bench`:
+//! 1. time per simulation of the report's example at dt = 0.1, 0.01, 0.001 s (every sample
+//!    kept, as the CLI does), beside the report's own Python algorithm;
+//! 2. Dormand–Prince against RK4 at equal accuracy: apogee and impact-speed errors against a
+//!    tight reference, and the time each takes.
+use rocket_sim::sim::{simulate_scenario, Flight, Integrator, Scenario};
 use std::time::{Duration, Instant};
 
-/// Runs `simulate` repeatedly for at least this long per case, after one warm-up run.
+/// Runs a case repeatedly for at least this long, after one warm-up run.
 const MIN_TOTAL: Duration = Duration::from_millis(1500);
 
+fn scenario(method: Integrator, dt_s: f64, tolerance: f64) -> Scenario {
+    let mut scenario = Scenario::default();
+    scenario.integrator.method = method;
+    scenario.integrator.dt_s = dt_s;
+    (scenario.integrator.rtol, scenario.integrator.atol) = (tolerance, tolerance);
+    scenario
+}
+
+/// The median time of one simulation, and the flight.
+fn time(scenario: &Scenario) -> (Duration, Flight) {
+    let flight = simulate_scenario(scenario).expect("valid scenario");
+    let mut times = Vec::new();
+    let started = Instant::now();
+    while started.elapsed() < MIN_TOTAL || times.len() < 5 {
+        let t0 = Instant::now();
+        std::hint::black_box(simulate_scenario(scenario).expect("valid scenario"));
+        times.push(t0.elapsed());
+    }
+    times.sort();
+    (times[times.len() / 2], flight)
+}
+
+fn ms(duration: Duration) -> String {
+    format!("{:.3} ms", duration.as_secs_f64() * 1e3)
+}
+
 fn main() {
-    println!("| integrator | dt (s) | samples | median per simulation | runs |");
-    println!("|---|---|---|---|---|");
-    for integrator in [Integrator::Rk4, Integrator::Euler] {
+    println!("| integrator | dt (s) | samples | median per simulation |");
+    println!("|---|---|---|---|");
+    for method in [Integrator::Rk4, Integrator::Euler] {
         for dt_s in [0.1, 0.01, 0.001] {
-            let inputs = Inputs { dt_s, integrator, ..Inputs::default() };
-            let steps = simulate(&inputs).map(|f| f.samples.len()).unwrap_or(0);
-            let mut times = Vec::new();
-            let started = Instant::now();
-            while started.elapsed() < MIN_TOTAL || times.len() < 5 {
-                let t0 = Instant::now();
-                let flight = simulate(&inputs).expect("the report's example is valid");
-                times.push(t0.elapsed());
-                std::hint::black_box(flight);
-            }
-            times.sort();
-            let median = times[times.len() / 2];
-            println!(
-                "| {} | {dt_s} | {steps} | {:.3} ms | {} |",
-                integrator.label(),
-                median.as_secs_f64() * 1e3,
-                times.len()
-            );
+            let (median, flight) = time(&scenario(method, dt_s, 1e-9));
+            println!("| {} | {dt_s} | {} | {} |", method.label(), flight.samples.len(), ms(median));
         }
+    }
+    equal_accuracy();
+}
+
+fn equal_accuracy() {
+    let reference = simulate_scenario(&scenario(Integrator::Dopri5, 1.0, 1e-13)).expect("valid");
+    let (apogee_m, impact_m_s) =
+        (reference.summary.apogee_m, reference.summary.impact_speed_m_s.unwrap_or(0.0));
+    let error = |f: &Flight| {
+        let apogee = (f.summary.apogee_m - apogee_m).abs() / apogee_m;
+        let impact = (f.summary.impact_speed_m_s.unwrap_or(0.0) - impact_m_s).abs() / impact_m_s;
+        apogee.max(impact)
+    };
+    println!();
+    println!("Equal accuracy on the report's example (relative error of apogee and impact speed,");
+    println!("the larger of the two, against Dormand–Prince at rtol = atol = 1e-13):");
+    println!();
+    println!("| method | setting | relative error | median per simulation |");
+    println!("|---|---|---|---|");
+    for dt_s in [0.5, 0.2, 0.1, 0.05] {
+        let (median, flight) = time(&scenario(Integrator::Rk4, dt_s, 1e-9));
+        println!("| RK4 | dt = {dt_s} s | {:.1e} | {} |", error(&flight), ms(median));
+    }
+    for tolerance in [1e-6, 1e-8, 1e-10] {
+        // dt = 1 s: output samples only, the steps are chosen by error control.
+        let (median, flight) = time(&scenario(Integrator::Dopri5, 1.0, tolerance));
+        println!(
+            "| Dormand–Prince | rtol = atol = {tolerance:.0e} | {:.1e} | {} |",
+            error(&flight),
+            ms(median)
+        );
     }
 }

@@ -7,7 +7,7 @@ use crate::sim::drag::DragModel;
 use crate::sim::gravity::GravityModel;
 use crate::sim::motor::{builtin_motor, parse_eng};
 use crate::sim::recovery::Parachute;
-use crate::sim::{Inputs, MotorSpec, Scenario};
+use crate::sim::{Inputs, MotorSpec, Scenario, Stage};
 
 /// The motor of the (single) stage.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -56,8 +56,42 @@ pub struct ModelChoices {
     pub transonic_drag: bool,
     /// The motor.
     pub motor: MotorChoice,
-    /// The parachute, if any.
+    /// The parachute, if any (on the last stage).
     pub parachute: Option<Parachute>,
+    /// Stages above the first, bottom first (at most two).
+    pub upper_stages: Vec<UpperStage>,
+}
+
+/// A stage above the first: its structure, a built-in motor, and its ignition delay.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UpperStage {
+    /// Mass without the motor, kg.
+    pub dry_mass_kg: f64,
+    /// Built-in motor name.
+    pub motor: String,
+    /// Seconds from the stage below's burnout to this stage's ignition.
+    pub ignition_delay_s: f64,
+}
+
+impl UpperStage {
+    /// A stage like an Estes sustainer: 30 g with a C6 lit 0.2 s after the stage below burns out.
+    pub fn example() -> UpperStage {
+        UpperStage { dry_mass_kg: 0.03, motor: "C6".into(), ignition_delay_s: 0.2 }
+    }
+
+    /// Mass at liftoff, with the motor, kg (0 for the motor if the name is unknown: the
+    /// scenario's validation then names it).
+    pub fn liftoff_mass_kg(&self) -> f64 {
+        self.dry_mass_kg + builtin_motor(&self.motor).map_or(0.0, |m| m.total_mass_kg)
+    }
+
+    fn stage(&self) -> Stage {
+        Stage {
+            dry_mass_kg: self.dry_mass_kg,
+            motor: MotorSpec::Builtin { name: self.motor.clone() },
+            ignition_delay_s: self.ignition_delay_s,
+        }
+    }
 }
 
 impl ModelChoices {
@@ -66,9 +100,15 @@ impl ModelChoices {
         *self == ModelChoices::default()
     }
 
-    /// The scenario for the report's inputs with these choices. With a curve motor,
-    /// "initial mass" stays the liftoff mass: the stage's dry mass is what remains after
-    /// taking the motor's loaded mass out (the scenario's validation reports it if ≤ 0).
+    /// Mass carried above the first stage at liftoff, kg.
+    pub fn upper_mass_kg(&self) -> f64 {
+        self.upper_stages.iter().map(UpperStage::liftoff_mass_kg).sum()
+    }
+
+    /// The scenario for the report's inputs with these choices. "Initial mass" stays the
+    /// liftoff mass of the whole rocket: the first stage's dry mass is what remains after
+    /// taking out its motor (fuel, or a curve motor's loaded mass) and the upper stages (the
+    /// scenario's validation reports it if that leaves nothing).
     pub fn scenario(&self, inputs: &Inputs) -> Scenario {
         let mut scenario = Scenario::from(inputs);
         scenario.atmosphere = self.atmosphere;
@@ -91,19 +131,20 @@ impl ModelChoices {
                     inputs.initial_mass_kg - self.motor.loaded_mass_kg().unwrap_or(0.0);
             }
         }
+        stage.dry_mass_kg -= self.upper_mass_kg();
+        scenario.stages.extend(self.upper_stages.iter().map(UpperStage::stage));
         scenario
     }
 }
 
-/// The page's inputs and choices for a scenario the page can show: one stage. A Cd–Mach table
+/// The page's inputs and choices for a scenario the page can show: upper stages with built-in
+/// motors. A Cd–Mach table
 /// other than the page's own becomes the page's transonic table from the same subsonic Cd.
 pub fn from_scenario(scenario: &Scenario) -> Result<(Inputs, ModelChoices), String> {
-    let [stage] = scenario.stages.as_slice() else {
-        return Err(format!(
-            "this scenario has {} stages: the page edits one-stage rockets; run it with the rocket-sim command",
-            scenario.stages.len()
-        ));
+    let Some((stage, upper)) = scenario.stages.split_first() else {
+        return Err("this scenario has no stage".into());
     };
+    let upper_stages = upper.iter().map(upper_stage).collect::<Result<Vec<_>, _>>()?;
     let mut inputs = Inputs {
         drag_coefficient: scenario.drag.cd_at(0.0),
         area_m2: scenario.area_m2,
@@ -123,15 +164,28 @@ pub fn from_scenario(scenario: &Scenario) -> Result<(Inputs, ModelChoices), Stri
         }
     };
     let motor_kg = motor.loaded_mass_kg().unwrap_or(inputs.fuel_mass_kg);
-    inputs.initial_mass_kg = stage.dry_mass_kg + motor_kg;
     let choices = ModelChoices {
         atmosphere: scenario.atmosphere,
         gravity: scenario.gravity,
         transonic_drag: matches!(scenario.drag, DragModel::MachTable { .. }),
         motor,
         parachute: scenario.parachute,
+        upper_stages,
     };
+    inputs.initial_mass_kg = stage.dry_mass_kg + motor_kg + choices.upper_mass_kg();
     Ok((inputs, choices))
+}
+
+/// An upper stage as the page shows it: with a built-in motor.
+fn upper_stage(stage: &Stage) -> Result<UpperStage, String> {
+    match &stage.motor {
+        MotorSpec::Builtin { name } => Ok(UpperStage {
+            dry_mass_kg: stage.dry_mass_kg,
+            motor: name.clone(),
+            ignition_delay_s: stage.ignition_delay_s,
+        }),
+        _ => Err("the page's upper stages use built-in motors; run this scenario with the rocket-sim command".into()),
+    }
 }
 
 /// A round parachute (Cd 0.75, the usual value for a flat circular canopy: Knacke, NWC TP 6575,
@@ -197,9 +251,27 @@ mod tests {
         let (back_inputs, back_choices) = from_scenario(&choices.scenario(&inputs)).unwrap();
         assert_eq!(back_choices, choices);
         assert!((back_inputs.initial_mass_kg - 0.06).abs() < 1e-12);
-        let mut two = Scenario::default();
-        two.stages.push(two.stages[0].clone());
-        assert!(from_scenario(&two).unwrap_err().contains("2 stages"));
+        let mut constant_upper = Scenario::default();
+        constant_upper.stages.push(constant_upper.stages[0].clone());
+        assert!(from_scenario(&constant_upper).unwrap_err().contains("built-in motors"));
+    }
+
+    #[test]
+    fn upper_stages_are_carried_and_round_trip() {
+        let inputs = Inputs { initial_mass_kg: 0.12, ..Inputs::default() };
+        let choices = ModelChoices {
+            motor: MotorChoice::Builtin("C6".into()),
+            upper_stages: vec![UpperStage::example()],
+            ..Default::default()
+        };
+        let scenario = choices.scenario(&inputs);
+        assert_eq!(scenario.stages.len(), 2);
+        let flight = simulate_scenario(&scenario).unwrap();
+        assert!((flight.samples[0].mass_kg - 0.12).abs() < 1e-12, "{}", flight.samples[0].mass_kg);
+        assert_eq!(flight.summary.stage_burnouts.len(), 2);
+        let (back_inputs, back_choices) = from_scenario(&scenario).unwrap();
+        assert_eq!(back_choices, choices);
+        assert!((back_inputs.initial_mass_kg - 0.12).abs() < 1e-12);
     }
 
     #[test]

@@ -172,7 +172,11 @@ fn rejects_overflowing_drag_instead_of_infinite_samples() {
     let inputs =
         Inputs { drag_coefficient: 1e200, integrator: Integrator::Euler, ..Inputs::default() };
     match simulate(&inputs) {
-        Err(error) => assert_eq!(error.field(), Field::TimeStep, "{error}"),
+        // Rejected up front (the drag area overflows) or as a diverged integration.
+        Err(error) => assert!(
+            [Field::Area, Field::DragCoefficient, Field::TimeStep].contains(&error.field()),
+            "{error}"
+        ),
         Ok(flight) => {
             let bad =
                 flight.samples.iter().find(|s| !sample_values(s).iter().all(|v| v.is_finite()));

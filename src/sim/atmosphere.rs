@@ -179,16 +179,23 @@ fn geopotential_m(altitude_m: f64) -> f64 {
 /// chained upwards from 101 325 Pa (they reproduce Table 4 to its printed digits).
 fn us1976_air(altitude_m: f64) -> Air {
     let h_m = geopotential_m(altitude_m);
-    let mut layer = &LAYERS[0];
-    let mut base_pa = SEA_LEVEL_PRESSURE_PA;
-    for next in &LAYERS[1..] {
-        if h_m < next.base_m {
-            break;
-        }
-        base_pa = layer.pressure_pa(base_pa, next.base_m);
-        layer = next;
-    }
+    let index = LAYERS[1..].iter().take_while(|next| h_m >= next.base_m).count();
+    let layer = &LAYERS[index];
+    let base_pa = base_pressures_pa()[index];
     Air::from_temperature_pressure(layer.temperature_k(h_m), layer.pressure_pa(base_pa, h_m))
+}
+
+/// The pressure at each layer's base, chained upwards from 101 325 Pa once (it costs several
+/// `powf`/`exp` calls, and the integrator asks for the air four times a step).
+fn base_pressures_pa() -> &'static [f64; 8] {
+    static BASES: std::sync::OnceLock<[f64; 8]> = std::sync::OnceLock::new();
+    BASES.get_or_init(|| {
+        let mut bases = [SEA_LEVEL_PRESSURE_PA; 8];
+        for i in 1..LAYERS.len() {
+            bases[i] = LAYERS[i - 1].pressure_pa(bases[i - 1], LAYERS[i].base_m);
+        }
+        bases
+    })
 }
 
 #[cfg(test)]

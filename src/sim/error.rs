@@ -53,6 +53,14 @@ pub enum InputError {
         /// Simulated time reached when the budget ran out, s.
         stopped_at_s: f64,
     },
+    /// A value the scenario checks reject (overflowing sums and the like).
+    #[error("{}: {message}", field.label())]
+    Invalid {
+        /// The field to change.
+        field: Field,
+        /// What is wrong.
+        message: String,
+    },
     /// Any other problem (only reachable through a scenario the inputs cannot express).
     #[error("{message}")]
     Scenario {
@@ -73,7 +81,9 @@ impl InputError {
     /// The field the user should change to fix the error.
     pub fn field(&self) -> Field {
         match self {
-            InputError::NotFinite { field } | InputError::Negative { field, .. } => *field,
+            InputError::NotFinite { field }
+            | InputError::Negative { field, .. }
+            | InputError::Invalid { field, .. } => *field,
             InputError::FuelNotLessThanMass { .. } => Field::FuelMass,
             InputError::ZeroBurnRate => Field::BurnRate,
             InputError::NonPositiveTimeStep { .. }
@@ -154,8 +164,25 @@ impl From<ScenarioError> for InputError {
                 InputError::TooManySteps { dt_s, stopped_at_s }
             }
             ScenarioError::TooLong { stopped_at_s } => InputError::TooLong { stopped_at_s },
+            ScenarioError::Invalid { path, message } => {
+                InputError::Invalid { field: field_for_path(&path), message }
+            }
             ScenarioError::Diverged { dt_s, at_s, .. } => InputError::Diverged { dt_s, at_s },
             other => InputError::Scenario { message: other.to_string() },
         }
+    }
+}
+
+/// The report field behind a member of a scenario built from [`Inputs`](super::Inputs).
+fn field_for_path(path: &str) -> Field {
+    let member = path.rsplit('.').next().unwrap_or(path);
+    match member {
+        "area_m2" => Field::Area,
+        "drag" | "cd" => Field::DragCoefficient,
+        "thrust_n" => Field::Thrust,
+        "fuel_mass_kg" => Field::FuelMass,
+        "burn_rate_kg_s" => Field::BurnRate,
+        "dt_s" | "rtol" | "atol" => Field::TimeStep,
+        _ => Field::InitialMass,
     }
 }

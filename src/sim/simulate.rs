@@ -203,6 +203,12 @@ impl Run {
     fn advance(&mut self) -> Result<Option<Outcome>, ScenarioError> {
         let plan = self.plan();
         let (t_stop_s, scheduled) = (plan.stop_s, plan.scheduled);
+        if let Some(event) = scheduled.filter(|_| t_stop_s <= self.t_s) {
+            // Due now (e.g. an ignition with no delay): no step to take first. Counted as a
+            // step, so that even a chain of such events stays within the budget.
+            self.steps += 1;
+            return Ok(self.handle_scheduled(event));
+        }
         let (model, phase) = (&self.model, self.phase);
         let f = move |t_s: f64, y: &State| model.rate(&phase, t_s, y);
         let stepped = self.stepper.step(&f, self.t_s, &self.state, &self.rate, t_stop_s);
@@ -262,9 +268,12 @@ impl Run {
             MotorPhase::Burning { ignited_s } => {
                 let propulsion = &stages[self.phase.stage].propulsion;
                 consider(ignited_s + propulsion.burn_time_s(), Scheduled::Burnout);
-                let since_s = self.t_s - ignited_s;
-                if let Some(knot_s) = propulsion.knots_s().iter().find(|&&k| k > since_s + 1e-12) {
-                    consider(ignited_s + knot_s, Scheduled::Knot);
+                // Compared in absolute time: `ignited + knot` is what the step ends on, and it
+                // must lie ahead of now (a relative comparison can round to a knot now).
+                let ahead =
+                    propulsion.knots_s().iter().map(|k| ignited_s + k).find(|&t_s| t_s > self.t_s);
+                if let Some(knot_s) = ahead {
+                    consider(knot_s, Scheduled::Knot);
                 }
             }
             MotorPhase::Spent { burnout_s } => {

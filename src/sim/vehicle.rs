@@ -119,12 +119,39 @@ impl Vehicle {
             return Err(ScenarioError::invalid(format!("parachute.{member}"), problem));
         }
         let stages = scenario.stages.iter().enumerate().map(|(i, stage)| resolve_stage(i, stage));
-        Ok(Vehicle {
+        let vehicle = Vehicle {
             stages: stages.collect::<Result<_, _>>()?,
             area_m2: scenario.area_m2,
             drag: scenario.drag.clone(),
             parachute: scenario.parachute,
-        })
+        };
+        vehicle.check_totals()?;
+        Ok(vehicle)
+    }
+
+    /// Each value may be finite and the sums still overflow: the forces must stay finite.
+    fn check_totals(&self) -> Result<(), ScenarioError> {
+        let liftoff_kg = self.stack_mass_kg(0, self.stages[0].propulsion.loaded_mass_kg());
+        if !liftoff_kg.is_finite() {
+            return Err(ScenarioError::invalid(
+                "stages",
+                "the rocket's total mass is too large to compute",
+            ));
+        }
+        let largest_cd = match &self.drag {
+            DragModel::Constant { cd } => *cd,
+            DragModel::MachTable { points } => points.iter().map(|p| p.1).fold(0.0, f64::max),
+        };
+        let chute_m2 = self.parachute.as_ref().map_or(0.0, Parachute::drag_area_m2);
+        // ½ρv² multiplies it: with ρ and v finite, a drag area below 1e100 m² keeps drag finite.
+        let drag_area_m2 = largest_cd * self.area_m2 + chute_m2;
+        if drag_area_m2.is_nan() || drag_area_m2 >= 1e100 {
+            return Err(ScenarioError::invalid(
+                "area_m2",
+                "the drag area (drag coefficient × area) is too large to compute",
+            ));
+        }
+        Ok(())
     }
 
     /// Mass of stages `from..` with stage `from`'s motor at `motor_mass_kg`, kg.

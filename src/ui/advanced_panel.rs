@@ -3,6 +3,7 @@
 use super::motor_picker::MotorPicker;
 use super::parachute_controls::ParachuteControls;
 use super::scenario_io::ScenarioIo;
+use super::stages_editor::StagesEditor;
 use super::state::AppState;
 use crate::sim::atmosphere::AtmosphereModel;
 use crate::sim::gravity::GravityModel;
@@ -69,6 +70,7 @@ pub fn AdvancedPanel(
                 </label>
             </div>
             <MotorPicker state=state />
+            <StagesEditor state=state />
             <ParachuteControls state=state mass_kg=liftoff_mass_kg />
             <ScenarioIo state=state />
         </div>

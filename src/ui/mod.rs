@@ -13,6 +13,7 @@ mod motor_picker;
 mod panic_banner;
 mod parachute_controls;
 mod scenario_io;
+mod stages_editor;
 mod state;
 mod summary_panel;
 mod ui_error;

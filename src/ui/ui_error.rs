@@ -12,6 +12,8 @@ pub enum ErrorTarget {
     Motor,
     /// Beside the parachute settings.
     Parachute,
+    /// Beside the upper stages.
+    Stages,
     /// Above the summary.
     General,
 }
@@ -39,15 +41,21 @@ impl UiError {
             _ => "integrator",
         };
         if path == "stages[0].dry_mass_kg" {
-            let loaded_kg = choices.motor.loaded_mass_kg().unwrap_or(0.0);
-            let message = format!(
-                "Initial mass must be more than the motor's loaded mass {} kg",
-                format_number(loaded_kg)
-            );
+            let carried_kg =
+                choices.motor.loaded_mass_kg().unwrap_or(0.0) + choices.upper_mass_kg();
+            let what = if choices.upper_stages.is_empty() {
+                "the motor's loaded mass"
+            } else {
+                "its motor and upper stages"
+            };
+            let message =
+                format!("Initial mass must be more than {what}, {} kg", format_number(carried_kg));
             return UiError { target: ErrorTarget::Field(Field::InitialMass), message };
         }
         let target = if path.starts_with("stages[0].motor") {
             ErrorTarget::Motor
+        } else if path.starts_with("stages") {
+            ErrorTarget::Stages
         } else if path.starts_with("parachute") {
             ErrorTarget::Parachute
         } else if path.starts_with("integrator") {

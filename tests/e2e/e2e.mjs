@@ -185,6 +185,26 @@ try {
     await page.waitForFunction(() => document.querySelector('[data-testid="summary-apogee"]').innerText === "40 070 m");
   });
 
+  await check("advanced: a second stage ignites after the first burns out", async () => {
+    await page.getByTestId("initial-mass-number").fill("0.12");
+    await page.getByTestId("drag-coefficient-number").fill("0.45");
+    await page.getByTestId("cross-sectional-area-number").fill("0.00048");
+    await page.getByTestId("time-step-number").fill("0.01");
+    await page.getByTestId("motor").selectOption("C6");
+    await page.getByTestId("add-stage").click();
+    await page.waitForFunction(() => /Ignition \(stage 2\)/.test(document.querySelector('[data-testid="events"]').innerText));
+    const events = await text(page, "events");
+    assert(/Separation \(stage 1\)/.test(events) && /Burnout \(stage 2\)/.test(events), events);
+    assert(/Stage 2 burnout/.test(await text(page, "summary")), "summary lacks the stage 2 burnout");
+    const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save-scenario").click()]);
+    const saved = JSON.parse(await (await import("node:fs/promises")).readFile(await download.path(), "utf8"));
+    assert(saved.stages.length === 2 && saved.stages[1].ignition_delay_s === 0.2, JSON.stringify(saved.stages));
+    await page.getByTestId("initial-mass-number").fill("0.05");
+    await page.waitForFunction(() => /upper stages/.test(document.querySelector('[data-testid="initial-mass-error"]').innerText));
+    await page.getByTestId("reset").click();
+    await page.waitForFunction(() => document.querySelector('[data-testid="summary-apogee"]').innerText === "40 070 m");
+  });
+
   await check("no horizontal scroll at 1366×768 and 390×844; charts follow the window; screenshots", async () => {
     for (const [width, height] of [[1366, 768], [390, 844]]) {
       await page.setViewportSize({ width, height });

@@ -1,0 +1,529 @@
+//! Property tests of `simulate_scenario` over random scenarios, most of them nonsensical: every
+//! numeric member may be NaN, ±∞, negative, zero, 1e-300 or 1e300; 0 to 4 stages; constant,
+//! built-in (known or not) and random `.eng` motors; unsorted or empty drag tables; random
+//! parachutes; every integrator; time steps from 1e-4 s to 10 s and beyond.
+//!
+//! Whatever the input, the core must not panic, must finish quickly (its work is bounded by
+//! `MAX_STEPS`), and must return either an error or a flight whose samples are finite, in time
+//! order, never below the pad and never massless.
+#![cfg(not(target_arch = "wasm32"))]
+
+use proptest::prelude::*;
+use proptest::test_runner::Config;
+use proptest::test_runner::RngSeed;
+use rocket_sim::sim::atmosphere::AtmosphereModel;
+use rocket_sim::sim::drag::DragModel;
+use rocket_sim::sim::gravity::GravityModel;
+use rocket_sim::sim::recovery::{Deployment, Parachute};
+use rocket_sim::sim::{
+    simulate_scenario, Flight, Integrator, IntegratorSettings, MotorSpec, Sample, Scenario,
+    ScenarioError, Stage,
+};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+
+/// Each simulation must finish within this, or within [`REFERENCE_FACTOR`] times the core's
+/// own worst case, whichever is longer. The core bounds its work by `MAX_STEPS` steps; in a
+/// debug build a flight that uses them all (RK4, U.S. 1976 air above 86 km, where each air
+/// evaluation walks every layer) takes ~1.5 s on an idle machine and twice that on a busy one,
+/// so a fixed 2 s alone would be flaky, while unbounded work (a loop that never ends, samples
+/// without limit) still fails at once.
+const CASE_BUDGET: Duration = Duration::from_secs(2);
+/// Allowance over the worst-case reference run, measured in the same process and conditions.
+const REFERENCE_FACTOR: u32 = 3;
+
+/// The costliest bounded flight: a 1 kg rocket on 31 kN climbing out of the atmosphere until
+/// the step budget runs out (RK4, 1.2 ms steps, U.S. 1976, inverse-square gravity, Mach table).
+fn worst_case_reference() -> Scenario {
+    let motor =
+        MotorSpec::Constant { thrust_n: 31_131.0, fuel_mass_kg: 1.0, burn_rate_kg_s: 0.166 };
+    Scenario {
+        stages: vec![Stage { dry_mass_kg: 1.0, motor, ignition_delay_s: 0.0 }],
+        area_m2: 1e-4,
+        drag: DragModel::transonic_example(),
+        atmosphere: AtmosphereModel::Us1976,
+        gravity: GravityModel::InverseSquare,
+        integrator: IntegratorSettings {
+            method: Integrator::Rk4,
+            dt_s: 0.0012,
+            ..Default::default()
+        },
+        ..Scenario::default()
+    }
+}
+
+/// The time each case may take: measured once per process.
+fn budget() -> Duration {
+    static BUDGET: OnceLock<Duration> = OnceLock::new();
+    *BUDGET.get_or_init(|| {
+        let start = Instant::now();
+        let result = simulate_scenario(&worst_case_reference());
+        let reference = start.elapsed();
+        assert!(matches!(result, Err(ScenarioError::TooManySteps { .. })), "{result:?}");
+        eprintln!("worst-case reference (MAX_STEPS steps): {reference:?}");
+        CASE_BUDGET.max(reference * REFERENCE_FACTOR)
+    })
+}
+
+/// Altitudes may undershoot the pad by round-off at a located landing.
+const GROUND_SLACK_M: f64 = -1e-9;
+
+/// Values that break naive code, for any numeric member: invalid ones (NaN, ±∞, negative),
+/// zeros, and valid but extreme ones (1e-300, the smallest subnormal, 1e300, `f64::MAX`).
+const NASTY: &[f64] = &[
+    f64::NAN,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    -1.0,
+    -1e-300,
+    0.0,
+    -0.0,
+    1e-300,
+    5e-324,
+    f64::MIN_POSITIVE,
+    1e300,
+    f64::MAX,
+    -1e300,
+];
+
+/// The invalid values and zeros of [`NASTY`], without the valid extremes (see the ignored
+/// `flights_are_finite_and_above_the_pad_for_any_input` for what those still break).
+const INVALID_OR_ZERO: &[f64] =
+    &[f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -1.0, -1e-300, 0.0, -0.0, -1e300];
+
+/// Mostly a plausible value in `lo..hi`, sometimes a nasty one (1 in 31, so that with ~15
+/// numeric members about half the scenarios are valid and fly).
+fn number(lo: f64, hi: f64, nasty: &'static [f64]) -> impl Strategy<Value = f64> {
+    prop_oneof![30 => lo..hi, 1 => prop::sample::select(nasty)]
+}
+
+/// Mostly 10^e for e in `lo_exp..hi_exp` (log-uniform), sometimes a nasty value.
+fn log_number(lo_exp: f64, hi_exp: f64, nasty: &'static [f64]) -> impl Strategy<Value = f64> {
+    prop_oneof![
+        30 => (lo_exp..hi_exp).prop_map(|e| 10f64.powf(e)),
+        1 => prop::sample::select(nasty),
+    ]
+}
+
+/// A time step: mostly 1 ms to 10 s (log-uniform), rarely 0.1 ms to 1 ms (long runs), or nasty.
+fn time_step_s(nasty: &'static [f64]) -> impl Strategy<Value = f64> {
+    prop_oneof![
+        30 => (-3.0f64..1.0).prop_map(|e| 10f64.powf(e)),
+        2 => (-4.0f64..-3.0).prop_map(|e| 10f64.powf(e)),
+        1 => prop::sample::select(nasty),
+    ]
+}
+
+/// A tolerance: mostly 1e-12 to 1e-3, sometimes nasty.
+fn tolerance(nasty: &'static [f64]) -> impl Strategy<Value = f64> {
+    log_number(-12.0, -3.0, nasty)
+}
+
+fn integrator(nasty: &'static [f64]) -> impl Strategy<Value = IntegratorSettings> {
+    let method = prop::sample::select(Integrator::ALL.to_vec());
+    (method, time_step_s(nasty), tolerance(nasty), tolerance(nasty))
+        .prop_map(|(method, dt_s, rtol, atol)| IntegratorSettings { method, dt_s, rtol, atol })
+}
+
+/// Built-in names, known (in several spellings) and unknown.
+const MOTOR_NAMES: [&str; 15] = [
+    "C6",
+    "F50T",
+    "AeroTech_H242",
+    "h242t",
+    "c6",
+    " H242T ",
+    "B6-0",
+    "F50T",
+    "M1670-BS",
+    "Cesaroni_M1670",
+    "Estes_B6-0",
+    "Z9",
+    "",
+    "H242",
+    "C6\u{0}",
+];
+
+/// A number as an `.eng` file might write it, or not.
+fn eng_number(nasty: &'static [f64]) -> impl Strategy<Value = String> {
+    prop_oneof![
+        20 => (0.001f64..100.0).prop_map(|v| format!("{v:.3}")),
+        4 => number(-10.0, 3000.0, nasty).prop_map(|v| v.to_string()),
+        1 => prop::sample::select(vec!["x".into(), "1e999".into(), "-0".into(), String::new()]),
+    ]
+}
+
+/// A small `.eng` text: a header, 0 to 6 points, random line endings, maybe a random tail.
+/// Mostly well formed (increasing times, propellant lighter than the motor) so that many
+/// motors are read and flown; otherwise any numbers in any order.
+fn eng_text(nasty: &'static [f64]) -> impl Strategy<Value = String> {
+    let masses = (0.001f64..1.0, 1.01f64..3.0).prop_map(|(propellant_kg, ratio)| {
+        (format!("{propellant_kg:.4}"), format!("{:.4}", propellant_kg * ratio))
+    });
+    let random_masses = (eng_number(nasty), eng_number(nasty));
+    let header = (
+        "[A-Z][0-9]{1,3}",
+        eng_number(nasty),
+        eng_number(nasty),
+        prop::sample::select(vec!["0", "P", "3-5-7"]),
+        prop_oneof![4 => masses, 1 => random_masses],
+        prop::sample::select(vec!["Test", "A B", "Estes ", ""]),
+    );
+    let increasing =
+        prop::collection::vec((0.001f64..0.5, 0.0f64..500.0), 1..7).prop_map(|steps| {
+            let mut t_s = 0.0;
+            let to_text = |(dt_s, f_n): (f64, f64)| {
+                t_s += dt_s;
+                (format!("{t_s:.3}"), format!("{f_n:.2}"))
+            };
+            steps.into_iter().map(to_text).collect::<Vec<_>>()
+        });
+    let random = prop::collection::vec((eng_number(nasty), eng_number(nasty)), 0..7);
+    let points = prop_oneof![4 => increasing, 1 => random];
+    let ending = prop::sample::select(vec!["\n", "\r\n", "\r"]);
+    let tail = prop_oneof![6 => Just(String::new()), 1 => "[ -~\n;]{0,40}"];
+    (header, points, ending, tail).prop_map(|(h, points, ending, tail)| {
+        let (propellant, total) = h.4;
+        let mut text =
+            format!("; random\n{} {} {} {} {propellant} {total} {}", h.0, h.1, h.2, h.3, h.5);
+        for (t, f) in points {
+            text.push_str(&format!("{ending}{t} {f}"));
+        }
+        text + ending + &tail
+    })
+}
+
+fn motor(nasty: &'static [f64]) -> impl Strategy<Value = MotorSpec> {
+    let constant =
+        (log_number(-1.0, 4.7, nasty), log_number(-2.0, 3.0, nasty), log_number(-2.0, 2.0, nasty))
+            .prop_map(|(thrust_n, fuel_mass_kg, burn_rate_kg_s)| MotorSpec::Constant {
+                thrust_n,
+                fuel_mass_kg,
+                burn_rate_kg_s,
+            });
+    let builtin = prop::sample::select(MOTOR_NAMES.to_vec())
+        .prop_map(|name| MotorSpec::Builtin { name: name.to_string() });
+    let name =
+        prop::option::of(prop::sample::select(vec!["A1".to_string(), "a1".into(), "X".into()]));
+    let eng =
+        (eng_text(nasty), name).prop_map(|(file_text, motor)| MotorSpec::Eng { file_text, motor });
+    prop_oneof![4 => constant, 3 => builtin, 2 => eng]
+}
+
+fn stage(nasty: &'static [f64]) -> impl Strategy<Value = Stage> {
+    // Mostly no delay: a first stage must have none.
+    let delay = prop_oneof![10 => Just(0.0), 1 => number(0.0, 5.0, nasty)];
+    (log_number(-2.0, 2.5, nasty), motor(nasty), delay).prop_map(
+        |(dry_mass_kg, motor, ignition_delay_s)| Stage { dry_mass_kg, motor, ignition_delay_s },
+    )
+}
+
+fn drag(nasty: &'static [f64]) -> impl Strategy<Value = DragModel> {
+    let constant = number(0.0, 2.0, nasty).prop_map(|cd| DragModel::Constant { cd });
+    let points = || prop::collection::vec((number(0.0, 5.0, nasty), number(0.0, 2.0, nasty)), 0..6);
+    let sorted = points().prop_map(|mut points| {
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        DragModel::MachTable { points }
+    });
+    let unsorted = points().prop_map(|points| DragModel::MachTable { points });
+    prop_oneof![6 => constant, 3 => sorted, 1 => unsorted]
+}
+
+fn parachute(nasty: &'static [f64]) -> impl Strategy<Value = Option<Parachute>> {
+    let deploy = prop_oneof![
+        number(0.0, 10.0, nasty).prop_map(|delay_s| Deployment::Apogee { delay_s }),
+        number(-10.0, 3000.0, nasty).prop_map(|altitude_m| Deployment::Altitude { altitude_m }),
+    ];
+    let chute = (number(0.0, 2.0, nasty), number(0.0, 3.0, nasty), deploy)
+        .prop_map(|(cd, diameter_m, deploy)| Parachute { cd, diameter_m, deploy });
+    prop::option::of(chute)
+}
+
+fn scenario(nasty: &'static [f64]) -> impl Strategy<Value = Scenario> {
+    let version = prop_oneof![30 => Just(1u32), 1 => any::<u32>()];
+    // Mostly 1 to 3 stages (valid), sometimes none or 4 (too many).
+    let stages = prop_oneof![
+        1 => prop::collection::vec(stage(nasty), 0..=0),
+        12 => prop::collection::vec(stage(nasty), 1..=3),
+        1 => prop::collection::vec(stage(nasty), 4..=4),
+    ];
+    let atmosphere = prop::sample::select(AtmosphereModel::ALL.to_vec());
+    let gravity = prop::sample::select(GravityModel::ALL.to_vec());
+    let models = (drag(nasty), atmosphere, gravity, parachute(nasty), integrator(nasty));
+    (version, stages, number(0.0, 1.0, nasty), models).prop_map(
+        |(version, stages, area_m2, (drag, atmosphere, gravity, parachute, integrator))| Scenario {
+            version,
+            name: String::new(),
+            stages,
+            area_m2,
+            drag,
+            atmosphere,
+            gravity,
+            parachute,
+            integrator,
+        },
+    )
+}
+
+/// Every number a sample carries.
+fn sample_values(s: &Sample) -> [f64; 9] {
+    [
+        s.t_s,
+        s.altitude_m,
+        s.velocity_m_s,
+        s.acceleration_m_s2,
+        s.mass_kg,
+        s.thrust_n,
+        s.drag_n,
+        s.mach,
+        s.dynamic_pressure_pa,
+    ]
+}
+
+/// The invariants every result must keep: samples (at least the first) in time order.
+fn check_ordered(flight: &Flight) -> Result<(), TestCaseError> {
+    prop_assert!(!flight.samples.is_empty(), "a flight has at least its first sample");
+    let times = flight.samples.iter().map(|s| s.t_s);
+    let mut previous_s = f64::NEG_INFINITY;
+    for (i, t_s) in times.enumerate() {
+        prop_assert!(
+            t_s.is_finite() && t_s >= previous_s,
+            "sample {i}: time {t_s} after {previous_s}"
+        );
+        previous_s = t_s;
+    }
+    let mut previous_s = f64::NEG_INFINITY;
+    for event in &flight.events {
+        prop_assert!(event.at.t_s >= previous_s, "events out of order: {:?}", flight.events);
+        previous_s = event.at.t_s;
+    }
+    Ok(())
+}
+
+/// The invariants of a flight: finite samples in time order, above the pad, with mass.
+fn check_flight(flight: &Flight) -> Result<(), TestCaseError> {
+    check_ordered(flight)?;
+    for (i, s) in flight.samples.iter().enumerate() {
+        prop_assert!(sample_values(s).iter().all(|v| v.is_finite()), "sample {i}: {s:?}");
+        prop_assert!(s.altitude_m >= GROUND_SLACK_M, "sample {i}: below the pad: {s:?}");
+        prop_assert!(s.mass_kg > 0.0, "sample {i}: mass {}", s.mass_kg);
+    }
+    let summary = &flight.summary;
+    let figures = [summary.apogee_m, summary.max_speed_m_s, summary.max_mach];
+    prop_assert!(figures.iter().all(|v| v.is_finite()), "{summary:?}");
+    Ok(())
+}
+
+/// Runs one scenario, catching a panic and timing it.
+fn run(scenario: &Scenario) -> Result<Result<Flight, ScenarioError>, TestCaseError> {
+    let budget = budget();
+    let start = Instant::now();
+    let result = catch_unwind(AssertUnwindSafe(|| simulate_scenario(scenario)));
+    let elapsed = start.elapsed();
+    let Ok(result) = result else {
+        return Err(TestCaseError::fail(format!("panicked on {scenario:#?}")));
+    };
+    prop_assert!(elapsed < budget, "took {elapsed:?} (budget {budget:?}): {scenario:#?}");
+    Ok(result)
+}
+
+fn config(cases: u32) -> Config {
+    // No regression files: this test may create only itself.
+    // A fixed seed keeps CI reproducible; set PROPTEST_RNG_SEED to explore other cases.
+    let explore = std::env::var_os("PROPTEST_RNG_SEED").is_some();
+    let rng_seed = if explore { Config::default().rng_seed } else { RngSeed::Fixed(0x0c0f_fee5) };
+    Config { cases, failure_persistence: None, rng_seed, ..Config::default() }
+}
+
+proptest! {
+    #![proptest_config(config(1500))]
+
+    /// Any input, extremes included: no panic, bounded time, samples in time order.
+    #[test]
+    fn never_panics_and_work_is_bounded_for_any_input(scenario in scenario(NASTY)) {
+        if let Ok(flight) = run(&scenario)? {
+            check_ordered(&flight)?;
+        }
+    }
+
+    /// Invalid values and zeros anywhere, plausible values elsewhere: every flight returned is
+    /// finite, in time order, above the pad and has mass.
+    #[test]
+    fn flights_are_finite_and_above_the_pad_for_invalid_or_zero_members(
+        scenario in scenario(INVALID_OR_ZERO)
+    ) {
+        if let Ok(flight) = run(&scenario)? {
+            check_flight(&flight)?;
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config(1500))]
+
+    /// The full property with valid extremes too. Fails in about one run in three: see the
+    /// ignored `extreme_*` tests below for the causes.
+    #[test]
+    fn flights_are_finite_and_above_the_pad_for_any_input(scenario in scenario(NASTY)) {
+        if let Ok(flight) = run(&scenario)? {
+            check_flight(&flight)?;
+        }
+    }
+}
+
+/// The first sample that is not finite or is below the pad, if any.
+fn first_bad_sample(flight: &Flight) -> Option<(usize, Sample)> {
+    let bad = |s: &Sample| {
+        !sample_values(s).iter().all(|v| v.is_finite()) || s.altitude_m < GROUND_SLACK_M
+    };
+    flight.samples.iter().position(bad).map(|i| (i, flight.samples[i]))
+}
+
+/// Either an error, or a flight with only finite samples above the pad.
+#[track_caller]
+fn assert_err_or_sound(scenario: &Scenario) {
+    if let Ok(flight) = simulate_scenario(scenario) {
+        assert_eq!(first_bad_sample(&flight), None, "outcome {:?}", flight.outcome);
+    }
+}
+
+/// Euler with cd = 1e300 once landed Ok with v = 8e290 m/s and acceleration −∞ (v² overflows
+/// while v does not).
+#[test]
+fn extreme_drag_coefficient_with_euler_is_an_error_or_finite() {
+    let mut scenario = Scenario { drag: DragModel::Constant { cd: 1e300 }, ..Scenario::default() };
+    scenario.integrator.method = Integrator::Euler;
+    assert_err_or_sound(&scenario);
+}
+
+#[test]
+fn extreme_fuel_masses_that_overflow_their_sum_are_an_error() {
+    let mut scenario = Scenario::default();
+    let motor = MotorSpec::Constant { thrust_n: 1e3, fuel_mass_kg: f64::MAX, burn_rate_kg_s: 1.0 };
+    let upper = Stage { dry_mass_kg: 1.0, motor, ignition_delay_s: 1.0 };
+    scenario.stages.extend([upper.clone(), upper]);
+    assert_err_or_sound(&scenario);
+}
+
+/// Dormand–Prince with rtol = 10 or 1e300 once flew the report rocket 133 m below the pad.
+#[test]
+fn extreme_relative_tolerance_is_rejected_or_sound() {
+    for rtol in [10.0, 1e300] {
+        let mut scenario = Scenario::default();
+        scenario.integrator =
+            IntegratorSettings { method: Integrator::Dopri5, rtol, ..scenario.integrator };
+        assert_err_or_sound(&scenario);
+    }
+}
+
+/// Plausible members only: every one valid, upper stages with a delay (see models.rs,
+/// `event_staging_with_no_delay_dopri5`, for the Dormand–Prince bug with none).
+fn valid_scenario() -> impl Strategy<Value = Scenario> {
+    let constant = (1.0f64..5e4, 0.1f64..500.0, 0.1f64..50.0).prop_map(
+        |(thrust_n, fuel_mass_kg, burn_rate_kg_s)| MotorSpec::Constant {
+            thrust_n,
+            fuel_mass_kg,
+            burn_rate_kg_s,
+        },
+    );
+    let builtin = prop::sample::select(vec!["B6-0", "C6", "F50T", "H242T", "M1670-BS"])
+        .prop_map(|name| MotorSpec::Builtin { name: name.into() });
+    let motor = prop_oneof![constant, builtin];
+    let stage = (0.01f64..500.0, motor, 0.01f64..5.0).prop_map(|(dry_mass_kg, motor, delay_s)| {
+        Stage { dry_mass_kg, motor, ignition_delay_s: delay_s }
+    });
+    let stages = prop::collection::vec(stage, 1..=3).prop_map(|mut stages| {
+        stages[0].ignition_delay_s = 0.0;
+        stages
+    });
+    let deploy = prop_oneof![
+        (0.0f64..5.0).prop_map(|delay_s| Deployment::Apogee { delay_s }),
+        (1.0f64..2000.0).prop_map(|altitude_m| Deployment::Altitude { altitude_m }),
+    ];
+    let chute = prop::option::of(
+        (0.1f64..2.0, 0.1f64..3.0, deploy).prop_map(|(cd, diameter_m, deploy)| Parachute {
+            cd,
+            diameter_m,
+            deploy,
+        }),
+    );
+    let method = prop::sample::select(Integrator::ALL.to_vec());
+    let integrator = (method, (-2.0f64..0.0).prop_map(|e| 10f64.powf(e)), -10.0f64..-6.0).prop_map(
+        |(method, dt_s, e)| IntegratorSettings {
+            method,
+            dt_s,
+            rtol: 10f64.powf(e),
+            atol: 10f64.powf(e),
+        },
+    );
+    let air = prop::sample::select(AtmosphereModel::ALL.to_vec());
+    let gravity = prop::sample::select(GravityModel::ALL.to_vec());
+    (stages, 0.0f64..0.5, 0.0f64..1.0, air, gravity, chute, integrator).prop_map(
+        |(stages, area_m2, cd, atmosphere, gravity, parachute, integrator)| Scenario {
+            stages,
+            area_m2,
+            drag: DragModel::Constant { cd },
+            atmosphere,
+            gravity,
+            parachute,
+            integrator,
+            ..Scenario::default()
+        },
+    )
+}
+
+proptest! {
+    #![proptest_config(config(300))]
+
+    #[test]
+    fn valid_scenarios_are_never_rejected_as_invalid(scenario in valid_scenario()) {
+        match run(&scenario)? {
+            Ok(flight) => check_flight(&flight)?,
+            Err(error @ ScenarioError::Invalid { .. }) => {
+                prop_assert!(false, "{error} for {scenario:#?}");
+            }
+            Err(error @ ScenarioError::UnsupportedVersion { .. }) => {
+                prop_assert!(false, "{error} for {scenario:#?}");
+            }
+            // A huge step on a stiff drag problem may diverge; a long descent may need more
+            // steps than the budget. Both are reported, not hidden.
+            Err(_) => {}
+        }
+    }
+}
+
+/// A first stage burning for 2e-300 s leaves the rocket airborne at exactly h = 0; with Euler
+/// it once sank to −2.5 mm (the landing event needs h > 0 at a step's start).
+#[test]
+fn extreme_instant_first_stage_never_sinks_below_the_pad() {
+    let motor = MotorSpec::Constant { thrust_n: 1e4, fuel_mass_kg: 1e-300, burn_rate_kg_s: 0.5 };
+    let upper = Stage {
+        dry_mass_kg: 0.03,
+        motor: MotorSpec::Builtin { name: "F50T".into() },
+        ignition_delay_s: 0.0,
+    };
+    let scenario = Scenario {
+        stages: vec![Stage { dry_mass_kg: 40.0, motor, ignition_delay_s: 0.0 }, upper],
+        area_m2: 0.02,
+        integrator: IntegratorSettings {
+            method: Integrator::Euler,
+            dt_s: 0.2,
+            ..Default::default()
+        },
+        ..Scenario::default()
+    };
+    assert_err_or_sound(&scenario);
+}
+
+#[test]
+fn extreme_area_on_the_pad_gives_finite_samples() {
+    let motor = MotorSpec::Constant { thrust_n: 1.0, fuel_mass_kg: 1.0, burn_rate_kg_s: 1.0 };
+    let scenario = Scenario {
+        stages: vec![Stage { dry_mass_kg: 100.0, motor, ignition_delay_s: 0.0 }],
+        area_m2: f64::MAX,
+        drag: DragModel::Constant { cd: 1.5 },
+        ..Scenario::default()
+    };
+    assert_err_or_sound(&scenario);
+}
