@@ -54,6 +54,9 @@ pub struct ModelChoices {
     /// Whether Cd follows the transonic Cd–Mach table (scaled so that its subsonic value is
     /// the drag-coefficient input) instead of staying constant.
     pub transonic_drag: bool,
+    /// A Cd–Mach table loaded with a scenario, used instead of the transonic example (as is)
+    /// while `transonic_drag` is on.
+    pub loaded_drag_table: Option<DragModel>,
     /// The motor.
     pub motor: MotorChoice,
     /// The parachute, if any (on the last stage).
@@ -115,7 +118,10 @@ impl ModelChoices {
         scenario.gravity = self.gravity;
         scenario.parachute = self.parachute;
         if self.transonic_drag {
-            scenario.drag = scaled_transonic(inputs.drag_coefficient);
+            scenario.drag = match &self.loaded_drag_table {
+                Some(table) => table.clone(),
+                None => scaled_transonic(inputs.drag_coefficient),
+            };
         }
         let stage = &mut scenario.stages[0];
         match &self.motor {
@@ -168,6 +174,8 @@ pub fn from_scenario(scenario: &Scenario) -> Result<(Inputs, ModelChoices), Stri
         atmosphere: scenario.atmosphere,
         gravity: scenario.gravity,
         transonic_drag: matches!(scenario.drag, DragModel::MachTable { .. }),
+        loaded_drag_table: matches!(scenario.drag, DragModel::MachTable { .. })
+            .then(|| scenario.drag.clone()),
         motor,
         parachute: scenario.parachute,
         upper_stages,
@@ -272,6 +280,14 @@ mod tests {
         let (back_inputs, back_choices) = from_scenario(&scenario).unwrap();
         assert_eq!(back_choices, choices);
         assert!((back_inputs.initial_mass_kg - 0.12).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_loaded_cd_mach_table_is_kept() {
+        let drag = DragModel::MachTable { points: vec![(0.0, 0.3), (1.2, 0.9), (2.0, 0.4)] };
+        let scenario = Scenario { drag, ..Scenario::default() };
+        let (inputs, choices) = from_scenario(&scenario).unwrap();
+        assert_eq!(choices.scenario(&inputs).drag, scenario.drag);
     }
 
     #[test]

@@ -11,6 +11,9 @@ pub(crate) struct Recorder {
     max: usize,
     /// Keep one regular sample in `stride`.
     stride: usize,
+    /// Regular samples still to skip before the next kept one (a countdown: cheaper than a
+    /// modulo on every step).
+    skip: usize,
     /// Regular samples offered so far.
     offered: usize,
     kept: Vec<Sample>,
@@ -29,6 +32,7 @@ impl Recorder {
         Recorder {
             max,
             stride: 1,
+            skip: 0,
             offered: 0,
             kept: Vec::with_capacity(capacity),
             pinned: Vec::with_capacity(if max == usize::MAX { 0 } else { capacity }),
@@ -42,8 +46,11 @@ impl Recorder {
     pub fn record(&mut self, sample: Sample) {
         self.extremes.include(&sample);
         self.last = Some(sample);
-        if self.offered % self.stride == 0 {
+        if self.skip == 0 {
+            self.skip = self.stride - 1;
             self.push(sample, false);
+        } else {
+            self.skip -= 1;
         }
         self.offered += 1;
     }

@@ -66,7 +66,13 @@ pub fn AdvancedPanel(
                             state.choices.update(|c| c.transonic_drag = on);
                         }
                     />
-                    " Drag rises through Mach 1 (Cd–Mach table from the drag coefficient)"
+                    {move || {
+                        if state.choices.with(|c| c.loaded_drag_table.is_some()) {
+                            " Drag follows the scenario's Cd–Mach table"
+                        } else {
+                            " Drag rises through Mach 1 (Cd–Mach table from the drag coefficient)"
+                        }
+                    }}
                 </label>
             </div>
             <MotorPicker state=state />
