@@ -5,6 +5,7 @@ mod advanced_panel;
 mod app;
 mod canvas;
 mod chart_canvas;
+mod choice_number;
 mod events_table;
 mod field_control;
 mod files;

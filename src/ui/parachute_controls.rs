@@ -1,12 +1,13 @@
 //! The parachute: on or off, its size and drag coefficient, and when it opens.
 
+use super::choice_number::ChoiceNumber;
 use super::state::AppState;
 use super::ui_error::ErrorTarget;
-use crate::model_choices::default_parachute;
+use crate::model_choices::{default_parachute, ModelChoices};
 use crate::sim::recovery::{Deployment, Parachute};
 use leptos::prelude::*;
 
-/// A number box bound to one value of the parachute (ignores text that does not parse).
+/// A number box for one value of the parachute.
 #[component]
 fn ChuteNumber(
     /// The app state.
@@ -20,25 +21,13 @@ fn ChuteNumber(
     /// Writes the value into the parachute.
     set: fn(&mut Parachute, f64),
 ) -> impl IntoView {
-    let value = move || {
-        state.choices.with(|c| c.parachute.as_ref().map(|p| get(p).to_string()).unwrap_or_default())
+    let read = move |c: &ModelChoices| c.parachute.as_ref().map(get);
+    let write = move |c: &mut ModelChoices, value: f64| {
+        if let Some(parachute) = c.parachute.as_mut() {
+            set(parachute, value);
+        }
     };
-    view! {
-        <label class="inline-number">
-            {label}
-            <input
-                type="number"
-                step="any"
-                data-testid=id
-                prop:value=value
-                on:change=move |ev| {
-                    if let Ok(number) = event_target_value(&ev).trim().parse::<f64>() {
-                        state.choices.update(|c| if let Some(p) = c.parachute.as_mut() { set(p, number) });
-                    }
-                }
-            />
-        </label>
-    }
+    view! { <ChoiceNumber state=state label=label id=id get=read set=write /> }
 }
 
 fn deploy_value(p: &Parachute) -> f64 {

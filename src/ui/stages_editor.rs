@@ -1,14 +1,14 @@
 //! Upper stages: each with its dry mass, a built-in motor and an ignition delay.
 
+use super::choice_number::ChoiceNumber;
 use super::state::AppState;
 use super::ui_error::ErrorTarget;
-use crate::model_choices::UpperStage;
+use crate::model_choices::{ModelChoices, UpperStage};
 use crate::sim::motor::builtin_motors;
 use crate::sim::scenario::MAX_STAGES;
 use leptos::prelude::*;
 
-/// A number box editing one member of upper stage `index` (text that does not parse is
-/// ignored).
+/// A number box for one member of upper stage `index`.
 #[component]
 fn StageNumber(
     /// The app state.
@@ -24,27 +24,13 @@ fn StageNumber(
     /// Writes the member.
     set: fn(&mut UpperStage, f64),
 ) -> impl IntoView {
-    let value = move || {
-        state
-            .choices
-            .with(|c| c.upper_stages.get(index).map(|s| get(s).to_string()).unwrap_or_default())
+    let read = move |c: &ModelChoices| c.upper_stages.get(index).map(get);
+    let write = move |c: &mut ModelChoices, value: f64| {
+        if let Some(stage) = c.upper_stages.get_mut(index) {
+            set(stage, value);
+        }
     };
-    view! {
-        <label class="inline-number">
-            {label}
-            <input
-                type="number"
-                step="any"
-                data-testid=id
-                prop:value=value
-                on:change=move |ev| {
-                    if let Ok(number) = event_target_value(&ev).trim().parse::<f64>() {
-                        state.choices.update(|c| if let Some(s) = c.upper_stages.get_mut(index) { set(s, number) });
-                    }
-                }
-            />
-        </label>
-    }
+    view! { <ChoiceNumber state=state label=label id=id get=read set=write /> }
 }
 
 /// One upper stage's row.
