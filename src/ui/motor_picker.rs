@@ -82,7 +82,7 @@ pub fn MotorPicker(
                 prop:value=move || state.choices.with(|c| choice_id(&c.motor))
                 on:change=on_change
             >
-                <option value=CONSTANT_ID>"Constant thrust and burn rate (the sliders)"</option>
+                <option value=CONSTANT_ID>"Constant thrust (the sliders)"</option>
                 {options}
                 <option value=CUSTOM_ID hidden=move || custom_name().is_none()>
                     {move || format!("Your file: {}", custom_name().unwrap_or_default())}
