@@ -1,5 +1,6 @@
 //! The "advanced models" area: atmosphere, gravity, drag, motor, parachute, scenario files.
 
+use super::choice_select::ChoiceSelect;
 use super::motor_picker::MotorPicker;
 use super::parachute_controls::ParachuteControls;
 use super::scenario_io::ScenarioIo;
@@ -16,45 +17,26 @@ pub fn AdvancedPanel(
     /// The app state.
     state: AppState,
 ) -> impl IntoView {
-    let atmospheres =
-        AtmosphereModel::ALL.map(|m| view! { <option value=m.id()>{m.label()}</option> });
-    let gravities = GravityModel::ALL.map(|m| view! { <option value=m.id()>{m.label()}</option> });
     // A new parachute is sized for the liftoff mass: a little larger than needed, never less.
     let liftoff_mass_kg = Signal::derive(move || {
         state.fields[field_index(Field::InitialMass)].parsed().unwrap_or(1.0)
     });
     view! {
         <div class="advanced-controls">
-            <div class="control">
-                <label class="control-label" for="atmosphere">"Atmosphere"</label>
-                <select
-                    id="atmosphere"
-                    data-testid="atmosphere"
-                    prop:value=move || state.choices.with(|c| c.atmosphere.id())
-                    on:change=move |ev| {
-                        if let Some(model) = AtmosphereModel::from_id(&event_target_value(&ev)) {
-                            state.choices.update(|c| c.atmosphere = model);
-                        }
-                    }
-                >
-                    {atmospheres}
-                </select>
-            </div>
-            <div class="control">
-                <label class="control-label" for="gravity">"Gravity"</label>
-                <select
-                    id="gravity"
-                    data-testid="gravity"
-                    prop:value=move || state.choices.with(|c| c.gravity.id())
-                    on:change=move |ev| {
-                        if let Some(model) = GravityModel::from_id(&event_target_value(&ev)) {
-                            state.choices.update(|c| c.gravity = model);
-                        }
-                    }
-                >
-                    {gravities}
-                </select>
-            </div>
+            <ChoiceSelect
+                state=state
+                label="Atmosphere"
+                options=AtmosphereModel::ALL.map(|m| (m.id(), m.label())).to_vec()
+                get=|c| c.atmosphere.id()
+                set=|c, id| if let Some(model) = AtmosphereModel::from_id(id) { c.atmosphere = model }
+            />
+            <ChoiceSelect
+                state=state
+                label="Gravity"
+                options=GravityModel::ALL.map(|m| (m.id(), m.label())).to_vec()
+                get=|c| c.gravity.id()
+                set=|c, id| if let Some(model) = GravityModel::from_id(id) { c.gravity = model }
+            />
             <div class="control">
                 <label>
                     <input

@@ -6,6 +6,7 @@ mod app;
 mod canvas;
 mod chart_canvas;
 mod choice_number;
+mod choice_select;
 mod events_table;
 mod field_control;
 mod files;

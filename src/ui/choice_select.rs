@@ -1,0 +1,47 @@
+//! A labelled `<select>` bound to one enumerated value of the advanced model choices.
+
+use super::state::AppState;
+use crate::model_choices::ModelChoices;
+use leptos::prelude::*;
+
+/// A select of `options` (`(id, label)` pairs) showing `get(choices)` and applying
+/// `set(choices, id)` when another is chosen.
+#[component]
+pub fn ChoiceSelect<G, S>(
+    /// The app state.
+    state: AppState,
+    /// The visible label; also the element id and test id, lower-cased.
+    label: &'static str,
+    /// `(id, label)` of each option.
+    options: Vec<(&'static str, &'static str)>,
+    /// The id of the current choice.
+    get: G,
+    /// Applies the option with this id.
+    set: S,
+) -> impl IntoView
+where
+    G: Fn(&ModelChoices) -> &'static str + Copy + Send + Sync + 'static,
+    S: Fn(&mut ModelChoices, &str) + Copy + Send + Sync + 'static,
+{
+    let id = label.to_lowercase();
+    let options = options
+        .into_iter()
+        .map(|(value, text)| view! { <option value=value>{text}</option> })
+        .collect_view();
+    view! {
+        <div class="control">
+            <label class="control-label" for=id.clone()>{label}</label>
+            <select
+                id=id.clone()
+                data-testid=id
+                prop:value=move || state.choices.with(get)
+                on:change=move |ev| {
+                    let chosen = event_target_value(&ev);
+                    state.choices.update(|c| set(c, &chosen));
+                }
+            >
+                {options}
+            </select>
+        </div>
+    }
+}
