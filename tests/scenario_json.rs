@@ -33,7 +33,7 @@ fn config(cases: u32) -> Config {
 
 /// A number with at most 15 significant digits (a multiple of 1e-6 below 1e9): its shortest
 /// decimal form parses back exactly with any correctly rounding reader, serde_json's default
-/// fast path included (see the ignored test for arbitrary doubles).
+/// fast path included (arbitrary doubles have their own round-trip test).
 fn decimal(lo: f64, hi: f64) -> impl Strategy<Value = f64> + Clone {
     (lo..hi).prop_map(|v| (v * 1e6).round() / 1e6)
 }
@@ -328,8 +328,6 @@ fn unsupported_version_2_is_named_and_explained() {
 }
 
 #[test]
-#[ignore = "bug: motor, drag and parachute.deploy (internally tagged enums) ignore unknown \
-            members, so a misspelt optional member such as Eng's \"moter\" is silently dropped"]
 fn malformed_unknown_members_of_tagged_objects_are_errors() {
     let mut staged = Scenario::default();
     let deploy = Deployment::Apogee { delay_s: 1.0 };
