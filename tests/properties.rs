@@ -266,21 +266,6 @@ fn scenario(nasty: &'static [f64]) -> impl Strategy<Value = Scenario> {
     )
 }
 
-/// Every number a sample carries.
-fn sample_values(s: &Sample) -> [f64; 9] {
-    [
-        s.t_s,
-        s.altitude_m,
-        s.velocity_m_s,
-        s.acceleration_m_s2,
-        s.mass_kg,
-        s.thrust_n,
-        s.drag_n,
-        s.mach,
-        s.dynamic_pressure_pa,
-    ]
-}
-
 /// The invariants every result must keep: samples (at least the first) in time order.
 fn check_ordered(flight: &Flight) -> Result<(), TestCaseError> {
     prop_assert!(!flight.samples.is_empty(), "a flight has at least its first sample");
@@ -305,7 +290,7 @@ fn check_ordered(flight: &Flight) -> Result<(), TestCaseError> {
 fn check_flight(flight: &Flight) -> Result<(), TestCaseError> {
     check_ordered(flight)?;
     for (i, s) in flight.samples.iter().enumerate() {
-        prop_assert!(sample_values(s).iter().all(|v| v.is_finite()), "sample {i}: {s:?}");
+        prop_assert!(s.values().iter().all(|v| v.is_finite()), "sample {i}: {s:?}");
         prop_assert!(s.altitude_m >= GROUND_SLACK_M, "sample {i}: below the pad: {s:?}");
         prop_assert!(s.mass_kg > 0.0, "sample {i}: mass {}", s.mass_kg);
     }
@@ -374,9 +359,8 @@ proptest! {
 
 /// The first sample that is not finite or is below the pad, if any.
 fn first_bad_sample(flight: &Flight) -> Option<(usize, Sample)> {
-    let bad = |s: &Sample| {
-        !sample_values(s).iter().all(|v| v.is_finite()) || s.altitude_m < GROUND_SLACK_M
-    };
+    let bad =
+        |s: &Sample| !s.values().iter().all(|v| v.is_finite()) || s.altitude_m < GROUND_SLACK_M;
     flight.samples.iter().position(bad).map(|i| (i, flight.samples[i]))
 }
 

@@ -178,8 +178,7 @@ fn rejects_overflowing_drag_instead_of_infinite_samples() {
             "{error}"
         ),
         Ok(flight) => {
-            let bad =
-                flight.samples.iter().find(|s| !sample_values(s).iter().all(|v| v.is_finite()));
+            let bad = flight.samples.iter().find(|s| !s.values().iter().all(|v| v.is_finite()));
             assert!(bad.is_none(), "non-finite sample {bad:?}");
         }
     }
@@ -187,20 +186,6 @@ fn rejects_overflowing_drag_instead_of_infinite_samples() {
 
 fn apogee_count(flight: &Flight) -> usize {
     flight.events.iter().filter(|e| e.kind == EventKind::Apogee).count()
-}
-
-fn sample_values(s: &Sample) -> [f64; 9] {
-    [
-        s.t_s,
-        s.altitude_m,
-        s.velocity_m_s,
-        s.mass_kg,
-        s.acceleration_m_s2,
-        s.thrust_n,
-        s.drag_n,
-        s.mach,
-        s.dynamic_pressure_pa,
-    ]
 }
 
 /// xorshift64 (Marsaglia 2003): deterministic and dependency-free.
@@ -344,7 +329,7 @@ fn sweep_report() -> &'static SweepReport {
                     if let Some(why) = state_problem(&inputs, &flight) {
                         report.bad_states.push(name(&why));
                     }
-                    let finite = |s: &&Sample| sample_values(s).iter().all(|v| v.is_finite());
+                    let finite = |s: &&Sample| s.values().iter().all(|v| v.is_finite());
                     if let Some(s) = flight.samples.iter().find(|s| !finite(s)) {
                         report.non_finite_forces.push(name(&format!("{s:?}")));
                     }

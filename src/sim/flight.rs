@@ -27,6 +27,36 @@ pub struct Sample {
     pub dynamic_pressure_pa: f64,
 }
 
+impl Sample {
+    /// Names of [`Sample::values`], unit-suffixed, in order (the CSV header's columns).
+    pub const VALUE_NAMES: [&'static str; 9] = [
+        "t_s",
+        "altitude_m",
+        "velocity_m_s",
+        "acceleration_m_s2",
+        "mass_kg",
+        "thrust_n",
+        "drag_n",
+        "mach",
+        "dynamic_pressure_pa",
+    ];
+
+    /// Every number the sample carries, in the order of [`Sample::VALUE_NAMES`].
+    pub fn values(&self) -> [f64; 9] {
+        [
+            self.t_s,
+            self.altitude_m,
+            self.velocity_m_s,
+            self.acceleration_m_s2,
+            self.mass_kg,
+            self.thrust_n,
+            self.drag_n,
+            self.mach,
+            self.dynamic_pressure_pa,
+        ]
+    }
+}
+
 /// The kinds of discrete change in a flight.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum EventKind {

@@ -5,13 +5,10 @@ use super::json::kind_id;
 use rocket_sim::sim::{Flight, Sample};
 use std::io::{self, Write};
 
-/// The header: every column with its unit.
-pub const HEADER: &str = "t_s,altitude_m,velocity_m_s,acceleration_m_s2,mass_kg,thrust_n,\
-drag_n,mach,dynamic_pressure_pa,event";
-
 /// Writes the CSV of `flight` to `out`. Numbers are written in full (shortest round-trip form).
 pub fn write(out: &mut impl Write, flight: &Flight) -> io::Result<()> {
-    writeln!(out, "{HEADER}")?;
+    // The header: every column with its unit, then the events.
+    writeln!(out, "{},event", Sample::VALUE_NAMES.join(","))?;
     let mut events = flight.events.iter().peekable();
     for sample in &flight.samples {
         write_numbers(out, sample)?;
@@ -31,17 +28,11 @@ pub fn write(out: &mut impl Write, flight: &Flight) -> io::Result<()> {
 }
 
 fn write_numbers(out: &mut impl Write, s: &Sample) -> io::Result<()> {
-    write!(
-        out,
-        "{},{},{},{},{},{},{},{},{}",
-        s.t_s,
-        s.altitude_m,
-        s.velocity_m_s,
-        s.acceleration_m_s2,
-        s.mass_kg,
-        s.thrust_n,
-        s.drag_n,
-        s.mach,
-        s.dynamic_pressure_pa
-    )
+    for (i, value) in s.values().iter().enumerate() {
+        if i > 0 {
+            out.write_all(b",")?;
+        }
+        write!(out, "{value}")?;
+    }
+    Ok(())
 }
