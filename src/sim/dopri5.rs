@@ -11,7 +11,7 @@
 //! §II.4 eqs. (4.11)–(4.13), starting step §II.4 p. 169, dense output (Shampine 1986) §II.6
 //! and their `dopri5` Fortran code (coefficients `d1..d7`, `contd5`).
 
-use super::integrator::OdeState;
+use super::integrator::{OdeState, System};
 use super::state::State;
 use thiserror::Error;
 
@@ -243,15 +243,15 @@ fn step_factor(err: f64) -> f64 {
 fn stages<S, F>(f: &F, t_s: f64, y: &S, rate: &S::Rate, h_s: f64, t1_s: f64) -> (S, [S::Rate; 7])
 where
     S: OdeState,
-    F: Fn(f64, &S) -> S::Rate,
+    F: System<S>,
 {
     let mut k = [*rate; 7];
     for i in 1..6 {
         let t_stage_s = if C[i] == 1.0 { t1_s } else { t_s + C[i] * h_s };
-        k[i] = f(t_stage_s, &combine(y, h_s, &A[i - 1], &k));
+        k[i] = f.rate(t_stage_s, &combine(y, h_s, &A[i - 1], &k));
     }
     let y1 = combine(y, h_s, &B, &k);
-    k[6] = f(t1_s, &y1);
+    k[6] = f.rate(t1_s, &y1);
     (y1, k)
 }
 
@@ -266,7 +266,7 @@ fn attempt<S, F>(
 ) -> (S, S, [S::Rate; 7])
 where
     S: ErrorNorm,
-    F: Fn(f64, &S) -> S::Rate,
+    F: System<S>,
 {
     let (y1, k) = stages(f, t_s, y, rate, h_s, t1_s);
     (y1, combine(&S::ZERO, h_s, &E, &k), k)
@@ -277,7 +277,7 @@ where
 pub fn fixed_step<S, F>(f: &F, t_s: f64, y: &S, dt_s: f64, rate: &S::Rate) -> S
 where
     S: OdeState,
-    F: Fn(f64, &S) -> S::Rate,
+    F: System<S>,
 {
     stages(f, t_s, y, rate, dt_s, t_s + dt_s).0
 }
@@ -296,7 +296,7 @@ pub fn step<S, F>(
 ) -> Result<AcceptedStep<S>, StepError>
 where
     S: ErrorNorm,
-    F: Fn(f64, &S) -> S::Rate,
+    F: System<S>,
 {
     if !(h_try_s > 0.0 && t_s < t_stop_s) {
         return Err(StepError::InvalidRequest { t_s, step_s: h_try_s, t_stop_s });
@@ -362,13 +362,13 @@ pub fn initial_step_s<S, F>(
 ) -> f64
 where
     S: ErrorNorm,
-    F: Fn(f64, &S) -> S::Rate,
+    F: System<S>,
 {
     let norm = |v: &S| y.error_norm(y, v, &control.tolerance);
     let (d0, d1) = (norm(y), norm(&S::ZERO.advanced(1.0, rate)));
     let span_s = t_stop_s - t_s;
     let h0_s = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 }.min(span_s);
-    let rate1 = f(t_s + h0_s, &y.advanced(h0_s, rate));
+    let rate1 = f.rate(t_s + h0_s, &y.advanced(h0_s, rate));
     let d2 = norm(&S::ZERO.advanced(1.0, &rate1).advanced(-1.0, rate)) / h0_s;
     let d12 = d1.max(d2);
     let h1_s = if d12 <= 1e-15 { (1e-3 * h0_s).max(1e-6) } else { (0.01 / d12).powf(0.2) };
@@ -435,9 +435,9 @@ mod tests {
     ) -> Result<Vec<AcceptedStep<S>>, StepError>
     where
         S: ErrorNorm,
-        F: Fn(f64, &S) -> S::Rate,
+        F: System<S>,
     {
-        let (mut t_s, mut y, mut rate) = (0.0, y0, f(0.0, &y0));
+        let (mut t_s, mut y, mut rate) = (0.0, y0, f.rate(0.0, &y0));
         let mut h_s = initial_step_s(f, t_s, &y, &rate, t_end_s, c);
         let mut steps = Vec::new();
         while t_s < t_end_s {

@@ -9,6 +9,7 @@ use super::atmosphere::{Air, AtmosphereModel};
 use super::drag::DragModel;
 use super::flight::Sample;
 use super::gravity::GravityModel;
+use super::integrator::System;
 use super::state::{Rate, State};
 use super::vehicle::Vehicle;
 
@@ -39,6 +40,18 @@ pub(crate) struct Phase {
     pub fixed_drag_area_m2: Option<f64>,
 }
 
+impl Phase {
+    /// The rate of change of the state in this phase at a sample's instant (its velocity and
+    /// acceleration: the same as [`Model::rate`], without evaluating the forces again).
+    #[inline(always)]
+    pub fn rate_from(&self, sample: &Sample) -> Rate {
+        if self.held {
+            return Rate::default();
+        }
+        Rate { climb_m_s: sample.velocity_m_s, acceleration_m_s2: sample.acceleration_m_s2 }
+    }
+}
+
 /// Forces and flow quantities at one instant, for samples.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Forces {
@@ -47,6 +60,19 @@ pub(crate) struct Forces {
     pub drag_n: f64,
     pub air: Air,
     pub acceleration_m_s2: f64,
+}
+
+/// The equations of motion of one phase, as the integrators take them.
+pub(crate) struct Equations<'a> {
+    pub model: &'a Model,
+    pub phase: Phase,
+}
+
+impl System<State> for Equations<'_> {
+    #[inline(always)]
+    fn rate(&self, t_s: f64, y: &State) -> Rate {
+        self.model.rate(&self.phase, t_s, y)
+    }
 }
 
 /// The vehicle in its environment.

@@ -19,6 +19,22 @@ pub trait OdeState: Copy {
     fn is_finite(&self) -> bool;
 }
 
+/// The right-hand side f of y' = f(t, y). Closures are systems; so is a rocket in one flight
+/// phase (`dynamics::Equations`), whose evaluation must be inlined into the integrators'
+/// stages: called through a closure LLVM kept it out of line, and passing the state through
+/// memory at each call cost more in wasm than the arithmetic.
+pub trait System<S: OdeState> {
+    /// dy/dt at `(t_s, y)`.
+    fn rate(&self, t_s: f64, y: &S) -> S::Rate;
+}
+
+impl<S: OdeState, F: Fn(f64, &S) -> S::Rate> System<S> for F {
+    #[inline(always)]
+    fn rate(&self, t_s: f64, y: &S) -> S::Rate {
+        self(t_s, y)
+    }
+}
+
 /// The integration method.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -80,26 +96,37 @@ impl Integrator {
     pub fn step<S, F>(self, f: &F, t_s: f64, y: &S, dt_s: f64, rate: &S::Rate) -> S
     where
         S: OdeState,
-        F: Fn(f64, &S) -> S::Rate,
+        F: System<S>,
     {
         match self {
-            Integrator::Euler => y.advanced(dt_s, rate),
+            Integrator::Euler => euler_step(f, t_s, y, dt_s, rate),
             Integrator::Rk4 => rk4_step(f, t_s, y, dt_s, rate),
             Integrator::Dopri5 => super::dopri5::fixed_step(f, t_s, y, dt_s, rate),
         }
     }
 }
 
+/// One explicit Euler step, given `rate = f(t_s, y)` (so `f` is not needed).
 #[inline(always)]
-fn rk4_step<S, F>(f: &F, t_s: f64, y: &S, dt_s: f64, k1: &S::Rate) -> S
+pub(crate) fn euler_step<S, F>(_f: &F, _t_s: f64, y: &S, dt_s: f64, rate: &S::Rate) -> S
 where
     S: OdeState,
-    F: Fn(f64, &S) -> S::Rate,
+    F: System<S>,
+{
+    y.advanced(dt_s, rate)
+}
+
+/// One classical Runge–Kutta step, given `k1 = f(t_s, y)`.
+#[inline(always)]
+pub(crate) fn rk4_step<S, F>(f: &F, t_s: f64, y: &S, dt_s: f64, k1: &S::Rate) -> S
+where
+    S: OdeState,
+    F: System<S>,
 {
     let half_s = 0.5 * dt_s;
-    let k2 = f(t_s + half_s, &y.advanced(half_s, k1));
-    let k3 = f(t_s + half_s, &y.advanced(half_s, &k2));
-    let k4 = f(t_s + dt_s, &y.advanced(dt_s, &k3));
+    let k2 = f.rate(t_s + half_s, &y.advanced(half_s, k1));
+    let k3 = f.rate(t_s + half_s, &y.advanced(half_s, &k2));
+    let k4 = f.rate(t_s + dt_s, &y.advanced(dt_s, &k3));
     y.advanced(dt_s / 6.0, k1)
         .advanced(dt_s / 3.0, &k2)
         .advanced(dt_s / 3.0, &k3)

@@ -42,17 +42,22 @@ impl Recorder {
     }
 
     /// Offers a sample of the time series.
-    #[inline]
     pub fn record(&mut self, sample: Sample) {
-        self.extremes.include(&sample);
-        self.last = Some(sample);
-        if self.skip == 0 {
-            self.skip = self.stride - 1;
-            self.push(sample, false);
-        } else {
-            self.skip -= 1;
+        let mut batch = self.batch();
+        batch.record(sample);
+        batch.finish();
+    }
+
+    /// Starts a run of samples offered in a loop: see [`Batch`].
+    #[inline(always)]
+    pub fn batch(&mut self) -> Batch<'_> {
+        Batch {
+            extremes: self.extremes,
+            skip: self.skip,
+            offered: self.offered,
+            last: self.last,
+            recorder: self,
         }
-        self.offered += 1;
     }
 
     /// Makes sure the last sample offered is kept: an event happened there.
@@ -94,22 +99,65 @@ impl Recorder {
         }
     }
 
-    /// Drops every other unpinned sample and doubles the stride.
+    /// Drops every other unpinned sample and doubles the stride, in place (no new buffers).
     fn thin(&mut self) {
-        let mut kept = Vec::with_capacity(self.kept.capacity());
-        let mut pinned = Vec::with_capacity(self.kept.capacity());
         let mut regular = 0usize;
-        for (sample, &pin) in self.kept.iter().zip(&self.pinned) {
+        let mut len = 0;
+        for i in 0..self.kept.len() {
+            let pin = self.pinned[i];
             if !pin {
                 regular += 1;
             }
             if pin || regular % 2 == 1 {
-                kept.push(*sample);
-                pinned.push(pin);
+                (self.kept[len], self.pinned[len]) = (self.kept[i], pin);
+                len += 1;
             }
         }
-        (self.kept, self.pinned) = (kept, pinned);
+        self.kept.truncate(len);
+        self.pinned.truncate(len);
         self.stride *= 2;
+    }
+}
+
+/// Samples offered one per step of a hot loop. The running figures (extremes, countdown,
+/// count, last sample) are held by value here, so they stay in registers, and are written
+/// back by [`Batch::finish`]; kept in the recorder and updated in memory at every step, they
+/// cost about a quarter of a fine-stepped flight in wasm.
+pub(crate) struct Batch<'a> {
+    recorder: &'a mut Recorder,
+    extremes: Extremes,
+    skip: usize,
+    offered: usize,
+    last: Option<Sample>,
+}
+
+impl Batch<'_> {
+    /// Offers a sample of the time series.
+    #[inline(always)]
+    pub fn record(&mut self, sample: Sample) {
+        self.extremes.include(&sample);
+        self.last = Some(sample);
+        if self.skip == 0 {
+            self.skip = self.recorder.stride - 1;
+            self.recorder.push(sample, false);
+        } else {
+            self.skip -= 1;
+        }
+        self.offered += 1;
+    }
+
+    /// Samples offered so far, in the recorder before and in this batch.
+    #[inline(always)]
+    pub fn offered(&self) -> usize {
+        self.offered
+    }
+
+    /// Writes the running figures back to the recorder.
+    #[inline(always)]
+    pub fn finish(self) {
+        let recorder = self.recorder;
+        (recorder.extremes, recorder.skip, recorder.offered, recorder.last) =
+            (self.extremes, self.skip, self.offered, self.last);
     }
 }
 

@@ -3,12 +3,12 @@
 //! altitude deployment, landing) inside the step where their event function changes sign.
 
 use super::constants::MAX_STEPS;
-use super::dynamics::{Model, MotorPhase, Phase};
+use super::dynamics::{Equations, Model, MotorPhase, Phase};
 use super::error::{InputError, ScenarioError};
 use super::events::locate_crossing;
 use super::flight::{Event, EventKind, Flight, Outcome};
 use super::inputs::Inputs;
-use super::integrator::OdeState;
+use super::integrator::{Integrator, OdeState, System};
 use super::recorder::Recorder;
 use super::recovery::Deployment;
 use super::scenario::{IntegratorSettings, Scenario};
@@ -36,10 +36,30 @@ pub fn simulate_scenario_keeping(
     scenario: &Scenario,
     max_samples: Option<usize>,
 ) -> Result<Flight, ScenarioError> {
+    fly(scenario, max_samples, Stepping::QuietRuns)
+}
+
+/// How the driver takes the fixed steps in which nothing happens.
+#[derive(Clone, Copy, PartialEq)]
+enum Stepping {
+    /// In [`Run::take_quiet_steps`]'s tight loop (what the app and the CLI use).
+    QuietRuns,
+    /// One by one through [`Run::advance`], as every other step: the tests' reference for
+    /// the quiet loop, which must give the same flight to the last bit.
+    #[cfg(test)]
+    OneByOne,
+}
+
+fn fly(
+    scenario: &Scenario,
+    max_samples: Option<usize>,
+    stepping: Stepping,
+) -> Result<Flight, ScenarioError> {
     check_integrator(&scenario.integrator)?;
     let vehicle = Vehicle::resolve(scenario)?;
     let model = Model { vehicle, atmosphere: scenario.atmosphere, gravity: scenario.gravity };
     let mut run = Run::new(model, &scenario.integrator, max_samples);
+    run.quiet_runs = stepping == Stepping::QuietRuns && !run.adaptive;
     let outcome = run.fly()?;
     let mut summary = Summary::from_extremes(&run.recorder.extremes, &run.events);
     summary.descent_rate_m_s = run.descent_rate_m_s();
@@ -107,7 +127,7 @@ impl Output {
         until_s: f64,
         recorder: &mut Recorder,
     ) where
-        F: Fn(f64, &State) -> Rate,
+        F: System<State>,
     {
         if !self.enabled {
             return;
@@ -123,8 +143,11 @@ impl Output {
 struct Run {
     model: Model,
     stepper: Stepper,
+    method: Integrator,
     dt_s: f64,
     adaptive: bool,
+    /// Whether quiet fixed steps are taken in the tight loop.
+    quiet_runs: bool,
     t_s: f64,
     state: State,
     phase: Phase,
@@ -150,7 +173,9 @@ impl Run {
         Run {
             model,
             stepper: Stepper::new(settings),
+            method: settings.method,
             dt_s: settings.dt_s,
+            quiet_runs: false,
             adaptive: settings.method.is_adaptive(),
             t_s: 0.0,
             state: State::default(),
@@ -184,6 +209,10 @@ impl Run {
             self.record();
         }
         loop {
+            if self.quiet_runs {
+                let plan = self.plan();
+                self.take_quiet_steps(&plan);
+            }
             if self.steps >= MAX_STEPS || self.recorder.offered() >= MAX_STEPS {
                 // The adaptive method's dt only spaces its output: a larger one would not help.
                 return Err(if self.adaptive && self.steps >= MAX_STEPS {
@@ -210,7 +239,7 @@ impl Run {
             return Ok(self.handle_scheduled(event));
         }
         let (model, phase) = (&self.model, self.phase);
-        let f = move |t_s: f64, y: &State| model.rate(&phase, t_s, y);
+        let f = Equations { model, phase };
         let stepped = self.stepper.step(&f, self.t_s, &self.state, &self.rate, t_stop_s);
         if let Err(reason) = stepped {
             return Err(self.diverged(reason));
@@ -328,19 +357,19 @@ impl Run {
     fn earliest_crossing(
         &self,
         plan: &Plan,
-        f: &impl Fn(f64, &State) -> Rate,
+        f: &impl System<State>,
         step: &Step,
     ) -> Option<Crossing> {
         let mut earliest: Option<Crossing> = None;
         for &kind in plan.watched {
-            let g = |t_s: f64, state: &State| self.event_function(plan, kind, t_s, state);
+            let g = |t_s: f64, state: &State| {
+                event_function(&self.model, &self.phase, plan, kind, t_s, state)
+            };
             let (g_start, g_end) = (g(step.t0_s, &step.y0), g(step.t1_s, &step.y1));
-            if kind == EventKind::Landing && g_start == 0.0 && g_end < 0.0 {
-                // Airborne at pad height and going down (e.g. lifted off just as the fuel ran
-                // out): it lands where it is.
+            if lands_where_it_is(kind, g_start, g_end) {
                 return Some(Crossing { kind, t_s: step.t0_s, state: step.y0 });
             }
-            if !(g_start > 0.0 && g_end <= 0.0) {
+            if !changes_sign(g_start, g_end) {
                 continue;
             }
             let at = |tau_s: f64| step.t0_s + tau_s;
@@ -370,17 +399,6 @@ impl Run {
         }
     }
 
-    /// Positive before the event, zero or negative from it on.
-    #[inline(always)]
-    fn event_function(&self, plan: &Plan, kind: EventKind, t_s: f64, state: &State) -> f64 {
-        match kind {
-            EventKind::Liftoff => self.model.weight_excess_n(&self.phase, t_s),
-            EventKind::Apogee => state.velocity_m_s,
-            EventKind::Deployment => state.altitude_m - plan.deploy_altitude_m,
-            _ => state.altitude_m,
-        }
-    }
-
     /// What to watch for until the next event (computed once per event, not per step).
     fn plan(&mut self) -> Plan {
         if let Some(plan) = self.plan {
@@ -397,4 +415,59 @@ impl Run {
     }
 }
 
+/// The value of `kind`'s event function at `(t_s, state)` in `phase`: positive before the
+/// event, zero or negative from it on.
+#[inline(always)]
+fn event_function(
+    model: &Model,
+    phase: &Phase,
+    plan: &Plan,
+    kind: EventKind,
+    t_s: f64,
+    state: &State,
+) -> f64 {
+    match kind {
+        EventKind::Liftoff => model.weight_excess_n(phase, t_s),
+        EventKind::Apogee => state.velocity_m_s,
+        EventKind::Deployment => state.altitude_m - plan.deploy_altitude_m,
+        _ => state.altitude_m,
+    }
+}
+
+/// Whether an event function with these values at a step's ends crosses zero in the step.
+#[inline(always)]
+fn changes_sign(g_start: f64, g_end: f64) -> bool {
+    g_start > 0.0 && g_end <= 0.0
+}
+
+/// Airborne at pad height and going down (e.g. lifted off just as the fuel ran out): it lands
+/// where it is, at the step's start.
+#[inline(always)]
+fn lands_where_it_is(kind: EventKind, g_start: f64, g_end: f64) -> bool {
+    kind == EventKind::Landing && g_start == 0.0 && g_end < 0.0
+}
+
+/// Whether something happens in a step with these ends: a watched event function crosses.
+#[inline(always)]
+fn any_crossing(
+    model: &Model,
+    phase: &Phase,
+    plan: &Plan,
+    (t0_s, y0): (f64, &State),
+    (t1_s, y1): (f64, &State),
+) -> bool {
+    // A loop, not `Iterator::any`: that was left a call, with its arguments in memory.
+    for &kind in plan.watched {
+        let g_start = event_function(model, phase, plan, kind, t0_s, y0);
+        let g_end = event_function(model, phase, plan, kind, t1_s, y1);
+        if changes_sign(g_start, g_end) || lands_where_it_is(kind, g_start, g_end) {
+            return true;
+        }
+    }
+    false
+}
+
 mod handlers;
+mod quiet;
+#[cfg(test)]
+mod tests;

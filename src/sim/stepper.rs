@@ -2,7 +2,7 @@
 //! state anywhere inside the step for locating events.
 
 use super::dopri5::{self, AcceptedStep, StepControl, Tolerance};
-use super::integrator::Integrator;
+use super::integrator::{Integrator, System};
 use super::scenario::IntegratorSettings;
 use super::state::{Rate, State};
 
@@ -20,7 +20,7 @@ pub(crate) struct Step {
 impl Step {
     /// The state at `t_s` within the step: the method's own partial step from its start
     /// (Euler, RK4) or the continuous extension (Dormand–Prince).
-    pub fn state_at(&self, f: &impl Fn(f64, &State) -> Rate, t_s: f64) -> State {
+    pub fn state_at(&self, f: &impl System<State>, t_s: f64) -> State {
         match &self.dense {
             Some(dense) => dense.state_at(t_s),
             None if t_s >= self.t1_s => self.y1,
@@ -73,7 +73,7 @@ impl Stepper {
         t_stop_s: f64,
     ) -> Result<(), String>
     where
-        F: Fn(f64, &State) -> Rate,
+        F: System<State>,
     {
         let last = &mut self.last;
         (last.t0_s, last.y0, last.rate0) = (t_s, *y, *rate);
@@ -103,7 +103,7 @@ impl Stepper {
 /// End of a fixed step: `t_s + dt_s`, or the stop time when it is at most a step away. The
 /// tolerance absorbs the rounding of t accumulated over many steps, so that no step of a few
 /// ulps is left before a scheduled event.
-fn fixed_step_end_s(dt_s: f64, t_s: f64, t_stop_s: f64) -> f64 {
+pub(crate) fn fixed_step_end_s(dt_s: f64, t_s: f64, t_stop_s: f64) -> f64 {
     let rounding_s = 1e-9 * (t_stop_s.abs() + dt_s);
     if t_stop_s.is_finite() && t_stop_s - t_s <= dt_s + rounding_s {
         t_stop_s

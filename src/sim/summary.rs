@@ -114,15 +114,25 @@ impl Extremes {
     /// Takes `s` into account.
     #[inline]
     pub fn include(&mut self, s: &Sample) {
-        self.altitude_m = self.altitude_m.max(s.altitude_m);
-        self.speed_m_s = self.speed_m_s.max(s.velocity_m_s.abs());
-        self.acceleration_m_s2 = self.acceleration_m_s2.max(s.acceleration_m_s2);
-        self.deceleration_m_s2 = self.deceleration_m_s2.max(-s.acceleration_m_s2);
+        raise(&mut self.altitude_m, s.altitude_m);
+        raise(&mut self.speed_m_s, s.velocity_m_s.abs());
+        raise(&mut self.acceleration_m_s2, s.acceleration_m_s2);
+        raise(&mut self.deceleration_m_s2, -s.acceleration_m_s2);
         if s.mach > self.mach.0 {
             self.mach = (s.mach, s.t_s);
         }
         if s.dynamic_pressure_pa > self.dynamic_pressure_pa.0 {
             self.dynamic_pressure_pa = (s.dynamic_pressure_pa, s.t_s);
         }
+    }
+}
+
+/// Raises `largest` to `value` if it is larger, ignoring a NaN `value` as `f64::max` does.
+/// Not `f64::max` itself: in wasm that is a call to libm's `fmax` (for its NaN rules on both
+/// arguments), and this runs at every step.
+#[inline(always)]
+fn raise(largest: &mut f64, value: f64) {
+    if value > *largest {
+        *largest = value;
     }
 }

@@ -4,7 +4,6 @@ use super::{Run, Scheduled};
 use crate::sim::dynamics::MotorPhase;
 use crate::sim::flight::{Event, EventKind, Outcome};
 use crate::sim::recovery::Deployment;
-use crate::sim::state::Rate;
 
 impl Run {
     /// Handles a state event at the current state; returns the outcome if the flight is over.
@@ -105,11 +104,7 @@ impl Run {
     /// Appends the current state to the time series and refreshes the cached rate.
     pub(super) fn record(&mut self) {
         let sample = self.model.sample(&self.phase, self.t_s, &self.state);
-        self.rate = if self.phase.held {
-            Rate::default()
-        } else {
-            Rate { climb_m_s: sample.velocity_m_s, acceleration_m_s2: sample.acceleration_m_s2 }
-        };
+        self.rate = self.phase.rate_from(&sample);
         self.recorder.record(sample);
     }
 

@@ -1,0 +1,68 @@
+//! The quiet loop against stepping one by one: the same flights, bit for bit.
+
+use super::{fly, Stepping};
+use crate::sim::drag::DragModel;
+use crate::sim::{Integrator, Outcome, Scenario};
+
+fn example(text: &str) -> Scenario {
+    Scenario::from_json(text).expect("example scenario parses")
+}
+
+/// Flights that pass every kind of event and phase: the report's example with each fixed
+/// method and step (held on the pad first, and not lifting off at all), and the example
+/// files (thrust curves with knots, a parachute, two stages, a Cd–Mach table, the standard
+/// atmosphere).
+fn scenarios() -> Vec<Scenario> {
+    let mut all = Vec::new();
+    for method in [Integrator::Rk4, Integrator::Euler] {
+        for dt_s in [0.5, 0.1, 0.01, 0.001] {
+            let mut report = Scenario::default();
+            (report.integrator.method, report.integrator.dt_s) = (method, dt_s);
+            all.push(report);
+        }
+    }
+    let mut held = Scenario::default();
+    held.stages[0].dry_mass_kg = 1600.0;
+    all.push(held.clone());
+    held.drag = DragModel::Constant { cd: 0.0 };
+    held.stages[0].dry_mass_kg = 3000.0;
+    all.push(held);
+    for text in [
+        include_str!("../../../scenarios/estes-c6-parachute.json"),
+        include_str!("../../../scenarios/two-stage.json"),
+        include_str!("../../../scenarios/transonic-h242.json"),
+        include_str!("../../../scenarios/report-example.json"),
+    ] {
+        for dt_s in [0.05, 0.001] {
+            let mut scenario = example(text);
+            (scenario.integrator.method, scenario.integrator.dt_s) = (Integrator::Rk4, dt_s);
+            all.push(scenario);
+        }
+    }
+    all
+}
+
+#[test]
+fn quiet_runs_give_the_same_flight_as_one_step_at_a_time() {
+    let (mut held_then_flew, mut stayed) = (false, false);
+    for (i, scenario) in scenarios().iter().enumerate() {
+        for keep in [None, Some(500)] {
+            let quiet = fly(scenario, keep, Stepping::QuietRuns);
+            let reference = fly(scenario, keep, Stepping::OneByOne);
+            assert_eq!(quiet, reference, "scenario {i}, keeping {keep:?}");
+            let flight = quiet.expect("every scenario here flies or stays");
+            held_then_flew |= flight.summary.liftoff_time_s.is_some_and(|t_s| t_s > 1.0);
+            stayed |= matches!(flight.outcome, Outcome::NoLiftoff { .. });
+        }
+    }
+    assert!(held_then_flew && stayed, "the set must include both pad phases");
+}
+
+#[test]
+fn quiet_runs_stop_at_the_step_budget_as_one_step_at_a_time() {
+    let mut scenario = Scenario::default();
+    scenario.integrator.dt_s = 1e-4;
+    let quiet = fly(&scenario, Some(100), Stepping::QuietRuns);
+    assert!(quiet.is_err(), "{quiet:?}");
+    assert_eq!(quiet, fly(&scenario, Some(100), Stepping::OneByOne));
+}
