@@ -23,8 +23,19 @@ async fn mount_app() -> Element {
     root.set_attribute("style", "width: 1100px").unwrap();
     document().body().unwrap().append_child(&root).unwrap();
     leptos::mount::mount_to(root.clone().unchecked_into(), App).forget();
+    // The charts first draw when their ResizeObservers report a size, in the next frame.
+    next_frame().await;
     settle().await;
     root
+}
+
+async fn next_frame() {
+    for _ in 0..2 {
+        let promise = js_sys::Promise::new(&mut |resolve, _| {
+            web_sys::window().unwrap().request_animation_frame(&resolve).unwrap();
+        });
+        wasm_bindgen_futures::JsFuture::from(promise).await.unwrap();
+    }
 }
 
 /// Lets effects run and the canvases redraw.

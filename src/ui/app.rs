@@ -16,9 +16,6 @@ use leptos::prelude::*;
 #[component]
 pub fn App() -> impl IntoView {
     let state = AppState::new(Inputs::default());
-    let viewport = RwSignal::new(0u32);
-    let resize = window_event_listener(leptos::ev::resize, move |_| viewport.update(|n| *n += 1));
-    on_cleanup(move || resize.remove());
     let controls = state.fields.map(|field| {
         let error = Signal::derive(move || state.error_for(field.spec.field));
         let set_by_motor =
@@ -31,10 +28,10 @@ pub fn App() -> impl IntoView {
     let stale = Signal::derive(move || state.showing_stale());
     let plot = Signal::from(state.plot);
     let charts = Quantity::REPORT.map(|quantity| {
-        view! { <ChartCanvas quantity=quantity plot=plot viewport=viewport.into() /> }
+        view! { <ChartCanvas quantity=quantity plot=plot /> }
     });
     let flow_charts = [Quantity::Mach, Quantity::DynamicPressure].map(|quantity| {
-        view! { <ChartCanvas quantity=quantity plot=plot viewport=viewport.into() /> }
+        view! { <ChartCanvas quantity=quantity plot=plot /> }
     });
     let general_error = move || state.error_at(ErrorTarget::General);
     view! {
@@ -49,7 +46,7 @@ pub fn App() -> impl IntoView {
                 <h2 id="inputs-title">"Rocket and simulation"</h2>
                 {controls}
                 <IntegratorSelect integrator=state.integrator />
-                <details class="advanced" data-testid="advanced" on:toggle=move |_| viewport.update(|n| *n += 1)>
+                <details class="advanced" data-testid="advanced">
                     <summary>"Advanced models: atmosphere, gravity, drag, motor, parachute, files"</summary>
                     <AdvancedPanel state=state />
                 </details>
@@ -68,7 +65,7 @@ pub fn App() -> impl IntoView {
                 </p>
                 <SummaryPanel flight=shown stale=stale />
                 <div class="charts">{charts}</div>
-                <details class="more-results" data-testid="more-results" on:toggle=move |_| viewport.update(|n| *n += 1)>
+                <details class="more-results" data-testid="more-results">
                     <summary>"Mach number, dynamic pressure and the list of events"</summary>
                     <div class="charts">{flow_charts}</div>
                     <EventsTable flight=shown />

@@ -7,7 +7,16 @@ use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
-/// Draws `quantity` of `flight` on `canvas`, sized to its CSS box times the device pixel ratio
+/// A box's size in CSS pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CssSize {
+    /// Width, CSS px.
+    pub width: f64,
+    /// Height, CSS px.
+    pub height: f64,
+}
+
+/// Draws `quantity` of `flight` on `canvas`, sized to its CSS box `size` times the device pixel ratio
 /// so that lines and text stay sharp (plotters-canvas draws in canvas pixels and does not
 /// scale by itself). Afterwards `data-render-count` is incremented, `data-rendered-at` holds
 /// `performance.now()` and `data-simulate-ms` the core's time for this flight, for the browser
@@ -16,11 +25,11 @@ pub fn draw_on_canvas(
     canvas: &HtmlCanvasElement,
     plot: &SharedPlot,
     quantity: Quantity,
+    size: CssSize,
 ) -> Result<(), String> {
     let window = web_sys::window().ok_or("no window")?;
     let pixel_ratio = window.device_pixel_ratio().clamp(1.0, 4.0);
-    let css_width = f64::from(canvas.client_width().max(200));
-    let css_height = f64::from(canvas.client_height().max(150));
+    let (css_width, css_height) = (size.width.max(200.0), size.height.max(150.0));
     let (width, height) = ((css_width * pixel_ratio) as u32, (css_height * pixel_ratio) as u32);
     if canvas.width() != width || canvas.height() != height {
         canvas.set_width(width);

@@ -1,7 +1,8 @@
-//! One chart: a canvas redrawn whenever the flight on show or the window size changes.
+//! One chart: a canvas redrawn whenever the flight on show or the canvas's size changes.
 
 use super::canvas::draw_on_canvas;
 use super::panic_banner;
+use super::resize::observe_size;
 use super::state::SharedPlot;
 use crate::chart::Quantity;
 use leptos::html::Canvas;
@@ -14,21 +15,23 @@ pub fn ChartCanvas(
     quantity: Quantity,
     /// The flight and its points (`None` draws nothing).
     plot: Signal<Option<SharedPlot>>,
-    /// Changes when the window is resized, so the canvas is resized too.
-    viewport: Signal<u32>,
 ) -> impl IntoView {
     let canvas_ref = NodeRef::<Canvas>::new();
+    // The canvas's CSS size as a ResizeObserver reports it, rather than read from the layout
+    // at each draw: that read forced a layout of the page (changed by the summary) on every
+    // slider tick.
+    let size = observe_size(canvas_ref);
     Effect::new(move |_| {
-        viewport.track();
-        let (Some(canvas), Some(plot)) = (canvas_ref.get(), plot.get()) else {
+        let (Some(canvas), Some(plot), Some(size)) = (canvas_ref.get(), plot.get(), size.get())
+        else {
             return;
         };
         // A chart inside a closed <details> has no box: drawing it would be wasted work on
-        // every slider tick. Opening it bumps `viewport`, which draws it then.
-        if canvas.client_width() == 0 {
+        // every slider tick. Opening it resizes it, which draws it then.
+        if size.width == 0.0 {
             return;
         }
-        if let Err(message) = draw_on_canvas(&canvas, &plot, quantity) {
+        if let Err(message) = draw_on_canvas(&canvas, &plot, quantity, size) {
             panic_banner::show(&format!(
                 "The {} chart could not be drawn: {message}",
                 quantity.id()

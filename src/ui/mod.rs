@@ -14,6 +14,7 @@ mod integrator_select;
 mod motor_picker;
 mod panic_banner;
 mod parachute_controls;
+mod resize;
 mod scenario_io;
 mod stages_editor;
 mod state;
