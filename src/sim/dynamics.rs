@@ -10,8 +10,9 @@ use super::drag::DragModel;
 use super::flight::Sample;
 use super::gravity::GravityModel;
 use super::integrator::System;
+use super::motor::Motor;
 use super::state::{Rate, State};
-use super::vehicle::Vehicle;
+use super::vehicle::{Propulsion, Vehicle};
 
 /// The active stage's motor.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,18 +41,6 @@ pub(crate) struct Phase {
     pub fixed_drag_area_m2: Option<f64>,
 }
 
-impl Phase {
-    /// The rate of change of the state in this phase at a sample's instant (its velocity and
-    /// acceleration: the same as [`Model::rate`], without evaluating the forces again).
-    #[inline(always)]
-    pub fn rate_from(&self, sample: &Sample) -> Rate {
-        if self.held {
-            return Rate::default();
-        }
-        Rate { climb_m_s: sample.velocity_m_s, acceleration_m_s2: sample.acceleration_m_s2 }
-    }
-}
-
 /// Forces and flow quantities at one instant, for samples.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Forces {
@@ -60,19 +49,6 @@ pub(crate) struct Forces {
     pub drag_n: f64,
     pub air: Air,
     pub acceleration_m_s2: f64,
-}
-
-/// The equations of motion of one phase, as the integrators take them.
-pub(crate) struct Equations<'a> {
-    pub model: &'a Model,
-    pub phase: Phase,
-}
-
-impl System<State> for Equations<'_> {
-    #[inline(always)]
-    fn rate(&self, t_s: f64, y: &State) -> Rate {
-        self.model.rate(&self.phase, t_s, y)
-    }
 }
 
 /// The vehicle in its environment.
@@ -107,61 +83,166 @@ impl Model {
         };
     }
 
-    /// Thrust (N) and motor mass (kg) of the active stage at `t_s`.
+    /// Drag area Cd·A of rocket and open parachute at Mach `mach`, m².
+    fn drag_area_m2(&self, phase: &Phase, mach: f64) -> f64 {
+        self.vehicle.drag.cd_at(mach) * self.vehicle.area_m2 + self.chute_drag_area_m2(phase)
+    }
+
+    /// Drag area of the parachute if it is open, else 0, m².
+    fn chute_drag_area_m2(&self, phase: &Phase) -> f64 {
+        match (&self.vehicle.parachute, phase.chute_open) {
+            (Some(chute), true) => chute.drag_area_m2(),
+            _ => 0.0,
+        }
+    }
+
+    /// The equations of motion in `phase`, with everything that is fixed within it looked up
+    /// once.
     #[inline(always)]
-    fn motor_at(&self, phase: &Phase, t_s: f64) -> (f64, f64) {
+    pub fn equations(&self, phase: &Phase) -> Equations<'_> {
         let propulsion = &self.vehicle.stages[phase.stage].propulsion;
-        match phase.motor {
-            MotorPhase::Burning { ignited_s } => {
-                let burning_s = t_s - ignited_s;
-                (propulsion.thrust_n(burning_s), propulsion.mass_kg(burning_s))
+        let motor = match (phase.motor, propulsion) {
+            (MotorPhase::Spent { .. }, _) => {
+                MotorLaw::Spent { mass_kg: propulsion.spent_mass_kg() }
             }
-            MotorPhase::Spent { .. } => (0.0, propulsion.spent_mass_kg()),
+            (
+                MotorPhase::Burning { ignited_s },
+                &Propulsion::Constant { thrust_n, fuel_kg, burn_rate_kg_s },
+            ) => MotorLaw::Constant { thrust_n, fuel_kg, burn_rate_kg_s, ignited_s },
+            (MotorPhase::Burning { ignited_s }, Propulsion::Curve(motor)) => {
+                MotorLaw::Curve { motor, ignited_s }
+            }
+        };
+        let drag = match phase.fixed_drag_area_m2 {
+            Some(drag_area_m2) => DragLaw::Fixed { drag_area_m2 },
+            None => DragLaw::ByMach {
+                model: &self.vehicle.drag,
+                area_m2: self.vehicle.area_m2,
+                chute_m2: self.chute_drag_area_m2(phase),
+            },
+        };
+        Equations {
+            held: phase.held,
+            carried_mass_kg: phase.carried_mass_kg,
+            motor,
+            drag,
+            atmosphere: self.atmosphere,
+            gravity: self.gravity,
         }
     }
 
     /// Thrust at `t_s`, N.
     pub fn thrust_n(&self, phase: &Phase, t_s: f64) -> f64 {
-        self.motor_at(phase, t_s).0
+        self.equations(phase).motor_at(t_s).0
     }
 
     /// Total mass at `t_s`, kg.
     pub fn mass_kg(&self, phase: &Phase, t_s: f64) -> f64 {
-        phase.carried_mass_kg + self.motor_at(phase, t_s).1
+        self.equations(phase).mass_kg(t_s)
     }
 
     /// Weight minus thrust at the pad, N: positive while the pad must hold the rocket (the
     /// liftoff event function).
+    #[inline(always)]
     pub fn weight_excess_n(&self, phase: &Phase, t_s: f64) -> f64 {
-        self.mass_kg(phase, t_s) * self.gravity.at(0.0) - self.thrust_n(phase, t_s)
+        self.equations(phase).weight_excess_n(t_s)
     }
 
-    /// Drag area Cd·A of rocket and open parachute at Mach `mach`, m².
+    /// The sample at `(t_s, state)` in `phase`.
+    pub fn sample(&self, phase: &Phase, t_s: f64, state: &State) -> Sample {
+        self.equations(phase).sample(t_s, state)
+    }
+
+    /// The equations of motion in `phase`.
+    pub fn rate(&self, phase: &Phase, t_s: f64, state: &State) -> Rate {
+        self.equations(phase).rate(t_s, state)
+    }
+}
+
+/// The motor's thrust and mass law within a phase.
+#[derive(Clone, Copy, Debug)]
+enum MotorLaw<'a> {
+    /// The report's motor: constant thrust and burn rate, burning since `ignited_s`.
+    Constant { thrust_n: f64, fuel_kg: f64, burn_rate_kg_s: f64, ignited_s: f64 },
+    /// A thrust curve, burning since `ignited_s`.
+    Curve { motor: &'a Motor, ignited_s: f64 },
+    /// Burnt out: no thrust, the spent motor's mass.
+    Spent { mass_kg: f64 },
+}
+
+/// The drag area's law within a phase.
+#[derive(Clone, Copy, Debug)]
+enum DragLaw<'a> {
+    /// Constant Cd: the drag area Cd·A of rocket and open parachute, m².
+    Fixed { drag_area_m2: f64 },
+    /// Cd from the Mach number, times `area_m2`, plus the open parachute's `chute_m2`.
+    ByMach { model: &'a DragModel, area_m2: f64, chute_m2: f64 },
+}
+
+/// The equations of motion of one phase, by value: the integrators' right-hand side. Built
+/// once per run of steps, so that nothing in the stages' arithmetic is looked up again
+/// (reloaded from memory at every evaluation, those lookups cost a third of a fine-stepped
+/// flight in wasm).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Equations<'a> {
+    /// Held by the pad: no motion.
+    held: bool,
+    /// Mass of the attached stages other than the active motor, kg.
+    carried_mass_kg: f64,
+    motor: MotorLaw<'a>,
+    drag: DragLaw<'a>,
+    atmosphere: AtmosphereModel,
+    gravity: GravityModel,
+}
+
+impl Equations<'_> {
+    /// Thrust (N) and motor mass (kg) at `t_s`.
     #[inline(always)]
-    fn drag_area_m2(&self, phase: &Phase, mach: f64) -> f64 {
-        let chute_m2 = match (&self.vehicle.parachute, phase.chute_open) {
-            (Some(chute), true) => chute.drag_area_m2(),
-            _ => 0.0,
-        };
-        self.vehicle.drag.cd_at(mach) * self.vehicle.area_m2 + chute_m2
+    fn motor_at(&self, t_s: f64) -> (f64, f64) {
+        match self.motor {
+            MotorLaw::Constant { thrust_n, fuel_kg, burn_rate_kg_s, ignited_s } => {
+                (thrust_n, fuel_kg - burn_rate_kg_s * (t_s - ignited_s))
+            }
+            MotorLaw::Curve { motor, ignited_s } => {
+                let burning_s = t_s - ignited_s;
+                (motor.curve.thrust_at_n(burning_s), motor.mass_kg(burning_s))
+            }
+            MotorLaw::Spent { mass_kg } => (0.0, mass_kg),
+        }
+    }
+
+    /// Total mass at `t_s`, kg.
+    fn mass_kg(&self, t_s: f64) -> f64 {
+        self.carried_mass_kg + self.motor_at(t_s).1
+    }
+
+    /// Weight minus thrust at the pad, N.
+    #[inline(always)]
+    fn weight_excess_n(&self, t_s: f64) -> f64 {
+        let (thrust_n, motor_mass_kg) = self.motor_at(t_s);
+        (self.carried_mass_kg + motor_mass_kg) * self.gravity.at(0.0) - thrust_n
     }
 
     /// Forces and acceleration at `(t_s, state)`.
     #[inline(always)]
-    pub fn forces(&self, phase: &Phase, t_s: f64, state: &State) -> Forces {
+    pub fn forces(&self, t_s: f64, state: &State) -> Forces {
         let v = state.velocity_m_s;
         let air = self.atmosphere.air_at(state.altitude_m);
-        let drag_area_m2 =
-            phase.fixed_drag_area_m2.unwrap_or_else(|| self.drag_area_m2(phase, air.mach(v)));
+        let drag_area_m2 = match self.drag {
+            DragLaw::Fixed { drag_area_m2 } => drag_area_m2,
+            DragLaw::ByMach { model, area_m2, chute_m2 } => {
+                model.cd_at(air.mach(v)) * area_m2 + chute_m2
+            }
+        };
         let drag_factor_kg_m = 0.5 * air.density_kg_m3 * drag_area_m2;
-        let (thrust_n, motor_mass_kg) = self.motor_at(phase, t_s);
-        let mass_kg = phase.carried_mass_kg + motor_mass_kg;
+        let (thrust_n, motor_mass_kg) = self.motor_at(t_s);
+        let mass_kg = self.carried_mass_kg + motor_mass_kg;
         let weight_n = mass_kg * self.gravity.at(state.altitude_m);
         // a = (T − W)/m − (k/m)·v|v|. Everything but the last product and difference is
         // independent of the velocity, so it is computed off the serial chain of dependent
         // integrator stages, whose latency is most of the cost of a step.
         let inverse_mass_per_kg = 1.0 / mass_kg;
-        let acceleration_m_s2 = if phase.held {
+        let acceleration_m_s2 = if self.held {
             0.0
         } else {
             let push_m_s2 = (thrust_n - weight_n) * inverse_mass_per_kg;
@@ -171,10 +252,10 @@ impl Model {
         Forces { mass_kg, thrust_n, drag_n, air, acceleration_m_s2 }
     }
 
-    /// The sample at `(t_s, state)` in `phase`.
+    /// The sample at `(t_s, state)`.
     #[inline(always)]
-    pub fn sample(&self, phase: &Phase, t_s: f64, state: &State) -> Sample {
-        let forces = self.forces(phase, t_s, state);
+    pub fn sample(&self, t_s: f64, state: &State) -> Sample {
+        let forces = self.forces(t_s, state);
         let v = state.velocity_m_s;
         Sample {
             t_s,
@@ -189,13 +270,24 @@ impl Model {
         }
     }
 
-    /// The equations of motion in `phase`.
+    /// The rate of change of the state at a sample's instant (its velocity and acceleration:
+    /// the same as [`System::rate`], without evaluating the forces again).
     #[inline(always)]
-    pub fn rate(&self, phase: &Phase, t_s: f64, state: &State) -> Rate {
-        if phase.held {
+    pub fn rate_from(&self, sample: &Sample) -> Rate {
+        if self.held {
             return Rate::default();
         }
-        let acceleration_m_s2 = self.forces(phase, t_s, state).acceleration_m_s2;
+        Rate { climb_m_s: sample.velocity_m_s, acceleration_m_s2: sample.acceleration_m_s2 }
+    }
+}
+
+impl System<State> for Equations<'_> {
+    #[inline(always)]
+    fn rate(&self, t_s: f64, state: &State) -> Rate {
+        if self.held {
+            return Rate::default();
+        }
+        let acceleration_m_s2 = self.forces(t_s, state).acceleration_m_s2;
         Rate { climb_m_s: state.velocity_m_s, acceleration_m_s2 }
     }
 }

@@ -45,19 +45,13 @@ impl Recorder {
     pub fn record(&mut self, sample: Sample) {
         let mut batch = self.batch();
         batch.record(sample);
-        batch.finish();
+        batch.finish(Some(sample));
     }
 
     /// Starts a run of samples offered in a loop: see [`Batch`].
     #[inline(always)]
     pub fn batch(&mut self) -> Batch<'_> {
-        Batch {
-            extremes: self.extremes,
-            skip: self.skip,
-            offered: self.offered,
-            last: self.last,
-            recorder: self,
-        }
+        Batch { extremes: self.extremes, skip: self.skip, offered: self.offered, recorder: self }
     }
 
     /// Makes sure the last sample offered is kept: an event happened there.
@@ -120,7 +114,7 @@ impl Recorder {
 }
 
 /// Samples offered one per step of a hot loop. The running figures (extremes, countdown,
-/// count, last sample) are held by value here, so they stay in registers, and are written
+/// count) are held by value here, so they stay in registers, and are written
 /// back by [`Batch::finish`]; kept in the recorder and updated in memory at every step, they
 /// cost about a quarter of a fine-stepped flight in wasm.
 pub(crate) struct Batch<'a> {
@@ -128,7 +122,6 @@ pub(crate) struct Batch<'a> {
     extremes: Extremes,
     skip: usize,
     offered: usize,
-    last: Option<Sample>,
 }
 
 impl Batch<'_> {
@@ -136,7 +129,6 @@ impl Batch<'_> {
     #[inline(always)]
     pub fn record(&mut self, sample: Sample) {
         self.extremes.include(&sample);
-        self.last = Some(sample);
         if self.skip == 0 {
             self.skip = self.recorder.stride - 1;
             self.recorder.push(sample, false);
@@ -152,12 +144,16 @@ impl Batch<'_> {
         self.offered
     }
 
-    /// Writes the running figures back to the recorder.
+    /// Writes the running figures back to the recorder, with the last sample offered if
+    /// any was (given here, not kept at every step: that cost a store of each sample).
     #[inline(always)]
-    pub fn finish(self) {
+    pub fn finish(self, last: Option<Sample>) {
         let recorder = self.recorder;
-        (recorder.extremes, recorder.skip, recorder.offered, recorder.last) =
-            (self.extremes, self.skip, self.offered, self.last);
+        if last.is_some() {
+            recorder.last = last;
+        }
+        (recorder.extremes, recorder.skip, recorder.offered) =
+            (self.extremes, self.skip, self.offered);
     }
 }
 

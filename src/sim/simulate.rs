@@ -3,7 +3,7 @@
 //! altitude deployment, landing) inside the step where their event function changes sign.
 
 use super::constants::MAX_STEPS;
-use super::dynamics::{Equations, Model, MotorPhase, Phase};
+use super::dynamics::{Model, MotorPhase, Phase};
 use super::error::{InputError, ScenarioError};
 use super::events::locate_crossing;
 use super::flight::{Event, EventKind, Flight, Outcome};
@@ -239,7 +239,7 @@ impl Run {
             return Ok(self.handle_scheduled(event));
         }
         let (model, phase) = (&self.model, self.phase);
-        let f = Equations { model, phase };
+        let f = model.equations(&phase);
         let stepped = self.stepper.step(&f, self.t_s, &self.state, &self.rate, t_stop_s);
         if let Err(reason) = stepped {
             return Err(self.diverged(reason));

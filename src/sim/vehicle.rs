@@ -31,15 +31,6 @@ impl Propulsion {
         }
     }
 
-    /// Thrust `burning_s` seconds after ignition (during the burn), N.
-    #[inline]
-    pub fn thrust_n(&self, burning_s: f64) -> f64 {
-        match self {
-            Propulsion::Constant { thrust_n, .. } => *thrust_n,
-            Propulsion::Curve(motor) => motor.curve.thrust_at_n(burning_s),
-        }
-    }
-
     /// Mass of the motor (propellant, and for a curve motor its case) `burning_s` seconds
     /// after ignition, kg.
     #[inline]

@@ -16,8 +16,8 @@ const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
 await page.goto(server.url);
 await waitForRenders(page, 1);
 
-console.log("| time step (s) | moves | median | p95 | max | core share (median simulate) |");
-console.log("|---|---|---|---|---|---|");
+console.log("| time step (s) | moves | median | p95 | max | core median | core p95 |");
+console.log("|---|---|---|---|---|---|---|");
 for (const dt of ["0.1", "0.001"]) {
   await page.getByTestId("time-step-number").fill(dt);
   await page.waitForTimeout(500);
@@ -44,7 +44,8 @@ for (const dt of ["0.1", "0.001"]) {
   latencies.sort((a, b) => a - b);
   simulate.sort((a, b) => a - b);
   const at = (q) => latencies[Math.min(latencies.length - 1, Math.floor(q * latencies.length))];
-  console.log(`| ${dt} | ${latencies.length} | ${at(0.5).toFixed(1)} ms | ${at(0.95).toFixed(1)} ms | ${latencies.at(-1).toFixed(1)} ms | ${simulate[simulate.length >> 1].toFixed(1)} ms |`);
+  const core = (q) => simulate[Math.min(simulate.length - 1, Math.floor(q * simulate.length))];
+  console.log(`| ${dt} | ${latencies.length} | ${at(0.5).toFixed(1)} ms | ${at(0.95).toFixed(1)} ms | ${latencies.at(-1).toFixed(1)} ms | ${core(0.5).toFixed(1)} ms | ${core(0.95).toFixed(1)} ms |`);
 }
 await browser.close();
 server.close();

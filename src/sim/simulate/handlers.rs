@@ -103,8 +103,9 @@ impl Run {
 
     /// Appends the current state to the time series and refreshes the cached rate.
     pub(super) fn record(&mut self) {
-        let sample = self.model.sample(&self.phase, self.t_s, &self.state);
-        self.rate = self.phase.rate_from(&sample);
+        let equations = self.model.equations(&self.phase);
+        let sample = equations.sample(self.t_s, &self.state);
+        self.rate = equations.rate_from(&sample);
         self.recorder.record(sample);
     }
 

@@ -38,7 +38,7 @@ impl Run {
     {
         let Run { model, phase, dt_s, t_s, state, rate, steps, recorder, .. } = self;
         let (dt_s, phase) = (*dt_s, *phase);
-        let f = Equations { model, phase };
+        let f = model.equations(&phase);
         let (mut t0_s, mut y0, mut rate0, mut taken) = (*t_s, *state, *rate, *steps);
         let mut batch = recorder.batch();
         while taken < MAX_STEPS && batch.offered() < MAX_STEPS {
@@ -51,12 +51,13 @@ impl Run {
                 break;
             }
             taken += 1;
-            let sample = model.sample(&phase, t1_s, &y1);
-            rate0 = phase.rate_from(&sample);
+            let sample = f.sample(t1_s, &y1);
+            rate0 = f.rate_from(&sample);
             batch.record(sample);
             (t0_s, y0) = (t1_s, y1);
         }
-        batch.finish();
+        // The last sample offered, again (the same arithmetic, so the same sample).
+        batch.finish((taken > *steps).then(|| f.sample(t0_s, &y0)));
         (*t_s, *state, *rate, *steps) = (t0_s, y0, rate0, taken);
     }
 }
