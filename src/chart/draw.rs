@@ -1,6 +1,6 @@
 //! Drawing one chart with plotters, generic over the backend.
 
-use super::series::{FlightSeries, Quantity};
+use super::series::Quantity;
 use crate::sim::{format_number, EventKind, Flight};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -27,18 +27,17 @@ const AXIS_COLOR: RGBColor = RGBColor(71, 85, 105);
 const FONT: &str = "sans-serif";
 
 /// Draws `quantity` of `flight` against time on `area`: axes titled with their units, grid,
-/// the line (from `series`, the flight's prepared points), and dashed markers at burnout and
-/// apogee.
+/// the line through `points` (the quantity's, thinned: see [`super::thinned_points`]), and
+/// dashed markers at burnout and apogee.
 pub fn draw_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     flight: &Flight,
-    series: &FlightSeries,
+    points: &[(f64, f64)],
     quantity: Quantity,
     style: &ChartStyle,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let px = |css: f64| (css * style.pixel_ratio).round().max(1.0);
     area.fill(&WHITE)?;
-    let points = series.get(quantity);
     let (x_range, y_range) = ranges(points);
     let title = format!("{} ({})", quantity.title(), quantity.unit());
     // The page shows the chart's title above the canvas; the value axis carries it too, so
@@ -151,14 +150,15 @@ fn padded(lo: f64, hi: f64, pad: f64) -> Range<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::chart::thinned_points;
     use crate::sim::{simulate, Inputs};
 
     fn svg_of(flight: &Flight, quantity: Quantity) -> String {
         let mut svg = String::new();
         {
             let area = SVGBackend::with_string(&mut svg, (640, 320)).into_drawing_area();
-            let series = FlightSeries::of(flight, 2000);
-            draw_chart(&area, flight, &series, quantity, &ChartStyle::default()).unwrap();
+            let points = thinned_points(flight, quantity, 2000);
+            draw_chart(&area, flight, &points, quantity, &ChartStyle::default()).unwrap();
         }
         svg
     }

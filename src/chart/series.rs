@@ -76,57 +76,37 @@ impl Quantity {
     }
 }
 
-/// The points of every chart of one flight, thinned together in one pass.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct FlightSeries {
-    points: [Vec<(f64, f64)>; 5],
-}
-
-impl FlightSeries {
-    /// The (time, value) points of every quantity, at most about `max_points` per quantity.
-    ///
-    /// When the flight has more samples, time is cut into `max_points / 4` equal columns and
-    /// each keeps, per quantity, its first, lowest, highest and last sample in time order, so
-    /// that peaks, the jumps at events and the line's ends are drawn exactly (the usual min–max
-    /// decimation for line charts). One pass over the samples, since this runs on every
-    /// slider tick.
-    pub fn of(flight: &Flight, max_points: usize) -> FlightSeries {
-        let samples = &flight.samples;
-        if samples.len() <= max_points.max(4) {
-            let all = |q: Quantity| samples.iter().map(|s| (s.t_s, q.of(s))).collect();
-            return FlightSeries { points: Quantity::ALL.map(all) };
-        }
-        let columns = (max_points / 4).max(1);
-        let t_start_s = samples[0].t_s;
-        let column_s = (samples[samples.len() - 1].t_s - t_start_s) / columns as f64;
-        let mut points = Quantity::ALL.map(|_| Vec::with_capacity(4 * columns + 4));
-        let mut column = Quantity::ALL.map(|q| Column::at(0, q, samples));
-        let mut column_end_s = t_start_s + column_s;
-        for (i, sample) in samples.iter().enumerate().skip(1) {
-            if sample.t_s >= column_end_s {
-                for (q, quantity) in Quantity::ALL.into_iter().enumerate() {
-                    column[q].push_to(&mut points[q], quantity, samples);
-                }
-                column = Quantity::ALL.map(|q| Column::at(i, q, samples));
-                let index = ((sample.t_s - t_start_s) / column_s).floor();
-                column_end_s = t_start_s + (index + 1.0) * column_s;
-                continue;
-            }
-            for (q, quantity) in Quantity::ALL.into_iter().enumerate() {
-                column[q].include(i, quantity.of(sample));
-            }
-        }
-        for (q, quantity) in Quantity::ALL.into_iter().enumerate() {
-            column[q].push_to(&mut points[q], quantity, samples);
-        }
-        FlightSeries { points }
+/// The (time, value) points of `quantity` in `flight`, at most about `max_points` of them.
+///
+/// When the flight has more samples, time is cut into `max_points / 4` equal columns and each
+/// keeps its first, lowest, highest and last sample in time order, so that peaks, the jumps at
+/// events and the line's ends are drawn exactly (the usual min–max decimation for line
+/// charts). With two columns per device pixel of the plot the thinned line looks the same as
+/// the full one. One pass over the samples, since this runs for each chart on every slider
+/// tick.
+pub fn thinned_points(flight: &Flight, quantity: Quantity, max_points: usize) -> Vec<(f64, f64)> {
+    let samples = &flight.samples;
+    if samples.len() <= max_points.max(4) {
+        return samples.iter().map(|s| (s.t_s, quantity.of(s))).collect();
     }
-
-    /// The points of one quantity, in time order.
-    pub fn get(&self, quantity: Quantity) -> &[(f64, f64)] {
-        let index = Quantity::ALL.iter().position(|&q| q == quantity).unwrap_or(0);
-        &self.points[index]
+    let columns = (max_points / 4).max(1);
+    let t_start_s = samples[0].t_s;
+    let column_s = (samples[samples.len() - 1].t_s - t_start_s) / columns as f64;
+    let mut points = Vec::with_capacity(4 * columns + 4);
+    let mut column = Column::at(0, quantity, samples);
+    let mut column_end_s = t_start_s + column_s;
+    for (i, sample) in samples.iter().enumerate().skip(1) {
+        if sample.t_s >= column_end_s {
+            column.push_to(&mut points, quantity, samples);
+            column = Column::at(i, quantity, samples);
+            let index = ((sample.t_s - t_start_s) / column_s).floor();
+            column_end_s = t_start_s + (index + 1.0) * column_s;
+            continue;
+        }
+        column.include(i, quantity.of(sample));
     }
+    column.push_to(&mut points, quantity, samples);
+    points
 }
 
 /// Indices of the samples a column keeps for one quantity, with the extremes' values.
@@ -178,14 +158,14 @@ mod tests {
     #[test]
     fn short_flights_keep_every_sample() {
         let flight = simulate(&Inputs { dt_s: 1.0, ..Inputs::default() }).unwrap();
-        let points = FlightSeries::of(&flight, 10_000).get(Quantity::Altitude).to_vec();
+        let points = thinned_points(&flight, Quantity::Altitude, 10_000);
         assert_eq!(points.len(), flight.samples.len());
     }
 
     #[test]
     fn thinning_bounds_the_points_and_keeps_the_peak_and_ends() {
         let flight = simulate(&Inputs { dt_s: 0.001, ..Inputs::default() }).unwrap();
-        let points = FlightSeries::of(&flight, 2000).get(Quantity::Altitude).to_vec();
+        let points = thinned_points(&flight, Quantity::Altitude, 2000);
         assert!(points.len() <= 2000, "{} points", points.len());
         let peak = points.iter().map(|p| p.1).fold(f64::MIN, f64::max);
         assert_eq!(peak, flight.summary.apogee_m);
@@ -198,7 +178,7 @@ mod tests {
     #[test]
     fn thinning_keeps_the_acceleration_jump_at_burnout() {
         let flight = simulate(&Inputs { dt_s: 0.001, ..Inputs::default() }).unwrap();
-        let points = FlightSeries::of(&flight, 1000).get(Quantity::Acceleration).to_vec();
+        let points = thinned_points(&flight, Quantity::Acceleration, 1000);
         let highest = points.iter().map(|p| p.1).fold(f64::MIN, f64::max);
         let lowest = points.iter().map(|p| p.1).fold(f64::MAX, f64::min);
         assert_eq!(highest, flight.summary.max_acceleration_m_s2);

@@ -26,12 +26,11 @@ pub fn App() -> impl IntoView {
     });
     let shown = Signal::from(state.shown);
     let stale = Signal::derive(move || state.showing_stale());
-    let plot = Signal::from(state.plot);
     let charts = Quantity::REPORT.map(|quantity| {
-        view! { <ChartCanvas quantity=quantity plot=plot /> }
+        view! { <ChartCanvas quantity=quantity flight=shown /> }
     });
     let flow_charts = [Quantity::Mach, Quantity::DynamicPressure].map(|quantity| {
-        view! { <ChartCanvas quantity=quantity plot=plot /> }
+        view! { <ChartCanvas quantity=quantity flight=shown /> }
     });
     let general_error = move || state.error_at(ErrorTarget::General);
     view! {

@@ -1,11 +1,16 @@
 //! Drawing a chart on a `<canvas>`: HiDPI sizing, the plotters canvas backend, and the
 //! attributes that tests and benchmarks read.
 
-use super::state::SharedPlot;
-use crate::chart::{draw_chart, ChartStyle, Quantity};
+use super::state::SharedFlight;
+use crate::chart::{draw_chart, thinned_points, ChartStyle, Quantity};
 use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
+
+/// Points per device pixel of a chart's width: one min–max column (first, lowest, highest
+/// and last sample, so up to four points) per two pixels, which draws every peak and jump
+/// as the full line would, for about 1 700 points on a projector-wide chart.
+const POINTS_PER_PIXEL: usize = 2;
 
 /// A box's size in CSS pixels.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -16,14 +21,14 @@ pub struct CssSize {
     pub height: f64,
 }
 
-/// Draws `quantity` of `flight` on `canvas`, sized to its CSS box `size` times the device pixel ratio
-/// so that lines and text stay sharp (plotters-canvas draws in canvas pixels and does not
-/// scale by itself). Afterwards `data-render-count` is incremented, `data-rendered-at` holds
+/// Draws `quantity` of `flight` on `canvas`, sized to its CSS box `size` times the device
+/// pixel ratio so that lines and text stay sharp (plotters-canvas draws in canvas pixels and
+/// does not scale by itself), with the line thinned to the canvas's width. Afterwards `data-render-count` is incremented, `data-rendered-at` holds
 /// `performance.now()` and `data-simulate-ms` the core's time for this flight, for the browser
 /// tests and the input-to-redraw benchmark.
 pub fn draw_on_canvas(
     canvas: &HtmlCanvasElement,
-    plot: &SharedPlot,
+    flight: &SharedFlight,
     quantity: Quantity,
     size: CssSize,
 ) -> Result<(), String> {
@@ -38,9 +43,9 @@ pub fn draw_on_canvas(
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D context")?;
     let style = ChartStyle { pixel_ratio };
     let area = backend.into_drawing_area();
-    draw_chart(&area, &plot.flight.flight, &plot.series, quantity, &style)
-        .map_err(|e| e.to_string())?;
-    mark_rendered(canvas, &window, plot.flight.simulate_ms);
+    let points = thinned_points(&flight.flight, quantity, POINTS_PER_PIXEL * width as usize);
+    draw_chart(&area, &flight.flight, &points, quantity, &style).map_err(|e| e.to_string())?;
+    mark_rendered(canvas, &window, flight.simulate_ms);
     Ok(())
 }
 

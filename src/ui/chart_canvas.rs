@@ -3,7 +3,7 @@
 use super::canvas::draw_on_canvas;
 use super::panic_banner;
 use super::resize::observe_size;
-use super::state::SharedPlot;
+use super::state::SharedFlight;
 use crate::chart::Quantity;
 use leptos::html::Canvas;
 use leptos::prelude::*;
@@ -13,8 +13,8 @@ use leptos::prelude::*;
 pub fn ChartCanvas(
     /// What to plot.
     quantity: Quantity,
-    /// The flight and its points (`None` draws nothing).
-    plot: Signal<Option<SharedPlot>>,
+    /// The flight (`None` draws nothing).
+    flight: Signal<Option<SharedFlight>>,
 ) -> impl IntoView {
     let canvas_ref = NodeRef::<Canvas>::new();
     // The canvas's CSS size as a ResizeObserver reports it, rather than read from the layout
@@ -22,7 +22,7 @@ pub fn ChartCanvas(
     // slider tick.
     let size = observe_size(canvas_ref);
     Effect::new(move |_| {
-        let (Some(canvas), Some(plot), Some(size)) = (canvas_ref.get(), plot.get(), size.get())
+        let (Some(canvas), Some(flight), Some(size)) = (canvas_ref.get(), flight.get(), size.get())
         else {
             return;
         };
@@ -31,7 +31,7 @@ pub fn ChartCanvas(
         if size.width == 0.0 {
             return;
         }
-        if let Err(message) = draw_on_canvas(&canvas, &plot, quantity, size) {
+        if let Err(message) = draw_on_canvas(&canvas, &flight, quantity, size) {
             panic_banner::show(&format!(
                 "The {} chart could not be drawn: {message}",
                 quantity.id()

@@ -22,7 +22,7 @@ mod summary_panel;
 mod ui_error;
 
 pub use app::App;
-pub use state::{AppState, SharedFlight, SharedPlot};
+pub use state::{AppState, SharedFlight};
 pub use ui_error::{ErrorTarget, UiError};
 
 /// Starts the app in the page: installs the panic banner, removes the loading notice and

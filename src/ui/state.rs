@@ -2,7 +2,6 @@
 //! choices, and the simulation derived from them.
 
 use super::ui_error::{ErrorTarget, UiError};
-use crate::chart::FlightSeries;
 use crate::controls::{ControlError, ControlSpec};
 use crate::model_choices::ModelChoices;
 use crate::sim::{simulate_scenario_keeping, Field, Flight, Inputs, Integrator};
@@ -24,25 +23,6 @@ impl PartialEq for SharedFlight {
         Arc::ptr_eq(&self.flight, &other.flight)
     }
 }
-
-/// A flight with its chart points, prepared once for the three charts.
-#[derive(Clone, Debug)]
-pub struct SharedPlot {
-    /// The flight.
-    pub flight: SharedFlight,
-    /// Its thinned chart points.
-    pub series: Arc<FlightSeries>,
-}
-
-impl PartialEq for SharedPlot {
-    fn eq(&self, other: &Self) -> bool {
-        self.flight == other.flight
-    }
-}
-
-/// Most points per chart line: two per device pixel of a chart up to 2 000 pixels wide, which
-/// keeps every peak visible at any width while bounding the drawing work per slider tick.
-const MAX_PLOT_POINTS: usize = 4000;
 
 /// Samples kept for display (between this and twice as many): several per device pixel of
 /// the widest chart, far fewer than a fine time step makes (the summary still uses every step).
@@ -99,8 +79,6 @@ pub struct AppState {
     pub simulation: Memo<Option<Result<SharedFlight, UiError>>>,
     /// The flight on show: the current one, or the last valid one while the inputs are not.
     pub shown: Memo<Option<SharedFlight>>,
-    /// The chart points of the flight on show.
-    pub plot: Memo<Option<SharedPlot>>,
 }
 
 impl AppState {
@@ -121,12 +99,7 @@ impl AppState {
                 Some(Ok(flight)) => Some(flight),
                 _ => previous.cloned().flatten(),
             });
-        let plot = Memo::new(move |_| {
-            let flight = shown.get()?;
-            let series = Arc::new(FlightSeries::of(&flight.flight, MAX_PLOT_POINTS));
-            Some(SharedPlot { flight, series })
-        });
-        AppState { fields, integrator, choices, simulation, shown, plot }
+        AppState { fields, integrator, choices, simulation, shown }
     }
 
     /// Puts every input back to `inputs` and the report's models.

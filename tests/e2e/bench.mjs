@@ -29,8 +29,9 @@ for (const dt of ["0.1", "0.001"]) {
     const result = [];
     const simulate = [];
     for (let i = 0; i < moves; i++) {
-      // Thrust between about 15 and 27 kN: every position flies.
-      const position = 420 + (i % 2 === 0 ? i % 40 : 40 - (i % 40)) ;
+      // A drag back and forth across 20 positions either side of the report's 20 kN
+      // (position 430): 12.6 to 31.6 kN, every position flies.
+      const position = 410 + (i % 2 === 0 ? i % 40 : 40 - (i % 40));
       const before = counts();
       const t0 = performance.now();
       slider.value = String(position);
