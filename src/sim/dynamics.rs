@@ -10,7 +10,7 @@ use super::drag::DragModel;
 use super::flight::Sample;
 use super::gravity::GravityModel;
 use super::integrator::System;
-use super::motor::Motor;
+use super::laws::{AnyLaws, DragLaw, Laws, MotorLaw, ReportLaws};
 use super::state::{Rate, State};
 use super::vehicle::{Propulsion, Vehicle};
 
@@ -99,7 +99,7 @@ impl Model {
     /// The equations of motion in `phase`, with everything that is fixed within it looked up
     /// once.
     #[inline(always)]
-    pub fn equations(&self, phase: &Phase) -> Equations<'_> {
+    pub fn equations(&self, phase: &Phase) -> Equations<AnyLaws<'_>> {
         let propulsion = &self.vehicle.stages[phase.stage].propulsion;
         let motor = match (phase.motor, propulsion) {
             (MotorPhase::Spent { .. }, _) => {
@@ -121,14 +121,8 @@ impl Model {
                 chute_m2: self.chute_drag_area_m2(phase),
             },
         };
-        Equations {
-            held: phase.held,
-            carried_mass_kg: phase.carried_mass_kg,
-            motor,
-            drag,
-            atmosphere: self.atmosphere,
-            gravity: self.gravity,
-        }
+        let laws = AnyLaws { motor, drag, atmosphere: self.atmosphere, gravity: self.gravity };
+        Equations { held: phase.held, carried_mass_kg: phase.carried_mass_kg, laws }
     }
 
     /// Thrust at `t_s`, N.
@@ -159,56 +153,32 @@ impl Model {
     }
 }
 
-/// The motor's thrust and mass law within a phase.
-#[derive(Clone, Copy, Debug)]
-enum MotorLaw<'a> {
-    /// The report's motor: constant thrust and burn rate, burning since `ignited_s`.
-    Constant { thrust_n: f64, fuel_kg: f64, burn_rate_kg_s: f64, ignited_s: f64 },
-    /// A thrust curve, burning since `ignited_s`.
-    Curve { motor: &'a Motor, ignited_s: f64 },
-    /// Burnt out: no thrust, the spent motor's mass.
-    Spent { mass_kg: f64 },
-}
-
-/// The drag area's law within a phase.
-#[derive(Clone, Copy, Debug)]
-enum DragLaw<'a> {
-    /// Constant Cd: the drag area Cd·A of rocket and open parachute, m².
-    Fixed { drag_area_m2: f64 },
-    /// Cd from the Mach number, times `area_m2`, plus the open parachute's `chute_m2`.
-    ByMach { model: &'a DragModel, area_m2: f64, chute_m2: f64 },
-}
-
 /// The equations of motion of one phase, by value: the integrators' right-hand side. Built
 /// once per run of steps, so that nothing in the stages' arithmetic is looked up again
 /// (reloaded from memory at every evaluation, those lookups cost a third of a fine-stepped
 /// flight in wasm).
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Equations<'a> {
+pub(crate) struct Equations<L> {
     /// Held by the pad: no motion.
     held: bool,
     /// Mass of the attached stages other than the active motor, kg.
     carried_mass_kg: f64,
-    motor: MotorLaw<'a>,
-    drag: DragLaw<'a>,
-    atmosphere: AtmosphereModel,
-    gravity: GravityModel,
+    laws: L,
 }
 
-impl Equations<'_> {
+impl<'a> Equations<AnyLaws<'a>> {
+    /// The same equations on [`ReportLaws`], if the phase's models are the report's.
+    pub fn as_report(&self) -> Option<Equations<ReportLaws>> {
+        let laws = self.laws.as_report()?;
+        Some(Equations { held: self.held, carried_mass_kg: self.carried_mass_kg, laws })
+    }
+}
+
+impl<L: Laws> Equations<L> {
     /// Thrust (N) and motor mass (kg) at `t_s`.
     #[inline(always)]
     fn motor_at(&self, t_s: f64) -> (f64, f64) {
-        match self.motor {
-            MotorLaw::Constant { thrust_n, fuel_kg, burn_rate_kg_s, ignited_s } => {
-                (thrust_n, fuel_kg - burn_rate_kg_s * (t_s - ignited_s))
-            }
-            MotorLaw::Curve { motor, ignited_s } => {
-                let burning_s = t_s - ignited_s;
-                (motor.curve.thrust_at_n(burning_s), motor.mass_kg(burning_s))
-            }
-            MotorLaw::Spent { mass_kg } => (0.0, mass_kg),
-        }
+        self.laws.motor_at(t_s)
     }
 
     /// Total mass at `t_s`, kg.
@@ -220,24 +190,19 @@ impl Equations<'_> {
     #[inline(always)]
     fn weight_excess_n(&self, t_s: f64) -> f64 {
         let (thrust_n, motor_mass_kg) = self.motor_at(t_s);
-        (self.carried_mass_kg + motor_mass_kg) * self.gravity.at(0.0) - thrust_n
+        (self.carried_mass_kg + motor_mass_kg) * self.laws.gravity_m_s2(0.0) - thrust_n
     }
 
     /// Forces and acceleration at `(t_s, state)`.
     #[inline(always)]
     pub fn forces(&self, t_s: f64, state: &State) -> Forces {
         let v = state.velocity_m_s;
-        let air = self.atmosphere.air_at(state.altitude_m);
-        let drag_area_m2 = match self.drag {
-            DragLaw::Fixed { drag_area_m2 } => drag_area_m2,
-            DragLaw::ByMach { model, area_m2, chute_m2 } => {
-                model.cd_at(air.mach(v)) * area_m2 + chute_m2
-            }
-        };
+        let air = self.laws.air_at(state.altitude_m);
+        let drag_area_m2 = self.laws.drag_area_m2(&air, v);
         let drag_factor_kg_m = 0.5 * air.density_kg_m3 * drag_area_m2;
         let (thrust_n, motor_mass_kg) = self.motor_at(t_s);
         let mass_kg = self.carried_mass_kg + motor_mass_kg;
-        let weight_n = mass_kg * self.gravity.at(state.altitude_m);
+        let weight_n = mass_kg * self.laws.gravity_m_s2(state.altitude_m);
         // a = (T − W)/m − (k/m)·v|v|. Everything but the last product and difference is
         // independent of the velocity, so it is computed off the serial chain of dependent
         // integrator stages, whose latency is most of the cost of a step.
@@ -281,7 +246,7 @@ impl Equations<'_> {
     }
 }
 
-impl System<State> for Equations<'_> {
+impl<L: Laws> System<State> for Equations<L> {
     #[inline(always)]
     fn rate(&self, t_s: f64, state: &State) -> Rate {
         if self.held {

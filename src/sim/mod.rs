@@ -22,6 +22,7 @@ mod flight;
 mod format;
 mod inputs;
 mod integrator;
+mod laws;
 mod recorder;
 mod simulate;
 mod state;

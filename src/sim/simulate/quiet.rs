@@ -7,9 +7,11 @@
 
 use super::{any_crossing, Plan, Run};
 use crate::sim::constants::MAX_STEPS;
-use crate::sim::dopri5;
 use crate::sim::dynamics::Equations;
+use crate::sim::dynamics::{Model, Phase};
 use crate::sim::integrator::{euler_step, rk4_step, Integrator, OdeState};
+use crate::sim::laws::Laws;
+use crate::sim::recorder::Recorder;
 use crate::sim::state::{Rate, State};
 use crate::sim::stepper::fixed_step_end_s;
 
@@ -19,35 +21,61 @@ impl Run {
     /// reach a non-finite state, and at the step budget: [`Run::advance`] then takes that step
     /// again (the same arithmetic, so the same result) and handles it.
     pub(super) fn take_quiet_steps(&mut self, plan: &Plan) {
-        // One loop per method, so that the choice is not made again at every step.
-        match self.method {
-            Integrator::Euler => {
-                self.quiet_steps_by(plan, |f, t, y, h, r| euler_step(f, t, y, h, r))
-            }
-            Integrator::Rk4 => self.quiet_steps_by(plan, |f, t, y, h, r| rk4_step(f, t, y, h, r)),
-            Integrator::Dopri5 => {
-                self.quiet_steps_by(plan, |f, t, y, h, r| dopri5::fixed_step(f, t, y, h, r))
-            }
+        let Run { model, phase, method, dt_s, t_s, state, rate, steps, recorder, .. } = self;
+        let mut at = Cursor { t_s: *t_s, state: *state, rate: *rate, steps: *steps };
+        let mut run = QuietRun { model, phase, plan, dt_s: *dt_s, recorder };
+        let equations = model.equations(phase);
+        // One loop per method and kind of laws, so that no choice is made again at each step.
+        match (*method, equations.as_report()) {
+            (Integrator::Euler, Some(report)) => run.steps(&report, &mut at, euler_step),
+            (Integrator::Euler, None) => run.steps(&equations, &mut at, euler_step),
+            (Integrator::Rk4, Some(report)) => run.steps(&report, &mut at, rk4_step),
+            (Integrator::Rk4, None) => run.steps(&equations, &mut at, rk4_step),
+            // Its steps are not fixed: all of them go through `advance`.
+            (Integrator::Dopri5, _) => {}
         }
+        (*t_s, *state, *rate, *steps) = (at.t_s, at.state, at.rate, at.steps);
     }
+}
 
+/// Where the flight has got to.
+struct Cursor {
+    t_s: f64,
+    state: State,
+    /// The rate of change of the state there.
+    rate: Rate,
+    /// Steps taken so far.
+    steps: usize,
+}
+
+/// What a run of quiet steps reads and records into.
+struct QuietRun<'a> {
+    model: &'a Model,
+    phase: &'a Phase,
+    plan: &'a Plan,
+    dt_s: f64,
+    recorder: &'a mut Recorder,
+}
+
+impl QuietRun<'_> {
+    /// Takes the quiet steps from `at` with `method` on `f`, and moves `at` to where they
+    /// end. Out of line: a small function of its own, whose values stay in registers.
     #[inline(never)]
-    fn quiet_steps_by<M>(&mut self, plan: &Plan, method: M)
+    fn steps<L, M>(&mut self, f: &Equations<L>, at: &mut Cursor, method: M)
     where
-        M: Fn(&Equations, f64, &State, f64, &Rate) -> State,
+        L: Laws,
+        M: Fn(&Equations<L>, f64, &State, f64, &Rate) -> State,
     {
-        let Run { model, phase, dt_s, t_s, state, rate, steps, recorder, .. } = self;
-        let (dt_s, phase) = (*dt_s, *phase);
-        let f = model.equations(&phase);
-        let (mut t0_s, mut y0, mut rate0, mut taken) = (*t_s, *state, *rate, *steps);
-        let mut batch = recorder.batch();
+        let (model, phase, plan, dt_s) = (self.model, self.phase, self.plan, self.dt_s);
+        let (mut t0_s, mut y0, mut rate0, mut taken) = (at.t_s, at.state, at.rate, at.steps);
+        let mut batch = self.recorder.batch();
         while taken < MAX_STEPS && batch.offered() < MAX_STEPS {
             let t1_s = fixed_step_end_s(dt_s, t0_s, plan.stop_s);
             if t1_s == plan.stop_s {
                 break;
             }
-            let y1 = method(&f, t0_s, &y0, t1_s - t0_s, &rate0);
-            if !y1.is_finite() || any_crossing(model, &phase, plan, (t0_s, &y0), (t1_s, &y1)) {
+            let y1 = method(f, t0_s, &y0, t1_s - t0_s, &rate0);
+            if !y1.is_finite() || any_crossing(model, phase, plan, (t0_s, &y0), (t1_s, &y1)) {
                 break;
             }
             taken += 1;
@@ -57,7 +85,7 @@ impl Run {
             (t0_s, y0) = (t1_s, y1);
         }
         // The last sample offered, again (the same arithmetic, so the same sample).
-        batch.finish((taken > *steps).then(|| f.sample(t0_s, &y0)));
-        (*t_s, *state, *rate, *steps) = (t0_s, y0, rate0, taken);
+        batch.finish((taken > at.steps).then(|| f.sample(t0_s, &y0)));
+        *at = Cursor { t_s: t0_s, state: y0, rate: rate0, steps: taken };
     }
 }
