@@ -114,9 +114,9 @@ impl Recorder {
 }
 
 /// Samples offered one per step of a hot loop. The running figures (extremes, countdown,
-/// count) are held by value here, so they stay in registers, and are written
-/// back by [`Batch::finish`]; kept in the recorder and updated in memory at every step, they
-/// cost about a quarter of a fine-stepped flight in wasm.
+/// count) are held by value here, so that they can stay in registers, and are written back
+/// by [`Batch::finish`]; updated in the recorder's memory at every step, they made a
+/// fine-stepped flight about 6 % slower in wasm.
 pub(crate) struct Batch<'a> {
     recorder: &'a mut Recorder,
     extremes: Extremes,

@@ -59,7 +59,7 @@ fn fly(
     let vehicle = Vehicle::resolve(scenario)?;
     let model = Model { vehicle, atmosphere: scenario.atmosphere, gravity: scenario.gravity };
     let mut run = Run::new(model, &scenario.integrator, max_samples);
-    run.quiet_runs = stepping == Stepping::QuietRuns && !run.adaptive;
+    run.quiet_runs = stepping == Stepping::QuietRuns && !run.method.is_adaptive();
     let outcome = run.fly()?;
     let mut summary = Summary::from_extremes(&run.recorder.extremes, &run.events);
     summary.descent_rate_m_s = run.descent_rate_m_s();
@@ -145,7 +145,6 @@ struct Run {
     stepper: Stepper,
     method: Integrator,
     dt_s: f64,
-    adaptive: bool,
     /// Whether quiet fixed steps are taken in the tight loop.
     quiet_runs: bool,
     t_s: f64,
@@ -176,7 +175,6 @@ impl Run {
             method: settings.method,
             dt_s: settings.dt_s,
             quiet_runs: false,
-            adaptive: settings.method.is_adaptive(),
             t_s: 0.0,
             state: State::default(),
             phase,
@@ -215,7 +213,7 @@ impl Run {
             }
             if self.steps >= MAX_STEPS || self.recorder.offered() >= MAX_STEPS {
                 // The adaptive method's dt only spaces its output: a larger one would not help.
-                return Err(if self.adaptive && self.steps >= MAX_STEPS {
+                return Err(if self.method.is_adaptive() && self.steps >= MAX_STEPS {
                     ScenarioError::TooLong { stopped_at_s: self.t_s }
                 } else {
                     ScenarioError::TooManySteps { dt_s: self.dt_s, stopped_at_s: self.t_s }

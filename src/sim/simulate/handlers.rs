@@ -112,7 +112,7 @@ impl Run {
     /// At a step's end: fixed-step methods record every step; the adaptive one records its
     /// evenly spaced outputs instead and only refreshes the rate.
     pub(super) fn record_step_end(&mut self) {
-        if self.adaptive {
+        if self.method.is_adaptive() {
             self.rate = self.model.rate(&self.phase, self.t_s, &self.state);
         } else {
             self.record();

@@ -2,13 +2,13 @@
 //!
 //! Most of a fine-stepped flight is such steps (291 758 of them for the report's example at
 //! dt = 0.001 s). Taken one by one through [`Run::advance`], inlined into the whole driver,
-//! their state lived in memory and the flight took about three times as long as the
-//! arithmetic needs in wasm; here it lives in locals of a small function of its own.
+//! their state lived in memory and the flight took about three times as long in wasm as a
+//! bare loop of the same arithmetic (measured in Node's V8); here it lives in locals of a
+//! small function of its own.
 
 use super::{any_crossing, Plan, Run};
 use crate::sim::constants::MAX_STEPS;
-use crate::sim::dynamics::Equations;
-use crate::sim::dynamics::{Model, Phase};
+use crate::sim::dynamics::{Equations, Model, Phase};
 use crate::sim::integrator::{euler_step, rk4_step, Integrator, OdeState};
 use crate::sim::laws::Laws;
 use crate::sim::recorder::Recorder;
