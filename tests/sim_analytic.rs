@@ -8,7 +8,7 @@
 mod common;
 
 use common::*;
-use rocket_sim::sim::{simulate, EventKind, Flight, Inputs, Integrator, Outcome, GRAVITY_M_S2};
+use rocket_sim::sim::{EventKind, Inputs, Integrator, GRAVITY_M_S2};
 
 /// A value physics.md quotes with three decimals is known to half a unit of the last one.
 const QUOTED_3_DECIMALS: Tol = Tol::Abs(5e-4);
@@ -37,20 +37,6 @@ const DOPRI5_DEFAULT_TOLERANCE: Tol = Tol::Rel(1e-8);
 /// measured at most 4e-12 relative on the events and 7e-12 on the samples.
 const RK4_DRAG_FINE: Tol = Tol::Rel(1e-9);
 
-/// physics.md's small vacuum rocket: dry 0.5 kg + fuel 0.5 kg, 30 N, 0.1 kg/s (5 s burn).
-fn small_vacuum_rocket(dt_s: f64) -> Inputs {
-    Inputs {
-        initial_mass_kg: 1.0,
-        fuel_mass_kg: 0.5,
-        thrust_n: 30.0,
-        burn_rate_kg_s: 0.1,
-        drag_coefficient: 0.0,
-        area_m2: 0.0,
-        dt_s,
-        integrator: Integrator::Rk4,
-    }
-}
-
 /// physics.md's drag rocket: 1 kg dry, Cd 0.5, 0.01 m². A 1 s burn of 0.1 kg at 130 N
 /// gives about 100 m/s at burnout, physics.md's v0.
 fn small_drag_rocket(dt_s: f64) -> Inputs {
@@ -66,17 +52,11 @@ fn small_drag_rocket(dt_s: f64) -> Inputs {
     }
 }
 
-fn fly(inputs: &Inputs) -> Flight {
-    let flight = simulate(inputs).expect("valid inputs");
-    assert_eq!(flight.outcome, Outcome::Landed, "{}", flight.outcome);
-    flight
-}
-
 #[test]
 fn analytic_oracles_reproduce_physics_md_examples() {
     // Checks the formulas as transcribed in tests/common against the numbers physics.md quotes,
     // so that the comparisons below test the simulator, not a typo.
-    let vac = small_vacuum_rocket(0.01);
+    let vac = small_vacuum_rocket(0.01, Integrator::Rk4);
     let (v_bo, h_bo) = vacuum_burn(&vac, 5.0);
     assert_close(v_bo, 158.894, QUOTED_3_DECIMALS, "vacuum v_bo");
     assert_close(h_bo, 337.654, QUOTED_3_DECIMALS, "vacuum h_bo");
@@ -113,11 +93,11 @@ fn analytic_oracles_reproduce_physics_md_examples() {
 #[test]
 fn analytic_vacuum_small_rocket_burnout_and_apogee() {
     // "Vacuum" either way: no drag coefficient, or no area.
-    let no_cd = small_vacuum_rocket(0.01);
+    let no_cd = small_vacuum_rocket(0.01, Integrator::Rk4);
     let no_area = Inputs { drag_coefficient: 0.5, area_m2: 0.0, ..no_cd };
     let cd_only = Inputs { drag_coefficient: 0.0, area_m2: 0.01, ..no_cd };
     for inputs in [no_cd, no_area, cd_only] {
-        let flight = fly(&inputs);
+        let flight = landed(&inputs);
         let burnout = event_at(&flight, EventKind::Burnout);
         let apogee = event_at(&flight, EventKind::Apogee);
         let (v_bo, h_bo) = vacuum_burn(&inputs, 5.0);
@@ -141,8 +121,8 @@ fn analytic_vacuum_small_rocket_burnout_and_apogee() {
 fn analytic_vacuum_small_rocket_trajectory() {
     // Every sample, not only the events: the powered samples follow v(t), h(t) of the burn, the
     // coast samples the parabola from the flight's own burnout state.
-    let inputs = small_vacuum_rocket(0.01);
-    let flight = fly(&inputs);
+    let inputs = small_vacuum_rocket(0.01, Integrator::Rk4);
+    let flight = landed(&inputs);
     let burnout = event_at(&flight, EventKind::Burnout);
     for sample in &flight.samples {
         let t = sample.t_s;
@@ -170,7 +150,7 @@ fn analytic_vacuum_small_rocket_trajectory() {
 fn analytic_vacuum_report_rocket() {
     // physics.md: the report example with no drag, at the report's own dt = 0.1 s.
     let inputs = Inputs { drag_coefficient: 0.0, ..Inputs::default() };
-    let flight = fly(&inputs);
+    let flight = landed(&inputs);
     let burnout = event_at(&flight, EventKind::Burnout);
     let apogee = event_at(&flight, EventKind::Apogee);
     let (v_bo, h_bo) = vacuum_burn(&inputs, 100.0);
@@ -202,8 +182,8 @@ fn analytic_vacuum_burnout_located_when_dt_does_not_divide_burn() {
     // physics.md: a step straddling burnout puts the apogee ~1 % high (1640.7 m at dt = 0.1 s).
     // With burnout located, steps that do not divide the 5 s burn stay at RK4 accuracy.
     for dt_s in [0.3, 0.07, 0.13, 0.011] {
-        let inputs = small_vacuum_rocket(dt_s);
-        let flight = fly(&inputs);
+        let inputs = small_vacuum_rocket(dt_s, Integrator::Rk4);
+        let flight = landed(&inputs);
         let (v_bo, h_bo) = vacuum_burn(&inputs, 5.0);
         let apogee_m = h_bo + v_bo * v_bo / (2.0 * GRAVITY_M_S2);
         let burnout = event_at(&flight, EventKind::Burnout);
@@ -219,7 +199,7 @@ fn analytic_drag_coast_from_burnout_state() {
     // After burnout the mass is the dry mass: the coast is physics.md's "quadratic-drag coast
     // from upward speed v0", started from the burnout state the simulator itself reached.
     let inputs = small_drag_rocket(0.01);
-    let flight = fly(&inputs);
+    let flight = landed(&inputs);
     let (m, k) = (inputs.dry_mass_kg(), drag_factor_kg_m(&inputs));
     let burnout = event_at(&flight, EventKind::Burnout);
     let apogee = event_at(&flight, EventKind::Apogee);
@@ -244,7 +224,7 @@ fn analytic_drag_fall_from_apogee() {
     // (v_t²/g) ln cosh(g τ/v_t), τ the time since apogee; it lands after falling the apogee
     // height, at v_t √(1 − exp(−2 g H/v_t²)) (physics.md's return speed, for H = h_max).
     let inputs = small_drag_rocket(0.01);
-    let flight = fly(&inputs);
+    let flight = landed(&inputs);
     let (m, k) = (inputs.dry_mass_kg(), drag_factor_kg_m(&inputs));
     let apogee = event_at(&flight, EventKind::Apogee);
     let landing = event_at(&flight, EventKind::Landing);
@@ -294,7 +274,7 @@ fn analytic_constant_thrust_with_drag() {
     };
     assert_eq!(inputs.dry_mass_kg(), 1.0);
     assert_eq!(inputs.fuel_mass_kg / inputs.burn_rate_kg_s, 3.0);
-    let flight = fly(&inputs);
+    let flight = landed(&inputs);
     let k = drag_factor_kg_m(&inputs);
     let burnout = event_at(&flight, EventKind::Burnout);
     let apogee = event_at(&flight, EventKind::Apogee);
@@ -327,8 +307,8 @@ fn analytic_dopri5_meets_its_tolerance() {
     // state and the fall from the apogee state, as above.
     let mut apogees_m = Vec::new();
     for dt_s in [0.01, 0.1, 1.0] {
-        let inputs = Inputs { integrator: Integrator::Dopri5, ..small_vacuum_rocket(dt_s) };
-        let flight = fly(&inputs);
+        let inputs = small_vacuum_rocket(dt_s, Integrator::Dopri5);
+        let flight = landed(&inputs);
         let (v_bo, h_bo) = vacuum_burn(&inputs, 5.0);
         let apogee_m = h_bo + v_bo * v_bo / (2.0 * GRAVITY_M_S2);
         let burnout = event_at(&flight, EventKind::Burnout);
@@ -346,7 +326,7 @@ fn analytic_dopri5_meets_its_tolerance() {
     }
 
     let inputs = Inputs { integrator: Integrator::Dopri5, ..small_drag_rocket(0.1) };
-    let flight = fly(&inputs);
+    let flight = landed(&inputs);
     let (m, k) = (inputs.dry_mass_kg(), drag_factor_kg_m(&inputs));
     let burnout = event_at(&flight, EventKind::Burnout);
     let apogee = event_at(&flight, EventKind::Apogee);

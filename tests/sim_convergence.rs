@@ -83,23 +83,9 @@ fn assert_order(
     }
 }
 
-/// physics.md's vacuum example: dry 0.5 kg + fuel 0.5 kg, 30 N, 0.1 kg/s (5 s burn).
-fn vacuum_rocket() -> Inputs {
-    Inputs {
-        initial_mass_kg: 1.0,
-        fuel_mass_kg: 0.5,
-        thrust_n: 30.0,
-        burn_rate_kg_s: 0.1,
-        drag_coefficient: 0.0,
-        area_m2: 0.0,
-        dt_s: 0.1,
-        integrator: Integrator::Rk4,
-    }
-}
-
 /// The closed form of the vacuum flight (physics.md §2), with no error of its own worth the name.
 fn vacuum_exact() -> (Figures, Figures) {
-    let inputs = vacuum_rocket();
+    let inputs = small_vacuum_rocket(0.1, Integrator::Rk4);
     let (v_bo, h_bo) = vacuum_burn(&inputs, 5.0);
     let apogee_m = h_bo + v_bo * v_bo / (2.0 * GRAVITY_M_S2);
     let apogee_s = 5.0 + v_bo / GRAVITY_M_S2;
@@ -140,7 +126,14 @@ fn convergence_rk4_vacuum_is_fourth_order() {
     let (exact, ulps) = vacuum_exact();
     let dts = step_sizes(0.5, 3);
     let picks = [APOGEE, BURNOUT_VELOCITY];
-    assert_order(&vacuum_rocket(), Integrator::Rk4, &dts, exact, ulps, &picks);
+    assert_order(
+        &small_vacuum_rocket(0.1, Integrator::Rk4),
+        Integrator::Rk4,
+        &dts,
+        exact,
+        ulps,
+        &picks,
+    );
 }
 
 #[test]
@@ -150,7 +143,14 @@ fn convergence_euler_vacuum_is_first_order() {
     let (exact, ulps) = vacuum_exact();
     let dts = step_sizes(0.125, 3);
     let picks = [APOGEE, BURNOUT_VELOCITY, LANDING_TIME];
-    assert_order(&vacuum_rocket(), Integrator::Euler, &dts, exact, ulps, &picks);
+    assert_order(
+        &small_vacuum_rocket(0.1, Integrator::Rk4),
+        Integrator::Euler,
+        &dts,
+        exact,
+        ulps,
+        &picks,
+    );
 }
 
 #[test]

@@ -10,7 +10,7 @@ mod common;
 
 use common::*;
 use rocket_sim::sim::{
-    format_number, simulate, EventKind, Flight, Inputs, Integrator, Outcome, Sample, GRAVITY_M_S2,
+    format_number, simulate, EventKind, Inputs, Integrator, Outcome, Sample, GRAVITY_M_S2,
 };
 
 /// Report example, RK4, dt = 0.1 s. Pinned to ten significant figures.
@@ -47,12 +47,6 @@ fn independent_burnout(inputs: &Inputs, steps: u32) -> (f64, f64) {
         v += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     }
     (v, h)
-}
-
-fn landed(inputs: &Inputs) -> Flight {
-    let flight = simulate(inputs).expect("valid inputs");
-    assert_eq!(flight.outcome, Outcome::Landed, "{}", flight.outcome);
-    flight
 }
 
 #[test]
@@ -110,16 +104,7 @@ fn regress_report_example_pinned_figures_are_independent() {
 fn regress_vacuum_euler_matches_physics_md() {
     // physics.md: explicit Euler on the small vacuum rocket gives 1597.5 m (dt 0.1 s) and
     // 1621.75 m (dt 0.01 s), each known to half its last quoted digit.
-    let rocket = Inputs {
-        initial_mass_kg: 1.0,
-        fuel_mass_kg: 0.5,
-        thrust_n: 30.0,
-        burn_rate_kg_s: 0.1,
-        drag_coefficient: 0.0,
-        area_m2: 0.0,
-        dt_s: 0.1,
-        integrator: Integrator::Euler,
-    };
+    let rocket = small_vacuum_rocket(0.1, Integrator::Euler);
     for (dt_s, apogee_m, tol) in [(0.1, 1597.5, Tol::Abs(0.05)), (0.01, 1621.75, Tol::Abs(0.005))] {
         let flight = landed(&Inputs { dt_s, ..rocket });
         let what = format!("Euler apogee at dt {dt_s}");

@@ -7,7 +7,32 @@
 // Each test crate includes this module and uses only part of it.
 #![allow(dead_code)]
 
-use rocket_sim::sim::{EventKind, Flight, Inputs, Sample, AIR_DENSITY_KG_M3, GRAVITY_M_S2};
+use rocket_sim::sim::{
+    simulate, EventKind, Flight, Inputs, Integrator, Outcome, Sample, AIR_DENSITY_KG_M3,
+    GRAVITY_M_S2,
+};
+
+/// physics.md's small vacuum rocket: dry 0.5 kg + fuel 0.5 kg, 30 N, 0.1 kg/s (5 s burn).
+pub fn small_vacuum_rocket(dt_s: f64, integrator: Integrator) -> Inputs {
+    Inputs {
+        initial_mass_kg: 1.0,
+        fuel_mass_kg: 0.5,
+        thrust_n: 30.0,
+        burn_rate_kg_s: 0.1,
+        drag_coefficient: 0.0,
+        area_m2: 0.0,
+        dt_s,
+        integrator,
+    }
+}
+
+/// The flight of `inputs`, which must be valid and land.
+#[track_caller]
+pub fn landed(inputs: &Inputs) -> Flight {
+    let flight = simulate(inputs).expect("valid inputs");
+    assert_eq!(flight.outcome, Outcome::Landed, "{}", flight.outcome);
+    flight
+}
 
 /// How far `actual` may be from `expected`.
 #[derive(Clone, Copy, Debug)]
