@@ -10,8 +10,14 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// The example scenarios the repository ships.
-const EXAMPLES: [&str; 4] =
-    ["report-example.json", "estes-c6-parachute.json", "two-stage.json", "transonic-h242.json"];
+/// The example files that fly and land (`too-heavy.json` stays on the pad).
+const EXAMPLES: [&str; 5] = [
+    "report-example.json",
+    "estes-c6-parachute.json",
+    "two-stage.json",
+    "transonic-h242.json",
+    "sounding-m1670.json",
+];
 
 /// Runs the binary from the repository root; checks that it never panics.
 fn run(args: &[&str]) -> Output {
@@ -87,9 +93,10 @@ fn example_flag_prints_the_report_example_file() {
     let output = run(&["--example"]);
     assert!(output.status.success());
     let printed = Scenario::from_json(&stdout(&output)).expect("--example prints a scenario");
-    assert_eq!(printed, Scenario::default());
     let file = std::fs::read_to_string(example("report-example.json")).expect("file exists");
-    assert_eq!(Scenario::from_json(&file).expect("the file parses"), Scenario::default());
+    assert_eq!(printed, Scenario::from_json(&file).expect("the file parses"));
+    let unnamed = Scenario { name: String::new(), description: String::new(), ..printed };
+    assert_eq!(unnamed, Scenario::default());
 }
 
 #[test]
@@ -192,7 +199,7 @@ fn broken_scenarios_are_explained_on_stderr() {
     let unknown = example_with(|v| v["area_m3"] = 0.5.into());
     assert_rejected("unknown-field", unknown.as_bytes(), &["unknown field `area_m3`", "area_m2"]);
     let version = example_with(|v| v["version"] = 2.into());
-    assert_rejected("version", version.as_bytes(), &["version 2 is not supported", "version 1"]);
+    assert_rejected("version", version.as_bytes(), &["version: must be 1", "not 2"]);
     let negative = example_with(|v| v["stages"][0]["dry_mass_kg"] = (-5.0).into());
     assert_rejected("negative-mass", negative.as_bytes(), &["stages[0].dry_mass_kg", "-5"]);
     let motor =
@@ -201,7 +208,8 @@ fn broken_scenarios_are_explained_on_stderr() {
     let huge = edited_example("\"thrust_n\": 20000.0", "\"thrust_n\": 1e400");
     assert_rejected("huge-number", huge.as_bytes(), &["number out of range"]);
     let infinite = edited_example("\"thrust_n\": 20000.0", "\"thrust_n\": 1e308");
-    assert_rejected("infinite-flight", infinite.as_bytes(), &["integrator"]);
+    let expected = ["stages[0].motor.thrust_n", "between 0 and 100 000 000 N"];
+    assert_rejected("infinite-flight", infinite.as_bytes(), &expected);
     assert_rejected("not-utf8", b"{\"name\": \"\xff\"}", &["not UTF-8"]);
     assert_rejected("empty", b"", &["empty"]);
     assert_rejected("array", b"[1, 2]", &["JSON object"]);

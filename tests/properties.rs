@@ -16,8 +16,8 @@ use rocket_sim::sim::drag::DragModel;
 use rocket_sim::sim::gravity::GravityModel;
 use rocket_sim::sim::recovery::{Deployment, Parachute};
 use rocket_sim::sim::{
-    simulate_scenario, Flight, Integrator, IntegratorSettings, MotorSpec, Sample, Scenario,
-    ScenarioError, Stage,
+    simulate_scenario, Flight, Integrator, IntegratorSettings, MotorSpec, Problem, Sample,
+    Scenario, ScenarioError, Stage,
 };
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::OnceLock;
@@ -60,7 +60,10 @@ fn budget() -> Duration {
         let start = Instant::now();
         let result = simulate_scenario(&worst_case_reference());
         let reference = start.elapsed();
-        assert!(matches!(result, Err(ScenarioError::TooManySteps { .. })), "{result:?}");
+        assert!(
+            matches!(&result, Err(e) if matches!(e.problem, Problem::TooManySteps { .. })),
+            "{result:?}"
+        );
         eprintln!("worst-case reference (MAX_STEPS steps): {reference:?}");
         CASE_BUDGET.max(reference * REFERENCE_FACTOR)
     })
@@ -254,6 +257,7 @@ fn scenario(nasty: &'static [f64]) -> impl Strategy<Value = Scenario> {
     (version, stages, number(0.0, 1.0, nasty), models).prop_map(
         |(version, stages, area_m2, (drag, atmosphere, gravity, parachute, integrator))| Scenario {
             version,
+            description: String::new(),
             name: String::new(),
             stages,
             area_m2,
@@ -464,10 +468,7 @@ proptest! {
     fn valid_scenarios_are_never_rejected_as_invalid(scenario in valid_scenario()) {
         match run(&scenario)? {
             Ok(flight) => check_flight(&flight)?,
-            Err(error @ ScenarioError::Invalid { .. }) => {
-                prop_assert!(false, "{error} for {scenario:#?}");
-            }
-            Err(error @ ScenarioError::UnsupportedVersion { .. }) => {
+            Err(error) if !error.problem.arises_in_flight() => {
                 prop_assert!(false, "{error} for {scenario:#?}");
             }
             // A huge step on a stiff drag problem may diverge; a long descent may need more

@@ -11,11 +11,12 @@ use proptest::test_runner::RngSeed;
 use rocket_sim::sim::atmosphere::AtmosphereModel;
 use rocket_sim::sim::drag::DragModel;
 use rocket_sim::sim::gravity::GravityModel;
+use rocket_sim::sim::member::StageMember;
 use rocket_sim::sim::motor::builtin_motor;
 use rocket_sim::sim::recovery::{Deployment, Parachute};
 use rocket_sim::sim::scenario::SCENARIO_VERSION;
 use rocket_sim::sim::{
-    simulate_scenario, Integrator, IntegratorSettings, MotorSpec, Scenario, ScenarioError, Stage,
+    simulate_scenario, Integrator, IntegratorSettings, Member, MotorSpec, Problem, Scenario, Stage,
 };
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -101,7 +102,8 @@ fn scenario_with<S: Strategy<Value = f64> + Clone + 'static>(
         |((version, name, stages, area_m2), (drag, atmosphere, gravity, parachute, integrator))| {
             Scenario {
                 version,
-                name,
+                name: name.clone(),
+                description: name,
                 stages,
                 area_m2,
                 drag,
@@ -309,7 +311,7 @@ proptest! {
         let json = Scenario::default().to_json();
         let file = json.replace("\"version\": 1", &format!("\"version\": {version}"));
         let scenario = Scenario::from_json(&file).unwrap();
-        let expected = Err(ScenarioError::UnsupportedVersion { found: version });
+        let expected = Err(Problem::UnsupportedVersion { found: version }.at(Member::Version));
         prop_assert_eq!(simulate_scenario(&scenario), expected);
     }
 }
@@ -318,9 +320,9 @@ proptest! {
 fn unsupported_version_2_is_named_and_explained() {
     let file = Scenario::default().to_json().replace("\"version\": 1", "\"version\": 2");
     let error = simulate_scenario(&Scenario::from_json(&file).unwrap()).unwrap_err();
-    assert_eq!(error, ScenarioError::UnsupportedVersion { found: 2 });
+    assert_eq!(error, Problem::UnsupportedVersion { found: 2 }.at(Member::Version));
     let message = error.to_string();
-    assert!(message.contains("version 2") && message.contains("version 1"), "{message}");
+    assert_eq!(message, "version: must be 1, the scenario version this program reads, not 2");
     // A version that is not a u32 is a located parse error.
     let negative = Scenario::default().to_json().replace("\"version\": 1", "\"version\": -1");
     let parse = Scenario::from_json(&negative).unwrap_err();
@@ -369,9 +371,11 @@ fn fly_eng(file_text: String) -> Result<(), TestCaseError> {
         Scenario { stages: vec![stage], area_m2: 3.3e-4, integrator, ..Scenario::default() };
     let result = catch_unwind(AssertUnwindSafe(|| simulate_scenario(&scenario)));
     prop_assert!(result.is_ok(), "panicked on {scenario:#?}");
-    if let Ok(Err(ScenarioError::Invalid { path, message })) = result {
-        prop_assert!(path.starts_with("stages[0].motor"), "{path}: {message}");
-        prop_assert!(!message.is_empty());
+    if let Ok(Err(error)) = result {
+        let motor = |m: &Member| matches!(m, Member::Stage(0, StageMember::Motor(_)));
+        let integration = matches!(error.member, Member::Integrator(_));
+        prop_assert!(motor(&error.member) || integration, "{error}");
+        prop_assert!(!error.problem.to_string().is_empty());
     }
     Ok(())
 }

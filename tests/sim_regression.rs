@@ -228,7 +228,7 @@ fn defect_no_pad_fixed_rocket_lifting_off_at_burnout() {
         ("T = dry weight, RK4, dt 0.1", Inputs { thrust_n: 4905.0, ..base }),
         ("T = dry weight, RK4, dt 1", Inputs { thrust_n: 4905.0, dt_s: 1.0, ..base }),
         ("T = 4 906 N, Euler", Inputs { thrust_n: 4906.0, integrator: Integrator::Euler, ..base }),
-        ("burn rate 1e300 kg/s", Inputs { burn_rate_kg_s: 1e300, ..base }),
+        ("burn rate 100 000 kg/s (the largest accepted)", Inputs { burn_rate_kg_s: 1e5, ..base }),
         ("fuel 1e-300 kg", Inputs { fuel_mass_kg: 1e-300, ..base }),
     ];
     for (what, inputs) in cases {

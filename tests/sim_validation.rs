@@ -1,11 +1,17 @@
-//! Input validation: every bad input is an `InputError` naming the field to fix, and no input,
-//! however extreme, makes `simulate` panic or hang.
+//! Validation: every bad value is a [`ScenarioError`] naming the member to fix and what it
+//! accepts, and no input, however extreme, makes the simulation panic or hang.
 
 mod common;
 
+use rocket_sim::sim::drag::DragModel;
+use rocket_sim::sim::limits::{self, Range};
+use rocket_sim::sim::member::{
+    DragMember, IntegratorMember, MotorMember, ParachuteMember, StageMember,
+};
+use rocket_sim::sim::recovery::{Deployment, Parachute};
 use rocket_sim::sim::{
-    simulate, EventKind, Field, Flight, InputError, Inputs, Integrator, Outcome, Sample,
-    GRAVITY_M_S2, MAX_STEPS,
+    simulate, simulate_scenario, Carried, EventKind, Flight, Inputs, Integrator, Member, MotorSpec,
+    Outcome, Problem, Sample, Scenario, ScenarioError, Stage, GRAVITY_M_S2, MAX_STEPS,
 };
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::OnceLock;
@@ -15,76 +21,191 @@ use std::time::{Duration, Instant};
 /// machine; 5 s is the brief's bound, room for slow CI machines.
 const BUDGET_WALL_TIME: Duration = Duration::from_secs(5);
 
-/// Asserts that `result` is an error for `field` whose message names the field (its label may
-/// start the sentence or sit inside it, hence the case-insensitive match).
+/// A scenario with every kind of number member: the report's rocket with a constant-motor
+/// second stage, a parachute opening after a delay, and a Cd–Mach table.
+fn full_scenario() -> Scenario {
+    let mut scenario = Scenario::default();
+    let upper = Stage { ignition_delay_s: 1.0, ..scenario.stages[0].clone() };
+    scenario.stages.push(upper);
+    let deploy = Deployment::Apogee { delay_s: 1.0 };
+    scenario.parachute = Some(Parachute { cd: 0.75, diameter_m: 20.0, deploy });
+    scenario
+}
+
+type Setter = fn(&mut Scenario, f64);
+
+fn set_motor(scenario: &mut Scenario, stage: usize, member: MotorMember, value: f64) {
+    if let MotorSpec::Constant { thrust_n, fuel_mass_kg, burn_rate_kg_s } =
+        &mut scenario.stages[stage].motor
+    {
+        *match member {
+            MotorMember::Thrust => thrust_n,
+            MotorMember::FuelMass => fuel_mass_kg,
+            _ => burn_rate_kg_s,
+        } = value;
+    }
+}
+
+fn set_delay(scenario: &mut Scenario, value: f64) {
+    if let Some(p) = scenario.parachute.as_mut() {
+        p.deploy = Deployment::Apogee { delay_s: value };
+    }
+}
+
+fn set_altitude(scenario: &mut Scenario, value: f64) {
+    if let Some(p) = scenario.parachute.as_mut() {
+        p.deploy = Deployment::Altitude { altitude_m: value };
+    }
+}
+
+/// Every number member of [`full_scenario`] (and the deployment altitude), how to set it, and
+/// the range it accepts.
+fn number_members() -> Vec<(Member, Setter, Range)> {
+    use IntegratorMember as I;
+    use ParachuteMember as P;
+    let motor = |stage, m| Member::Stage(stage, StageMember::Motor(m));
+    vec![
+        (
+            Member::Stage(1, StageMember::DryMass),
+            |s, v| s.stages[1].dry_mass_kg = v,
+            limits::DRY_MASS,
+        ),
+        (
+            Member::Stage(1, StageMember::IgnitionDelay),
+            |s, v| s.stages[1].ignition_delay_s = v,
+            limits::DELAY,
+        ),
+        (
+            motor(0, MotorMember::Thrust),
+            |s, v| set_motor(s, 0, MotorMember::Thrust, v),
+            limits::THRUST,
+        ),
+        (
+            motor(0, MotorMember::FuelMass),
+            |s, v| set_motor(s, 0, MotorMember::FuelMass, v),
+            limits::FUEL_MASS,
+        ),
+        (
+            motor(0, MotorMember::BurnRate),
+            |s, v| set_motor(s, 0, MotorMember::BurnRate, v),
+            limits::BURN_RATE,
+        ),
+        (
+            motor(1, MotorMember::Thrust),
+            |s, v| set_motor(s, 1, MotorMember::Thrust, v),
+            limits::THRUST,
+        ),
+        (Member::Area, |s, v| s.area_m2 = v, limits::AREA),
+        (
+            Member::Drag(DragMember::Cd),
+            |s, v| s.drag = DragModel::Constant { cd: v },
+            limits::DRAG_COEFFICIENT,
+        ),
+        (
+            Member::Parachute(P::Cd),
+            |s, v| s.parachute.as_mut().unwrap().cd = v,
+            limits::DRAG_COEFFICIENT,
+        ),
+        (
+            Member::Parachute(P::Diameter),
+            |s, v| s.parachute.as_mut().unwrap().diameter_m = v,
+            limits::CHUTE_DIAMETER,
+        ),
+        (Member::Parachute(P::DeployDelay), set_delay, limits::DELAY),
+        (Member::Parachute(P::DeployAltitude), set_altitude, limits::DEPLOY_ALTITUDE),
+        (Member::Integrator(I::TimeStep), |s, v| s.integrator.dt_s = v, limits::TIME_STEP),
+        (Member::Integrator(I::RelativeTolerance), |s, v| s.integrator.rtol = v, limits::TOLERANCE),
+        (Member::Integrator(I::AbsoluteTolerance), |s, v| s.integrator.atol = v, limits::TOLERANCE),
+    ]
+}
+
+/// The validation error of `scenario`; panics if it is valid.
 #[track_caller]
-fn assert_rejects(result: Result<Flight, InputError>, field: Field, what: &str) -> InputError {
-    let error = match result {
-        Ok(flight) => panic!("{what}: accepted, outcome {}", flight.outcome),
+fn refused(scenario: &Scenario, what: &str) -> ScenarioError {
+    match scenario.validate() {
+        Ok(()) => panic!("{what}: accepted"),
         Err(error) => error,
-    };
-    assert_eq!(error.field(), field, "{what}: {error:?} blames the wrong field");
-    let message = error.to_string();
-    let label = field.label().to_lowercase();
-    assert!(message.to_lowercase().contains(&label), "{what}: '{message}' does not name '{label}'");
-    error
-}
-
-#[test]
-fn rejects_non_finite_values_in_every_field() {
-    for field in Field::ALL {
-        for value in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-            let what = format!("{field:?} = {value}");
-            let result = simulate(&Inputs::default().with(field, value));
-            let error = assert_rejects(result, field, &what);
-            assert_eq!(error, InputError::NotFinite { field }, "{what}");
-        }
     }
 }
 
 #[test]
-fn rejects_negative_values_in_every_field() {
-    for field in Field::ALL {
-        for value in [-1.0, -1e-300, -1e300, f64::MIN] {
-            let what = format!("{field:?} = {value}");
-            let error =
-                assert_rejects(simulate(&Inputs::default().with(field, value)), field, &what);
-            assert_eq!(error, InputError::Negative { field, value }, "{what}");
-            let unit = field.unit();
-            assert!(error.to_string().contains(unit), "{what}: '{error}' gives the unit '{unit}'");
+fn every_number_member_refuses_values_out_of_its_range_naming_itself() {
+    assert!(full_scenario().validate().is_ok());
+    for (member, set, range) in number_members() {
+        let beyond = [range.min - 1.0, range.max * 2.0, -1e-300, f64::MAX, f64::MIN];
+        let odd = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+        for value in beyond.into_iter().filter(|&v| !range.contains(v)).chain(odd) {
+            let what = format!("{member} = {value}");
+            let mut scenario = full_scenario();
+            set(&mut scenario, value);
+            let error = refused(&scenario, &what);
+            assert_eq!(error.member, member, "{what}: {error}");
+            let Problem::OutOfRange { value: reported, range: told } = error.problem else {
+                panic!("{what}: {error}");
+            };
+            assert_eq!((reported.to_bits(), told), (value.to_bits(), range), "{what}");
+            assert!(error.to_string().starts_with(&format!("{member}: must be ")), "{error}");
         }
+        let mut at_ends = full_scenario();
+        set(&mut at_ends, range.max);
+        assert_eq!(at_ends.validate().map_err(|e| e.member).err().filter(|m| *m == member), None);
     }
 }
 
 #[test]
-fn rejects_fuel_not_less_than_initial_mass() {
+fn ranges_are_checked_before_relations_between_members() {
+    // Issue: thrust 1e300 was blamed on the time step, fuel 1e300 on the step budget.
+    let mut scenario = full_scenario();
+    set_motor(&mut scenario, 0, MotorMember::FuelMass, 1e300);
+    let error = refused(&scenario, "fuel 1e300");
+    assert_eq!(error.member, Member::Stage(0, StageMember::Motor(MotorMember::FuelMass)));
+    let mut scenario = full_scenario();
+    scenario.parachute.as_mut().unwrap().cd = 1e300;
+    assert_eq!(refused(&scenario, "chute cd").member, Member::Parachute(ParachuteMember::Cd));
+}
+
+#[test]
+fn rejects_fuel_not_less_than_initial_mass_naming_both() {
     for fuel_kg in [1000.0, 1_000.000_001, 5000.0] {
         let inputs = Inputs { fuel_mass_kg: fuel_kg, ..Inputs::default() };
-        let error = assert_rejects(simulate(&inputs), Field::FuelMass, &format!("fuel {fuel_kg}"));
-        let expected = InputError::FuelNotLessThanMass { fuel_kg, initial_mass_kg: 1000.0 };
-        assert_eq!(error, expected);
-        let message = error.to_string().to_lowercase();
-        assert!(message.contains(&Field::InitialMass.label().to_lowercase()), "{message}");
+        let error = simulate(&inputs).unwrap_err();
+        assert_eq!(error.member, Member::Stage(0, StageMember::DryMass), "fuel {fuel_kg}");
+        let Problem::CarriesTooMuch { carried_kg, carried, .. } = error.problem else {
+            panic!("fuel {fuel_kg}: {error}");
+        };
+        assert_eq!((carried_kg, carried), (fuel_kg, Carried::Fuel));
+        let message = error.problem.to_string();
+        assert!(message.contains("liftoff mass, 1 000 kg"), "{message}");
     }
-    // A massless rocket with no fuel is the same mistake.
+    let expected = "stages[0].dry_mass_kg: leaves -4 000 kg for the rocket's structure: its \
+                    liftoff mass, 1 000 kg, must be more than the 5 000 kg of fuel it includes";
+    let five_tonnes = Inputs { fuel_mass_kg: 5000.0, ..Inputs::default() };
+    assert_eq!(simulate(&five_tonnes).unwrap_err().to_string(), expected);
+    // No fuel and no mass at all: a plain range.
     let empty = Inputs { initial_mass_kg: 0.0, fuel_mass_kg: 0.0, ..Inputs::default() };
-    assert_rejects(simulate(&empty), Field::FuelMass, "no mass at all");
+    let error = simulate(&empty).unwrap_err();
+    assert!(matches!(error.problem, Problem::OutOfRange { .. }), "{error}");
 }
 
 #[test]
-fn rejects_zero_time_step() {
-    for dt_s in [0.0, -0.0] {
-        let inputs = Inputs { dt_s, ..Inputs::default() };
-        let error = assert_rejects(simulate(&inputs), Field::TimeStep, &format!("dt {dt_s}"));
-        assert!(matches!(error, InputError::NonPositiveTimeStep { .. }), "{error:?}");
-    }
+fn the_first_stage_carries_its_motor_and_the_upper_stages() {
+    let mut scenario = full_scenario();
+    scenario.stages[0].motor = MotorSpec::Builtin { name: "C6".into() };
+    scenario.stages[0].dry_mass_kg = -400.0;
+    let error = refused(&scenario, "dry -400");
+    let Problem::CarriesTooMuch { carried, carried_kg, .. } = error.problem else {
+        panic!("{error}");
+    };
+    assert_eq!(carried, Carried::MotorAndStages);
+    assert!((carried_kg - (0.0231 + 1000.0)).abs() < 1e-3, "{carried_kg}");
 }
 
 #[test]
 fn rejects_zero_burn_rate_with_fuel() {
     let inputs = Inputs { burn_rate_kg_s: 0.0, ..Inputs::default() };
-    let error = assert_rejects(simulate(&inputs), Field::BurnRate, "burn rate 0");
-    assert_eq!(error, InputError::ZeroBurnRate);
+    let error = simulate(&inputs).unwrap_err();
+    let member = Member::Stage(0, StageMember::Motor(MotorMember::BurnRate));
+    assert_eq!(error, Problem::NoBurnRate.at(member));
     // Without fuel a zero burn rate is fine: nothing burns and nothing flies.
     let no_fuel = Inputs { fuel_mass_kg: 0.0, ..inputs };
     let flight = simulate(&no_fuel).expect("no fuel, no burn rate: valid");
@@ -94,17 +215,48 @@ fn rejects_zero_burn_rate_with_fuel() {
 }
 
 #[test]
+fn rejects_structural_mistakes_naming_the_member() {
+    let mut scenario = full_scenario();
+    scenario.stages[0].ignition_delay_s = 1.0;
+    let error = refused(&scenario, "first delay");
+    assert_eq!(error, Problem::FirstStageDelay.at(Member::Stage(0, StageMember::IgnitionDelay)));
+    let mut scenario = full_scenario();
+    scenario.stages.clear();
+    assert_eq!(refused(&scenario, "no stage"), Problem::StageCount { found: 0 }.at(Member::Stages));
+    let mut scenario = full_scenario();
+    scenario.stages[1].motor = MotorSpec::Builtin { name: "Z9".into() };
+    let error = refused(&scenario, "unknown motor");
+    assert_eq!(error.member, Member::Stage(1, StageMember::Motor(MotorMember::Name)));
+    assert!(error.to_string().contains("the built-in motors are B6-0, C6, F50T, H242T, M1670-BS"));
+    let mut scenario = full_scenario();
+    scenario.drag = DragModel::MachTable { points: vec![(0.0, 0.3), (1.0, 9.0)] };
+    let error = refused(&scenario, "table point");
+    assert_eq!(error.member, Member::Drag(DragMember::Point(1)));
+    scenario.drag = DragModel::MachTable { points: vec![(0.5, 0.3), (0.5, 0.4)] };
+    let error = refused(&scenario, "table order");
+    assert_eq!(
+        error,
+        Problem::NotIncreasing { mach: 0.5, previous: 0.5 }.at(Member::Drag(DragMember::Point(1)))
+    );
+    scenario.drag = DragModel::MachTable { points: vec![] };
+    assert_eq!(
+        refused(&scenario, "empty table"),
+        Problem::EmptyTable.at(Member::Drag(DragMember::Points))
+    );
+}
+
+#[test]
 fn rejects_time_step_needing_more_than_max_steps_in_bounded_time() {
-    // The report's ~292 s flight at dt = 5e-5 s needs ~5.8 million steps; dt = 1e-300 s would
-    // need 1e302. Both stop after MAX_STEPS steps, at t = MAX_STEPS · dt.
-    for dt_s in [5e-5, 1e-7, 1e-300] {
+    // The report's ~292 s flight at dt = 5e-5 s needs ~5.8 million steps; at the smallest
+    // accepted step, 1e-6 s, 290 million. Both stop after MAX_STEPS steps, at t = MAX_STEPS · dt.
+    for dt_s in [5e-5, 1e-6] {
         let inputs = Inputs { dt_s, ..Inputs::default() };
         let started = Instant::now();
-        let result = simulate(&inputs);
+        let error = simulate(&inputs).unwrap_err();
         let elapsed = started.elapsed();
         let what = format!("dt {dt_s:e} s");
-        let error = assert_rejects(result, Field::TimeStep, &what);
-        let InputError::TooManySteps { dt_s: reported, stopped_at_s } = error else {
+        assert_eq!(error.member, Member::Integrator(IntegratorMember::TimeStep), "{what}");
+        let Problem::TooManySteps { dt_s: reported, stopped_at_s } = error.problem else {
             panic!("{what}: {error:?}");
         };
         assert_eq!(reported, dt_s);
@@ -135,15 +287,18 @@ fn rejects_unstable_euler_step_instead_of_oscillating() {
     let resolved = simulate(&Inputs { dt_s: 0.01, ..inputs }).expect("resolved step");
     assert_eq!(apogee_count(&resolved), 1);
     match simulate(&inputs) {
-        Err(error) => assert_eq!(error.field(), Field::TimeStep, "{error}"),
+        Err(error) => {
+            assert_eq!(error.member, Member::Integrator(IntegratorMember::TimeStep), "{error}")
+        }
         Ok(flight) => assert_eq!(apogee_count(&flight), 1, "{}", flight.outcome),
     }
 }
 
 #[test]
 fn rejects_too_many_steps_with_advice_that_helps() {
-    // A stiff flight within the UI's ranges: a 0.05 kg rocket with a 10 m² area (terminal speed
-    // 0.09 m/s) under 1e6 N. The adaptive steps are set by stability, ~0.01 s, whatever dt is.
+    // A stiff flight within the page's ranges: a 0.05 kg rocket with a 10 m² area (terminal
+    // speed 0.09 m/s) under 1e6 N. The adaptive steps are set by stability, ~0.01 s, whatever
+    // dt is.
     let inputs = Inputs {
         initial_mass_kg: 0.05,
         fuel_mass_kg: 0.04,
@@ -159,29 +314,23 @@ fn rejects_too_many_steps_with_advice_that_helps() {
     let outcome = simulate(&inputs);
     if let Err(error) = &outcome {
         assert!(!error.to_string().contains("larger time step"), "{error}");
-        assert_eq!(error.field(), Field::TimeStep, "{error}");
+        let tolerance = Member::Integrator(IntegratorMember::RelativeTolerance);
+        assert_eq!(error.member, tolerance, "{error}");
     }
     let larger = simulate(&Inputs { dt_s: 100.0 * inputs.dt_s, ..inputs });
     assert_eq!(outcome.is_ok(), larger.is_ok(), "{:?} vs {:?}", outcome.err(), larger.err());
 }
 
 #[test]
-fn rejects_overflowing_drag_instead_of_infinite_samples() {
-    // The report rocket with Cd 1e200 at Euler: the velocity stays finite but k v² overflows.
-    // (An earlier version returned Ok with an infinite drag and acceleration sample.)
+fn rejects_overflowing_drag_up_front() {
+    // The report rocket with Cd 1e200 at Euler once returned an infinite drag sample; the
+    // drag coefficient's range now refuses it before any step.
     let inputs =
         Inputs { drag_coefficient: 1e200, integrator: Integrator::Euler, ..Inputs::default() };
-    match simulate(&inputs) {
-        // Rejected up front (the drag area overflows) or as a diverged integration.
-        Err(error) => assert!(
-            [Field::Area, Field::DragCoefficient, Field::TimeStep].contains(&error.field()),
-            "{error}"
-        ),
-        Ok(flight) => {
-            let bad = flight.samples.iter().find(|s| !s.values().iter().all(|v| v.is_finite()));
-            assert!(bad.is_none(), "non-finite sample {bad:?}");
-        }
-    }
+    let error = simulate(&inputs).unwrap_err();
+    assert_eq!(error.member, Member::Drag(DragMember::Cd), "{error}");
+    let scenario = Scenario::from(&inputs);
+    assert_eq!(simulate_scenario(&scenario).unwrap_err(), error);
 }
 
 fn apogee_count(flight: &Flight) -> usize {
@@ -284,7 +433,8 @@ fn sweep_inputs(rng: &mut XorShift, case: usize) -> Inputs {
         inputs.integrator = Integrator::Rk4;
     }
     if case % 1000 == 999 {
-        inputs.dt_s = rng.pick(&[1e-9, 1e-300]);
+        // The smallest accepted step: the flight runs into MAX_STEPS.
+        inputs.dt_s = limits::TIME_STEP.min;
     } else if inputs.dt_s > 0.0 {
         let floor_s = duration_estimate_s(&inputs) / STEP_CAP;
         if floor_s > inputs.dt_s {
@@ -298,8 +448,8 @@ fn sweep_inputs(rng: &mut XorShift, case: usize) -> Inputs {
 #[derive(Default)]
 struct SweepReport {
     panics: Vec<String>,
-    /// Errors whose message does not name the field they blame.
-    unnamed_fields: Vec<String>,
+    /// Errors that blame a member the report's inputs do not set.
+    foreign_members: Vec<String>,
     /// Ok flights whose state is not finite or not physical ([`state_problem`]).
     bad_states: Vec<String>,
     /// Ok flights with a non-finite force or acceleration in some sample.
@@ -320,9 +470,8 @@ fn sweep_report() -> &'static SweepReport {
             match catch_unwind(AssertUnwindSafe(|| simulate(&inputs))) {
                 Err(_) => report.panics.push(name("panicked")),
                 Ok(Err(error)) => {
-                    let label = error.field().label().to_lowercase();
-                    if !error.to_string().to_lowercase().contains(&label) {
-                        report.unnamed_fields.push(name(&format!("'{error}' omits '{label}'")));
+                    if !is_report_member(error.member) {
+                        report.foreign_members.push(name(&error.to_string()));
                     }
                 }
                 Ok(Ok(flight)) => {
@@ -363,6 +512,18 @@ fn state_problem(inputs: &Inputs, flight: &Flight) -> Option<String> {
     })
 }
 
+/// Whether the report's seven inputs set `member`.
+fn is_report_member(member: Member) -> bool {
+    use MotorMember::{BurnRate, FuelMass, Thrust};
+    matches!(
+        member,
+        Member::Stage(0, StageMember::DryMass | StageMember::Motor(Thrust | FuelMass | BurnRate))
+            | Member::Drag(DragMember::Cd)
+            | Member::Area
+            | Member::Integrator(IntegratorMember::TimeStep | IntegratorMember::RelativeTolerance)
+    )
+}
+
 #[track_caller]
 fn assert_none_found(found: &[String], what: &str) {
     assert!(found.is_empty(), "{} {what}, first: {:#?}", found.len(), &found[..found.len().min(5)]);
@@ -372,7 +533,7 @@ fn assert_none_found(found: &[String], what: &str) {
 fn sweep_never_panics_and_states_stay_physical() {
     let report = sweep_report();
     assert_none_found(&report.panics, "panics");
-    assert_none_found(&report.unnamed_fields, "errors not naming their field");
+    assert_none_found(&report.foreign_members, "errors blaming a member the inputs do not set");
     assert_none_found(&report.bad_states, "flights with an unphysical state");
     // Every case is bounded; in debug the sweep takes ~7 s (the cases that run into MAX_STEPS,
     // ~0.45 s each, most of it).

@@ -4,7 +4,10 @@
 //! Physics is tested natively; these check the wiring: inputs → simulation → charts/summary.
 #![cfg(target_arch = "wasm32")]
 
-use rocket_sim::ui::App;
+use leptos::prelude::*;
+use rocket_sim::controls::{ControlId, Field, Slider};
+use rocket_sim::sim::Scenario;
+use rocket_sim::ui::{AppState, Page};
 use wasm_bindgen::JsCast;
 use wasm_bindgen_test::{wasm_bindgen_test, wasm_bindgen_test_configure};
 use web_sys::{
@@ -17,16 +20,29 @@ fn document() -> web_sys::Document {
     web_sys::window().unwrap().document().unwrap()
 }
 
-/// Mounts a fresh app in its own 1 100 px wide container and returns the container.
-async fn mount_app() -> Element {
+/// Mounts a fresh page on the report's example in its own 1 100 px wide container (without
+/// the browser storage and address the app keeps, so that tests do not share state) and
+/// returns the container and the page's state.
+async fn mount_page() -> (Element, AppState) {
     let root = document().create_element("div").unwrap();
     root.set_attribute("style", "width: 1100px").unwrap();
     document().body().unwrap().append_child(&root).unwrap();
-    leptos::mount::mount_to(root.clone().unchecked_into(), App).forget();
+    let (sender, receiver) = std::sync::mpsc::channel();
+    leptos::mount::mount_to(root.clone().unchecked_into(), move || {
+        let state = AppState::new(Scenario::default());
+        sender.send(state).unwrap();
+        view! { <Page state=state /> }
+    })
+    .forget();
+    let state = receiver.recv().unwrap();
     // The charts first draw when their ResizeObservers report a size, in the next frame.
     next_frame().await;
     settle().await;
-    root
+    (root, state)
+}
+
+async fn mount_app() -> Element {
+    mount_page().await.0
 }
 
 async fn next_frame() {
@@ -137,9 +153,11 @@ async fn every_input_repaints_the_charts_and_updates_the_summary() {
 async fn slider_input_events_repaint_and_sync_the_number_box() {
     let root = mount_app().await;
     let before = chart_hashes(&root);
-    type_into(&root, "thrust-slider", "400").await;
+    let thrust = Slider::for_field(Field::Thrust);
+    let position = thrust.position_of(10_000.0);
+    type_into(&root, "thrust-slider", &position.to_string()).await;
     let number: HtmlInputElement = by_test_id(&root, "thrust-number");
-    assert_eq!(number.value(), "10000");
+    assert_eq!(number.value(), "10 000");
     assert_ne!(chart_hashes(&root), before);
 }
 
@@ -158,12 +176,13 @@ async fn invalid_input_shows_its_message_and_keeps_the_charts() {
     let root = mount_app().await;
     let before = chart_hashes(&root);
     type_into(&root, "fuel-mass-number", "2000").await;
-    assert!(text_of(&root, "fuel-mass-error").contains("less than the initial mass"));
+    let message = text_of(&root, "fuel-mass-error");
+    assert!(message.contains("must be more than the 2 000 kg of fuel"), "{message}");
     assert_eq!(chart_hashes(&root), before, "charts must keep the last valid flight");
     assert_eq!(text_of(&root, "summary-apogee"), "40 070 m");
     type_into(&root, "fuel-mass-number", "500").await;
     type_into(&root, "time-step-number", "").await;
-    assert!(text_of(&root, "time-step-error").contains("Enter a value"));
+    assert!(text_of(&root, "time-step-error").contains("enter a number"));
     type_into(&root, "time-step-number", "0.00001").await;
     assert!(
         text_of(&root, "time-step-error").contains("too small"),
@@ -174,4 +193,66 @@ async fn invalid_input_shows_its_message_and_keeps_the_charts() {
     type_into(&root, "time-step-number", "0.1").await;
     assert_eq!(text_of(&root, "fuel-mass-error"), "");
     assert_eq!(text_of(&root, "time-step-error"), "");
+}
+
+#[wasm_bindgen_test]
+async fn controls_write_the_scenario_signal_and_follow_it() {
+    let (root, state) = mount_page().await;
+    type_into(&root, "thrust-number", "25 000").await;
+    type_into(&root, "drag-coefficient-number", "0,3").await;
+    let scenario = state.scenario.get_untracked();
+    assert_eq!(Field::Thrust.value(&scenario), Some(25_000.0));
+    assert_eq!(Field::DragCoefficient.value(&scenario), Some(0.3));
+    // The other way: the scenario changes, the box and the slider follow.
+    state.scenario.update(|s| s.area_m2 = 0.25);
+    settle().await;
+    let area: HtmlInputElement = by_test_id(&root, "cross-sectional-area-number");
+    assert_eq!(area.value(), "0.25");
+    let slider: HtmlInputElement = by_test_id(&root, "cross-sectional-area-slider");
+    let expected = Slider::for_field(Field::Area).position_of(0.25);
+    assert_eq!(slider.value(), expected.to_string());
+    // A thrust-curve motor sets the thrust: the control shows the motor's figures instead.
+    let two_stage = rocket_sim::presets::preset("two-stage").unwrap().scenario.clone();
+    state.replace(two_stage.clone());
+    settle().await;
+    assert_eq!(state.scenario.get_untracked(), two_stage);
+    let figure = text_of(&root, "thrust-figure");
+    assert!(figure.contains("peak") && figure.contains("set by the motor"), "{figure}");
+}
+
+#[wasm_bindgen_test]
+async fn an_invalid_typed_value_keeps_the_last_valid_flight_and_its_slider() {
+    let (root, state) = mount_page().await;
+    let before = (chart_hashes(&root), state.scenario.get_untracked());
+    let slider: HtmlInputElement = by_test_id(&root, "time-step-slider");
+    let position = slider.value();
+    for typed in ["abc", "20", "1,500"] {
+        type_into(&root, "time-step-number", typed).await;
+        assert_eq!(slider.value(), position, "{typed}: the slider moved");
+        assert_eq!(chart_hashes(&root), before.0, "{typed}: charts changed");
+        assert!(!text_of(&root, "time-step-error").is_empty(), "{typed}: no message");
+        let note = text_of(&root, "stale-note");
+        assert!(note.contains("Time step"), "{typed}: {note}");
+        // Text that does not parse leaves the scenario as it was; a number out of range is
+        // kept in it (it is what the user typed) and refused by validation.
+        if typed == "abc" {
+            assert_eq!(state.scenario.get_untracked(), before.1);
+        }
+    }
+    type_into(&root, "time-step-number", "0.1").await;
+    assert_eq!(text_of(&root, "time-step-error"), "");
+    assert_eq!(slider.value(), position);
+}
+
+#[wasm_bindgen_test]
+async fn a_relation_error_is_shown_at_the_field_just_changed() {
+    let (root, state) = mount_page().await;
+    type_into(&root, "initial-mass-number", "400").await;
+    assert!(text_of(&root, "initial-mass-error").contains("500 kg of fuel"));
+    assert_eq!(text_of(&root, "fuel-mass-error"), "");
+    type_into(&root, "initial-mass-number", "1000").await;
+    type_into(&root, "fuel-mass-number", "1500").await;
+    assert!(text_of(&root, "fuel-mass-error").contains("1 500 kg of fuel"));
+    assert_eq!(text_of(&root, "initial-mass-error"), "");
+    assert_eq!(state.last_changed.get_untracked(), Some(ControlId::Field(Field::FuelMass)));
 }

@@ -85,7 +85,10 @@ fn run(arguments: impl IntoIterator<Item = std::ffi::OsString>) -> Result<(), Fa
     match args::parse(arguments).map_err(Failure::Usage)? {
         Command::Help => print(args::USAGE),
         Command::Version => print(&format!("rocket-sim {}", env!("CARGO_PKG_VERSION"))),
-        Command::Example => print(&Scenario::default().to_json()),
+        Command::Example => {
+            let report = rocket_sim::presets::preset("report-example");
+            print(&report.map_or_else(Scenario::default, |p| p.scenario.clone()).to_json())
+        }
         Command::Simulate(options) => simulate(&options),
     }
 }

@@ -58,13 +58,16 @@ impl Layer {
     }
 
     /// Pressure at `h_m` given the base pressure `base_pa` (hydrostatic equation, ideal gas).
+    /// `exp` and `pow` from the `libm` crate, not the platform's: the same bits natively and in
+    /// wasm, so that the page flies exactly the command line's flight (glibc's last bits differ
+    /// from wasm's, and an adaptive integrator's steps follow them).
     fn pressure_pa(&self, base_pa: f64, h_m: f64) -> f64 {
         if self.lapse_k_m == 0.0 {
             let scale_height_m = AIR_GAS_CONSTANT_J_KG_K * self.base_k / G0_M_S2;
-            base_pa * (-(h_m - self.base_m) / scale_height_m).exp()
+            base_pa * libm::exp(-(h_m - self.base_m) / scale_height_m)
         } else {
             let exponent = G0_M_S2 / (AIR_GAS_CONSTANT_J_KG_K * self.lapse_k_m);
-            base_pa * (self.base_k / self.temperature_k(h_m)).powf(exponent)
+            base_pa * libm::pow(self.base_k / self.temperature_k(h_m), exponent)
         }
     }
 }

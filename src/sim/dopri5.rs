@@ -235,7 +235,8 @@ fn step_factor(err: f64) -> f64 {
     if err.is_nan() {
         FACTOR_MIN
     } else {
-        (SAFETY * err.powf(-0.2)).clamp(FACTOR_MIN, FACTOR_MAX)
+        // libm's pow, the same bits on every platform (see atmosphere.rs).
+        (SAFETY * libm::pow(err, -0.2)).clamp(FACTOR_MIN, FACTOR_MAX)
     }
 }
 
@@ -371,7 +372,7 @@ where
     let rate1 = f.rate(t_s + h0_s, &y.advanced(h0_s, rate));
     let d2 = norm(&S::ZERO.advanced(1.0, &rate1).advanced(-1.0, rate)) / h0_s;
     let d12 = d1.max(d2);
-    let h1_s = if d12 <= 1e-15 { (1e-3 * h0_s).max(1e-6) } else { (0.01 / d12).powf(0.2) };
+    let h1_s = if d12 <= 1e-15 { (1e-3 * h0_s).max(1e-6) } else { libm::pow(0.01 / d12, 0.2) };
     let h_s = (100.0 * h0_s).min(h1_s).min(control.max_step_s).min(span_s);
     h_s.max(control.min_step_s.min(span_s))
 }

@@ -42,33 +42,6 @@ impl DragModel {
             DragModel::MachTable { points } => interpolate(points, mach),
         }
     }
-
-    /// Why the model cannot be used, if it cannot: non-finite or negative values, Mach numbers
-    /// not increasing, or an empty table.
-    pub fn problem(&self) -> Option<String> {
-        match self {
-            DragModel::Constant { cd } if !(cd.is_finite() && *cd >= 0.0) => {
-                Some(format!("Cd must be a finite number ≥ 0, not {cd}"))
-            }
-            DragModel::Constant { .. } => None,
-            DragModel::MachTable { points } => table_problem(points),
-        }
-    }
-}
-
-fn table_problem(points: &[(f64, f64)]) -> Option<String> {
-    if points.is_empty() {
-        return Some("the Cd–Mach table needs at least one (Mach, Cd) point".into());
-    }
-    for (i, &(mach, cd)) in points.iter().enumerate() {
-        if !(mach.is_finite() && mach >= 0.0 && cd.is_finite() && cd >= 0.0) {
-            return Some(format!("point {}: Mach and Cd must be finite numbers ≥ 0", i + 1));
-        }
-        if i > 0 && mach <= points[i - 1].0 {
-            return Some(format!("point {}: Mach numbers must increase", i + 1));
-        }
-    }
-    None
 }
 
 /// Piecewise-linear interpolation, constant beyond the ends (and for a NaN argument, the first
@@ -103,16 +76,5 @@ mod tests {
         assert_eq!(table.cd_at(1.5), 0.7);
         assert_eq!(table.cd_at(9.0), 0.6);
         assert_eq!(table.cd_at(f64::NAN), 0.4);
-        assert_eq!(table.problem(), None);
-    }
-
-    #[test]
-    fn bad_tables_are_explained() {
-        let unordered = DragModel::MachTable { points: vec![(1.0, 0.4), (0.5, 0.8)] };
-        assert_eq!(unordered.problem().unwrap(), "point 2: Mach numbers must increase");
-        let empty = DragModel::MachTable { points: vec![] };
-        assert!(empty.problem().unwrap().contains("at least one"));
-        assert!(DragModel::Constant { cd: f64::NAN }.problem().is_some());
-        assert!(DragModel::transonic_example().problem().is_none());
     }
 }

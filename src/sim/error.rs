@@ -1,129 +1,145 @@
-//! Typed input errors: each names the field to change and says how.
+//! The one error type of the core: which member of the scenario is at fault, as a typed
+//! [`Member`], and what is wrong with it, as a [`Problem`] that carries the values needed to
+//! fix it. Every message is written once, here; the command line prints
+//! `member: problem`, the page shows the problem beside the control that owns the member.
 
 use super::constants::MAX_STEPS;
 use super::format::format_number;
-use super::inputs::Field;
+use super::limits::Range;
+use super::member::Member;
+use super::motor::{builtin_motors, EngError};
+use super::scenario::{MAX_STAGES, SCENARIO_VERSION};
+use std::fmt;
 use thiserror::Error;
 
-/// Why a set of inputs cannot be simulated. [`InputError::field`] names the field to fix.
+/// Why a scenario cannot be simulated: `member` is the value to change, `problem` says how.
 #[derive(Clone, Debug, PartialEq, Error)]
-pub enum InputError {
-    /// A value is NaN or infinite.
-    #[error("{} must be a finite number", field.label())]
-    NotFinite {
-        /// The offending field.
-        field: Field,
-    },
-    /// A value is below zero.
-    #[error("{} must not be negative (got {}{}); enter 0 or more", field.label(), format_number(*value), unit_suffix(*field))]
-    Negative {
-        /// The offending field.
-        field: Field,
-        /// The value entered.
+#[error("{member}: {problem}")]
+pub struct ScenarioError {
+    /// The member at fault.
+    pub member: Member,
+    /// What is wrong with it, and what is accepted.
+    pub problem: Problem,
+}
+
+impl ScenarioError {
+    /// An error about `member`.
+    pub fn new(member: Member, problem: Problem) -> ScenarioError {
+        ScenarioError { member, problem }
+    }
+}
+
+/// What the fuel, motor and stages a stage carries are, for messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Carried {
+    /// A constant motor's fuel.
+    Fuel,
+    /// A thrust-curve motor (propellant and case).
+    Motor,
+    /// Fuel and the stages above.
+    FuelAndStages,
+    /// A motor and the stages above.
+    MotorAndStages,
+}
+
+impl fmt::Display for Carried {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Carried::Fuel => "fuel",
+            Carried::Motor => "loaded motor",
+            Carried::FuelAndStages => "fuel and upper stages",
+            Carried::MotorAndStages => "motor and upper stages",
+        })
+    }
+}
+
+/// What is wrong with a member.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum Problem {
+    /// A number outside the member's accepted range (or NaN).
+    #[error("must be {range}, not {}", range.with_unit(*value))]
+    OutOfRange {
+        /// The value given.
         value: f64,
-    },
-    /// The fuel would weigh as much as the whole rocket or more.
-    #[error("Fuel mass {} kg must be less than the initial mass {} kg, which includes the fuel", format_number(*fuel_kg), format_number(*initial_mass_kg))]
-    FuelNotLessThanMass {
-        /// Fuel mass entered, kg.
-        fuel_kg: f64,
-        /// Initial mass entered, kg.
-        initial_mass_kg: f64,
+        /// What is accepted.
+        range: Range,
     },
     /// Fuel that never burns would give thrust for ever.
-    #[error("Burn rate must be more than 0 kg/s when there is fuel to burn")]
-    ZeroBurnRate,
-    /// The time step is not positive.
-    #[error("Time step must be more than 0 s (got {} s)", format_number(*dt_s))]
-    NonPositiveTimeStep {
-        /// Time step entered, s.
-        dt_s: f64,
-    },
-    /// The flight needs more integration steps than one simulation may take.
-    #[error("Time step {} s is too small: this flight needs more than {} steps (stopped at t = {} s); use a larger time step", format_number(*dt_s), format_number(MAX_STEPS as f64), format_number(*stopped_at_s))]
-    TooManySteps {
-        /// Time step entered, s.
-        dt_s: f64,
-        /// Simulated time reached when the budget ran out, s.
-        stopped_at_s: f64,
-    },
-    /// The adaptive integrator needs more steps than one simulation may take.
-    #[error("This flight needs more than {} adaptive steps (stopped at t = {} s): it is too long or too stiff to simulate; use less drag area, more mass or a looser tolerance", format_number(MAX_STEPS as f64), format_number(*stopped_at_s))]
-    TooLong {
-        /// Simulated time reached when the budget ran out, s.
-        stopped_at_s: f64,
-    },
-    /// A value the scenario checks reject (overflowing sums and the like).
-    #[error("{}: {message}", field.label())]
-    Invalid {
-        /// The field to change.
-        field: Field,
-        /// What is wrong.
-        message: String,
-    },
-    /// Any other problem (only reachable through a scenario the inputs cannot express).
-    #[error("{message}")]
-    Scenario {
-        /// The scenario error's message.
-        message: String,
-    },
-    /// The numbers grew without bound: the integration is unstable at this step.
-    #[error("The flight diverged at t = {} s: time step {} s is too large for this rocket; use a smaller time step or a higher-order integrator", format_number(*at_s), format_number(*dt_s))]
-    Diverged {
-        /// Time step entered, s.
-        dt_s: f64,
-        /// Simulated time at which a value stopped being finite, s.
-        at_s: f64,
-    },
-}
-
-impl InputError {
-    /// The field the user should change to fix the error.
-    pub fn field(&self) -> Field {
-        match self {
-            InputError::NotFinite { field }
-            | InputError::Negative { field, .. }
-            | InputError::Invalid { field, .. } => *field,
-            InputError::FuelNotLessThanMass { .. } => Field::FuelMass,
-            InputError::ZeroBurnRate => Field::BurnRate,
-            InputError::NonPositiveTimeStep { .. }
-            | InputError::TooManySteps { .. }
-            | InputError::TooLong { .. }
-            | InputError::Diverged { .. }
-            | InputError::Scenario { .. } => Field::TimeStep,
-        }
-    }
-}
-
-fn unit_suffix(field: Field) -> String {
-    match field.unit() {
-        "" => String::new(),
-        unit => format!(" {unit}"),
-    }
-}
-
-/// Why a scenario cannot be simulated. Messages name the scenario member to change.
-#[derive(Clone, Debug, PartialEq, Error)]
-pub enum ScenarioError {
-    /// The file is of another format version.
+    #[error("must be more than 0 kg/s when there is fuel to burn")]
+    NoBurnRate,
+    /// The first stage's dry mass, liftoff mass less what it carries, is too small: the
+    /// liftoff mass is not more than the fuel, motor and upper stages it includes.
     #[error(
-        "scenario version {found} is not supported: this program reads version {}",
-        super::scenario::SCENARIO_VERSION
+        "leaves {} kg for the rocket's structure: its liftoff mass, {} kg, must be more than the {} kg of {carried} it includes",
+        format_number(*dry_mass_kg), format_number(dry_mass_kg + carried_kg), format_number(*carried_kg)
     )]
+    CarriesTooMuch {
+        /// The dry mass left, kg.
+        dry_mass_kg: f64,
+        /// Mass of the fuel or motor and the upper stages, kg.
+        carried_kg: f64,
+        /// What that is.
+        carried: Carried,
+    },
+    /// The first stage ignites at t = 0.
+    #[error("must be 0: the first stage ignites at t = 0")]
+    FirstStageDelay,
+    /// Too few or too many stages.
+    #[error("must hold 1 to {MAX_STAGES} stages, not {found}")]
+    StageCount {
+        /// Stages given.
+        found: usize,
+    },
+    /// A file of another format version.
+    #[error("must be {SCENARIO_VERSION}, the scenario version this program reads, not {found}")]
     UnsupportedVersion {
         /// The version found.
         found: u32,
     },
-    /// A member has an unusable value.
-    #[error("{path}: {message}")]
-    Invalid {
-        /// The member, e.g. `stages[1].motor.name`.
-        path: String,
-        /// What is wrong and what is accepted.
-        message: String,
+    /// No built-in motor has this name.
+    #[error(
+        "no built-in motor is called \u{201c}{name}\u{201d}; the built-in motors are {}",
+        builtin_names()
+    )]
+    UnknownMotor {
+        /// The name given.
+        name: String,
+    },
+    /// The `.eng` text cannot be read.
+    #[error("{0}")]
+    Eng(EngError),
+    /// The `.eng` file has no motor of the chosen name.
+    #[error("the file has no motor called \u{201c}{name}\u{201d}; it has {}", available.join(", "))]
+    NoMotorInFile {
+        /// The name given.
+        name: String,
+        /// The names of the file's motors.
+        available: Vec<String>,
+    },
+    /// A Cd–Mach table without points.
+    #[error("a Cd\u{2013}Mach table needs at least one (Mach, Cd) point")]
+    EmptyTable,
+    /// A Cd–Mach point outside the accepted ranges.
+    #[error(
+        "must have a Mach number {} and a Cd {}, not ({}, {})",
+        super::limits::MACH, super::limits::DRAG_COEFFICIENT, format_number(*mach), format_number(*cd)
+    )]
+    PointOutOfRange {
+        /// Mach number given.
+        mach: f64,
+        /// Cd given.
+        cd: f64,
+    },
+    /// Mach numbers of a table that do not increase.
+    #[error("Mach numbers must increase: Mach {} follows Mach {}", format_number(*mach), format_number(*previous))]
+    NotIncreasing {
+        /// This point's Mach number.
+        mach: f64,
+        /// The previous point's.
+        previous: f64,
     },
     /// The flight needs more integration steps or samples than one simulation may take.
-    #[error("integrator.dt_s: time step {} s is too small: this flight needs more than {} steps (stopped at t = {} s); use a larger time step", format_number(*dt_s), format_number(MAX_STEPS as f64), format_number(*stopped_at_s))]
+    #[error("time step {} s is too small: this flight needs more than {} steps (stopped at t = {} s); use a larger time step", format_number(*dt_s), format_number(MAX_STEPS as f64), format_number(*stopped_at_s))]
     TooManySteps {
         /// Time step (or output interval) given, s.
         dt_s: f64,
@@ -131,16 +147,14 @@ pub enum ScenarioError {
         stopped_at_s: f64,
     },
     /// The adaptive integrator needs more steps than one simulation may take.
-    #[error("integrator: this flight needs more than {} adaptive steps (stopped at t = {} s): it is too long or too stiff; use less drag area, more mass or a looser tolerance", format_number(MAX_STEPS as f64), format_number(*stopped_at_s))]
+    #[error("this flight needs more than {} adaptive steps (stopped at t = {} s): it is too long or too stiff; use less drag area, more mass or a looser tolerance", format_number(MAX_STEPS as f64), format_number(*stopped_at_s))]
     TooLong {
         /// Simulated time reached when the budget ran out, s.
         stopped_at_s: f64,
     },
     /// The integration became unstable or could not meet its tolerance.
-    #[error("integrator: the flight could not be integrated past t = {} s ({reason}); use a smaller time step, a higher-order method, or a looser tolerance", format_number(*at_s))]
+    #[error("the flight could not be integrated past t = {} s ({reason}); use a smaller time step, a higher-order method, or a looser tolerance", format_number(*at_s))]
     Diverged {
-        /// Time step given, s.
-        dt_s: f64,
         /// Simulated time at which integration failed, s.
         at_s: f64,
         /// What went wrong.
@@ -148,41 +162,36 @@ pub enum ScenarioError {
     },
 }
 
-impl ScenarioError {
-    /// An [`ScenarioError::Invalid`] for `path`.
-    pub fn invalid(path: impl Into<String>, message: impl Into<String>) -> ScenarioError {
-        ScenarioError::Invalid { path: path.into(), message: message.into() }
-    }
-}
-
-impl From<ScenarioError> for InputError {
-    /// The report-level error for a scenario built from [`Inputs`](super::Inputs) (which
-    /// [`Inputs::validate`](super::Inputs::validate) has already checked).
-    fn from(error: ScenarioError) -> InputError {
-        match error {
-            ScenarioError::TooManySteps { dt_s, stopped_at_s } => {
-                InputError::TooManySteps { dt_s, stopped_at_s }
-            }
-            ScenarioError::TooLong { stopped_at_s } => InputError::TooLong { stopped_at_s },
-            ScenarioError::Invalid { path, message } => {
-                InputError::Invalid { field: field_for_path(&path), message }
-            }
-            ScenarioError::Diverged { dt_s, at_s, .. } => InputError::Diverged { dt_s, at_s },
-            other => InputError::Scenario { message: other.to_string() },
+impl Problem {
+    /// `value` checked against `range`.
+    pub fn check(value: f64, range: Range) -> Result<(), Problem> {
+        if range.contains(value) {
+            Ok(())
+        } else {
+            Err(Problem::OutOfRange { value, range })
         }
     }
+
+    /// Whether the problem shows only while flying (the step budget, an unstable
+    /// integration), as opposed to a value that validation refuses.
+    pub fn arises_in_flight(&self) -> bool {
+        matches!(
+            self,
+            Problem::TooManySteps { .. } | Problem::TooLong { .. } | Problem::Diverged { .. }
+        )
+    }
+
+    /// This problem at `member`.
+    pub fn at(self, member: Member) -> ScenarioError {
+        ScenarioError::new(member, self)
+    }
 }
 
-/// The report field behind a member of a scenario built from [`Inputs`](super::Inputs).
-fn field_for_path(path: &str) -> Field {
-    let member = path.rsplit('.').next().unwrap_or(path);
-    match member {
-        "area_m2" => Field::Area,
-        "drag" | "cd" => Field::DragCoefficient,
-        "thrust_n" => Field::Thrust,
-        "fuel_mass_kg" => Field::FuelMass,
-        "burn_rate_kg_s" => Field::BurnRate,
-        "dt_s" | "rtol" | "atol" => Field::TimeStep,
-        _ => Field::InitialMass,
-    }
+fn builtin_names() -> String {
+    builtin_motors().iter().map(|m| m.name.as_str()).collect::<Vec<_>>().join(", ")
+}
+
+/// `value` checked against `range`, as an error about `member`.
+pub(crate) fn check(member: Member, value: f64, range: Range) -> Result<(), ScenarioError> {
+    Problem::check(value, range).map_err(|problem| problem.at(member))
 }

@@ -1,39 +1,57 @@
-//! Number formatting for messages shown to people: thin-grouped thousands, few digits.
+//! Number formatting for people: digit groups of three on both sides of the decimal point,
+//! few digits, exponents only for the extremes.
 
-/// Formats a number for a message: at most four significant digits after grouping, thousands
-/// separated by spaces (SI style, BIPM SI Brochure §5.4.4: "8 000", "9 810", "0.001").
+/// Smallest magnitude written without an exponent.
+const PLAIN_MIN: f64 = 1e-6;
+/// Magnitude from which an exponent is used.
+const PLAIN_MAX: f64 = 1e12;
+
+/// Formats a number for a message: four significant digits (all the digits of a whole number
+/// from 1 000 up), groups of three digits separated by spaces, on both sides of the decimal
+/// point once there are more than four decimals (SI style, BIPM SI Brochure, 9th ed., §5.4.4:
+/// "8 000", "9 810", "0.001", "0.000 001").
 pub fn format_number(value: f64) -> String {
+    format_significant(value, 4)
+}
+
+/// As [`format_number`], with `digits` significant digits (at least 1).
+pub fn format_significant(value: f64, digits: u32) -> String {
     if !value.is_finite() {
         return value.to_string();
     }
     let magnitude = value.abs();
-    if magnitude != 0.0 && !(1e-4..1e12).contains(&magnitude) {
-        return format!("{value:.3e}");
+    if magnitude != 0.0 && !(PLAIN_MIN..PLAIN_MAX).contains(&magnitude) {
+        let precision = digits.max(1) as usize - 1;
+        let text = format!("{value:.precision$e}");
+        return match text.split_once('e') {
+            Some((mantissa, exponent)) => format!("{}e{exponent}", trim_zeros(mantissa)),
+            None => text,
+        };
     }
-    let decimals = decimals_for(magnitude);
+    let decimals = decimals_for(magnitude, digits.max(1));
     let text = format!("{value:.decimals$}");
-    let text = trim_zeros(&text);
-    group_thousands(&text)
+    group_digits(trim_zeros(&text))
 }
 
-/// Decimal places that keep four significant digits (none for numbers of 1 000 or more).
-fn decimals_for(magnitude: f64) -> usize {
-    if magnitude == 0.0 || magnitude >= 1000.0 {
-        0
-    } else {
-        (3 - magnitude.log10().floor() as i32).clamp(0, 8) as usize
+/// Decimal places that keep `digits` significant digits (none for whole numbers that already
+/// have that many).
+fn decimals_for(magnitude: f64, digits: u32) -> usize {
+    if magnitude == 0.0 {
+        return 0;
     }
+    let leading = magnitude.log10().floor() as i32;
+    (digits as i32 - 1 - leading).clamp(0, 15) as usize
 }
 
-fn trim_zeros(text: &str) -> String {
+fn trim_zeros(text: &str) -> &str {
     if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.').to_string()
+        text.trim_end_matches('0').trim_end_matches('.')
     } else {
-        text.to_string()
+        text
     }
 }
 
-fn group_thousands(text: &str) -> String {
+fn group_digits(text: &str) -> String {
     let (sign, rest) = match text.strip_prefix('-') {
         Some(rest) => ("-", rest),
         None => ("", text),
@@ -42,22 +60,30 @@ fn group_thousands(text: &str) -> String {
         Some((i, f)) => (i, Some(f)),
         None => (rest, None),
     };
-    let mut grouped = String::new();
+    let mut grouped = String::from(sign);
     for (i, digit) in int_part.chars().enumerate() {
         if i > 0 && (int_part.len() - i) % 3 == 0 {
             grouped.push(' ');
         }
         grouped.push(digit);
     }
-    match frac_part {
-        Some(f) => format!("{sign}{grouped}.{f}"),
-        None => format!("{sign}{grouped}"),
+    if let Some(fraction) = frac_part {
+        grouped.push('.');
+        // Four decimals stay together ("0.1234"); more are grouped in threes ("0.000 483").
+        let group = fraction.len() > 4;
+        for (i, digit) in fraction.chars().enumerate() {
+            if group && i > 0 && i % 3 == 0 {
+                grouped.push(' ');
+            }
+            grouped.push(digit);
+        }
     }
+    grouped
 }
 
 #[cfg(test)]
 mod tests {
-    use super::format_number;
+    use super::{format_number, format_significant};
 
     #[test]
     fn groups_thousands_with_spaces() {
@@ -74,11 +100,25 @@ mod tests {
         assert_eq!(format_number(1.0), "1");
         assert_eq!(format_number(0.0), "0");
         assert_eq!(format_number(9.81), "9.81");
+        assert_eq!(format_number(999.96), "1 000");
+    }
+
+    #[test]
+    fn groups_long_decimals_in_threes() {
+        assert_eq!(format_number(1e-6), "0.000 001");
+        assert_eq!(format_number(0.000483), "0.000 483");
+        assert_eq!(format_number(0.1234), "0.1234");
+        assert_eq!(format_number(0.012345), "0.012 35");
+        assert_eq!(format_significant(0.000123456789, 6), "0.000 123 457");
+        assert_eq!(format_significant(20_000.0, 6), "20 000");
+        assert_eq!(format_significant(1234.5678, 6), "1 234.57");
     }
 
     #[test]
     fn uses_exponents_for_extremes() {
-        assert_eq!(format_number(1e-7), "1.000e-7");
+        assert_eq!(format_number(1e-7), "1e-7");
+        assert_eq!(format_number(1.5e-9), "1.5e-9");
+        assert_eq!(format_number(3.391e27), "3.391e27");
         assert_eq!(format_number(f64::NAN), "NaN");
     }
 }

@@ -47,32 +47,4 @@ impl Parachute {
     pub fn drag_area_m2(&self) -> f64 {
         self.cd * PI * (0.5 * self.diameter_m).powi(2)
     }
-
-    /// Problems with the values, as `(field, message)`.
-    pub fn problem(&self) -> Option<(&'static str, String)> {
-        let bad = |v: f64| !(v.is_finite() && v >= 0.0);
-        if bad(self.cd) {
-            return Some(("cd", format!("must be a finite number ≥ 0, not {}", self.cd)));
-        }
-        if bad(self.diameter_m) {
-            return Some((
-                "diameter_m",
-                format!("must be a finite number ≥ 0, not {}", self.diameter_m),
-            ));
-        }
-        match self.deploy {
-            Deployment::Apogee { delay_s } | Deployment::Burnout { delay_s } if bad(delay_s) => {
-                Some(("deploy.delay_s", format!("must be a finite number ≥ 0, not {delay_s}")))
-            }
-            Deployment::Altitude { altitude_m }
-                if !(altitude_m.is_finite() && altitude_m > 0.0) =>
-            {
-                Some((
-                    "deploy.altitude_m",
-                    format!("must be a finite number > 0, not {altitude_m}"),
-                ))
-            }
-            _ => None,
-        }
-    }
 }

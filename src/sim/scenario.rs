@@ -6,10 +6,12 @@
 
 use super::atmosphere::AtmosphereModel;
 use super::drag::DragModel;
+use super::error::ScenarioError;
 use super::gravity::GravityModel;
 use super::inputs::Inputs;
 use super::integrator::Integrator;
 use super::recovery::Parachute;
+use super::vehicle::Vehicle;
 use serde::{Deserialize, Serialize};
 
 /// The scenario format version this program reads and writes.
@@ -27,6 +29,9 @@ pub struct Scenario {
     /// A name for people (optional).
     #[serde(default, skip_serializing_if = "String::is_empty")]
     pub name: String,
+    /// A sentence or two for people about what the scenario shows (optional).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub description: String,
     /// One to [`MAX_STAGES`] stages, bottom (first to burn) first.
     pub stages: Vec<Stage>,
     /// Cross-sectional (reference) area of the rocket, m².
@@ -103,33 +108,43 @@ pub struct IntegratorSettings {
     /// omitted.
     #[serde(default = "default_dt_s")]
     pub dt_s: f64,
-    /// Dormand–Prince relative tolerance.
+    /// Dormand–Prince relative tolerance ([`DEFAULT_RTOL`] when omitted).
     #[serde(default = "default_rtol")]
     pub rtol: f64,
-    /// Dormand–Prince absolute tolerance (m and m/s).
+    /// Dormand–Prince absolute tolerance, m and m/s ([`DEFAULT_ATOL`] when omitted).
     #[serde(default = "default_atol")]
     pub atol: f64,
 }
 
 fn default_dt_s() -> f64 {
-    0.1
+    DEFAULT_DT_S
 }
 
+/// Dormand–Prince's relative tolerance when a scenario gives none: apogee and flight time to
+/// about 1e-9 relative, at about the cost of RK4 at its default step (README, performance).
+pub const DEFAULT_RTOL: f64 = 1e-9;
+
+/// Dormand–Prince's absolute tolerance (m and m/s) when a scenario gives none.
+pub const DEFAULT_ATOL: f64 = 1e-9;
+
+/// The time step (or output interval) when a scenario gives none, s: the report's.
+pub const DEFAULT_DT_S: f64 = 0.1;
+
 fn default_rtol() -> f64 {
-    1e-9
+    DEFAULT_RTOL
 }
 
 fn default_atol() -> f64 {
-    1e-9
+    DEFAULT_ATOL
 }
 
 impl Default for IntegratorSettings {
     fn default() -> Self {
         IntegratorSettings {
             method: Integrator::Rk4,
-            dt_s: 0.1,
-            rtol: default_rtol(),
-            atol: default_atol(),
+            dt_s: DEFAULT_DT_S,
+            rtol: DEFAULT_RTOL,
+            atol: DEFAULT_ATOL,
         }
     }
 }
@@ -152,6 +167,7 @@ impl From<&Inputs> for Scenario {
         Scenario {
             version: SCENARIO_VERSION,
             name: String::new(),
+            description: String::new(),
             stages: vec![Stage { dry_mass_kg: inputs.dry_mass_kg(), motor, ignition_delay_s: 0.0 }],
             area_m2: inputs.area_m2,
             drag: DragModel::Constant { cd: inputs.drag_coefficient },
@@ -168,6 +184,12 @@ impl From<&Inputs> for Scenario {
 }
 
 impl Scenario {
+    /// Checks every member; the error names the first member at fault (in the order of the
+    /// file, numbers against their ranges before relations between members).
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        Vehicle::resolve(self).map(drop)
+    }
+
     /// Reads a scenario from JSON text.
     pub fn from_json(text: &str) -> Result<Scenario, serde_json::Error> {
         serde_json::from_str(text)

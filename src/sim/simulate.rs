@@ -4,11 +4,12 @@
 
 use super::constants::MAX_STEPS;
 use super::dynamics::{Model, MotorPhase, Phase};
-use super::error::{InputError, ScenarioError};
+use super::error::{Problem, ScenarioError};
 use super::events::locate_crossing;
 use super::flight::{Event, EventKind, Flight, Outcome};
 use super::inputs::Inputs;
 use super::integrator::{Integrator, OdeState, System};
+use super::member::{IntegratorMember, Member};
 use super::recorder::Recorder;
 use super::recovery::Deployment;
 use super::scenario::{IntegratorSettings, Scenario};
@@ -17,10 +18,10 @@ use super::stepper::{Step, Stepper};
 use super::summary::Summary;
 use super::vehicle::Vehicle;
 
-/// Simulates the report's rocket from `inputs` (validated first).
-pub fn simulate(inputs: &Inputs) -> Result<Flight, InputError> {
-    inputs.validate()?;
-    simulate_scenario(&Scenario::from(inputs)).map_err(InputError::from)
+/// Simulates the report's rocket described by `inputs` (a shorthand for
+/// [`simulate_scenario`] of its scenario).
+pub fn simulate(inputs: &Inputs) -> Result<Flight, ScenarioError> {
+    simulate_scenario(&Scenario::from(inputs))
 }
 
 /// Simulates one flight from ignition (t = 0) to landing, keeping every sample. The work is
@@ -55,7 +56,6 @@ fn fly(
     max_samples: Option<usize>,
     stepping: Stepping,
 ) -> Result<Flight, ScenarioError> {
-    check_integrator(&scenario.integrator)?;
     let vehicle = Vehicle::resolve(scenario)?;
     let model = Model { vehicle, atmosphere: scenario.atmosphere, gravity: scenario.gravity };
     let mut run = Run::new(model, &scenario.integrator, max_samples);
@@ -64,18 +64,6 @@ fn fly(
     let mut summary = Summary::from_extremes(&run.recorder.extremes, &run.events);
     summary.descent_rate_m_s = run.descent_rate_m_s();
     Ok(Flight { samples: run.recorder.into_samples(), events: run.events, outcome, summary })
-}
-
-fn check_integrator(settings: &IntegratorSettings) -> Result<(), ScenarioError> {
-    let positive = |v: f64| v.is_finite() && v > 0.0;
-    let members = [("dt_s", settings.dt_s), ("rtol", settings.rtol), ("atol", settings.atol)];
-    match members.into_iter().find(|&(_, v)| !positive(v)) {
-        Some((member, value)) => Err(ScenarioError::invalid(
-            format!("integrator.{member}"),
-            format!("must be a finite number > 0, not {value}"),
-        )),
-        None => Ok(()),
-    }
 }
 
 /// A time-known event: steps are cut to end on it.
@@ -213,10 +201,12 @@ impl Run {
             }
             if self.steps >= MAX_STEPS || self.recorder.offered() >= MAX_STEPS {
                 // The adaptive method's dt only spaces its output: a larger one would not help.
+                let stopped_at_s = self.t_s;
                 return Err(if self.method.is_adaptive() && self.steps >= MAX_STEPS {
-                    ScenarioError::TooLong { stopped_at_s: self.t_s }
+                    Problem::TooLong { stopped_at_s }.at(self.integration_member())
                 } else {
-                    ScenarioError::TooManySteps { dt_s: self.dt_s, stopped_at_s: self.t_s }
+                    Problem::TooManySteps { dt_s: self.dt_s, stopped_at_s }
+                        .at(Member::Integrator(IntegratorMember::TimeStep))
                 });
             }
             if let Some(outcome) = self.advance()? {
@@ -279,7 +269,17 @@ impl Run {
     }
 
     fn diverged(&self, reason: String) -> ScenarioError {
-        ScenarioError::Diverged { dt_s: self.dt_s, at_s: self.t_s, reason }
+        Problem::Diverged { at_s: self.t_s, reason }.at(self.integration_member())
+    }
+
+    /// The setting that governs the accuracy of the integration: the time step of a fixed-step
+    /// method, the relative tolerance of the adaptive one.
+    fn integration_member(&self) -> Member {
+        Member::Integrator(if self.method.is_adaptive() {
+            IntegratorMember::RelativeTolerance
+        } else {
+            IntegratorMember::TimeStep
+        })
     }
 
     /// The earliest time-known event after now, and its time (∞ if none).

@@ -5,10 +5,13 @@
 //! physics.md §4), so the mass never drifts below the dry mass whatever the integrator.
 
 use super::drag::DragModel;
-use super::error::ScenarioError;
+use super::error::{check, Carried, Problem, ScenarioError};
+use super::limits;
+use super::member::{Member, MotorMember, StageMember};
 use super::motor::{builtin_motor, parse_eng, Motor};
 use super::recovery::Parachute;
-use super::scenario::{MotorSpec, Scenario, Stage, MAX_STAGES, SCENARIO_VERSION};
+use super::scenario::{MotorSpec, Scenario, Stage};
+use super::validate::check_ranges;
 
 /// A stage's propulsion.
 #[derive(Clone, Debug)]
@@ -92,23 +95,11 @@ pub(crate) struct Vehicle {
 }
 
 impl Vehicle {
-    /// Resolves and checks `scenario`; errors name the offending member.
+    /// Resolves and checks `scenario`: every number against its range first
+    /// ([`check_ranges`]), then the motors, then the first stage's dry mass against what it
+    /// carries. Errors name the offending member.
     pub fn resolve(scenario: &Scenario) -> Result<Vehicle, ScenarioError> {
-        if scenario.version != SCENARIO_VERSION {
-            return Err(ScenarioError::UnsupportedVersion { found: scenario.version });
-        }
-        if scenario.stages.is_empty() || scenario.stages.len() > MAX_STAGES {
-            let message =
-                format!("a rocket has 1 to {MAX_STAGES} stages, not {}", scenario.stages.len());
-            return Err(ScenarioError::invalid("stages", message));
-        }
-        check_non_negative("area_m2", scenario.area_m2)?;
-        if let Some(problem) = scenario.drag.problem() {
-            return Err(ScenarioError::invalid("drag", problem));
-        }
-        if let Some((member, problem)) = scenario.parachute.as_ref().and_then(Parachute::problem) {
-            return Err(ScenarioError::invalid(format!("parachute.{member}"), problem));
-        }
+        check_ranges(scenario)?;
         let stages = scenario.stages.iter().enumerate().map(|(i, stage)| resolve_stage(i, stage));
         let vehicle = Vehicle {
             stages: stages.collect::<Result<_, _>>()?,
@@ -116,33 +107,33 @@ impl Vehicle {
             drag: scenario.drag.clone(),
             parachute: scenario.parachute,
         };
-        vehicle.check_totals()?;
+        vehicle.check_first_dry_mass()?;
         Ok(vehicle)
     }
 
-    /// Each value may be finite and the sums still overflow: the forces must stay finite.
-    fn check_totals(&self) -> Result<(), ScenarioError> {
-        let liftoff_kg = self.stack_mass_kg(0, self.stages[0].propulsion.loaded_mass_kg());
-        if !liftoff_kg.is_finite() {
-            return Err(ScenarioError::invalid(
-                "stages",
-                "the rocket's total mass is too large to compute",
-            ));
+    /// The first stage's dry mass is what is left of the liftoff mass once its fuel or motor
+    /// and the upper stages are taken out: when too little is left, the error says so.
+    fn check_first_dry_mass(&self) -> Result<(), ScenarioError> {
+        let first = &self.stages[0];
+        let member = Member::Stage(0, StageMember::DryMass);
+        if first.dry_mass_kg >= limits::DRY_MASS.min {
+            return Ok(());
         }
-        let largest_cd = match &self.drag {
-            DragModel::Constant { cd } => *cd,
-            DragModel::MachTable { points } => points.iter().map(|p| p.1).fold(0.0, f64::max),
+        let carried_kg =
+            self.stack_mass_kg(0, first.propulsion.loaded_mass_kg()) - first.dry_mass_kg;
+        if carried_kg <= 0.0 {
+            return check(member, first.dry_mass_kg, limits::DRY_MASS);
+        }
+        let curve = matches!(first.propulsion, Propulsion::Curve(_));
+        let carried = match (curve, self.stages.len() > 1) {
+            (false, false) => Carried::Fuel,
+            (true, false) => Carried::Motor,
+            (false, true) => Carried::FuelAndStages,
+            (true, true) => Carried::MotorAndStages,
         };
-        let chute_m2 = self.parachute.as_ref().map_or(0.0, Parachute::drag_area_m2);
-        // ½ρv² multiplies it: with ρ and v finite, a drag area below 1e100 m² keeps drag finite.
-        let drag_area_m2 = largest_cd * self.area_m2 + chute_m2;
-        if drag_area_m2.is_nan() || drag_area_m2 >= 1e100 {
-            return Err(ScenarioError::invalid(
-                "area_m2",
-                "the drag area (drag coefficient × area) is too large to compute",
-            ));
-        }
-        Ok(())
+        let problem =
+            Problem::CarriesTooMuch { dry_mass_kg: first.dry_mass_kg, carried_kg, carried };
+        Err(problem.at(member))
     }
 
     /// Mass of stages `from..` with stage `from`'s motor at `motor_mass_kg`, kg.
@@ -158,19 +149,9 @@ impl Vehicle {
 }
 
 fn resolve_stage(index: usize, stage: &Stage) -> Result<StageSpec, ScenarioError> {
-    let path = |member: &str| format!("stages[{index}].{member}");
-    if !(stage.dry_mass_kg.is_finite() && stage.dry_mass_kg > 0.0) {
-        let message = format!("must be a finite number > 0 kg, not {}", stage.dry_mass_kg);
-        return Err(ScenarioError::invalid(path("dry_mass_kg"), message));
-    }
-    check_non_negative(&path("ignition_delay_s"), stage.ignition_delay_s)?;
-    if index == 0 && stage.ignition_delay_s != 0.0 {
-        return Err(ScenarioError::invalid(
-            path("ignition_delay_s"),
-            "must be 0: the first stage ignites at t = 0",
-        ));
-    }
-    let propulsion = resolve_motor(&stage.motor, &path("motor"))?;
+    let motor_member = |m| Member::Stage(index, StageMember::Motor(m));
+    let propulsion =
+        resolve_motor(&stage.motor).map_err(|(m, problem)| problem.at(motor_member(m)))?;
     Ok(StageSpec {
         dry_mass_kg: stage.dry_mass_kg,
         propulsion,
@@ -178,51 +159,35 @@ fn resolve_stage(index: usize, stage: &Stage) -> Result<StageSpec, ScenarioError
     })
 }
 
-fn resolve_motor(spec: &MotorSpec, path: &str) -> Result<Propulsion, ScenarioError> {
+/// The motor's propulsion (its numbers are already checked), or the motor member at fault.
+pub(crate) fn resolve_motor(spec: &MotorSpec) -> Result<Propulsion, (MotorMember, Problem)> {
     match spec {
         MotorSpec::Constant { thrust_n, fuel_mass_kg, burn_rate_kg_s } => {
-            check_non_negative(&format!("{path}.thrust_n"), *thrust_n)?;
-            check_non_negative(&format!("{path}.fuel_mass_kg"), *fuel_mass_kg)?;
-            check_non_negative(&format!("{path}.burn_rate_kg_s"), *burn_rate_kg_s)?;
-            if *fuel_mass_kg > 0.0 && *burn_rate_kg_s == 0.0 {
-                let message = "must be more than 0 kg/s when there is fuel to burn";
-                return Err(ScenarioError::invalid(format!("{path}.burn_rate_kg_s"), message));
-            }
             Ok(Propulsion::Constant {
                 thrust_n: *thrust_n,
                 fuel_kg: *fuel_mass_kg,
                 burn_rate_kg_s: *burn_rate_kg_s,
             })
         }
-        MotorSpec::Builtin { name } => {
-            builtin_motor(name).map(|m| Propulsion::Curve(Box::new(m))).ok_or_else(|| {
-                ScenarioError::invalid(
-                    format!("{path}.name"),
-                    format!("no built-in motor is called \u{201c}{name}\u{201d}"),
-                )
-            })
-        }
+        MotorSpec::Builtin { name } => match builtin_motor(name) {
+            Some(motor) => Ok(Propulsion::Curve(Box::new(motor))),
+            None => Err((MotorMember::Name, Problem::UnknownMotor { name: name.clone() })),
+        },
         MotorSpec::Eng { file_text, motor } => {
-            let motors = parse_eng(file_text)
-                .map_err(|e| ScenarioError::invalid(format!("{path}.file_text"), e.to_string()))?;
+            let motors =
+                parse_eng(file_text).map_err(|e| (MotorMember::FileText, Problem::Eng(e)))?;
             let chosen = match motor {
-                None => motors.into_iter().next(),
-                Some(name) => motors.into_iter().find(|m| m.name.eq_ignore_ascii_case(name.trim())),
+                None => motors.first(),
+                Some(name) => motors.iter().find(|m| m.name.eq_ignore_ascii_case(name.trim())),
             };
-            chosen.map(|m| Propulsion::Curve(Box::new(m))).ok_or_else(|| {
-                ScenarioError::invalid(
-                    format!("{path}.motor"),
-                    "the file has no motor of that name",
-                )
-            })
+            match (chosen, motor) {
+                (Some(found), _) => Ok(Propulsion::Curve(Box::new(found.clone()))),
+                (None, name) => {
+                    let available = motors.iter().map(|m| m.name.clone()).collect();
+                    let name = name.clone().unwrap_or_default();
+                    Err((MotorMember::FileMotor, Problem::NoMotorInFile { name, available }))
+                }
+            }
         }
-    }
-}
-
-fn check_non_negative(path: &str, value: f64) -> Result<(), ScenarioError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(ScenarioError::invalid(path, format!("must be a finite number ≥ 0, not {value}")))
     }
 }

@@ -1,14 +1,18 @@
-//! The "advanced models" area: atmosphere, gravity, drag, motor, parachute, scenario files.
+//! The "advanced models" area: atmosphere, gravity, drag, tolerances, motor, stages,
+//! parachute, scenario files.
 
 use super::choice_select::ChoiceSelect;
+use super::labeled_number::LabeledNumber;
 use super::motor_picker::MotorPicker;
 use super::parachute_controls::ParachuteControls;
 use super::scenario_io::ScenarioIo;
 use super::stages_editor::StagesEditor;
 use super::state::AppState;
+use crate::controls::ControlId;
+use crate::edits::set_transonic_drag;
 use crate::sim::atmosphere::AtmosphereModel;
+use crate::sim::drag::DragModel;
 use crate::sim::gravity::GravityModel;
-use crate::sim::Field;
 use leptos::prelude::*;
 
 /// The advanced model choices, one labelled control each.
@@ -17,55 +21,61 @@ pub fn AdvancedPanel(
     /// The app state.
     state: AppState,
 ) -> impl IntoView {
-    // A new parachute is sized for the liftoff mass: a little larger than needed, never less.
-    let liftoff_mass_kg = Signal::derive(move || {
-        state.fields[field_index(Field::InitialMass)].parsed().unwrap_or(1.0)
-    });
     view! {
         <div class="advanced-controls">
             <ChoiceSelect
                 state=state
                 label="Atmosphere"
                 options=AtmosphereModel::ALL.map(|m| (m.id(), m.label())).to_vec()
-                get=|c| c.atmosphere.id()
-                set=|c, id| if let Some(model) = AtmosphereModel::from_id(id) { c.atmosphere = model }
+                get=|s| s.atmosphere.id()
+                set=|s, id| if let Some(model) = AtmosphereModel::from_id(id) { s.atmosphere = model }
             />
             <ChoiceSelect
                 state=state
                 label="Gravity"
                 options=GravityModel::ALL.map(|m| (m.id(), m.label())).to_vec()
-                get=|c| c.gravity.id()
-                set=|c, id| if let Some(model) = GravityModel::from_id(id) { c.gravity = model }
+                get=|s| s.gravity.id()
+                set=|s, id| if let Some(model) = GravityModel::from_id(id) { s.gravity = model }
             />
-            <div class="control">
-                <label>
-                    <input
-                        type="checkbox"
-                        data-testid="transonic-drag"
-                        prop:checked=move || state.choices.with(|c| c.transonic_drag)
-                        on:change=move |ev| {
-                            let on = event_target_checked(&ev);
-                            state.choices.update(|c| c.transonic_drag = on);
-                        }
-                    />
-                    {move || {
-                        if state.choices.with(|c| c.loaded_drag_table.is_some()) {
-                            " Drag follows the scenario's Cd–Mach table"
-                        } else {
-                            " Drag rises through Mach 1 (Cd–Mach table from the drag coefficient)"
-                        }
-                    }}
-                </label>
-            </div>
-            <MotorPicker state=state />
+            <DragChoice state=state />
+            <MotorPicker state=state index=0 />
             <StagesEditor state=state />
-            <ParachuteControls state=state mass_kg=liftoff_mass_kg />
+            <ParachuteControls state=state />
+            <fieldset class="control tolerances">
+                <legend>"Dormand\u{2013}Prince tolerances"</legend>
+                <LabeledNumber state=state control=ControlId::RelativeTolerance label="Relative " />
+                <LabeledNumber state=state control=ControlId::AbsoluteTolerance label="Absolute (m, m/s) " />
+            </fieldset>
             <ScenarioIo state=state />
         </div>
     }
 }
 
-/// Position of `field` in [`Field::ALL`] (and so in the state's fields).
-fn field_index(field: Field) -> usize {
-    Field::ALL.iter().position(|&f| f == field).unwrap_or(0)
+/// Constant Cd, or a Cd–Mach table (the transonic example scaled from the drag coefficient,
+/// or a loaded scenario's own).
+#[component]
+fn DragChoice(
+    /// The app state.
+    state: AppState,
+) -> impl IntoView {
+    let table =
+        Memo::new(move |_| state.scenario.with(|s| matches!(s.drag, DragModel::MachTable { .. })));
+    let error = Memo::new(move |_| state.error_for(ControlId::Drag));
+    view! {
+        <div class="control" class:invalid=move || error.get().is_some()>
+            <label>
+                <input
+                    type="checkbox"
+                    data-testid="transonic-drag"
+                    prop:checked=move || table.get()
+                    on:change=move |ev| {
+                        let on = event_target_checked(&ev);
+                        state.edit(ControlId::Drag, |s| set_transonic_drag(s, on));
+                    }
+                />
+                " Drag rises through Mach 1 (a Cd\u{2013}Mach table, scaled by the drag coefficient)"
+            </label>
+            <p class="field-error" data-testid="drag-error" aria-live="polite">{move || error.get()}</p>
+        </div>
+    }
 }

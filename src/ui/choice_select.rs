@@ -1,11 +1,11 @@
-//! A labelled `<select>` bound to one enumerated value of the advanced model choices.
+//! A labelled `<select>` bound to one enumerated member of the scenario.
 
 use super::state::AppState;
-use crate::model_choices::ModelChoices;
+use crate::sim::Scenario;
 use leptos::prelude::*;
 
-/// A select of `options` (`(id, label)` pairs) showing `get(choices)` and applying
-/// `set(choices, id)` when another is chosen.
+/// A select of `options` (`(id, label)` pairs) showing `get(scenario)` and applying
+/// `set(scenario, id)` when another is chosen.
 #[component]
 pub fn ChoiceSelect<G, S>(
     /// The app state.
@@ -20,8 +20,8 @@ pub fn ChoiceSelect<G, S>(
     set: S,
 ) -> impl IntoView
 where
-    G: Fn(&ModelChoices) -> &'static str + Copy + Send + Sync + 'static,
-    S: Fn(&mut ModelChoices, &str) + Copy + Send + Sync + 'static,
+    G: Fn(&Scenario) -> &'static str + Copy + Send + Sync + 'static,
+    S: Fn(&mut Scenario, &str) + Copy + Send + Sync + 'static,
 {
     let id = label.to_lowercase();
     let options = options
@@ -34,10 +34,10 @@ where
             <select
                 id=id.clone()
                 data-testid=id
-                prop:value=move || state.choices.with(get)
+                prop:value=move || state.scenario.with(get)
                 on:change=move |ev| {
                     let chosen = event_target_value(&ev);
-                    state.choices.update(|c| set(c, &chosen));
+                    state.scenario.update(|s| set(s, &chosen));
                 }
             >
                 {options}

@@ -1,76 +1,147 @@
-//! One input: a slider and a number box kept in sync, with its unit and error message.
+//! One of the report's inputs: a slider and a number box kept in sync, with its unit, the
+//! slider's ends and its message; or, with a thrust-curve motor, the motor's own figure.
 
-use super::state::FieldState;
-use crate::sim::format_number;
+use super::number_box::NumberBox;
+use super::state::AppState;
+use crate::controls::{ControlId, Field, Reading, Slider};
+use crate::sim::{format_number, MotorFigures};
 use leptos::ev::KeyboardEvent;
 use leptos::prelude::*;
 
-/// The element id stem of a field ("Initial mass" → "initial-mass").
+/// The element id stem of a label ("Initial mass" → "initial-mass").
 pub fn field_id(label: &str) -> String {
     label.to_lowercase().replace(' ', "-")
 }
 
-/// A slider plus a typed number box for one input field.
+/// "1 234 kg", or the bare number for a dimensionless field.
+fn with_unit(value: f64, unit: &str) -> String {
+    format!("{} {unit}", format_number(value)).trim_end().to_string()
+}
+
+/// What the motor sets in place of `field`, in words.
+fn motor_figure(field: Field, figures: Option<&MotorFigures>) -> String {
+    let Some(f) = figures else {
+        return "set by the motor (see the motor's message)".into();
+    };
+    match field {
+        Field::FuelMass => format!("{} of propellant", with_unit(f.propellant_mass_kg, "kg")),
+        Field::Thrust => format!(
+            "average {}, peak {}",
+            with_unit(f.average_thrust_n, "N"),
+            with_unit(f.peak_thrust_n, "N")
+        ),
+        _ => {
+            let rate = if f.burn_time_s > 0.0 { f.propellant_mass_kg / f.burn_time_s } else { 0.0 };
+            format!(
+                "burns for {} ({} on average)",
+                with_unit(f.burn_time_s, "s"),
+                with_unit(rate, "kg/s")
+            )
+        }
+    }
+}
+
+/// A slider plus a typed number box for one of the report's inputs.
 #[component]
 pub fn FieldControl(
-    /// The field's state.
-    field: FieldState,
-    /// The message to show beside the field, if its value is not acceptable.
-    #[prop(into)]
-    error: Signal<Option<String>>,
-    /// Whether the field does not apply (e.g. thrust with a thrust-curve motor).
-    #[prop(into)]
-    disabled: Signal<bool>,
+    /// The app state.
+    state: AppState,
+    /// The input.
+    field: Field,
 ) -> impl IntoView {
-    let spec = field.spec;
-    let label = spec.field.label();
-    let unit = spec.field.unit();
+    let control = ControlId::Field(field);
+    let label = field.label();
+    let id = field_id(label);
+    let reading = Memo::new(move |_| state.scenario.with(|s| field.read(s)));
+    let set_by_motor = Memo::new(move |_| matches!(reading.get(), Reading::SetByMotor(_)));
+    let error = Memo::new(move |_| state.error_for(control));
+    let error_id = format!("{id}-error");
+    let row_error_id = error_id.clone();
+    let figure_id = format!("{id}-figure");
+    let figure = move || match reading.get() {
+        Reading::SetByMotor(figures) => motor_figure(field, figures.as_ref()),
+        Reading::Value(_) => String::new(),
+    };
+    view! {
+        <div
+            class="control"
+            class:invalid=move || error.get().is_some()
+            class:set-by-motor=move || set_by_motor.get()
+            data-testid=format!("control-{id}")
+        >
+            <label class="control-label" for=format!("{id}-number")>{label}</label>
+            <Show
+                when=move || !set_by_motor.get()
+                fallback=move || view! {
+                    <p class="motor-figure" data-testid=figure_id.clone()>
+                        {figure}
+                        <span class="set-by">" \u{2014} set by the motor"</span>
+                    </p>
+                }
+            >
+                <SliderRow state=state field=field error_id=row_error_id.clone() />
+            </Show>
+            <p class="field-error" id=error_id.clone() data-testid=error_id aria-live="polite">
+                {move || error.get()}
+            </p>
+        </div>
+    }
+}
+
+/// The slider, the number box and the unit of `field`.
+#[component]
+fn SliderRow(
+    /// The app state.
+    state: AppState,
+    /// The input.
+    field: Field,
+    /// Id of the element holding its message.
+    error_id: String,
+) -> impl IntoView {
+    let control = ControlId::Field(field);
+    let slider = Slider::for_field(field);
+    let (label, unit) = (field.label(), field.unit());
     let id = field_id(label);
     let accessible_name = match unit {
         "" => format!("{label} (dimensionless)"),
         unit => format!("{label} ({unit})"),
     };
-    // The slider stays where the last acceptable value put it while the box holds a bad one.
-    let position = Memo::new(move |previous: Option<&u32>| match field.parsed() {
-        Ok(value) => spec.position_of(value),
-        Err(_) => previous.copied().unwrap_or(0),
+    let value = Memo::new(move |_| state.scenario.with(|s| field.value(s)));
+    // The slider stays where the last accepted value put it while the value is refused.
+    let position = Memo::new(move |previous: Option<&u32>| match (value.get(), previous) {
+        (_, Some(&before)) if state.has_error(control) => before,
+        (Some(value), _) => slider.position_of(value),
+        (None, before) => before.copied().unwrap_or(0),
     });
-    let value_text = move || {
-        let value = spec.value_at(position.get());
-        format!("{} {unit}", format_number(value)).trim_end().to_string()
+    let value_text = move || with_unit(value.get().unwrap_or(0.0), unit);
+    let set_position = move |position: u32| {
+        state.drafts.update(|d| {
+            d.remove(&control);
+        });
+        state.edit(control, |s| field.write(s, slider.value_at(position)));
     };
-    let set_position = move |position: u32| field.set_value(spec.value_at(position));
     let on_keydown = move |ev: KeyboardEvent| {
-        let page = (spec.positions() / 10).max(1);
         let now = position.get_untracked();
         let target = match ev.key().as_str() {
-            "PageUp" => now.saturating_add(page).min(spec.positions()),
-            "PageDown" => now.saturating_sub(page),
+            "PageUp" => now.saturating_add(slider.page()).min(slider.positions()),
+            "PageDown" => now.saturating_sub(slider.page()),
             _ => return,
         };
         ev.prevent_default();
         set_position(target);
     };
-    let error_id = format!("{id}-error");
+    let ends =
+        (with_unit(slider.value_at(0), unit), with_unit(slider.value_at(slider.positions()), unit));
     view! {
-        <div
-            class="control"
-            class:invalid=move || error.get().is_some()
-            class:disabled=move || disabled.get()
-            data-testid=format!("control-{id}")
-        >
-            <label class="control-label" for=format!("{id}-number")>
-                {label}
-            </label>
-            <div class="control-row">
+        <div class="control-row">
+            <div class="slider">
                 <input
                     type="range"
                     id=format!("{id}-slider")
                     data-testid=format!("{id}-slider")
                     min="0"
-                    max=spec.positions().to_string()
+                    max=slider.positions().to_string()
                     step="1"
-                    disabled=move || disabled.get()
                     aria-label=accessible_name.clone()
                     aria-valuetext=value_text
                     aria-describedby=error_id.clone()
@@ -82,26 +153,19 @@ pub fn FieldControl(
                     }
                     on:keydown=on_keydown
                 />
-                <input
-                    type="text"
-                    inputmode="decimal"
-                    autocomplete="off"
-                    spellcheck="false"
-                    id=format!("{id}-number")
-                    data-testid=format!("{id}-number")
-                    class="number"
-                    disabled=move || disabled.get()
-                    aria-label=accessible_name
-                    aria-invalid=move || if error.get().is_some() { "true" } else { "false" }
-                    aria-describedby=error_id.clone()
-                    prop:value=move || field.text.get()
-                    on:input=move |ev| field.text.set(event_target_value(&ev))
-                />
-                <span class="unit" aria-hidden="true">{if unit.is_empty() { "–" } else { unit }}</span>
+                <div class="slider-ends" aria-hidden="true">
+                    <span>{ends.0}</span>
+                    <span>{ends.1}</span>
+                </div>
             </div>
-            <p class="field-error" id=error_id data-testid=format!("{id}-error") aria-live="polite">
-                {move || error.get()}
-            </p>
+            <NumberBox
+                state=state
+                control=control
+                id=format!("{id}-number")
+                accessible_name=accessible_name
+                error_id=error_id
+            />
+            <span class="unit" aria-hidden="true">{if unit.is_empty() { "\u{2013}" } else { unit }}</span>
         </div>
     }
 }

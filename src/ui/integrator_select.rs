@@ -1,30 +1,27 @@
 //! The choice of integration method.
 
+use super::state::AppState;
 use crate::sim::Integrator;
 use leptos::prelude::*;
 
 /// A labelled `<select>` of the integrators.
 #[component]
 pub fn IntegratorSelect(
-    /// The chosen method.
-    integrator: RwSignal<Integrator>,
+    /// The app state.
+    state: AppState,
 ) -> impl IntoView {
-    let options = Integrator::ALL.map(|method| {
-        view! {
-            <option value=method.id() selected=move || integrator.get() == method>
-                {method.label()}
-            </option>
-        }
-    });
+    let method = Memo::new(move |_| state.scenario.with(|s| s.integrator.method));
+    let options = Integrator::ALL.map(|m| view! { <option value=m.id()>{m.label()}</option> });
     view! {
         <div class="control integrator">
             <label class="control-label" for="integrator">"Integrator"</label>
             <select
                 id="integrator"
                 data-testid="integrator"
+                prop:value=move || method.get().id()
                 on:change=move |ev| {
-                    if let Some(method) = Integrator::from_id(&event_target_value(&ev)) {
-                        integrator.set(method);
+                    if let Some(chosen) = Integrator::from_id(&event_target_value(&ev)) {
+                        state.scenario.update(|s| s.integrator.method = chosen);
                     }
                 }
             >

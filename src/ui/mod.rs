@@ -1,29 +1,31 @@
 //! The Leptos components (wasm32 only). Components hold signals and markup; logic lives in
-//! [`crate::sim`], [`crate::controls`] and [`crate::chart`].
+//! [`crate::sim`], [`crate::controls`], [`crate::edits`], [`crate::share`] and [`crate::chart`].
 
 mod advanced_panel;
 mod app;
 mod canvas;
 mod chart_canvas;
-mod choice_number;
 mod choice_select;
 mod events_table;
+mod example_picker;
 mod field_control;
 mod files;
 mod integrator_select;
+mod labeled_number;
 mod motor_picker;
+mod number_box;
 mod panic_banner;
 mod parachute_controls;
+mod persistence;
 mod resize;
 mod scenario_io;
+mod share_controls;
 mod stages_editor;
 mod state;
 mod summary_panel;
-mod ui_error;
 
-pub use app::App;
+pub use app::{App, Page};
 pub use state::{AppState, SharedFlight};
-pub use ui_error::{ErrorTarget, UiError};
 
 /// Starts the app in the page: installs the panic banner, removes the loading notice and
 /// mounts [`App`] to `<body>`.

@@ -1,103 +1,244 @@
-//! The motor choice: the report's constant thrust, a built-in thrust curve, or the user's
-//! own `.eng` file (picked or dropped).
+//! A stage's motor: the report's constant thrust, a built-in thrust curve, or the user's own
+//! `.eng` file (picked or dropped), with the motor's figures, its message, and, when it cannot
+//! lift the rocket, what it can lift and an example rocket that flies on it.
 
 use super::files;
 use super::state::AppState;
-use super::ui_error::ErrorTarget;
-use crate::model_choices::MotorChoice;
-use crate::sim::format_number;
-use crate::sim::motor::builtin_motors;
+use crate::controls::ControlId;
+use crate::edits::{constant_like, set_motor};
+use crate::presets::{for_motor, Preset};
+use crate::sim::motor::{builtin_motors, parse_eng};
+use crate::sim::{format_number, MotorFigures, MotorSpec, Scenario};
 use leptos::prelude::*;
 
 const CONSTANT_ID: &str = "constant";
-const CUSTOM_ID: &str = "custom";
+const FILE_ID: &str = "file";
 
-fn choice_id(choice: &MotorChoice) -> String {
-    match choice {
-        MotorChoice::Constant => CONSTANT_ID.into(),
-        MotorChoice::Builtin(name) => name.clone(),
-        MotorChoice::Custom { .. } => CUSTOM_ID.into(),
+fn choice_id(motor: &MotorSpec) -> String {
+    match motor {
+        MotorSpec::Constant { .. } => CONSTANT_ID.into(),
+        MotorSpec::Builtin { name } => builtin_motors()
+            .iter()
+            .find(|m| m.name.eq_ignore_ascii_case(name.trim()))
+            .map_or_else(|| name.clone(), |m| m.name.clone()),
+        MotorSpec::Eng { .. } => FILE_ID.into(),
     }
 }
 
-/// A select of motors plus a file picker and drop zone for `.eng` files.
+/// The motor of stage `index` (cloned).
+fn motor_of(scenario: &Scenario, index: usize) -> Option<MotorSpec> {
+    scenario.stages.get(index).map(|s| s.motor.clone())
+}
+
+/// "Estes C6: 8.8 N·s over 1.86 s, peak 14.09 N; 23.1 g loaded, 10.8 g of propellant".
+fn describe(figures: &MotorFigures) -> String {
+    let grams = |kg: f64| format!("{} g", format_number(kg * 1000.0));
+    format!(
+        "{} {}: {} N\u{b7}s over {} s, peak {} N; {} loaded, {} of propellant",
+        figures.manufacturer,
+        figures.name,
+        format_number(figures.total_impulse_n_s),
+        format_number(figures.burn_time_s),
+        format_number(figures.peak_thrust_n),
+        grams(figures.loaded_mass_kg),
+        grams(figures.propellant_mass_kg)
+    )
+}
+
+/// What a first-stage curve motor can lift, when the rocket is heavier, and the example rocket
+/// that flies on it.
+fn lift_advice(scenario: &Scenario) -> Option<(String, Option<&'static Preset>)> {
+    let motor = scenario.stages.first().map(|s| &s.motor)?;
+    if matches!(motor, MotorSpec::Constant { .. }) {
+        return None;
+    }
+    let figures = motor.figures()?;
+    let (liftoff_kg, most_kg) = (scenario.liftoff_mass_kg(), figures.lifts_at_most_kg());
+    if liftoff_kg < most_kg {
+        return None;
+    }
+    let article =
+        if figures.manufacturer.starts_with(['A', 'E', 'I', 'O', 'U']) { "An" } else { "A" };
+    let message = format!(
+        "{article} {} {}\u{2019}s peak thrust of {} N lifts at most {} kg; this rocket weighs {} kg at liftoff.",
+        figures.manufacturer,
+        figures.name,
+        format_number(figures.peak_thrust_n),
+        format_number(most_kg),
+        format_number(liftoff_kg)
+    );
+    Some((message, for_motor(&figures.name)))
+}
+
+/// A select of motors plus a file picker and drop zone for `.eng` files, for stage `index`.
 #[component]
 pub fn MotorPicker(
     /// The app state.
     state: AppState,
+    /// Which stage (0 = the first).
+    index: usize,
 ) -> impl IntoView {
+    let control = ControlId::Motor(index);
+    let id = if index == 0 { "motor".to_string() } else { format!("stage-{}-motor", index + 1) };
+    let motor = Memo::new(move |_| state.scenario.with(|s| motor_of(s, index)));
     let read_error = RwSignal::new(None::<String>);
+    let choose = move |spec: MotorSpec| state.edit(control, |s| set_motor(s, index, spec));
     let load = move |file: Option<web_sys::File>| {
         let Some(file) = file else { return };
         files::read_text(file, move |result| match result {
-            Ok((file_name, text)) => {
+            Ok((_, file_text)) => {
                 read_error.set(None);
-                state.choices.update(|c| c.motor = MotorChoice::Custom { file_name, text });
+                choose(MotorSpec::Eng { file_text, motor: None });
             }
             Err(message) => read_error.set(Some(message)),
         });
     };
-    let custom_name = move || {
-        state.choices.with(|c| match &c.motor {
-            MotorChoice::Custom { file_name, .. } => Some(file_name.clone()),
-            _ => None,
-        })
-    };
     let options = builtin_motors()
         .iter()
-        .map(|motor| {
+        .map(|m| {
             let label = format!(
-                "{} {} ({} N·s, {} s)",
-                motor.manufacturer,
-                motor.name,
-                format_number(motor.curve.total_impulse_n_s()),
-                format_number(motor.curve.burn_time_s())
+                "{} {} ({} N\u{b7}s)",
+                m.manufacturer,
+                m.name,
+                format_number(m.curve.total_impulse_n_s())
             );
-            view! { <option value=motor.name.clone()>{label}</option> }
+            view! { <option value=m.name.clone()>{label}</option> }
         })
         .collect_view();
     let on_change = move |ev: leptos::ev::Event| {
-        let id = event_target_value(&ev);
-        let choice = match id.as_str() {
-            CONSTANT_ID => MotorChoice::Constant,
-            CUSTOM_ID => return,
-            name => MotorChoice::Builtin(name.to_string()),
+        let current = motor.get_untracked();
+        let spec = match event_target_value(&ev).as_str() {
+            FILE_ID => return,
+            CONSTANT_ID => current
+                .as_ref()
+                .map(constant_like)
+                .unwrap_or_else(|| constant_like(&MotorSpec::Builtin { name: String::new() })),
+            name => MotorSpec::Builtin { name: name.to_string() },
         };
-        state.choices.update(|c| c.motor = choice);
+        choose(spec);
     };
-    let message = move || read_error.get().or_else(|| state.error_at(ErrorTarget::Motor));
+    let is_file = move || matches!(motor.get(), Some(MotorSpec::Eng { .. }));
+    let figures = move || match motor.get() {
+        Some(spec @ (MotorSpec::Builtin { .. } | MotorSpec::Eng { .. })) => {
+            spec.figures().map(|f| describe(&f))
+        }
+        _ => None,
+    };
+    let message = Memo::new(move |_| read_error.get().or_else(|| state.error_for(control)));
+    let advice =
+        Memo::new(move |_| if index == 0 { state.scenario.with(lift_advice) } else { None });
     view! {
         <div
             class="control motor-picker"
+            class:invalid=move || message.get().is_some()
             on:dragover=move |ev: leptos::ev::DragEvent| ev.prevent_default()
             on:drop=move |ev: leptos::ev::DragEvent| {
                 ev.prevent_default();
                 load(files::dropped_file(&ev));
             }
         >
-            <label class="control-label" for="motor">"Motor"</label>
+            <label class="control-label" for=id.clone()>{control.label()}</label>
             <select
-                id="motor"
-                data-testid="motor"
-                prop:value=move || state.choices.with(|c| choice_id(&c.motor))
+                id=id.clone()
+                data-testid=id.clone()
+                prop:value=move || motor.get().map(|m| choice_id(&m)).unwrap_or_default()
                 on:change=on_change
             >
-                <option value=CONSTANT_ID>"Constant thrust (the sliders)"</option>
+                <option value=CONSTANT_ID>"Constant thrust (the report's motor)"</option>
                 {options}
-                <option value=CUSTOM_ID hidden=move || custom_name().is_none()>
-                    {move || format!("Your file: {}", custom_name().unwrap_or_default())}
-                </option>
+                <option value=FILE_ID hidden=move || !is_file()>"Your .eng file"</option>
             </select>
+            <Show when=is_file>
+                <FileMotorSelect state=state index=index />
+            </Show>
+            <p class="hint motor-figures" data-testid=format!("{id}-figures")>{figures}</p>
             <label class="file-drop">
                 "Your own RASP .eng file: choose or drop it here "
                 <input
                     type="file"
                     accept=".eng,.txt"
-                    data-testid="motor-file"
+                    data-testid=format!("{id}-file")
                     on:change=move |ev| load(files::picked_file(&ev))
                 />
             </label>
-            <p class="field-error" data-testid="motor-error" aria-live="polite">{message}</p>
+            <p class="field-error" data-testid=format!("{id}-error") aria-live="polite">{move || message.get()}</p>
+            <LiftAdvice state=state advice=advice id=id.clone() />
+        </div>
+    }
+}
+
+/// Which motor of an `.eng` file with several.
+#[component]
+fn FileMotorSelect(
+    /// The app state.
+    state: AppState,
+    /// Which stage.
+    index: usize,
+) -> impl IntoView {
+    let names = Memo::new(move |_| {
+        state.scenario.with(|s| match motor_of(s, index) {
+            Some(MotorSpec::Eng { file_text, .. }) => parse_eng(&file_text)
+                .map(|motors| motors.into_iter().map(|m| m.name).collect::<Vec<_>>())
+                .unwrap_or_default(),
+            _ => Vec::new(),
+        })
+    });
+    let chosen = move || {
+        state.scenario.with(|s| match motor_of(s, index) {
+            Some(MotorSpec::Eng { motor: Some(name), .. }) => name,
+            _ => names.get().first().cloned().unwrap_or_default(),
+        })
+    };
+    let on_change = move |ev: leptos::ev::Event| {
+        let name = event_target_value(&ev);
+        state.edit(ControlId::Motor(index), |s| {
+            if let Some(MotorSpec::Eng { motor, .. }) =
+                s.stages.get_mut(index).map(|st| &mut st.motor)
+            {
+                *motor = Some(name);
+            }
+        });
+    };
+    let single = move || names.get().len() < 2;
+    let id = format!(
+        "{}-file-motor",
+        if index == 0 { "motor".to_string() } else { format!("stage-{}-motor", index + 1) }
+    );
+    view! {
+        <label class="inline-number" hidden=single>
+            "Motor in the file "
+            <select data-testid=id prop:value=chosen on:change=on_change>
+                {move || names.get().into_iter().map(|n| view! { <option value=n.clone()>{n.clone()}</option> }).collect_view()}
+            </select>
+        </label>
+    }
+}
+
+/// What the first stage's motor can lift, with a button to the example rocket that flies on it.
+#[component]
+fn LiftAdvice(
+    /// The app state.
+    state: AppState,
+    /// The advice, if the motor cannot lift the rocket.
+    advice: Memo<Option<(String, Option<&'static Preset>)>>,
+    /// Test id stem.
+    id: String,
+) -> impl IntoView {
+    let text = move || advice.get().map(|a| a.0);
+    let preset = move || advice.get().and_then(|a| a.1);
+    let (advice_id, button_id) = (format!("{id}-advice"), format!("{id}-use-example"));
+    view! {
+        <div class="advice" data-testid=advice_id hidden=move || advice.get().is_none()>
+            <p>{text}</p>
+            <Show when=move || preset().is_some()>
+                <button type="button" data-testid=button_id.clone() on:click=move |_| {
+                    if let Some(p) = preset() {
+                        state.replace(p.scenario.clone());
+                    }
+                }>
+                    {move || preset().map(|p| format!("Use the example rocket: {}", p.scenario.name))}
+                </button>
+            </Show>
         </div>
     }
 }

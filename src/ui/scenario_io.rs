@@ -2,7 +2,6 @@
 
 use super::files;
 use super::state::AppState;
-use crate::model_choices::from_scenario;
 use crate::sim::Scenario;
 use leptos::prelude::*;
 
@@ -14,11 +13,8 @@ pub fn ScenarioIo(
 ) -> impl IntoView {
     let status = RwSignal::new(String::new());
     let save = move |_| {
-        let Some(scenario) = state.scenario() else {
-            status.set("Correct the highlighted inputs before saving.".into());
-            return;
-        };
-        match files::download("rocket-scenario.json", &scenario.to_json()) {
+        let json = state.scenario.with_untracked(Scenario::to_json);
+        match files::download("rocket-scenario.json", &json) {
             Ok(()) => status.set("Saved rocket-scenario.json.".into()),
             Err(message) => status.set(format!("Could not save: {message}")),
         }
@@ -26,14 +22,12 @@ pub fn ScenarioIo(
     let load = move |ev: leptos::ev::Event| {
         let Some(file) = files::picked_file(&ev) else { return };
         files::read_text(file, move |result| {
-            let applied = result.and_then(|(name, text)| {
+            let loaded = result.and_then(|(name, text)| {
                 let scenario = Scenario::from_json(&text).map_err(|e| format!("{name}: {e}"))?;
-                let (inputs, choices) =
-                    from_scenario(&scenario).map_err(|e| format!("{name}: {e}"))?;
-                state.apply(inputs, choices);
+                state.replace(scenario);
                 Ok(format!("Loaded {name}."))
             });
-            status.set(applied.unwrap_or_else(|message| message));
+            status.set(loaded.unwrap_or_else(|message| message));
         });
     };
     view! {

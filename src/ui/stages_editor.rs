@@ -1,102 +1,60 @@
-//! Upper stages: each with its dry mass, a built-in motor and an ignition delay.
+//! Upper stages: each with its dry mass, its motor (the numbers of a constant one), and its
+//! ignition delay; and the buttons to add and remove stages.
 
-use super::choice_number::ChoiceNumber;
+use super::labeled_number::LabeledNumber;
+use super::motor_picker::MotorPicker;
 use super::state::AppState;
-use super::ui_error::ErrorTarget;
-use crate::model_choices::{ModelChoices, UpperStage};
-use crate::sim::motor::builtin_motors;
+use crate::controls::ControlId;
+use crate::edits::{add_stage, remove_stage};
 use crate::sim::scenario::MAX_STAGES;
+use crate::sim::MotorSpec;
 use leptos::prelude::*;
 
-/// A number box for one member of upper stage `index`.
-#[component]
-fn StageNumber(
-    /// The app state.
-    state: AppState,
-    /// Which upper stage (0 = the second stage).
-    index: usize,
-    /// Visible label with unit.
-    label: &'static str,
-    /// Test id.
-    id: String,
-    /// Reads the member.
-    get: fn(&UpperStage) -> f64,
-    /// Writes the member.
-    set: fn(&mut UpperStage, f64),
-) -> impl IntoView {
-    let read = move |c: &ModelChoices| c.upper_stages.get(index).map(get);
-    let write = move |c: &mut ModelChoices, value: f64| {
-        if let Some(stage) = c.upper_stages.get_mut(index) {
-            set(stage, value);
-        }
-    };
-    view! { <ChoiceNumber state=state label=label id=id get=read set=write /> }
-}
-
-/// One upper stage's row.
+/// Upper stage `index`'s row.
 #[component]
 fn StageRow(
     /// The app state.
     state: AppState,
-    /// Which upper stage (0 = the second stage).
+    /// Which stage (≥ 1).
     index: usize,
 ) -> impl IntoView {
-    let options = builtin_motors()
-        .iter()
-        .map(|m| view! { <option value=m.name.clone()>{format!("{} {}", m.manufacturer, m.name)}</option> })
-        .collect_view();
-    let motor = move || {
-        state
-            .choices
-            .with(|c| c.upper_stages.get(index).map(|s| s.motor.clone()).unwrap_or_default())
-    };
-    let set_motor = move |ev: leptos::ev::Event| {
-        let name = event_target_value(&ev);
-        state.choices.update(|c| {
-            if let Some(s) = c.upper_stages.get_mut(index) {
-                s.motor = name
-            }
-        });
-    };
-    let remove = move |_| {
-        state.choices.update(|c| {
-            if index < c.upper_stages.len() {
-                c.upper_stages.remove(index);
-            }
+    let constant = Memo::new(move |_| {
+        state.scenario.with(|s| {
+            matches!(s.stages.get(index).map(|st| &st.motor), Some(MotorSpec::Constant { .. }))
         })
-    };
+    });
+    let remove = move |_| state.edit(ControlId::Stages, |s| remove_stage(s, index));
     view! {
-        <fieldset class="stage" data-testid=format!("stage-{}", index + 2)>
-            <legend>{format!("Stage {}", index + 2)}</legend>
-            <StageNumber state=state index=index label="Dry mass (kg) " id=format!("stage-{}-dry-mass", index + 2) get=|s| s.dry_mass_kg set=|s, v| s.dry_mass_kg = v />
-            <label class="inline-number">
-                "Motor "
-                <select data-testid=format!("stage-{}-motor", index + 2) prop:value=motor on:change=set_motor>{options}</select>
-            </label>
-            <StageNumber state=state index=index label="Ignition delay after burnout below (s) " id=format!("stage-{}-delay", index + 2) get=|s| s.ignition_delay_s set=|s, v| s.ignition_delay_s = v />
-            <button type="button" class="small" on:click=remove>{format!("Remove stage {}", index + 2)}</button>
+        <fieldset class="stage" data-testid=format!("stage-{}", index + 1)>
+            <legend>{format!("Stage {}", index + 1)}</legend>
+            <LabeledNumber state=state control=ControlId::StageDryMass(index) label="Dry mass, without its motor " />
+            <MotorPicker state=state index=index />
+            <Show when=move || constant.get()>
+                <LabeledNumber state=state control=ControlId::StageThrust(index) label="Thrust " />
+                <LabeledNumber state=state control=ControlId::StageFuel(index) label="Fuel mass " />
+                <LabeledNumber state=state control=ControlId::StageBurnRate(index) label="Burn rate " />
+            </Show>
+            <LabeledNumber state=state control=ControlId::StageDelay(index) label="Ignition delay after the burnout below " />
+            <button type="button" class="small" data-testid=format!("remove-stage-{}", index + 1) on:click=remove>
+                {format!("Remove stage {}", index + 1)}
+            </button>
         </fieldset>
     }
 }
 
-/// The list of upper stages with an "add" button.
+/// The upper stages with an "add" button.
 #[component]
 pub fn StagesEditor(
     /// The app state.
     state: AppState,
 ) -> impl IntoView {
-    let count = move || state.choices.with(|c| c.upper_stages.len());
-    let full = move || count() + 1 >= MAX_STAGES;
+    let count = Memo::new(move |_| state.scenario.with(|s| s.stages.len()));
     let rows = move || {
-        (0..count()).map(|index| view! { <StageRow state=state index=index /> }).collect_view()
+        (1..count.get()).map(|index| view! { <StageRow state=state index=index /> }).collect_view()
     };
-    let add = move |_| {
-        state.choices.update(|c| {
-            if c.upper_stages.len() + 1 < MAX_STAGES {
-                c.upper_stages.push(UpperStage::example());
-            }
-        })
-    };
+    let add = move |_| state.edit(ControlId::Stages, add_stage);
+    let full = move || count.get() >= MAX_STAGES;
+    let error = Memo::new(move |_| state.error_for(ControlId::Stages));
     view! {
         <div class="control stages">
             <span class="control-label">"Stages"</span>
@@ -105,7 +63,7 @@ pub fn StagesEditor(
             <button type="button" data-testid="add-stage" on:click=add disabled=full>
                 "Add a stage"
             </button>
-            <p class="field-error" data-testid="stages-error" aria-live="polite">{move || state.error_at(ErrorTarget::Stages)}</p>
+            <p class="field-error" data-testid="stages-error" aria-live="polite">{move || error.get()}</p>
         </div>
     }
 }

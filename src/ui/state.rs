@@ -1,11 +1,10 @@
-//! The app's reactive state: one text signal per input, the integrator, the advanced model
-//! choices, and the simulation derived from them.
+//! The app's reactive state: the scenario in one signal (the one model of the inputs), the
+//! text of number boxes while they are being typed in, and the simulation derived from them.
 
-use super::ui_error::{ErrorTarget, UiError};
-use crate::controls::{ControlError, ControlSpec};
-use crate::model_choices::ModelChoices;
-use crate::sim::{simulate_scenario_keeping, Field, Flight, Inputs, Integrator};
+use crate::controls::{owner, parse_number, ControlId, NumberError};
+use crate::sim::{simulate_scenario_keeping, Flight, Scenario, ScenarioError};
 use leptos::prelude::*;
+use std::collections::BTreeMap;
 use std::sync::Arc;
 
 /// A simulated flight shared between the summary and the charts without copying. Two values
@@ -28,128 +27,127 @@ impl PartialEq for SharedFlight {
 /// the widest chart, far fewer than a fine time step makes (the summary still uses every step).
 const DISPLAY_SAMPLES: usize = 8000;
 
-/// Simulates `inputs` with `choices`, timing the core with `performance.now()`.
-fn timed_simulation(inputs: &Inputs, choices: &ModelChoices) -> Result<SharedFlight, UiError> {
-    // With a thrust-curve motor the fuel slider does not apply, so it cannot be at fault.
-    let applicable = if choices.motor.uses_sliders() {
-        *inputs
-    } else {
-        Inputs { fuel_mass_kg: 0.0, ..*inputs }
-    };
-    applicable.validate()?;
+/// Simulates `scenario`, timing the core with `performance.now()`.
+fn timed_simulation(scenario: &Scenario) -> Result<SharedFlight, ScenarioError> {
     let now = || web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now());
     let started_ms = now();
-    let scenario = choices.scenario(inputs);
-    let flight = simulate_scenario_keeping(&scenario, Some(DISPLAY_SAMPLES))
-        .map_err(|e| UiError::from_scenario(e, choices))?;
+    let flight = simulate_scenario_keeping(scenario, Some(DISPLAY_SAMPLES))?;
     Ok(SharedFlight { flight: Arc::new(flight), simulate_ms: now() - started_ms })
-}
-
-/// One input's control state: its spec and the text in its number box.
-#[derive(Clone, Copy)]
-pub struct FieldState {
-    /// Range and scale of the control.
-    pub spec: ControlSpec,
-    /// The number box's text (the slider writes it too).
-    pub text: RwSignal<String>,
-}
-
-impl FieldState {
-    /// The typed value, or why it is not acceptable (tracks `text`).
-    pub fn parsed(&self) -> Result<f64, ControlError> {
-        self.spec.parse(&self.text.get())
-    }
-
-    /// Sets the value (as the slider does).
-    pub fn set_value(&self, value: f64) {
-        self.text.set(self.spec.format(value));
-    }
 }
 
 /// Everything the components share. All members are `Copy` handles.
 #[derive(Clone, Copy)]
 pub struct AppState {
-    /// The seven inputs, in the report's order.
-    pub fields: [FieldState; 7],
-    /// The integration method.
-    pub integrator: RwSignal<Integrator>,
-    /// The advanced model choices (the report's by default).
-    pub choices: RwSignal<ModelChoices>,
-    /// The simulation of the current inputs: `None` while some field does not parse.
-    pub simulation: Memo<Option<Result<SharedFlight, UiError>>>,
-    /// The flight on show: the current one, or the last valid one while the inputs are not.
+    /// Every input: what the page shows, stores and shares.
+    pub scenario: RwSignal<Scenario>,
+    /// The text of number boxes being typed in, by control (as typed, parsed or not).
+    pub drafts: RwSignal<BTreeMap<ControlId, String>>,
+    /// The control the user changed last: an error about a relation between two inputs is
+    /// shown there.
+    pub last_changed: RwSignal<Option<ControlId>>,
+    /// A one-line notice for the general area (a link or a stored rocket that could not be
+    /// read), until dismissed.
+    pub notice: RwSignal<Option<String>>,
+    /// The simulation of the scenario.
+    pub simulation: Memo<Result<SharedFlight, ScenarioError>>,
+    /// The flight on show: the current one, or the last valid one while the scenario is not.
     pub shown: Memo<Option<SharedFlight>>,
 }
 
 impl AppState {
-    /// State holding `inputs`.
-    pub fn new(inputs: Inputs) -> AppState {
-        let fields = Field::ALL.map(|field| {
-            let spec = ControlSpec::for_field(field);
-            FieldState { spec, text: RwSignal::new(spec.format(inputs.get(field))) }
-        });
-        let integrator = RwSignal::new(inputs.integrator);
-        let choices = RwSignal::new(ModelChoices::default());
-        let simulation = Memo::new(move |_| {
-            let inputs = current_inputs(&fields, integrator.get())?;
-            Some(choices.with(|choices| timed_simulation(&inputs, choices)))
-        });
+    /// State holding `scenario`.
+    pub fn new(scenario: Scenario) -> AppState {
+        let scenario = RwSignal::new(scenario);
+        let simulation = Memo::new(move |_| scenario.with(timed_simulation));
         let shown =
             Memo::new(move |previous: Option<&Option<SharedFlight>>| match simulation.get() {
-                Some(Ok(flight)) => Some(flight),
-                _ => previous.cloned().flatten(),
+                Ok(flight) => Some(flight),
+                Err(_) => previous.cloned().flatten(),
             });
-        AppState { fields, integrator, choices, simulation, shown }
-    }
-
-    /// Puts every input back to `inputs` and the report's models.
-    pub fn reset(&self, inputs: Inputs) {
-        self.apply(inputs, ModelChoices::default());
-    }
-
-    /// Sets every input and choice.
-    pub fn apply(&self, inputs: Inputs, choices: ModelChoices) {
-        for field in self.fields {
-            field.set_value(inputs.get(field.spec.field));
+        AppState {
+            scenario,
+            drafts: RwSignal::new(BTreeMap::new()),
+            last_changed: RwSignal::new(None),
+            notice: RwSignal::new(None),
+            simulation,
+            shown,
         }
-        self.integrator.set(inputs.integrator);
-        self.choices.set(choices);
     }
 
-    /// The scenario of the current inputs and choices, if every field parses.
-    pub fn scenario(&self) -> Option<crate::sim::Scenario> {
-        let inputs = current_inputs(&self.fields, self.integrator.get_untracked())?;
-        Some(self.choices.with_untracked(|c| c.scenario(&inputs)))
+    /// Applies `edit` to the scenario on behalf of `control`.
+    pub fn edit(&self, control: ControlId, edit: impl FnOnce(&mut Scenario)) {
+        self.last_changed.set(Some(control));
+        self.scenario.update(edit);
     }
 
-    /// The message to show beside `field`, if any (tracks the inputs).
-    pub fn error_for(&self, field: Field) -> Option<String> {
-        let state = self.fields.iter().find(|f| f.spec.field == field)?;
-        if let Err(error) = state.parsed() {
-            return Some(error.to_string());
+    /// Replaces the whole scenario (a file, an example rocket, a reset): typed text is
+    /// dropped and the boxes show the new values.
+    pub fn replace(&self, scenario: Scenario) {
+        self.drafts.set(BTreeMap::new());
+        self.last_changed.set(None);
+        self.scenario.set(scenario);
+    }
+
+    /// The message for `control`, if any: its typed text is not a number, or the scenario's
+    /// error is about a member it owns (tracks the state).
+    pub fn error_for(&self, control: ControlId) -> Option<String> {
+        if let Some(Err(error)) = self.draft_number(control) {
+            return Some(format!("{}: {error}", control.label()));
         }
-        self.error_at(ErrorTarget::Field(field))
+        self.scenario_error_for(control)
     }
 
-    /// The simulation's message for `target`, if any (tracks the inputs).
-    pub fn error_at(&self, target: ErrorTarget) -> Option<String> {
-        match self.simulation.get() {
-            Some(Err(error)) if error.target == target => Some(error.message),
+    /// Whether `control` has a message (its value is not the one on show).
+    pub fn has_error(&self, control: ControlId) -> bool {
+        matches!(self.draft_number(control), Some(Err(_)))
+            || self.scenario_error_for(control).is_some()
+    }
+
+    /// The typed text of `control`, parsed, if it has some (tracks the state).
+    pub fn draft_number(&self, control: ControlId) -> Option<Result<f64, NumberError>> {
+        let unit = self.scenario.with(|s| control.unit(s));
+        self.drafts.with(|d| d.get(&control).map(|text| parse_number(text, unit)))
+    }
+
+    /// The scenario's error if `control` owns it (tracks the state).
+    pub fn scenario_error_for(&self, control: ControlId) -> Option<String> {
+        let last = self.last_changed.get();
+        self.simulation.with(|s| match s {
+            Err(error) if owner(error, last) == Some(control) => {
+                Some(format!("{}: {}", control.label(), error.problem))
+            }
             _ => None,
+        })
+    }
+
+    /// The scenario's error when no control of the page owns its member (tracks the state).
+    pub fn general_error(&self) -> Option<String> {
+        let last = self.last_changed.get();
+        self.simulation.with(|s| match s {
+            Err(error) if owner(error, last).is_none() => Some(format!("This rocket's {error}")),
+            _ => None,
+        })
+    }
+
+    /// What keeps the page from showing the current inputs' flight, naming the control to
+    /// correct: a box whose text is not a number, or the scenario's error.
+    pub fn stale_reason(&self) -> Option<String> {
+        let unit_of = |control: ControlId| self.scenario.with_untracked(|s| control.unit(s));
+        let unparsed = self.drafts.with(|drafts| {
+            drafts
+                .iter()
+                .find(|(control, text)| parse_number(text, unit_of(**control)).is_err())
+                .map(|(control, _)| *control)
+        });
+        if let Some(control) = unparsed {
+            return Some(control.label());
         }
+        let last = self.last_changed.get();
+        self.simulation.with(|s| match s {
+            Err(error) => {
+                Some(owner(error, last).map_or_else(|| error.member.to_string(), ControlId::label))
+            }
+            Ok(_) => None,
+        })
     }
-
-    /// Whether the flight on show is not the one of the current inputs.
-    pub fn showing_stale(&self) -> bool {
-        !matches!(self.simulation.get(), Some(Ok(_)))
-    }
-}
-
-/// The inputs if every field parses.
-fn current_inputs(fields: &[FieldState; 7], integrator: Integrator) -> Option<Inputs> {
-    let mut inputs = Inputs { integrator, ..Inputs::default() };
-    for field in fields {
-        inputs = inputs.with(field.spec.field, field.parsed().ok()?);
-    }
-    Some(inputs)
 }

@@ -4,11 +4,13 @@ use super::state::SharedFlight;
 use crate::sim::{format_number, Outcome, Summary};
 use leptos::prelude::*;
 
-/// One row of the summary: a label, a value with its unit, and a test id.
+/// One row of the summary: a label, a value with its unit, and a test id; and the number
+/// in full, for tests that compare the page with the command line.
 struct Figure {
     id: &'static str,
     label: &'static str,
     value: String,
+    exact: Option<f64>,
 }
 
 /// "1 234 m", or "—" when the event did not happen.
@@ -18,9 +20,12 @@ fn with_unit(value: Option<f64>, unit: &str) -> String {
 
 fn figures(summary: &Summary) -> Vec<Figure> {
     let burnout = summary.burnout;
-    let row = |id, label, value| Figure { id, label, value };
+    let row = |id, label, value| Figure { id, label, value, exact: None };
     let mut rows = vec![
-        row("apogee", "Apogee", with_unit(Some(summary.apogee_m), "m")),
+        Figure {
+            exact: Some(summary.apogee_m),
+            ..row("apogee", "Apogee", with_unit(Some(summary.apogee_m), "m"))
+        },
         row("apogee-time", "Time of apogee", with_unit(summary.apogee_time_s, "s")),
         row("max-speed", "Max speed", with_unit(Some(summary.max_speed_m_s), "m/s")),
         row(
@@ -40,7 +45,10 @@ fn figures(summary: &Summary) -> Vec<Figure> {
             "Burnout speed",
             with_unit(burnout.map(|b| b.velocity_m_s.abs()), "m/s"),
         ),
-        row("flight-time", "Flight time", with_unit(summary.flight_time_s, "s")),
+        Figure {
+            exact: summary.flight_time_s,
+            ..row("flight-time", "Flight time", with_unit(summary.flight_time_s, "s"))
+        },
         row("impact-speed", "Impact speed", with_unit(summary.impact_speed_m_s, "m/s")),
         row(
             "max-mach",
@@ -76,7 +84,7 @@ fn figures(summary: &Summary) -> Vec<Figure> {
     for (stage, burnout) in summary.stage_burnouts.iter().enumerate().skip(1) {
         let value =
             format!("{} s, {} m", format_number(burnout.t_s), format_number(burnout.altitude_m));
-        rows.push(Figure { id: "stage-burnout", label: stage_label(stage), value });
+        rows.push(Figure { id: "stage-burnout", label: stage_label(stage), value, exact: None });
     }
     rows
 }
@@ -94,8 +102,8 @@ fn stage_label(stage: usize) -> &'static str {
 pub fn SummaryPanel(
     /// The flight on show.
     flight: Signal<Option<SharedFlight>>,
-    /// Whether the inputs have changed to something that cannot be simulated.
-    stale: Signal<bool>,
+    /// The control to correct, while the inputs cannot be simulated.
+    stale: Signal<Option<String>>,
 ) -> impl IntoView {
     let outcome = move || flight.get().map(|f| f.flight.outcome);
     let rows = move || {
@@ -106,7 +114,12 @@ pub fn SummaryPanel(
                 view! {
                     <div class="figure">
                         <dt>{figure.label}</dt>
-                        <dd data-testid=format!("summary-{}", figure.id)>{figure.value}</dd>
+                        <dd
+                            data-testid=format!("summary-{}", figure.id)
+                            data-value=figure.exact.map(|v| v.to_string())
+                        >
+                            {figure.value}
+                        </dd>
                     </div>
                 }
             })
@@ -123,8 +136,14 @@ pub fn SummaryPanel(
             >
                 {move || outcome().map(|o| o.to_string())}
             </p>
-            <p class="stale" data-testid="stale-note" hidden=move || !stale.get()>
-                "Showing the last valid flight: correct the highlighted input to update."
+            <p class="stale" data-testid="stale-note" hidden=move || stale.get().is_none()>
+                {move || {
+                    let control = stale.get().unwrap_or_default();
+                    match flight.get() {
+                        Some(_) => format!("Not the current inputs: this is the last valid flight. Correct \u{201c}{control}\u{201d} to update it."),
+                        None => format!("No flight to show yet: correct \u{201c}{control}\u{201d}."),
+                    }
+                }}
             </p>
             <dl class="figures">{rows}</dl>
         </section>

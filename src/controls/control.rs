@@ -1,0 +1,219 @@
+//! Every control of the page that sets part of the scenario, what it reads and writes, and
+//! which control owns each member the core's errors name: the UI shows an error beside its
+//! owner, and an error no control owns in the general error area.
+
+use super::field::Field;
+use crate::sim::member::{
+    DragMember, IntegratorMember, Member, MotorMember, ParachuteMember, StageMember,
+};
+use crate::sim::recovery::Deployment;
+use crate::sim::{MotorSpec, Problem, Scenario, ScenarioError};
+
+/// A control of the page.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum ControlId {
+    /// One of the report's seven inputs.
+    Field(Field),
+    /// The motor picker of stage `index` (0 = the first stage).
+    Motor(usize),
+    /// The dry mass of upper stage `index` (≥ 1).
+    StageDryMass(usize),
+    /// The ignition delay of upper stage `index` (≥ 1).
+    StageDelay(usize),
+    /// The thrust of upper stage `index`'s constant motor.
+    StageThrust(usize),
+    /// The fuel mass of upper stage `index`'s constant motor.
+    StageFuel(usize),
+    /// The burn rate of upper stage `index`'s constant motor.
+    StageBurnRate(usize),
+    /// The list of stages (adding and removing them).
+    Stages,
+    /// The choice of drag model (constant Cd or a Cd–Mach table).
+    Drag,
+    /// The parachute's drag coefficient.
+    ChuteCd,
+    /// The parachute's diameter.
+    ChuteDiameter,
+    /// The parachute's opening delay or altitude.
+    ChuteDeploy,
+    /// Dormand–Prince's relative tolerance.
+    RelativeTolerance,
+    /// Dormand–Prince's absolute tolerance.
+    AbsoluteTolerance,
+}
+
+impl ControlId {
+    /// The control's name as the page labels it.
+    pub fn label(self) -> String {
+        let stage = |index: usize, what: &str| format!("Stage {} {what}", index + 1);
+        match self {
+            ControlId::Field(field) => field.label().to_string(),
+            ControlId::Motor(0) => "Motor".to_string(),
+            ControlId::Motor(index) => stage(index, "motor"),
+            ControlId::StageDryMass(index) => stage(index, "dry mass"),
+            ControlId::StageDelay(index) => stage(index, "ignition delay"),
+            ControlId::StageThrust(index) => stage(index, "thrust"),
+            ControlId::StageFuel(index) => stage(index, "fuel mass"),
+            ControlId::StageBurnRate(index) => stage(index, "burn rate"),
+            ControlId::Stages => "Stages".to_string(),
+            ControlId::Drag => "Drag model".to_string(),
+            ControlId::ChuteCd => "Parachute Cd".to_string(),
+            ControlId::ChuteDiameter => "Parachute diameter".to_string(),
+            ControlId::ChuteDeploy => "Parachute opening".to_string(),
+            ControlId::RelativeTolerance => "Relative tolerance".to_string(),
+            ControlId::AbsoluteTolerance => "Absolute tolerance".to_string(),
+        }
+    }
+
+    /// The unit of a number control ("" for pure numbers and for other controls).
+    pub fn unit(self, scenario: &Scenario) -> &'static str {
+        match self {
+            ControlId::Field(field) => field.unit(),
+            ControlId::StageDryMass(_) | ControlId::StageFuel(_) => "kg",
+            ControlId::StageDelay(_) => "s",
+            ControlId::StageThrust(_) => "N",
+            ControlId::StageBurnRate(_) => "kg/s",
+            ControlId::ChuteDiameter => "m",
+            ControlId::ChuteDeploy => match scenario.parachute.map(|p| p.deploy) {
+                Some(Deployment::Altitude { .. }) => "m",
+                _ => "s",
+            },
+            _ => "",
+        }
+    }
+
+    /// The value a number control shows, if it applies to `scenario`.
+    pub fn read(self, scenario: &Scenario) -> Option<f64> {
+        let stage = |index: usize| scenario.stages.get(index);
+        let constant = |index: usize| match stage(index).map(|s| &s.motor) {
+            Some(&MotorSpec::Constant { thrust_n, fuel_mass_kg, burn_rate_kg_s }) => {
+                Some((thrust_n, fuel_mass_kg, burn_rate_kg_s))
+            }
+            _ => None,
+        };
+        let chute = scenario.parachute.as_ref();
+        match self {
+            ControlId::Field(field) => field.value(scenario),
+            ControlId::StageDryMass(index) => stage(index).map(|s| s.dry_mass_kg),
+            ControlId::StageDelay(index) => stage(index).map(|s| s.ignition_delay_s),
+            ControlId::StageThrust(index) => constant(index).map(|c| c.0),
+            ControlId::StageFuel(index) => constant(index).map(|c| c.1),
+            ControlId::StageBurnRate(index) => constant(index).map(|c| c.2),
+            ControlId::ChuteCd => chute.map(|p| p.cd),
+            ControlId::ChuteDiameter => chute.map(|p| p.diameter_m),
+            ControlId::ChuteDeploy => chute.map(|p| match p.deploy {
+                Deployment::Apogee { delay_s } | Deployment::Burnout { delay_s } => delay_s,
+                Deployment::Altitude { altitude_m } => altitude_m,
+            }),
+            ControlId::RelativeTolerance => Some(scenario.integrator.rtol),
+            ControlId::AbsoluteTolerance => Some(scenario.integrator.atol),
+            ControlId::Motor(_) | ControlId::Stages | ControlId::Drag => None,
+        }
+    }
+
+    /// Sets a number control's value in `scenario` (nothing if it does not apply).
+    pub fn write(self, scenario: &mut Scenario, value: f64) {
+        if let ControlId::Field(field) = self {
+            return field.write(scenario, value);
+        }
+        if let Some(slot) = self.slot(scenario) {
+            *slot = value;
+        }
+    }
+
+    /// The member a number control other than the report's fields sets.
+    fn slot(self, scenario: &mut Scenario) -> Option<&mut f64> {
+        match self {
+            ControlId::StageDryMass(i) => scenario.stages.get_mut(i).map(|s| &mut s.dry_mass_kg),
+            ControlId::StageDelay(i) => scenario.stages.get_mut(i).map(|s| &mut s.ignition_delay_s),
+            ControlId::StageThrust(i) => constant_motor(scenario, i).map(|c| c.0),
+            ControlId::StageFuel(i) => constant_motor(scenario, i).map(|c| c.1),
+            ControlId::StageBurnRate(i) => constant_motor(scenario, i).map(|c| c.2),
+            ControlId::ChuteCd => scenario.parachute.as_mut().map(|p| &mut p.cd),
+            ControlId::ChuteDiameter => scenario.parachute.as_mut().map(|p| &mut p.diameter_m),
+            ControlId::ChuteDeploy => scenario.parachute.as_mut().map(|p| match &mut p.deploy {
+                Deployment::Apogee { delay_s } | Deployment::Burnout { delay_s } => delay_s,
+                Deployment::Altitude { altitude_m } => altitude_m,
+            }),
+            ControlId::RelativeTolerance => Some(&mut scenario.integrator.rtol),
+            ControlId::AbsoluteTolerance => Some(&mut scenario.integrator.atol),
+            ControlId::Field(_) | ControlId::Motor(_) | ControlId::Stages | ControlId::Drag => None,
+        }
+    }
+}
+
+/// Thrust, fuel mass and burn rate of stage `index`'s motor, if it is a constant one.
+fn constant_motor(scenario: &mut Scenario, index: usize) -> Option<(&mut f64, &mut f64, &mut f64)> {
+    match scenario.stages.get_mut(index).map(|s| &mut s.motor) {
+        Some(MotorSpec::Constant { thrust_n, fuel_mass_kg, burn_rate_kg_s }) => {
+            Some((thrust_n, fuel_mass_kg, burn_rate_kg_s))
+        }
+        _ => None,
+    }
+}
+
+/// The control that owns `error`'s member, given the control the user changed last, or `None`
+/// when no control of the page sets that member (the error then goes to the general area).
+///
+/// An error about what the first stage's liftoff mass carries is a relation between the
+/// initial mass and whatever else was just changed (the fuel, a motor, a stage): it is shown
+/// where the user just made the change, else beside the initial mass.
+pub fn owner(error: &ScenarioError, last_changed: Option<ControlId>) -> Option<ControlId> {
+    if let Problem::CarriesTooMuch { .. } = error.problem {
+        let relation = matches!(
+            last_changed,
+            Some(
+                ControlId::Field(Field::FuelMass)
+                    | ControlId::Motor(_)
+                    | ControlId::Stages
+                    | ControlId::StageDryMass(_)
+                    | ControlId::StageFuel(_)
+            )
+        );
+        return Some(
+            last_changed.filter(|_| relation).unwrap_or(ControlId::Field(Field::InitialMass)),
+        );
+    }
+    member_owner(error.member)
+}
+
+/// The control that sets `member`, if the page has one.
+pub fn member_owner(member: Member) -> Option<ControlId> {
+    Some(match member {
+        Member::Version | Member::Stage(0, StageMember::IgnitionDelay) => return None,
+        Member::Stages => ControlId::Stages,
+        Member::Stage(0, StageMember::DryMass) => ControlId::Field(Field::InitialMass),
+        Member::Stage(0, StageMember::Motor(MotorMember::Thrust)) => {
+            ControlId::Field(Field::Thrust)
+        }
+        Member::Stage(0, StageMember::Motor(MotorMember::FuelMass)) => {
+            ControlId::Field(Field::FuelMass)
+        }
+        Member::Stage(0, StageMember::Motor(MotorMember::BurnRate)) => {
+            ControlId::Field(Field::BurnRate)
+        }
+        Member::Stage(index, StageMember::DryMass) => ControlId::StageDryMass(index),
+        Member::Stage(index, StageMember::IgnitionDelay) => ControlId::StageDelay(index),
+        Member::Stage(index, StageMember::Motor(MotorMember::Thrust)) => {
+            ControlId::StageThrust(index)
+        }
+        Member::Stage(index, StageMember::Motor(MotorMember::FuelMass)) => {
+            ControlId::StageFuel(index)
+        }
+        Member::Stage(index, StageMember::Motor(MotorMember::BurnRate)) => {
+            ControlId::StageBurnRate(index)
+        }
+        Member::Stage(index, StageMember::Motor(_)) => ControlId::Motor(index),
+        Member::Area => ControlId::Field(Field::Area),
+        Member::Drag(DragMember::Cd) => ControlId::Field(Field::DragCoefficient),
+        Member::Drag(DragMember::Points | DragMember::Point(_)) => ControlId::Drag,
+        Member::Parachute(ParachuteMember::Cd) => ControlId::ChuteCd,
+        Member::Parachute(ParachuteMember::Diameter) => ControlId::ChuteDiameter,
+        Member::Parachute(ParachuteMember::DeployDelay | ParachuteMember::DeployAltitude) => {
+            ControlId::ChuteDeploy
+        }
+        Member::Integrator(IntegratorMember::TimeStep) => ControlId::Field(Field::TimeStep),
+        Member::Integrator(IntegratorMember::RelativeTolerance) => ControlId::RelativeTolerance,
+        Member::Integrator(IntegratorMember::AbsoluteTolerance) => ControlId::AbsoluteTolerance,
+    })
+}

@@ -1,0 +1,14 @@
+//! What the page offers for each input, as pure logic tested natively: the report's fields as
+//! views over the scenario ([`field`]), every control and the members it owns ([`control`]),
+//! slider scales ([`slider`]) and typed numbers ([`number`]). The components only wire these
+//! to the DOM.
+
+pub mod control;
+pub mod field;
+pub mod number;
+pub mod slider;
+
+pub use control::{member_owner, owner, ControlId};
+pub use field::{Field, Reading};
+pub use number::{format_for_box, parse_number, NumberError};
+pub use slider::Slider;

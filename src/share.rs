@@ -1,0 +1,156 @@
+//! The scenario in a link and in the browser's storage.
+//!
+//! A link's fragment holds `s=` and the scenario as compact JSON (members at their defaults
+//! left out), deflated (RFC 1951, `miniz_oxide`) and base64url-encoded without padding
+//! (RFC 4648 §5, `base64`): URL-safe, so the fragment needs no escaping. The stored entry is
+//! the scenario's JSON, which carries its version. Both read back to the same scenario.
+
+use crate::sim::scenario::{IntegratorSettings, SCENARIO_VERSION};
+use crate::sim::Scenario;
+use base64::engine::general_purpose::URL_SAFE_NO_PAD;
+use base64::Engine;
+use serde_json::Value;
+use thiserror::Error;
+
+/// What starts the scenario in a link's fragment (after `#`).
+pub const FRAGMENT_PREFIX: &str = "s=";
+
+/// Largest scenario a link may inflate to, bytes: far more than any scenario with an `.eng`
+/// motor, small enough that an edited link cannot make the page inflate a bomb.
+const MAX_INFLATED_BYTES: usize = 4 * 1024 * 1024;
+
+/// Why a link or a stored entry does not hold a scenario.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum ShareError {
+    /// The fragment does not start with [`FRAGMENT_PREFIX`].
+    #[error("it holds no rocket")]
+    NoScenario,
+    /// Not base64url text, or bytes that do not inflate: the link was cut or edited.
+    #[error("it was cut short or edited; copy the whole link again")]
+    Damaged,
+    /// The text is not a scenario of this version.
+    #[error("it is not a rocket this page can read ({0})")]
+    NotAScenario(String),
+}
+
+/// The link fragment (without `#`) holding `scenario`.
+pub fn to_fragment(scenario: &Scenario) -> String {
+    let json = compact_json(scenario);
+    let deflated = miniz_oxide::deflate::compress_to_vec(json.as_bytes(), 10);
+    format!("{FRAGMENT_PREFIX}{}", URL_SAFE_NO_PAD.encode(deflated))
+}
+
+/// The scenario in a link fragment (with or without its `#`).
+pub fn from_fragment(fragment: &str) -> Result<Scenario, ShareError> {
+    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
+    let code = fragment.strip_prefix(FRAGMENT_PREFIX).ok_or(ShareError::NoScenario)?;
+    let deflated = URL_SAFE_NO_PAD.decode(code.trim()).map_err(|_| ShareError::Damaged)?;
+    let json = miniz_oxide::inflate::decompress_to_vec_with_limit(&deflated, MAX_INFLATED_BYTES)
+        .map_err(|_| ShareError::Damaged)?;
+    let text = String::from_utf8(json).map_err(|_| ShareError::Damaged)?;
+    from_stored(&text)
+}
+
+/// The text stored for `scenario`: its JSON.
+pub fn to_stored(scenario: &Scenario) -> String {
+    scenario.to_json()
+}
+
+/// The scenario in stored (or link) JSON text, if it is one of this version.
+pub fn from_stored(text: &str) -> Result<Scenario, ShareError> {
+    let scenario =
+        Scenario::from_json(text).map_err(|e| ShareError::NotAScenario(e.to_string()))?;
+    if scenario.version != SCENARIO_VERSION {
+        let message =
+            format!("version {}, this page reads version {SCENARIO_VERSION}", scenario.version);
+        return Err(ShareError::NotAScenario(message));
+    }
+    Ok(scenario)
+}
+
+/// The scenario's JSON without the members that are at their defaults (which reading fills
+/// in again): a shorter link.
+fn compact_json(scenario: &Scenario) -> String {
+    let mut value = serde_json::to_value(scenario).unwrap_or(Value::Null);
+    let defaults = serde_json::to_value(Scenario::default()).unwrap_or(Value::Null);
+    if let (Value::Object(members), Value::Object(default_members)) = (&mut value, &defaults) {
+        for key in ["atmosphere", "gravity", "drag", "integrator"] {
+            if members.get(key) == default_members.get(key) {
+                members.remove(key);
+            }
+        }
+        if let Some(Value::Object(integrator)) = members.get_mut("integrator") {
+            let default =
+                serde_json::to_value(IntegratorSettings::default()).unwrap_or(Value::Null);
+            integrator.retain(|key, v| default.get(key) != Some(v) || key == "method");
+        }
+        if let Some(Value::Array(stages)) = members.get_mut("stages") {
+            for stage in stages.iter_mut().filter_map(Value::as_object_mut) {
+                if stage.get("ignition_delay_s").and_then(Value::as_f64) == Some(0.0) {
+                    stage.remove("ignition_delay_s");
+                }
+            }
+        }
+    }
+    value.to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::{MotorSpec, Stage};
+
+    #[test]
+    fn the_report_example_round_trips_in_a_short_link() {
+        let scenario = Scenario::default();
+        let fragment = to_fragment(&scenario);
+        assert_eq!(from_fragment(&fragment), Ok(scenario.clone()));
+        assert_eq!(from_fragment(&format!("#{fragment}")), Ok(scenario));
+        assert!(fragment.len() < 160, "{} characters: {fragment}", fragment.len());
+    }
+
+    #[test]
+    fn an_embedded_eng_motor_fits_in_a_link_under_8_kb() {
+        let mut scenario = Scenario::default();
+        // A long thrust curve, as thrustcurve.org has them: 300 points of 5 significant digits.
+        let points: String = (1..=300)
+            .map(|i| {
+                format!("{:.4} {:.3}\n", f64::from(i) * 0.013, 1500.0 + f64::from(i % 37) * 7.125)
+            })
+            .collect();
+        let text = format!("; a long curve\nM1500 98 700 P 3.1 5.2 Test\n{points}");
+        scenario.stages[0] = Stage {
+            dry_mass_kg: 9.0,
+            motor: MotorSpec::Eng { file_text: text, motor: None },
+            ignition_delay_s: 0.0,
+        };
+        let fragment = to_fragment(&scenario);
+        assert_eq!(from_fragment(&fragment), Ok(scenario));
+        assert!(fragment.len() < 8 * 1024, "{} characters", fragment.len());
+    }
+
+    #[test]
+    fn cut_or_edited_links_are_explained() {
+        let fragment = to_fragment(&Scenario::default());
+        let cut = &fragment[..fragment.len() / 2];
+        assert!(matches!(
+            from_fragment(cut),
+            Err(ShareError::Damaged | ShareError::NotAScenario(_))
+        ));
+        let one_less = &fragment[..fragment.len() - 1];
+        assert!(matches!(
+            from_fragment(one_less),
+            Err(ShareError::Damaged | ShareError::NotAScenario(_))
+        ));
+        assert_eq!(from_fragment("s=abc$def"), Err(ShareError::Damaged));
+        assert_eq!(from_fragment("section-2"), Err(ShareError::NoScenario));
+        let other_json =
+            URL_SAFE_NO_PAD.encode(miniz_oxide::deflate::compress_to_vec(b"{\"a\":1}", 6));
+        assert!(matches!(
+            from_fragment(&format!("s={other_json}")),
+            Err(ShareError::NotAScenario(_))
+        ));
+        let v2 = to_stored(&Scenario { version: 2, ..Scenario::default() });
+        assert!(from_stored(&v2).unwrap_err().to_string().contains("version 2"));
+    }
+}

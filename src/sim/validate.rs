@@ -1,0 +1,106 @@
+//! The first pass of validation: every number of a scenario against its member's range
+//! ([`super::limits`]), in the order of the file, before motors are resolved and before any
+//! relation between members is checked, so that an error names the member whose own value is
+//! out of range.
+
+use super::drag::DragModel;
+use super::error::{check, Problem, ScenarioError};
+use super::limits;
+use super::member::{
+    DragMember, IntegratorMember, Member, MotorMember, ParachuteMember, StageMember,
+};
+use super::recovery::{Deployment, Parachute};
+use super::scenario::{
+    IntegratorSettings, MotorSpec, Scenario, Stage, MAX_STAGES, SCENARIO_VERSION,
+};
+
+/// Checks the version, the number of stages and every number against its range.
+pub(crate) fn check_ranges(scenario: &Scenario) -> Result<(), ScenarioError> {
+    if scenario.version != SCENARIO_VERSION {
+        return Err(Problem::UnsupportedVersion { found: scenario.version }.at(Member::Version));
+    }
+    let count = scenario.stages.len();
+    if count == 0 || count > MAX_STAGES {
+        return Err(Problem::StageCount { found: count }.at(Member::Stages));
+    }
+    for (index, stage) in scenario.stages.iter().enumerate() {
+        check_stage(index, stage)?;
+    }
+    check(Member::Area, scenario.area_m2, limits::AREA)?;
+    check_drag(&scenario.drag)?;
+    if let Some(parachute) = &scenario.parachute {
+        check_parachute(parachute)?;
+    }
+    check_integrator(&scenario.integrator)
+}
+
+fn check_stage(index: usize, stage: &Stage) -> Result<(), ScenarioError> {
+    let member = |m| Member::Stage(index, m);
+    let motor = |m| member(StageMember::Motor(m));
+    // The motor first: a page derives the first stage's dry mass from the liftoff mass less
+    // what it carries, so a bad fuel mass would otherwise show as a bad dry mass.
+    if let MotorSpec::Constant { thrust_n, fuel_mass_kg, burn_rate_kg_s } = stage.motor {
+        check(motor(MotorMember::Thrust), thrust_n, limits::THRUST)?;
+        check(motor(MotorMember::FuelMass), fuel_mass_kg, limits::FUEL_MASS)?;
+        check(motor(MotorMember::BurnRate), burn_rate_kg_s, limits::BURN_RATE)?;
+        if fuel_mass_kg > 0.0 && burn_rate_kg_s == 0.0 {
+            return Err(Problem::NoBurnRate.at(motor(MotorMember::BurnRate)));
+        }
+    }
+    // The lower end of the first stage's dry mass is a relation, checked once the motors are
+    // known; its upper end is a range.
+    let relation_later = index == 0 && stage.dry_mass_kg < limits::DRY_MASS.min;
+    if !relation_later {
+        check(member(StageMember::DryMass), stage.dry_mass_kg, limits::DRY_MASS)?;
+    }
+    check(member(StageMember::IgnitionDelay), stage.ignition_delay_s, limits::DELAY)?;
+    if index == 0 && stage.ignition_delay_s != 0.0 {
+        return Err(Problem::FirstStageDelay.at(member(StageMember::IgnitionDelay)));
+    }
+    Ok(())
+}
+
+fn check_drag(drag: &DragModel) -> Result<(), ScenarioError> {
+    let points = match drag {
+        DragModel::Constant { cd } => {
+            return check(Member::Drag(DragMember::Cd), *cd, limits::DRAG_COEFFICIENT)
+        }
+        DragModel::MachTable { points } => points,
+    };
+    if points.is_empty() {
+        return Err(Problem::EmptyTable.at(Member::Drag(DragMember::Points)));
+    }
+    for (index, &(mach, cd)) in points.iter().enumerate() {
+        let member = Member::Drag(DragMember::Point(index));
+        if !(limits::MACH.contains(mach) && limits::DRAG_COEFFICIENT.contains(cd)) {
+            return Err(Problem::PointOutOfRange { mach, cd }.at(member));
+        }
+        if let Some(&(previous, _)) = index.checked_sub(1).and_then(|i| points.get(i)) {
+            if mach <= previous {
+                return Err(Problem::NotIncreasing { mach, previous }.at(member));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn check_parachute(parachute: &Parachute) -> Result<(), ScenarioError> {
+    let member = Member::Parachute;
+    check(member(ParachuteMember::Cd), parachute.cd, limits::DRAG_COEFFICIENT)?;
+    check(member(ParachuteMember::Diameter), parachute.diameter_m, limits::CHUTE_DIAMETER)?;
+    match parachute.deploy {
+        Deployment::Apogee { delay_s } | Deployment::Burnout { delay_s } => {
+            check(member(ParachuteMember::DeployDelay), delay_s, limits::DELAY)
+        }
+        Deployment::Altitude { altitude_m } => {
+            check(member(ParachuteMember::DeployAltitude), altitude_m, limits::DEPLOY_ALTITUDE)
+        }
+    }
+}
+
+fn check_integrator(settings: &IntegratorSettings) -> Result<(), ScenarioError> {
+    let member = Member::Integrator;
+    check(member(IntegratorMember::TimeStep), settings.dt_s, limits::TIME_STEP)?;
+    check(member(IntegratorMember::RelativeTolerance), settings.rtol, limits::TOLERANCE)?;
+    check(member(IntegratorMember::AbsoluteTolerance), settings.atol, limits::TOLERANCE)
+}

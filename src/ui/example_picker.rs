@@ -1,0 +1,57 @@
+//! The example rockets: a select of the files in `scenarios/`, with the chosen one's
+//! description. The select shows the example the scenario is (names and descriptions aside),
+//! or "Your rocket" once anything differs.
+
+use super::state::AppState;
+use crate::presets::{matching, preset, presets};
+use leptos::prelude::*;
+
+/// The value of the select's option for a scenario that is none of the examples.
+const OWN_ID: &str = "own";
+
+/// A labelled select of the example rockets.
+#[component]
+pub fn ExamplePicker(
+    /// The app state.
+    state: AppState,
+) -> impl IntoView {
+    let matched = Memo::new(move |_| state.scenario.with(|s| matching(s).map(|p| p.id)));
+    let own_label = move || {
+        state.scenario.with(|s| match s.name.as_str() {
+            "" => "Your rocket".to_string(),
+            name => format!("Your rocket: {name}"),
+        })
+    };
+    let description = move || match matched.get().and_then(preset) {
+        Some(p) => p.scenario.description.clone(),
+        None => state.scenario.with(|s| match s.description.as_str() {
+            "" => "Your own rocket: change any input, or choose an example.".to_string(),
+            text => text.to_string(),
+        }),
+    };
+    let options = presets()
+        .iter()
+        .map(|p| view! { <option value=p.id>{p.scenario.name.clone()}</option> })
+        .collect_view();
+    let on_change = move |ev: leptos::ev::Event| {
+        if let Some(p) = preset(&event_target_value(&ev)) {
+            state.replace(p.scenario.clone());
+        }
+    };
+    view! {
+        <div class="control examples">
+            <label class="control-label" for="examples">"Example rockets"</label>
+            <select
+                id="examples"
+                data-testid="examples"
+                aria-describedby="examples-description"
+                prop:value=move || matched.get().unwrap_or(OWN_ID)
+                on:change=on_change
+            >
+                <option value=OWN_ID hidden=move || matched.get().is_some()>{own_label}</option>
+                {options}
+            </select>
+            <p class="hint" id="examples-description" data-testid="examples-description">{description}</p>
+        </div>
+    }
+}

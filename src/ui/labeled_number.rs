@@ -1,0 +1,44 @@
+//! A labelled number box for one value of the advanced models (a parachute, an upper stage, a
+//! tolerance), with its unit and its message.
+
+use super::field_control::field_id;
+use super::number_box::NumberBox;
+use super::state::AppState;
+use crate::controls::ControlId;
+use leptos::prelude::*;
+
+/// `label` and a number box for `control`, with the message about its value below.
+#[component]
+pub fn LabeledNumber(
+    /// The app state.
+    state: AppState,
+    /// The control.
+    control: ControlId,
+    /// The visible label, without the unit (the unit follows the box).
+    label: &'static str,
+) -> impl IntoView {
+    let id = field_id(&control.label());
+    let error = Memo::new(move |_| state.error_for(control));
+    let unit = move || state.scenario.with(|s| control.unit(s));
+    let accessible_name = match state.scenario.with_untracked(|s| control.unit(s)) {
+        "" => control.label(),
+        unit => format!("{} ({unit})", control.label()),
+    };
+    let error_id = format!("{id}-error");
+    view! {
+        <div class="inline-number" class:invalid=move || error.get().is_some()>
+            <label for=id.clone()>{label}</label>
+            <NumberBox
+                state=state
+                control=control
+                id=id.clone()
+                accessible_name=accessible_name
+                error_id=error_id.clone()
+            />
+            <span class="unit" aria-hidden="true">{unit}</span>
+            <p class="field-error" id=error_id data-testid=format!("{id}-error") aria-live="polite">
+                {move || error.get()}
+            </p>
+        </div>
+    }
+}

@@ -1,0 +1,80 @@
+//! A typed number box bound to one control of the scenario: it shows the scenario's value, or
+//! the text being typed, and writes every text that parses into the scenario at once.
+
+use super::state::AppState;
+use crate::controls::{format_for_box, parse_number, ControlId};
+use leptos::prelude::*;
+
+/// Whether two values are the same number up to the round-off of a view's arithmetic (the
+/// initial mass is read back as dry mass plus what it carries).
+fn same_value(a: f64, b: f64) -> bool {
+    a == b || (a - b).abs() <= 1e-12 * a.abs().max(b.abs())
+}
+
+/// A text box for `control`'s value.
+#[component]
+pub fn NumberBox(
+    /// The app state.
+    state: AppState,
+    /// The control it sets.
+    control: ControlId,
+    /// Element id (also its test id).
+    id: String,
+    /// Accessible name, with the unit.
+    accessible_name: String,
+    /// Id of the element holding its message.
+    error_id: String,
+) -> impl IntoView {
+    let value = Memo::new(move |_| state.scenario.with(|s| control.read(s)));
+    let unit = move || state.scenario.with(|s| control.unit(s));
+    // The typed text while it is being edited, unless the value has since changed elsewhere
+    // (a slider, a file): then the value.
+    let text = move || {
+        let current = value.get();
+        let shown = || current.map(format_for_box).unwrap_or_default();
+        match state.drafts.with(|d| d.get(&control).cloned()) {
+            Some(text) => match (parse_number(&text, unit()), current) {
+                (Ok(typed), Some(now)) if !same_value(typed, now) => shown(),
+                _ => text,
+            },
+            None => shown(),
+        }
+    };
+    let on_input = move |ev: leptos::ev::Event| {
+        let text = event_target_value(&ev);
+        let parsed = parse_number(&text, unit());
+        state.drafts.update(|d| {
+            d.insert(control, text);
+        });
+        match parsed {
+            Ok(number) => state.edit(control, |s| control.write(s, number)),
+            Err(_) => state.last_changed.set(Some(control)),
+        }
+    };
+    // Leaving the box (or Enter) shows the value as the page writes numbers, if it parses.
+    let on_change = move |ev: leptos::ev::Event| {
+        if parse_number(&event_target_value(&ev), unit()).is_ok() {
+            state.drafts.update(|d| {
+                d.remove(&control);
+            });
+        }
+    };
+    let invalid = move || if state.has_error(control) { "true" } else { "false" };
+    view! {
+        <input
+            type="text"
+            inputmode="decimal"
+            autocomplete="off"
+            spellcheck="false"
+            class="number"
+            id=id.clone()
+            data-testid=id
+            aria-label=accessible_name
+            aria-invalid=invalid
+            aria-describedby=error_id
+            prop:value=text
+            on:input=on_input
+            on:change=on_change
+        />
+    }
+}

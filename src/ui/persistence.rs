@@ -1,0 +1,124 @@
+//! The scenario kept across reloads (in `localStorage`) and in the address (its fragment), so
+//! that a reload restores it and a copied link reproduces it.
+//!
+//! Which wins at start: a link opened (typed, clicked, pasted) wins over what this browser
+//! stored; a reload restores what was stored, which is never older than the address. Every
+//! change is stored at once; the address follows within [`ADDRESS_DELAY`] of the last change,
+//! by `history.replaceState` (so the back button is not flooded, and within browsers' limits
+//! on how often it may be called: Safari refuses more than 100 calls in 30 s).
+
+use super::state::AppState;
+use crate::share::{from_fragment, from_stored, to_fragment, to_stored, FRAGMENT_PREFIX};
+use crate::sim::Scenario;
+use leptos::prelude::*;
+use std::time::Duration;
+use wasm_bindgen::JsCast;
+
+/// The `localStorage` key of the stored scenario.
+const STORAGE_KEY: &str = "rocket-sim.scenario";
+
+/// How long after the last change the address is updated.
+const ADDRESS_DELAY: Duration = Duration::from_millis(400);
+
+/// The scenario to start from, and a notice if a link or a stored entry could not be read.
+pub struct Restored {
+    /// The scenario.
+    pub scenario: Scenario,
+    /// What could not be read, in one line.
+    pub notice: Option<String>,
+}
+
+fn storage() -> Option<web_sys::Storage> {
+    web_sys::window()?.local_storage().ok().flatten()
+}
+
+fn fragment() -> String {
+    web_sys::window().and_then(|w| w.location().hash().ok()).unwrap_or_default()
+}
+
+/// Whether this page load is a reload (not a link opened or typed).
+fn is_reload() -> bool {
+    let Some(performance) = web_sys::window().and_then(|w| w.performance()) else {
+        return false;
+    };
+    let entries = performance.get_entries_by_type("navigation");
+    let timing = entries.get(0).dyn_into::<web_sys::PerformanceNavigationTiming>().ok();
+    timing.is_some_and(|t| t.type_() == web_sys::NavigationType::Reload)
+}
+
+/// The scenario the page starts from: the link's, what was stored, or the report's example.
+pub fn restore() -> Restored {
+    let stored = storage().and_then(|s| s.get_item(STORAGE_KEY).ok().flatten());
+    let hash = fragment();
+    let has_link = hash.trim_start_matches('#').starts_with(FRAGMENT_PREFIX);
+    if has_link && !(is_reload() && stored.is_some()) {
+        return match from_fragment(&hash) {
+            Ok(scenario) => Restored { scenario, notice: None },
+            Err(error) => Restored {
+                scenario: Scenario::default(),
+                notice: Some(format!("The rocket in this link could not be opened: {error}. Showing the report\u{2019}s example instead.")),
+            },
+        };
+    }
+    match stored.map(|text| from_stored(&text)) {
+        Some(Ok(scenario)) => Restored { scenario, notice: None },
+        Some(Err(error)) => Restored {
+            scenario: Scenario::default(),
+            notice: Some(format!("The rocket saved in this browser could not be restored: {error}. Starting from the report\u{2019}s example.")),
+        },
+        None => Restored { scenario: Scenario::default(), notice: None },
+    }
+}
+
+/// Replaces the address's fragment with `scenario`'s, without a new history entry.
+fn write_address(scenario: &Scenario) {
+    let Some(window) = web_sys::window() else { return };
+    let url = format!("#{}", to_fragment(scenario));
+    if window.location().hash().ok().as_deref() == Some(url.as_str()) {
+        return;
+    }
+    if let Ok(history) = window.history() {
+        let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
+    }
+}
+
+/// The address of the current scenario (brought up to date first).
+pub fn current_link(state: AppState) -> String {
+    state.scenario.with_untracked(write_address);
+    web_sys::window().and_then(|w| w.location().href().ok()).unwrap_or_default()
+}
+
+/// Keeps the scenario stored and in the address from now on, and follows a link pasted into
+/// the address bar of the open page.
+pub fn keep(state: AppState) {
+    state.scenario.with_untracked(write_address);
+    let pending = StoredValue::new(None::<TimeoutHandle>);
+    Effect::new(move |_| {
+        state.scenario.with(|s| {
+            if let Some(storage) = storage() {
+                let _ = storage.set_item(STORAGE_KEY, &to_stored(s));
+            }
+        });
+        if let Some(handle) = pending.get_value() {
+            handle.clear();
+        }
+        let update = move || state.scenario.with_untracked(write_address);
+        pending.set_value(set_timeout_with_handle(update, ADDRESS_DELAY).ok());
+    });
+    let listener = window_event_listener(leptos::ev::hashchange, move |_| {
+        let hash = fragment();
+        if state.scenario.with_untracked(|s| format!("#{}", to_fragment(s))) == hash {
+            return;
+        }
+        match from_fragment(&hash) {
+            Ok(scenario) => {
+                state.notice.set(None);
+                state.replace(scenario);
+            }
+            Err(error) => state
+                .notice
+                .set(Some(format!("The rocket in this link could not be opened: {error}."))),
+        }
+    });
+    on_cleanup(move || listener.remove());
+}

@@ -1,0 +1,60 @@
+//! "Copy link": the address, which always holds the current scenario, to the clipboard.
+
+use super::persistence::current_link;
+use super::state::AppState;
+use leptos::prelude::*;
+use wasm_bindgen_futures::JsFuture;
+
+/// A "Copy link" button with a status line, and the link itself to select by hand where the
+/// browser refuses the clipboard (pages not served over HTTPS or from this computer).
+#[component]
+pub fn ShareControls(
+    /// The app state.
+    state: AppState,
+) -> impl IntoView {
+    let status = RwSignal::new(String::new());
+    let shown_link = RwSignal::new(None::<String>);
+    let copy = move |_| {
+        let link = current_link(state);
+        let clipboard = web_sys::window().map(|w| w.navigator().clipboard());
+        leptos::task::spawn_local(async move {
+            let copied = match clipboard {
+                Some(clipboard) => JsFuture::from(clipboard.write_text(&link)).await.is_ok(),
+                None => false,
+            };
+            if copied {
+                shown_link.set(None);
+                status.set(format!(
+                    "Link copied ({} characters): paste it to share this rocket.",
+                    link.chars().count()
+                ));
+            } else {
+                status.set(
+                    "This browser did not allow copying: select the link below and copy it.".into(),
+                );
+                shown_link.set(Some(link));
+            }
+        });
+    };
+    let select_all = move |ev: leptos::ev::FocusEvent| {
+        let input: web_sys::HtmlInputElement = event_target(&ev);
+        input.select();
+    };
+    view! {
+        <div class="share">
+            <button type="button" data-testid="copy-link" on:click=copy>"Copy link to this rocket"</button>
+            <p class="status" data-testid="share-status" aria-live="polite">{move || status.get()}</p>
+            <Show when=move || shown_link.get().is_some()>
+                <input
+                    type="text"
+                    readonly=true
+                    class="link"
+                    aria-label="Link to this rocket"
+                    data-testid="share-link"
+                    prop:value=move || shown_link.get().unwrap_or_default()
+                    on:focus=select_all
+                />
+            </Show>
+        </div>
+    }
+}

@@ -1,0 +1,95 @@
+// The advanced models: curve motors and what they set, .eng files, scenario files, stages.
+import { readFile } from "node:fs/promises";
+import { check, assert, text } from "./checks.mjs";
+
+const apogeeIs = (page, shown) =>
+  page.waitForFunction((s) => document.querySelector('[data-testid="summary-apogee"]').innerText === s, shown);
+
+async function downloaded(page, buttonId) {
+  const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId(buttonId).click()]);
+  return JSON.parse(await readFile(await download.path(), "utf8"));
+}
+
+export async function advanced(page) {
+  await check("advanced: a motor that cannot lift the rocket says what it can lift and offers its rocket", async () => {
+    await page.locator("details.advanced > summary").click();
+    await page.locator("details.more-results > summary").click();
+    await page.getByTestId("motor").selectOption("C6");
+    await page.waitForFunction(() => !document.querySelector('[data-testid="motor-advice"]').hidden);
+    const advice = await text(page, "motor-advice");
+    assert(/An Estes C6’s peak thrust of 14\.09 N lifts at most 1\.436 kg/.test(advice), advice);
+    for (const id of ["fuel-mass", "thrust", "burn-rate"]) {
+      const figure = await text(page, `${id}-figure`);
+      assert(/set by the motor/.test(figure), `${id}: ${figure}`);
+    }
+    assert(/peak 14\.09 N/.test(await text(page, "thrust-figure")), await text(page, "thrust-figure"));
+    await page.getByTestId("motor-use-example").click();
+    await page.waitForFunction(() => document.querySelector('[data-testid="examples"]').value === "estes-c6-parachute");
+    assert((await text(page, "outcome")) === "Flew and landed", await text(page, "outcome"));
+  });
+
+  await check("advanced: built-in C6 motor, US 1976 air and a parachute", async () => {
+    await page.getByTestId("reset").click();
+    await page.getByTestId("motor").selectOption("C6");
+    await page.getByTestId("initial-mass-number").fill("0.06");
+    await page.getByTestId("drag-coefficient-number").fill("0.45");
+    await page.getByTestId("cross-sectional-area-number").fill("0.00048");
+    await page.getByTestId("time-step-number").fill("0.01");
+    await page.getByTestId("atmosphere").selectOption("us1976");
+    await page.getByTestId("parachute").check();
+    await page.waitForFunction(() => /Deployment/.test(document.querySelector('[data-testid="events"]').innerText));
+    const apogee = Number((await text(page, "summary-apogee")).replace(/[^0-9.]/g, ""));
+    assert(apogee > 250 && apogee < 600, `C6 apogee ${apogee} m`);
+    const descent = Number((await text(page, "summary-descent-rate")).replace(/[^0-9.]/g, ""));
+    assert(descent > 2 && descent < 8, `descent rate ${descent} m/s`);
+    assert((await page.getByTestId("thrust-slider").count()) === 0, "no thrust slider with a curve motor");
+    assert((await text(page, "outcome")) === "Flew and landed", await text(page, "outcome"));
+  });
+
+  await check("advanced: own .eng file by the file picker; a malformed one is explained with its line", async () => {
+    const eng = "; test motor\r\nT10 18 70 0 0.01 0.02 Test\r\n 0.1 10\r\n 0.5 10\r\n 1.0 0\r\n";
+    await page.getByTestId("motor-file").setInputFiles({ name: "t10.eng", mimeType: "text/plain", buffer: Buffer.from(eng) });
+    await page.waitForFunction(() => document.querySelector('[data-testid="motor"]').value === "file");
+    await page.waitForFunction(() => document.querySelector('[data-testid="summary-burnout-time"]').innerText === "1 s");
+    assert(/Test T10/.test(await text(page, "motor-figures")), await text(page, "motor-figures"));
+    const bad = "T10 18 70 0 0.01 0.02 Test\n 0.1 10\n 0.5 ten\n";
+    await page.getByTestId("motor-file").setInputFiles({ name: "bad.eng", mimeType: "text/plain", buffer: Buffer.from(bad) });
+    await page.waitForFunction(() => /line 3/.test(document.querySelector('[data-testid="motor-error"]').innerText));
+    await page.getByTestId("motor").selectOption("C6");
+  });
+
+  await check("advanced: save the scenario and load it back", async () => {
+    const saved = await downloaded(page, "save-scenario");
+    assert(saved.version === 1 && saved.stages[0].motor.name === "C6" && saved.atmosphere === "us1976", JSON.stringify(saved).slice(0, 200));
+    assert(saved.stages[0].dry_mass_kg === 0.0369, `dry mass ${saved.stages[0].dry_mass_kg}`);
+    await page.getByTestId("reset").click();
+    await apogeeIs(page, "40 070 m");
+    await page.getByTestId("load-scenario").setInputFiles({ name: "c6.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(saved)) });
+    await page.waitForFunction(() => /Deployment/.test(document.querySelector('[data-testid="events"]').innerText));
+    assert(/Loaded c6\.json/.test(await text(page, "scenario-status")), await text(page, "scenario-status"));
+    assert((await page.getByTestId("initial-mass-number").inputValue()) === "0.06", "initial mass after loading");
+    await page.getByTestId("load-scenario").setInputFiles({ name: "broken.json", mimeType: "application/json", buffer: Buffer.from("{\"version\": 1,") });
+    await page.waitForFunction(() => /broken\.json/.test(document.querySelector('[data-testid="scenario-status"]').innerText));
+    await page.getByTestId("reset").click();
+    await apogeeIs(page, "40 070 m");
+  });
+
+  await check("advanced: a second stage ignites after the first burns out", async () => {
+    await page.getByTestId("motor").selectOption("C6");
+    await page.getByTestId("initial-mass-number").fill("0.12");
+    await page.getByTestId("drag-coefficient-number").fill("0.45");
+    await page.getByTestId("cross-sectional-area-number").fill("0.00048");
+    await page.getByTestId("time-step-number").fill("0.01");
+    await page.getByTestId("add-stage").click();
+    await page.waitForFunction(() => /Ignition \(stage 2\)/.test(document.querySelector('[data-testid="events"]').innerText));
+    const events = await text(page, "events");
+    assert(/Separation \(stage 1\)/.test(events) && /Burnout \(stage 2\)/.test(events), events);
+    assert(/Stage 2 burnout/.test(await text(page, "summary")), "summary lacks the stage 2 burnout");
+    const saved = await downloaded(page, "save-scenario");
+    assert(saved.stages.length === 2 && saved.stages[1].ignition_delay_s === 0.2, JSON.stringify(saved.stages));
+    await page.getByTestId("initial-mass-number").fill("0.05");
+    await page.waitForFunction(() => /upper stages/.test(document.querySelector('[data-testid="initial-mass-error"]').innerText));
+    await page.getByTestId("reset").click();
+    await apogeeIs(page, "40 070 m");
+  });
+}

@@ -1,0 +1,307 @@
+//! Every error the core can return reaches the page's control that owns its member, or the
+//! general error area when no control does (never a wrong control): a table over every
+//! [`Problem`] the core returns, and every number control written out of its range.
+#![cfg(not(target_arch = "wasm32"))]
+
+use rocket_sim::controls::{owner, ControlId, Field};
+use rocket_sim::sim::drag::DragModel;
+use rocket_sim::sim::member::{IntegratorMember, MotorMember, StageMember};
+use rocket_sim::sim::recovery::{Deployment, Parachute};
+use rocket_sim::sim::{
+    simulate_scenario, Integrator, Member, MotorSpec, Problem, Scenario, ScenarioError, Stage,
+};
+use std::collections::BTreeSet;
+
+/// The report's rocket with a second stage on a constant motor and a parachute: every number
+/// control of the page applies to it.
+fn full_scenario() -> Scenario {
+    let mut scenario = Scenario::default();
+    let upper = Stage {
+        dry_mass_kg: 100.0,
+        motor: MotorSpec::Constant { thrust_n: 5000.0, fuel_mass_kg: 50.0, burn_rate_kg_s: 1.0 },
+        ignition_delay_s: 1.0,
+    };
+    scenario.stages.push(upper);
+    let deploy = Deployment::Apogee { delay_s: 1.0 };
+    scenario.parachute = Some(Parachute { cd: 0.75, diameter_m: 20.0, deploy });
+    scenario
+}
+
+/// The variant of a problem, by name. The match is exhaustive on purpose: a new kind of error
+/// does not compile until it is named here, and then the table below must cover it.
+fn variant(problem: &Problem) -> &'static str {
+    match problem {
+        Problem::OutOfRange { .. } => "OutOfRange",
+        Problem::NoBurnRate => "NoBurnRate",
+        Problem::CarriesTooMuch { .. } => "CarriesTooMuch",
+        Problem::FirstStageDelay => "FirstStageDelay",
+        Problem::StageCount { .. } => "StageCount",
+        Problem::UnsupportedVersion { .. } => "UnsupportedVersion",
+        Problem::UnknownMotor { .. } => "UnknownMotor",
+        Problem::Eng(_) => "Eng",
+        Problem::NoMotorInFile { .. } => "NoMotorInFile",
+        Problem::EmptyTable => "EmptyTable",
+        Problem::PointOutOfRange { .. } => "PointOutOfRange",
+        Problem::NotIncreasing { .. } => "NotIncreasing",
+        Problem::TooManySteps { .. } => "TooManySteps",
+        Problem::TooLong { .. } => "TooLong",
+        Problem::Diverged { .. } => "Diverged",
+    }
+}
+
+const VARIANTS: usize = 15;
+
+/// One case: what is broken, the control changed last, and the control that must show it.
+struct Case {
+    what: &'static str,
+    edit: fn(&mut Scenario),
+    last_changed: Option<ControlId>,
+    member: Member,
+    shown_at: Option<ControlId>,
+}
+
+fn stage_motor(scenario: &mut Scenario, index: usize) -> &mut MotorSpec {
+    &mut scenario.stages[index].motor
+}
+
+fn eng(text: &str, motor: Option<&str>) -> MotorSpec {
+    MotorSpec::Eng { file_text: text.into(), motor: motor.map(String::from) }
+}
+
+const TWO_MOTORS: &str =
+    "A1 18 70 0 0.01 0.02 X\n0.1 5\n0.5 0\n;\nB2 18 70 0 0.01 0.02 X\n0.1 9\n0.9 0\n";
+
+/// A tiny rocket with a huge drag area: stiff (a drag time constant of a fraction of a
+/// millisecond) and slow to come down.
+fn stiff(scenario: &mut Scenario) {
+    scenario.stages.truncate(1);
+    scenario.stages[0] = Stage {
+        dry_mass_kg: 1e-4,
+        motor: MotorSpec::Constant { thrust_n: 1.0, fuel_mass_kg: 1e-4, burn_rate_kg_s: 1e-5 },
+        ignition_delay_s: 0.0,
+    };
+    (scenario.area_m2, scenario.drag) = (100.0, DragModel::Constant { cd: 5.0 });
+    scenario.parachute = None;
+}
+
+fn cases() -> Vec<Case> {
+    use MotorMember as M;
+    use StageMember as S;
+    let stage = Member::Stage;
+    let case = |what, edit, last_changed, member, shown_at| Case {
+        what,
+        edit,
+        last_changed,
+        member,
+        shown_at,
+    };
+    let field = |f| Some(ControlId::Field(f));
+    vec![
+        case(
+            "thrust",
+            |s| Field::Thrust.write(s, -1.0),
+            None,
+            stage(0, S::Motor(M::Thrust)),
+            field(Field::Thrust),
+        ),
+        case(
+            "no burn rate",
+            |s| Field::BurnRate.write(s, 0.0),
+            None,
+            stage(0, S::Motor(M::BurnRate)),
+            field(Field::BurnRate),
+        ),
+        case(
+            "upper no burn rate",
+            |s| ControlId::StageBurnRate(1).write(s, 0.0),
+            None,
+            stage(1, S::Motor(M::BurnRate)),
+            Some(ControlId::StageBurnRate(1)),
+        ),
+        case(
+            "fuel after the mass",
+            |s| Field::FuelMass.write(s, 2000.0),
+            field(Field::FuelMass),
+            stage(0, S::DryMass),
+            field(Field::FuelMass),
+        ),
+        case(
+            "mass after the fuel",
+            |s| Field::InitialMass.write(s, 300.0),
+            field(Field::InitialMass),
+            stage(0, S::DryMass),
+            field(Field::InitialMass),
+        ),
+        case(
+            "a file's mass",
+            |s| s.stages[0].dry_mass_kg = -5.0,
+            None,
+            stage(0, S::DryMass),
+            field(Field::InitialMass),
+        ),
+        case(
+            "heavy motor",
+            |s| {
+                Field::InitialMass.write(s, 1.0);
+                *stage_motor(s, 1) = MotorSpec::Builtin { name: "M1670-BS".into() }
+            },
+            Some(ControlId::Motor(1)),
+            stage(0, S::DryMass),
+            Some(ControlId::Motor(1)),
+        ),
+        case(
+            "stage added",
+            |s| Field::InitialMass.write(s, 600.0),
+            Some(ControlId::Stages),
+            stage(0, S::DryMass),
+            Some(ControlId::Stages),
+        ),
+        case(
+            "first delay",
+            |s| s.stages[0].ignition_delay_s = 2.0,
+            None,
+            stage(0, S::IgnitionDelay),
+            None,
+        ),
+        case(
+            "four stages",
+            |s| s.stages = vec![s.stages[0].clone(); 4],
+            Some(ControlId::Stages),
+            Member::Stages,
+            Some(ControlId::Stages),
+        ),
+        case("version", |s| s.version = 2, None, Member::Version, None),
+        case(
+            "unknown motor",
+            |s| *stage_motor(s, 0) = MotorSpec::Builtin { name: "Z9".into() },
+            None,
+            stage(0, S::Motor(M::Name)),
+            Some(ControlId::Motor(0)),
+        ),
+        case(
+            "bad eng",
+            |s| *stage_motor(s, 1) = eng("A1 18 70 0 0.01 0.02 X\n0.1 five\n", None),
+            None,
+            stage(1, S::Motor(M::FileText)),
+            Some(ControlId::Motor(1)),
+        ),
+        case(
+            "no such motor",
+            |s| *stage_motor(s, 0) = eng(TWO_MOTORS, Some("C3")),
+            None,
+            stage(0, S::Motor(M::FileMotor)),
+            Some(ControlId::Motor(0)),
+        ),
+        case(
+            "empty table",
+            |s| s.drag = DragModel::MachTable { points: vec![] },
+            None,
+            Member::Drag(rocket_sim::sim::member::DragMember::Points),
+            Some(ControlId::Drag),
+        ),
+        case(
+            "table point",
+            |s| s.drag = DragModel::MachTable { points: vec![(0.0, 0.2), (1.0, 50.0)] },
+            None,
+            Member::Drag(rocket_sim::sim::member::DragMember::Point(1)),
+            Some(ControlId::Drag),
+        ),
+        case(
+            "table order",
+            |s| s.drag = DragModel::MachTable { points: vec![(1.0, 0.2), (0.5, 0.3)] },
+            None,
+            Member::Drag(rocket_sim::sim::member::DragMember::Point(1)),
+            Some(ControlId::Drag),
+        ),
+        case(
+            "step budget",
+            |s| Field::TimeStep.write(s, 2e-6),
+            None,
+            Member::Integrator(IntegratorMember::TimeStep),
+            field(Field::TimeStep),
+        ),
+        case(
+            "adaptive budget",
+            |s| {
+                stiff(s);
+                s.integrator.method = Integrator::Dopri5
+            },
+            None,
+            Member::Integrator(IntegratorMember::RelativeTolerance),
+            Some(ControlId::RelativeTolerance),
+        ),
+        case(
+            "unstable step",
+            |s| {
+                stiff(s);
+                s.integrator.dt_s = 1.0
+            },
+            None,
+            Member::Integrator(IntegratorMember::TimeStep),
+            field(Field::TimeStep),
+        ),
+    ]
+}
+
+/// The error of `scenario`: its validation's, or its flight's.
+fn error_of(scenario: &Scenario) -> Option<ScenarioError> {
+    simulate_scenario(scenario).err()
+}
+
+#[test]
+fn every_problem_the_core_returns_reaches_its_members_control() {
+    let mut seen = BTreeSet::new();
+    for case in cases() {
+        let mut scenario = full_scenario();
+        (case.edit)(&mut scenario);
+        let Some(error) = error_of(&scenario) else {
+            panic!("{}: flew", case.what);
+        };
+        assert_eq!(error.member, case.member, "{}: {error}", case.what);
+        assert_eq!(owner(&error, case.last_changed), case.shown_at, "{}: {error}", case.what);
+        seen.insert(variant(&error.problem));
+    }
+    assert_eq!(seen.len(), VARIANTS, "covered only {seen:?}");
+}
+
+/// Every number control of the page.
+fn number_controls() -> Vec<ControlId> {
+    let mut controls: Vec<ControlId> = Field::ALL.map(ControlId::Field).to_vec();
+    controls.extend([
+        ControlId::StageDryMass(1),
+        ControlId::StageDelay(1),
+        ControlId::StageThrust(1),
+        ControlId::StageFuel(1),
+        ControlId::StageBurnRate(1),
+        ControlId::ChuteCd,
+        ControlId::ChuteDiameter,
+        ControlId::ChuteDeploy,
+        ControlId::RelativeTolerance,
+        ControlId::AbsoluteTolerance,
+    ]);
+    controls
+}
+
+#[test]
+fn every_number_control_owns_the_errors_of_the_values_it_writes() {
+    let scenario = full_scenario();
+    assert!(scenario.validate().is_ok());
+    for control in number_controls() {
+        let current =
+            control.read(&scenario).unwrap_or_else(|| panic!("{control:?} reads nothing"));
+        for value in [-1.0, 1e9, f64::NAN] {
+            let mut changed = scenario.clone();
+            control.write(&mut changed, value);
+            let what = format!("{control:?} = {value}");
+            assert_eq!(
+                changed.validate().map_err(|e| owner(&e, Some(control))).err(),
+                Some(Some(control)),
+                "{what}: {:?}",
+                changed.validate()
+            );
+        }
+        let mut same = scenario.clone();
+        control.write(&mut same, current);
+        assert_eq!(control.read(&same), Some(current), "{control:?} reads back");
+    }
+}
