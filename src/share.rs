@@ -5,11 +5,10 @@
 //! (RFC 4648 §5, `base64`): URL-safe, so the fragment needs no escaping. The stored entry is
 //! the scenario's JSON, which carries its version. Both read back to the same scenario.
 
-use crate::sim::scenario::{IntegratorSettings, SCENARIO_VERSION};
+use crate::sim::scenario::SCENARIO_VERSION;
 use crate::sim::Scenario;
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use base64::Engine;
-use serde_json::Value;
 use thiserror::Error;
 
 /// What starts the scenario in a link's fragment (after `#`).
@@ -68,31 +67,26 @@ pub fn from_stored(text: &str) -> Result<Scenario, ShareError> {
     Ok(scenario)
 }
 
-/// The scenario's JSON without the members that are at their defaults (which reading fills
-/// in again): a shorter link.
+/// Members at their defaults, as compact JSON writes them, that reading fills in again: left
+/// out of links. Removing them from the text is safe because a JSON string cannot hold them
+/// (a `"` inside a string is always written `\"`), so each can only be the member itself.
+const DEFAULT_MEMBERS: [&str; 6] = [
+    r#","ignition_delay_s":0.0"#,
+    r#","drag":{"kind":"constant","cd":0.2}"#,
+    r#","atmosphere":"constant""#,
+    r#","gravity":"constant""#,
+    r#","rtol":1e-9,"atol":1e-9"#,
+    r#","integrator":{"method":"rk4","dt_s":0.1}"#,
+];
+
+/// The scenario's compact JSON without the members that are at their defaults: a shorter link.
+/// (Through a `serde_json::Value` this took 12 KB more of the gzipped bundle.)
 fn compact_json(scenario: &Scenario) -> String {
-    let mut value = serde_json::to_value(scenario).unwrap_or(Value::Null);
-    let defaults = serde_json::to_value(Scenario::default()).unwrap_or(Value::Null);
-    if let (Value::Object(members), Value::Object(default_members)) = (&mut value, &defaults) {
-        for key in ["atmosphere", "gravity", "drag", "integrator"] {
-            if members.get(key) == default_members.get(key) {
-                members.remove(key);
-            }
-        }
-        if let Some(Value::Object(integrator)) = members.get_mut("integrator") {
-            let default =
-                serde_json::to_value(IntegratorSettings::default()).unwrap_or(Value::Null);
-            integrator.retain(|key, v| default.get(key) != Some(v) || key == "method");
-        }
-        if let Some(Value::Array(stages)) = members.get_mut("stages") {
-            for stage in stages.iter_mut().filter_map(Value::as_object_mut) {
-                if stage.get("ignition_delay_s").and_then(Value::as_f64) == Some(0.0) {
-                    stage.remove("ignition_delay_s");
-                }
-            }
-        }
+    let mut json = serde_json::to_string(scenario).unwrap_or_default();
+    for member in DEFAULT_MEMBERS {
+        json = json.replace(member, "");
     }
-    value.to_string()
+    json
 }
 
 #[cfg(test)]
@@ -106,6 +100,7 @@ mod tests {
         let fragment = to_fragment(&scenario);
         assert_eq!(from_fragment(&fragment), Ok(scenario.clone()));
         assert_eq!(from_fragment(&format!("#{fragment}")), Ok(scenario));
+        eprintln!("the report's example: a fragment of {} characters", fragment.len());
         assert!(fragment.len() < 160, "{} characters: {fragment}", fragment.len());
     }
 
@@ -126,7 +121,23 @@ mod tests {
         };
         let fragment = to_fragment(&scenario);
         assert_eq!(from_fragment(&fragment), Ok(scenario));
+        eprintln!("a 300-point .eng motor: a fragment of {} characters", fragment.len());
         assert!(fragment.len() < 8 * 1024, "{} characters", fragment.len());
+    }
+
+    #[test]
+    fn defaults_left_out_of_links_are_the_scenarios_defaults() {
+        // Each, in turn, is how compact JSON writes the default (once those before are gone).
+        let mut json = serde_json::to_string(&Scenario::default()).unwrap();
+        for member in DEFAULT_MEMBERS {
+            assert!(json.contains(member), "{member} is not how the default is written: {json}");
+            json = json.replace(member, "");
+        }
+        let compact = compact_json(&Scenario::default());
+        assert_eq!(Scenario::from_json(&compact).unwrap(), Scenario::default(), "{compact}");
+        // Text that looks like a member inside a name stays: its quotes are escaped.
+        let named = Scenario { name: r#","gravity":"constant""#.into(), ..Scenario::default() };
+        assert_eq!(Scenario::from_json(&compact_json(&named)).unwrap(), named);
     }
 
     #[test]

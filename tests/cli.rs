@@ -264,3 +264,47 @@ fn docs_examples_are_the_example_files() {
         assert_eq!(documented, Scenario::from_json(&text).expect("file parses"), "{file}");
     }
 }
+
+/// The row of `member` in the documentation's tables.
+fn documented_row<'a>(docs: &'a str, member: &str) -> &'a str {
+    let key = format!("| `{member}` |");
+    docs.lines()
+        .find(|line| line.starts_with(&key))
+        .unwrap_or_else(|| panic!("no row for {member}"))
+}
+
+#[test]
+fn docs_give_the_codes_defaults_and_ranges() {
+    use rocket_sim::sim::format_number;
+    use rocket_sim::sim::limits::{self, Range};
+    use rocket_sim::sim::scenario::{DEFAULT_ATOL, DEFAULT_DT_S, DEFAULT_RTOL};
+    let docs =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/scenario-format.md"))
+            .expect("docs/scenario-format.md exists");
+    let default = |member: &str, value: f64| {
+        let row = documented_row(&docs, member);
+        let shown = if value < 1e-3 { format!("`{value:e}`") } else { format!("`{value}`") };
+        assert!(row.contains(&shown), "{member}: default {shown} not in {row}");
+    };
+    default("dt_s", DEFAULT_DT_S);
+    default("rtol", DEFAULT_RTOL);
+    default("atol", DEFAULT_ATOL);
+    let ranged: [(&str, Range); 7] = [
+        ("thrust_n", limits::THRUST),
+        ("fuel_mass_kg", limits::FUEL_MASS),
+        ("burn_rate_kg_s", limits::BURN_RATE),
+        ("area_m2", limits::AREA),
+        ("ignition_delay_s", limits::DELAY),
+        ("diameter_m", limits::CHUTE_DIAMETER),
+        ("dt_s", limits::TIME_STEP),
+    ];
+    for (member, range) in ranged {
+        let row = documented_row(&docs, member);
+        let shown = format!("{} to {}", format_number(range.min), format_number(range.max));
+        assert!(row.contains(&shown), "{member}: {shown} not in {row}");
+    }
+    let deploy = documented_row(&docs, "deploy");
+    for form in ["\"at\": \"apogee\"", "\"at\": \"burnout\"", "\"at\": \"altitude\""] {
+        assert!(deploy.contains(form), "{form} not documented");
+    }
+}

@@ -3,29 +3,16 @@
 //! [`Problem`] the core returns, and every number control written out of its range.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+
+use common::full_scenario;
 use rocket_sim::controls::{owner, ControlId, Field};
 use rocket_sim::sim::drag::DragModel;
 use rocket_sim::sim::member::{IntegratorMember, MotorMember, StageMember};
-use rocket_sim::sim::recovery::{Deployment, Parachute};
 use rocket_sim::sim::{
     simulate_scenario, Integrator, Member, MotorSpec, Problem, Scenario, ScenarioError, Stage,
 };
 use std::collections::BTreeSet;
-
-/// The report's rocket with a second stage on a constant motor and a parachute: every number
-/// control of the page applies to it.
-fn full_scenario() -> Scenario {
-    let mut scenario = Scenario::default();
-    let upper = Stage {
-        dry_mass_kg: 100.0,
-        motor: MotorSpec::Constant { thrust_n: 5000.0, fuel_mass_kg: 50.0, burn_rate_kg_s: 1.0 },
-        ignition_delay_s: 1.0,
-    };
-    scenario.stages.push(upper);
-    let deploy = Deployment::Apogee { delay_s: 1.0 };
-    scenario.parachute = Some(Parachute { cd: 0.75, diameter_m: 20.0, deploy });
-    scenario
-}
 
 /// The variant of a problem, by name. The match is exhaustive on purpose: a new kind of error
 /// does not compile until it is named here, and then the table below must cover it.

@@ -3,15 +3,16 @@
 
 mod common;
 
+use common::full_scenario;
 use rocket_sim::sim::drag::DragModel;
 use rocket_sim::sim::limits::{self, Range};
 use rocket_sim::sim::member::{
     DragMember, IntegratorMember, MotorMember, ParachuteMember, StageMember,
 };
-use rocket_sim::sim::recovery::{Deployment, Parachute};
+use rocket_sim::sim::recovery::Deployment;
 use rocket_sim::sim::{
     simulate, simulate_scenario, Carried, EventKind, Flight, Inputs, Integrator, Member, MotorSpec,
-    Outcome, Problem, Sample, Scenario, ScenarioError, Stage, GRAVITY_M_S2, MAX_STEPS,
+    Outcome, Problem, Sample, Scenario, ScenarioError, GRAVITY_M_S2, MAX_STEPS,
 };
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::OnceLock;
@@ -20,17 +21,6 @@ use std::time::{Duration, Instant};
 /// A rejected run of MAX_STEPS steps takes ~0.45 s in a debug build on the development
 /// machine; 5 s is the brief's bound, room for slow CI machines.
 const BUDGET_WALL_TIME: Duration = Duration::from_secs(5);
-
-/// A scenario with every kind of number member: the report's rocket with a constant-motor
-/// second stage, a parachute opening after a delay, and a Cd–Mach table.
-fn full_scenario() -> Scenario {
-    let mut scenario = Scenario::default();
-    let upper = Stage { ignition_delay_s: 1.0, ..scenario.stages[0].clone() };
-    scenario.stages.push(upper);
-    let deploy = Deployment::Apogee { delay_s: 1.0 };
-    scenario.parachute = Some(Parachute { cd: 0.75, diameter_m: 20.0, deploy });
-    scenario
-}
 
 type Setter = fn(&mut Scenario, f64);
 
@@ -197,7 +187,7 @@ fn the_first_stage_carries_its_motor_and_the_upper_stages() {
         panic!("{error}");
     };
     assert_eq!(carried, Carried::MotorAndStages);
-    assert!((carried_kg - (0.0231 + 1000.0)).abs() < 1e-3, "{carried_kg}");
+    assert!((carried_kg - (0.0231 + 150.0)).abs() < 1e-3, "{carried_kg}");
 }
 
 #[test]

@@ -34,7 +34,7 @@ pub fn Page(
 ) -> impl IntoView {
     let controls = Field::ALL.map(|field| view! { <FieldControl state=state field=field /> });
     let shown = Signal::from(state.shown);
-    let stale = Signal::derive(move || state.stale_reason());
+    let stale = Signal::from(Memo::new(move |_| state.stale_reason()));
     let charts = Quantity::REPORT.map(|quantity| {
         view! { <ChartCanvas quantity=quantity flight=shown /> }
     });
@@ -66,7 +66,7 @@ pub fn Page(
                     <ShareControls state=state />
                 </div>
             </section>
-            <section class="results" class:stale=move || stale.get().is_some() aria-label="Results">
+            <section class="results" class:is-stale=move || stale.get().is_some() aria-label="Results">
                 <div class="notice" data-testid="notice" role="status" hidden=move || state.notice.get().is_none()>
                     <span>{move || state.notice.get()}</span>
                     <button type="button" class="small" aria-label="Dismiss" on:click=move |_| state.notice.set(None)>"\u{d7}"</button>

@@ -24,6 +24,7 @@ where
     S: Fn(&mut Scenario, &str) + Copy + Send + Sync + 'static,
 {
     let id = label.to_lowercase();
+    let current = Memo::new(move |_| state.scenario.with(get));
     let options = options
         .into_iter()
         .map(|(value, text)| view! { <option value=value>{text}</option> })
@@ -34,7 +35,7 @@ where
             <select
                 id=id.clone()
                 data-testid=id
-                prop:value=move || state.scenario.with(get)
+                prop:value=move || current.get()
                 on:change=move |ev| {
                     let chosen = event_target_value(&ev);
                     state.scenario.update(|s| set(s, &chosen));

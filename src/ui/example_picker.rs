@@ -16,19 +16,19 @@ pub fn ExamplePicker(
     state: AppState,
 ) -> impl IntoView {
     let matched = Memo::new(move |_| state.scenario.with(|s| matching(s).map(|p| p.id)));
-    let own_label = move || {
+    let own_label = Memo::new(move |_| {
         state.scenario.with(|s| match s.name.as_str() {
             "" => "Your rocket".to_string(),
             name => format!("Your rocket: {name}"),
         })
-    };
-    let description = move || match matched.get().and_then(preset) {
+    });
+    let description = Memo::new(move |_| match matched.get().and_then(preset) {
         Some(p) => p.scenario.description.clone(),
         None => state.scenario.with(|s| match s.description.as_str() {
             "" => "Your own rocket: change any input, or choose an example.".to_string(),
             text => text.to_string(),
         }),
-    };
+    });
     let options = presets()
         .iter()
         .map(|p| view! { <option value=p.id>{p.scenario.name.clone()}</option> })
@@ -48,10 +48,10 @@ pub fn ExamplePicker(
                 prop:value=move || matched.get().unwrap_or(OWN_ID)
                 on:change=on_change
             >
-                <option value=OWN_ID hidden=move || matched.get().is_some()>{own_label}</option>
+                <option value=OWN_ID hidden=move || matched.get().is_some()>{move || own_label.get()}</option>
                 {options}
             </select>
-            <p class="hint" id="examples-description" data-testid="examples-description">{description}</p>
+            <p class="hint" id="examples-description" data-testid="examples-description">{move || description.get()}</p>
         </div>
     }
 }

@@ -121,7 +121,7 @@ fn SliderRow(
         state.edit(control, |s| field.write(s, slider.value_at(position)));
     };
     let on_keydown = move |ev: KeyboardEvent| {
-        let now = position.get_untracked();
+        let Some(now) = position.try_get_untracked() else { return };
         let target = match ev.key().as_str() {
             "PageUp" => now.saturating_add(slider.page()).min(slider.positions()),
             "PageDown" => now.saturating_sub(slider.page()),

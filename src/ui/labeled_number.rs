@@ -19,7 +19,7 @@ pub fn LabeledNumber(
 ) -> impl IntoView {
     let id = field_id(&control.label());
     let error = Memo::new(move |_| state.error_for(control));
-    let unit = move || state.scenario.with(|s| control.unit(s));
+    let unit = Memo::new(move |_| state.scenario.with(|s| control.unit(s)));
     let accessible_name = match state.scenario.with_untracked(|s| control.unit(s)) {
         "" => control.label(),
         unit => format!("{} ({unit})", control.label()),
@@ -35,7 +35,7 @@ pub fn LabeledNumber(
                 accessible_name=accessible_name
                 error_id=error_id.clone()
             />
-            <span class="unit" aria-hidden="true">{unit}</span>
+            <span class="unit" aria-hidden="true">{move || unit.get()}</span>
             <p class="field-error" id=error_id data-testid=format!("{id}-error") aria-live="polite">
                 {move || error.get()}
             </p>

@@ -106,7 +106,7 @@ pub fn MotorPicker(
         })
         .collect_view();
     let on_change = move |ev: leptos::ev::Event| {
-        let current = motor.get_untracked();
+        let current = state.scenario.with_untracked(|s| motor_of(s, index));
         let spec = match event_target_value(&ev).as_str() {
             FILE_ID => return,
             CONSTANT_ID => current
@@ -183,12 +183,12 @@ fn FileMotorSelect(
             _ => Vec::new(),
         })
     });
-    let chosen = move || {
+    let chosen = Memo::new(move |_| {
         state.scenario.with(|s| match motor_of(s, index) {
             Some(MotorSpec::Eng { motor: Some(name), .. }) => name,
             _ => names.get().first().cloned().unwrap_or_default(),
         })
-    };
+    });
     let on_change = move |ev: leptos::ev::Event| {
         let name = event_target_value(&ev);
         state.edit(ControlId::Motor(index), |s| {
@@ -207,7 +207,7 @@ fn FileMotorSelect(
     view! {
         <label class="inline-number" hidden=single>
             "Motor in the file "
-            <select data-testid=id prop:value=chosen on:change=on_change>
+            <select data-testid=id prop:value=move || chosen.get() on:change=on_change>
                 {move || names.get().into_iter().map(|n| view! { <option value=n.clone()>{n.clone()}</option> }).collect_view()}
             </select>
         </label>

@@ -26,23 +26,28 @@ pub fn NumberBox(
     error_id: String,
 ) -> impl IntoView {
     let value = Memo::new(move |_| state.scenario.with(|s| control.read(s)));
-    let unit = move || state.scenario.with(|s| control.unit(s));
+    // Memos, so that a slider tick elsewhere (which changes the scenario) writes nothing here.
+    let unit = Memo::new(move |_| state.scenario.with(|s| control.unit(s)));
+    let invalid = Memo::new(move |_| if state.has_error(control) { "true" } else { "false" });
     // The typed text while it is being edited, unless the value has since changed elsewhere
     // (a slider, a file): then the value.
     let text = move || {
         let current = value.get();
         let shown = || current.map(format_for_box).unwrap_or_default();
         match state.drafts.with(|d| d.get(&control).cloned()) {
-            Some(text) => match (parse_number(&text, unit()), current) {
+            Some(text) => match (parse_number(&text, unit.get()), current) {
                 (Ok(typed), Some(now)) if !same_value(typed, now) => shown(),
                 _ => text,
             },
             None => shown(),
         }
     };
+    // Handlers read the app's signals, never this box's memos: a box removed while focused
+    // (its field just became "set by the motor") still gets its `change` event.
+    let unit_now = move || state.scenario.with_untracked(|s| control.unit(s));
     let on_input = move |ev: leptos::ev::Event| {
         let text = event_target_value(&ev);
-        let parsed = parse_number(&text, unit());
+        let parsed = parse_number(&text, unit_now());
         state.drafts.update(|d| {
             d.insert(control, text);
         });
@@ -53,13 +58,12 @@ pub fn NumberBox(
     };
     // Leaving the box (or Enter) shows the value as the page writes numbers, if it parses.
     let on_change = move |ev: leptos::ev::Event| {
-        if parse_number(&event_target_value(&ev), unit()).is_ok() {
+        if parse_number(&event_target_value(&ev), unit_now()).is_ok() {
             state.drafts.update(|d| {
                 d.remove(&control);
             });
         }
     };
-    let invalid = move || if state.has_error(control) { "true" } else { "false" };
     view! {
         <input
             type="text"
@@ -70,7 +74,7 @@ pub fn NumberBox(
             id=id.clone()
             data-testid=id
             aria-label=accessible_name
-            aria-invalid=invalid
+            aria-invalid=move || invalid.get()
             aria-describedby=error_id
             prop:value=text
             on:input=on_input

@@ -13,11 +13,11 @@ pub fn ParachuteControls(
     state: AppState,
 ) -> impl IntoView {
     let enabled = Memo::new(move |_| state.scenario.with(|s| s.parachute.is_some()));
-    let mode = move || {
+    let mode = Memo::new(move |_| {
         state
             .scenario
             .with(|s| s.parachute.map_or(DeployMode::Apogee, |p| DeployMode::of(p.deploy)).id())
-    };
+    });
     let toggle = move |ev: leptos::ev::Event| {
         let on = event_target_checked(&ev);
         state.edit(ControlId::ChuteDiameter, |s| set_parachute(s, on));
@@ -42,7 +42,7 @@ pub fn ParachuteControls(
                     <LabeledNumber state=state control=ControlId::ChuteCd label="Cd " />
                     <label class="inline-number">
                         "Opens "
-                        <select data-testid="parachute-deploy" on:change=set_mode prop:value=mode>
+                        <select data-testid="parachute-deploy" on:change=set_mode prop:value=move || mode.get()>
                             {options.clone()}
                         </select>
                     </label>

@@ -2,10 +2,11 @@
 //! that a reload restores it and a copied link reproduces it.
 //!
 //! Which wins at start: a link opened (typed, clicked, pasted) wins over what this browser
-//! stored; a reload restores what was stored, which is never older than the address. Every
-//! change is stored at once; the address follows within [`ADDRESS_DELAY`] of the last change,
-//! by `history.replaceState` (so the back button is not flooded, and within browsers' limits
-//! on how often it may be called: Safari refuses more than 100 calls in 30 s).
+//! stored; a reload restores what was stored, which is never older than the address. Both
+//! follow [`SAVE_DELAY`] after the last change, and at once when the page is left or hidden
+//! (`pagehide`, `visibilitychange`), so that a slider drag does not write them on every tick;
+//! the address by `history.replaceState` (so the back button is not flooded, and within
+//! browsers' limits on how often it may be called: Safari refuses more than 100 calls in 30 s).
 
 use super::state::AppState;
 use crate::share::{from_fragment, from_stored, to_fragment, to_stored, FRAGMENT_PREFIX};
@@ -17,8 +18,8 @@ use wasm_bindgen::JsCast;
 /// The `localStorage` key of the stored scenario.
 const STORAGE_KEY: &str = "rocket-sim.scenario";
 
-/// How long after the last change the address is updated.
-const ADDRESS_DELAY: Duration = Duration::from_millis(400);
+/// How long after the last change the scenario is stored and put in the address.
+const SAVE_DELAY: Duration = Duration::from_millis(300);
 
 /// The scenario to start from, and a notice if a link or a stored entry could not be read.
 pub struct Restored {
@@ -88,37 +89,63 @@ pub fn current_link(state: AppState) -> String {
     web_sys::window().and_then(|w| w.location().href().ok()).unwrap_or_default()
 }
 
+/// Stores `scenario` in this browser and puts it in the address.
+fn save(scenario: &Scenario) {
+    if let Some(storage) = storage() {
+        let _ = storage.set_item(STORAGE_KEY, &to_stored(scenario));
+    }
+    write_address(scenario);
+}
+
 /// Keeps the scenario stored and in the address from now on, and follows a link pasted into
 /// the address bar of the open page.
 pub fn keep(state: AppState) {
-    state.scenario.with_untracked(write_address);
+    state.scenario.with_untracked(save);
     let pending = StoredValue::new(None::<TimeoutHandle>);
-    Effect::new(move |_| {
-        state.scenario.with(|s| {
-            if let Some(storage) = storage() {
-                let _ = storage.set_item(STORAGE_KEY, &to_stored(s));
-            }
-        });
+    let flush = move || {
+        if let Some(handle) = pending.get_value() {
+            handle.clear();
+            pending.set_value(None);
+            state.scenario.with_untracked(save);
+        }
+    };
+    Effect::new(move |first: Option<()>| {
+        state.scenario.track();
+        if first.is_none() {
+            return;
+        }
         if let Some(handle) = pending.get_value() {
             handle.clear();
         }
-        let update = move || state.scenario.with_untracked(write_address);
-        pending.set_value(set_timeout_with_handle(update, ADDRESS_DELAY).ok());
+        let later = move || {
+            pending.set_value(None);
+            state.scenario.with_untracked(save);
+        };
+        pending.set_value(set_timeout_with_handle(later, SAVE_DELAY).ok());
     });
-    let listener = window_event_listener(leptos::ev::hashchange, move |_| {
-        let hash = fragment();
-        if state.scenario.with_untracked(|s| format!("#{}", to_fragment(s))) == hash {
-            return;
-        }
-        match from_fragment(&hash) {
-            Ok(scenario) => {
-                state.notice.set(None);
-                state.replace(scenario);
-            }
-            Err(error) => state
-                .notice
-                .set(Some(format!("The rocket in this link could not be opened: {error}."))),
-        }
+    let on_hide = window_event_listener(leptos::ev::pagehide, move |_| flush());
+    let on_hidden = window_event_listener(leptos::ev::visibilitychange, move |_| flush());
+    let on_link = window_event_listener(leptos::ev::hashchange, move |_| follow_link(state));
+    on_cleanup(move || {
+        on_hide.remove();
+        on_hidden.remove();
+        on_link.remove();
     });
-    on_cleanup(move || listener.remove());
+}
+
+/// Shows the rocket of a link pasted into the open page's address bar.
+fn follow_link(state: AppState) {
+    let hash = fragment();
+    if state.scenario.with_untracked(|s| format!("#{}", to_fragment(s))) == hash {
+        return;
+    }
+    match from_fragment(&hash) {
+        Ok(scenario) => {
+            state.notice.set(None);
+            state.replace(scenario);
+        }
+        Err(error) => {
+            state.notice.set(Some(format!("The rocket in this link could not be opened: {error}.")))
+        }
+    }
 }

@@ -3,7 +3,16 @@
 use super::persistence::current_link;
 use super::state::AppState;
 use leptos::prelude::*;
+use wasm_bindgen::JsCast;
 use wasm_bindgen_futures::JsFuture;
+
+/// The clipboard, where the browser offers it: only to pages served over HTTPS or from this
+/// computer (`navigator.clipboard` is undefined elsewhere, and calling it would throw).
+fn clipboard() -> Option<web_sys::Clipboard> {
+    let navigator = web_sys::window()?.navigator();
+    let value = js_sys::Reflect::get(&navigator, &"clipboard".into()).ok()?;
+    (!value.is_undefined() && !value.is_null()).then(|| value.unchecked_into())
+}
 
 /// A "Copy link" button with a status line, and the link itself to select by hand where the
 /// browser refuses the clipboard (pages not served over HTTPS or from this computer).
@@ -16,7 +25,7 @@ pub fn ShareControls(
     let shown_link = RwSignal::new(None::<String>);
     let copy = move |_| {
         let link = current_link(state);
-        let clipboard = web_sys::window().map(|w| w.navigator().clipboard());
+        let clipboard = clipboard();
         leptos::task::spawn_local(async move {
             let copied = match clipboard {
                 Some(clipboard) => JsFuture::from(clipboard.write_text(&link)).await.is_ok(),

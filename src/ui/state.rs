@@ -105,7 +105,9 @@ impl AppState {
 
     /// The typed text of `control`, parsed, if it has some (tracks the state).
     pub fn draft_number(&self, control: ControlId) -> Option<Result<f64, NumberError>> {
-        let unit = self.scenario.with(|s| control.unit(s));
+        // The unit changes only with the parachute's opening mode, which clears no draft: not
+        // tracked, so that a slider tick does not re-parse every box's text.
+        let unit = self.scenario.with_untracked(|s| control.unit(s));
         self.drafts.with(|d| d.get(&control).map(|text| parse_number(text, unit)))
     }
 

@@ -7,9 +7,10 @@
 // Each test crate includes this module and uses only part of it.
 #![allow(dead_code)]
 
+use rocket_sim::sim::recovery::{Deployment, Parachute};
 use rocket_sim::sim::{
-    simulate, EventKind, Flight, Inputs, Integrator, Outcome, Sample, AIR_DENSITY_KG_M3,
-    GRAVITY_M_S2,
+    simulate, EventKind, Flight, Inputs, Integrator, MotorSpec, Outcome, Sample, Scenario, Stage,
+    AIR_DENSITY_KG_M3, GRAVITY_M_S2,
 };
 
 /// physics.md's small vacuum rocket: dry 0.5 kg + fuel 0.5 kg, 30 N, 0.1 kg/s (5 s burn).
@@ -24,6 +25,21 @@ pub fn small_vacuum_rocket(dt_s: f64, integrator: Integrator) -> Inputs {
         dt_s,
         integrator,
     }
+}
+
+/// A scenario with a number in every member the page has a control for: the report's rocket
+/// with a second stage on a constant motor (100 kg, 50 kg of fuel) and a 20 m parachute.
+pub fn full_scenario() -> Scenario {
+    let mut scenario = Scenario::default();
+    let upper = Stage {
+        dry_mass_kg: 100.0,
+        motor: MotorSpec::Constant { thrust_n: 5000.0, fuel_mass_kg: 50.0, burn_rate_kg_s: 1.0 },
+        ignition_delay_s: 1.0,
+    };
+    scenario.stages.push(upper);
+    let deploy = Deployment::Apogee { delay_s: 1.0 };
+    scenario.parachute = Some(Parachute { cd: 0.75, diameter_m: 20.0, deploy });
+    scenario
 }
 
 /// The flight of `inputs`, which must be valid and land.

@@ -1,9 +1,6 @@
 // The advanced models: curve motors and what they set, .eng files, scenario files, stages.
 import { readFile } from "node:fs/promises";
-import { check, assert, text } from "./checks.mjs";
-
-const apogeeIs = (page, shown) =>
-  page.waitForFunction((s) => document.querySelector('[data-testid="summary-apogee"]').innerText === s, shown);
+import { check, assert, text, apogeeIs } from "./checks.mjs";
 
 async function downloaded(page, buttonId) {
   const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId(buttonId).click()]);

@@ -1,9 +1,6 @@
 // The report's seven inputs: loading, the summary, sliders and boxes, typed values, errors.
 import { waitForRenders, chartPixels } from "./harness.mjs";
-import { check, assert, text } from "./checks.mjs";
-
-const apogeeIs = (page, shown) =>
-  page.waitForFunction((s) => document.querySelector('[data-testid="summary-apogee"]').innerText === s, shown);
+import { check, assert, text, apogeeIs } from "./checks.mjs";
 
 export async function basics(page, url) {
   await check("page loads and draws three charts", async () => {

@@ -29,9 +29,10 @@ for (const dt of ["0.1", "0.001"]) {
     const result = [];
     const simulate = [];
     for (let i = 0; i < moves; i++) {
-      // A drag back and forth across 20 positions either side of the report's 20 kN
-      // (position 430): 12.6 to 31.6 kN, every position flies.
-      const position = 410 + (i % 2 === 0 ? i % 40 : 40 - (i % 40));
+      // A drag back and forth across the thrust slider's positions 142 to 156: 12 to 32 kN
+      // around the report's 20 kN (position 150), every one of them flies. (The slider's
+      // earlier scale of 100 positions a decade moved through 12.6 to 31.6 kN.)
+      const position = 142 + (i % 2 === 0 ? i % 15 : 14 - (i % 15));
       const before = counts();
       const t0 = performance.now();
       slider.value = String(position);

@@ -1,8 +1,12 @@
 // The end-to-end test's bookkeeping: named checks that record a pass or a failure and go on.
 export const results = [];
 
+/** The check running now, to say where a console error came from. */
+export const running = { name: "start" };
+
 /** Runs `body` as the check `name`, recording and printing whether it passed. */
 export async function check(name, body) {
+  running.name = name;
   try {
     await body();
     results.push({ name, ok: true });
@@ -32,3 +36,7 @@ export function agree(a, b, tolerance) {
   if (a === null || b === null) return a === b;
   return Math.abs(a - b) <= tolerance * Math.max(Math.abs(a), Math.abs(b), 1e-300);
 }
+
+/** Resolves once the summary's apogee reads `shown`. */
+export const apogeeIs = (page, shown) =>
+  page.waitForFunction((s) => document.querySelector('[data-testid="summary-apogee"]').innerText === s, shown);

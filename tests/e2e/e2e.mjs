@@ -5,7 +5,7 @@
 import { mkdir } from "node:fs/promises";
 import { resolve } from "node:path";
 import { serve, launch } from "./harness.mjs";
-import { check, assert, results } from "./checks.mjs";
+import { check, assert, results, running } from "./checks.mjs";
 import { basics } from "./basics.mjs";
 import { advanced } from "./advanced.mjs";
 import { state } from "./state.mjs";
@@ -16,7 +16,9 @@ const screenshots = resolve(root, "target/screenshots");
 const server = await serve(resolve(root, "dist"));
 const browser = await launch();
 await mkdir(screenshots, { recursive: true });
+/** Console errors of every page, each with the check during which it came. */
 const consoleErrors = [];
+consoleErrors.push = (message) => Array.prototype.push.call(consoleErrors, `[${running.name}] ${message}`);
 const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
 page.on("console", (msg) => msg.type() === "error" && consoleErrors.push(msg.text()));
 page.on("pageerror", (error) => consoleErrors.push(String(error)));

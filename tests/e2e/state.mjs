@@ -1,7 +1,7 @@
 // The scenario as the page's state: kept across reloads, shared by link, started from example
 // rockets; every flight the same as the command line's for the same file.
 import { execFileSync } from "node:child_process";
-import { readdir } from "node:fs/promises";
+import { readdir, readFile } from "node:fs/promises";
 import { resolve } from "node:path";
 import { waitForRenders } from "./harness.mjs";
 import { check, assert, text, exact, agree } from "./checks.mjs";
@@ -85,6 +85,19 @@ export async function state(browser, url, root, consoleErrors) {
     await other.context.close();
   });
 
+  await check("state: without a clipboard (a page served over plain HTTP) the link is shown to copy", async () => {
+    const other = await freshPage(browser, consoleErrors);
+    await other.context.addInitScript(() => Object.defineProperty(Navigator.prototype, "clipboard", { get: () => undefined }));
+    await other.page.goto(url);
+    await waitForRenders(other.page, 1);
+    await other.page.getByTestId("copy-link").click();
+    await other.page.waitForFunction(() => /select the link below/.test(document.querySelector('[data-testid="share-status"]').innerText));
+    const shown = await other.page.getByTestId("share-link").inputValue();
+    assert(shown === other.page.url() && /#s=/.test(shown), `shown link ${shown}`);
+    assert(await other.page.locator("#fatal-error").isHidden(), "the page stopped");
+    await other.context.close();
+  });
+
   await check("state: a cut link gives its message and the report's example", async () => {
     const link = page.url();
     const cut = link.slice(0, link.length - 25);
@@ -123,7 +136,7 @@ export async function state(browser, url, root, consoleErrors) {
     }
   });
 
-  await check("state: every generated scenario file loads and flies as rocket-sim does", async () => {
+  await check("state: every generated scenario file loads, saves back the same and flies as rocket-sim does", async () => {
     const directory = resolve(root, "target/roundtrip-scenarios");
     const files = (await readdir(directory)).filter((f) => f.endsWith(".json"));
     assert(files.length >= 9, `only ${files.length} generated scenarios in ${directory}: run cargo test first`);
@@ -133,6 +146,9 @@ export async function state(browser, url, root, consoleErrors) {
       await page.waitForFunction((name) => document.querySelector('[data-testid="scenario-status"]').innerText === `Loaded ${name}.`, file);
       await page.waitForTimeout(50);
       await assertSameFlight(page, root, resolve(directory, file), file);
+      const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("save-scenario").click()]);
+      const saved = await readFile(await download.path(), "utf8");
+      assert(saved === (await readFile(resolve(directory, file), "utf8")), `${file}: saved differently:\n${saved}`);
       // Loading clears the input only when another file is picked: start over for the next.
       await page.getByTestId("reset").click();
     }
