@@ -8,6 +8,7 @@
 use crate::controls::field::tidy;
 use crate::controls::Field;
 use crate::sim::drag::DragModel;
+use crate::sim::limits;
 use crate::sim::recovery::{Deployment, Parachute};
 use crate::sim::scenario::MAX_STAGES;
 use crate::sim::{MotorSpec, Scenario, Stage, AIR_DENSITY_KG_M3, GRAVITY_M_S2};
@@ -76,14 +77,15 @@ pub fn remove_stage(scenario: &mut Scenario, index: usize) {
 
 /// A round parachute (Cd 0.75, the usual value for a flat circular canopy: Knacke, NWC TP
 /// 6575, Table 5-1) opening 1 s after apogee, sized so that `mass_kg` descends at about 5 m/s
-/// at sea level: d = √(8 m g / (π ρ Cd v²)), to the centimetre.
+/// at sea level: d = √(8 m g / (π ρ Cd v²)), to the centimetre, and at most the largest accepted
+/// diameter (a Saturn-class rocket would need kilometres).
 pub fn default_parachute(mass_kg: f64) -> Parachute {
     const CD: f64 = 0.75;
     const DESCENT_M_S: f64 = 5.0;
     let diameter_m = (8.0 * mass_kg.max(0.0) * GRAVITY_M_S2
         / (std::f64::consts::PI * AIR_DENSITY_KG_M3 * CD * DESCENT_M_S * DESCENT_M_S))
         .sqrt();
-    let rounded_m = (diameter_m * 100.0).round().max(1.0) / 100.0;
+    let rounded_m = ((diameter_m * 100.0).round().max(1.0) / 100.0).min(limits::CHUTE_DIAMETER.max);
     Parachute { cd: CD, diameter_m: rounded_m, deploy: Deployment::Apogee { delay_s: 1.0 } }
 }
 

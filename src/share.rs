@@ -6,7 +6,7 @@
 //! the scenario's JSON, which carries its version. Both read back to the same scenario.
 
 use crate::sim::scenario::SCENARIO_VERSION;
-use crate::sim::Scenario;
+use crate::sim::{Member, Problem, Scenario};
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use base64::Engine;
 use thiserror::Error;
@@ -60,9 +60,8 @@ pub fn from_stored(text: &str) -> Result<Scenario, ShareError> {
     let scenario =
         Scenario::from_json(text).map_err(|e| ShareError::NotAScenario(e.to_string()))?;
     if scenario.version != SCENARIO_VERSION {
-        let message =
-            format!("version {}, this page reads version {SCENARIO_VERSION}", scenario.version);
-        return Err(ShareError::NotAScenario(message));
+        let error = Problem::UnsupportedVersion { found: scenario.version }.at(Member::Version);
+        return Err(ShareError::NotAScenario(error.to_string()));
     }
     Ok(scenario)
 }
@@ -162,6 +161,7 @@ mod tests {
             Err(ShareError::NotAScenario(_))
         ));
         let v2 = to_stored(&Scenario { version: 2, ..Scenario::default() });
-        assert!(from_stored(&v2).unwrap_err().to_string().contains("version 2"));
+        let message = from_stored(&v2).unwrap_err().to_string();
+        assert!(message.contains("version: must be 1") && message.contains("not 2"), "{message}");
     }
 }

@@ -289,7 +289,8 @@ fn docs_give_the_codes_defaults_and_ranges() {
     default("dt_s", DEFAULT_DT_S);
     default("rtol", DEFAULT_RTOL);
     default("atol", DEFAULT_ATOL);
-    let ranged: [(&str, Range); 7] = [
+    let ranged: [(&str, Range); 8] = [
+        ("dry_mass_kg", limits::DRY_MASS),
         ("thrust_n", limits::THRUST),
         ("fuel_mass_kg", limits::FUEL_MASS),
         ("burn_rate_kg_s", limits::BURN_RATE),

@@ -6,7 +6,8 @@
 mod common;
 
 use common::full_scenario;
-use rocket_sim::controls::{owner, ControlId, Field};
+use rocket_sim::controls::{owner, shown_problem, ControlId, Field};
+use rocket_sim::edits;
 use rocket_sim::sim::drag::DragModel;
 use rocket_sim::sim::member::{IntegratorMember, MotorMember, StageMember};
 use rocket_sim::sim::{
@@ -127,21 +128,44 @@ fn cases() -> Vec<Case> {
             field(Field::InitialMass),
         ),
         case(
-            "heavy motor",
+            "heavier first motor",
             |s| {
-                Field::InitialMass.write(s, 1.0);
-                *stage_motor(s, 1) = MotorSpec::Builtin { name: "M1670-BS".into() }
+                Field::InitialMass.write(s, 700.0);
+                let motor =
+                    MotorSpec::Constant { thrust_n: 2e4, fuel_mass_kg: 800.0, burn_rate_kg_s: 5.0 };
+                edits::set_motor(s, 0, motor);
             },
-            Some(ControlId::Motor(1)),
+            Some(ControlId::Motor(0)),
             stage(0, S::DryMass),
-            Some(ControlId::Motor(1)),
+            Some(ControlId::Motor(0)),
         ),
         case(
             "stage added",
-            |s| Field::InitialMass.write(s, 600.0),
+            |s| {
+                Field::InitialMass.write(s, 650.05);
+                edits::add_stage(s);
+            },
             Some(ControlId::Stages),
             stage(0, S::DryMass),
             Some(ControlId::Stages),
+        ),
+        case(
+            "an upper stage's mass is no relation",
+            |s| Field::InitialMass.write(s, 300.0),
+            Some(ControlId::StageDryMass(1)),
+            stage(0, S::DryMass),
+            field(Field::InitialMass),
+        ),
+        case(
+            "fuel where there is no burn rate",
+            |s| {
+                Field::FuelMass.write(s, 0.0);
+                Field::BurnRate.write(s, 0.0);
+                Field::FuelMass.write(s, 100.0);
+            },
+            field(Field::FuelMass),
+            stage(0, S::Motor(M::BurnRate)),
+            field(Field::FuelMass),
         ),
         case(
             "first delay",
@@ -291,4 +315,14 @@ fn every_number_control_owns_the_errors_of_the_values_it_writes() {
         control.write(&mut same, current);
         assert_eq!(control.read(&same), Some(current), "{control:?} reads back");
     }
+}
+
+#[test]
+fn the_initial_mass_shows_its_range_in_its_own_terms() {
+    let mut scenario = full_scenario();
+    Field::InitialMass.write(&mut scenario, 2e7);
+    let error = scenario.validate().unwrap_err();
+    let control = owner(&error, Some(ControlId::Field(Field::InitialMass))).unwrap();
+    let message = shown_problem(&error, control, &scenario).to_string();
+    assert_eq!(message, "must be between 650 and 10 000 650 kg, not 20 000 000 kg");
 }

@@ -168,7 +168,8 @@ fn rejects_fuel_not_less_than_initial_mass_naming_both() {
         assert!(message.contains("liftoff mass, 1 000 kg"), "{message}");
     }
     let expected = "stages[0].dry_mass_kg: leaves -4 000 kg for the rocket's structure: its \
-                    liftoff mass, 1 000 kg, must be more than the 5 000 kg of fuel it includes";
+                    liftoff mass, 1 000 kg, must be at least 0.0001 kg more than the 5 000 kg \
+                    of fuel it includes";
     let five_tonnes = Inputs { fuel_mass_kg: 5000.0, ..Inputs::default() };
     assert_eq!(simulate(&five_tonnes).unwrap_err().to_string(), expected);
     // No fuel and no mass at all: a plain range.

@@ -177,7 +177,7 @@ async fn invalid_input_shows_its_message_and_keeps_the_charts() {
     let before = chart_hashes(&root);
     type_into(&root, "fuel-mass-number", "2000").await;
     let message = text_of(&root, "fuel-mass-error");
-    assert!(message.contains("must be more than the 2 000 kg of fuel"), "{message}");
+    assert!(message.contains("more than the 2 000 kg of fuel"), "{message}");
     assert_eq!(chart_hashes(&root), before, "charts must keep the last valid flight");
     assert_eq!(text_of(&root, "summary-apogee"), "40 070 m");
     type_into(&root, "fuel-mass-number", "500").await;
@@ -255,4 +255,30 @@ async fn a_relation_error_is_shown_at_the_field_just_changed() {
     assert!(text_of(&root, "fuel-mass-error").contains("1 500 kg of fuel"));
     assert_eq!(text_of(&root, "initial-mass-error"), "");
     assert_eq!(state.last_changed.get_untracked(), Some(ControlId::Field(Field::FuelMass)));
+}
+
+#[wasm_bindgen_test]
+async fn typed_text_of_a_control_that_goes_away_is_dropped() {
+    let (root, state) = mount_page().await;
+    type_into(&root, "thrust-number", "lots").await;
+    assert!(!text_of(&root, "thrust-error").is_empty());
+    let c6 = rocket_sim::sim::MotorSpec::Builtin { name: "C6".into() };
+    state.edit(ControlId::Motor(0), |s| rocket_sim::edits::set_motor(s, 0, c6));
+    settle().await;
+    assert_eq!(text_of(&root, "thrust-error"), "", "the thrust is now set by the motor");
+    assert!(state.stale_reason().is_none(), "{:?}", state.stale_reason());
+}
+
+#[wasm_bindgen_test]
+async fn the_drag_coefficient_scales_a_cd_mach_table_without_losing_its_shape() {
+    let (_root, state) = mount_page().await;
+    let transonic = rocket_sim::presets::preset("transonic-h242").unwrap().scenario.clone();
+    state.replace(transonic.clone());
+    let cd = ControlId::Field(Field::DragCoefficient);
+    for value in [0.0, 0.9, 0.31, 0.42] {
+        state.set_number(cd, value);
+        assert_eq!(Field::DragCoefficient.value(&state.scenario.get_untracked()), Some(value));
+    }
+    // Back at the table's own low-speed Cd after 0 and three scalings: the same table.
+    assert_eq!(state.scenario.get_untracked().drag, transonic.drag);
 }

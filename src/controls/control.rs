@@ -3,6 +3,7 @@
 //! owner, and an error no control owns in the general error area.
 
 use super::field::Field;
+use crate::sim::limits::Range;
 use crate::sim::member::{
     DragMember, IntegratorMember, Member, MotorMember, ParachuteMember, StageMember,
 };
@@ -62,6 +63,19 @@ impl ControlId {
             ControlId::ChuteDeploy => "Parachute opening".to_string(),
             ControlId::RelativeTolerance => "Relative tolerance".to_string(),
             ControlId::AbsoluteTolerance => "Absolute tolerance".to_string(),
+        }
+    }
+
+    /// The upper stage a control belongs to, if it is one of a stage's number boxes (their
+    /// indices shift when a stage is removed).
+    pub fn stage_index(self) -> Option<usize> {
+        match self {
+            ControlId::StageDryMass(i)
+            | ControlId::StageDelay(i)
+            | ControlId::StageThrust(i)
+            | ControlId::StageFuel(i)
+            | ControlId::StageBurnRate(i) => Some(i),
+            _ => None,
         }
     }
 
@@ -155,26 +169,51 @@ fn constant_motor(scenario: &mut Scenario, index: usize) -> Option<(&mut f64, &m
 /// The control that owns `error`'s member, given the control the user changed last, or `None`
 /// when no control of the page sets that member (the error then goes to the general area).
 ///
-/// An error about what the first stage's liftoff mass carries is a relation between the
-/// initial mass and whatever else was just changed (the fuel, a motor, a stage): it is shown
-/// where the user just made the change, else beside the initial mass.
+/// An error about a relation between two inputs is shown where the user just made the change:
+/// what the first stage carries against its liftoff mass (the fuel, the first motor, a stage
+/// added; else the initial mass), fuel without a burn rate (the fuel; else the burn rate).
 pub fn owner(error: &ScenarioError, last_changed: Option<ControlId>) -> Option<ControlId> {
-    if let Problem::CarriesTooMuch { .. } = error.problem {
-        let relation = matches!(
-            last_changed,
+    match (&error.problem, error.member) {
+        (Problem::CarriesTooMuch { .. }, _) => {
+            let carried =
+                [ControlId::Field(Field::FuelMass), ControlId::Motor(0), ControlId::Stages];
             Some(
-                ControlId::Field(Field::FuelMass)
-                    | ControlId::Motor(_)
-                    | ControlId::Stages
-                    | ControlId::StageDryMass(_)
-                    | ControlId::StageFuel(_)
+                last_changed
+                    .filter(|c| carried.contains(c))
+                    .unwrap_or(ControlId::Field(Field::InitialMass)),
             )
-        );
-        return Some(
-            last_changed.filter(|_| relation).unwrap_or(ControlId::Field(Field::InitialMass)),
-        );
+        }
+        (Problem::NoBurnRate, Member::Stage(index, _)) => {
+            let fuel = if index == 0 {
+                ControlId::Field(Field::FuelMass)
+            } else {
+                ControlId::StageFuel(index)
+            };
+            match last_changed {
+                Some(changed) if changed == fuel => Some(fuel),
+                _ => member_owner(error.member),
+            }
+        }
+        _ => member_owner(error.member),
     }
-    member_owner(error.member)
+}
+
+/// `error`'s problem as `control` shows it: in the control's own terms. The initial mass is
+/// the first stage's dry mass plus what it carries, so a range of the dry mass is shown
+/// shifted by that (20 000 000 kg typed is "not 20 000 000 kg", not the dry mass left).
+pub fn shown_problem(error: &ScenarioError, control: ControlId, scenario: &Scenario) -> Problem {
+    let dry_mass = Member::Stage(0, StageMember::DryMass);
+    match &error.problem {
+        Problem::OutOfRange { value, range }
+            if control == ControlId::Field(Field::InitialMass) && error.member == dry_mass =>
+        {
+            let carried_kg = scenario.carried_by_first_stage_kg();
+            let range =
+                Range { min: range.min + carried_kg, max: range.max + carried_kg, ..*range };
+            Problem::OutOfRange { value: value + carried_kg, range }
+        }
+        problem => problem.clone(),
+    }
 }
 
 /// The control that sets `member`, if the page has one.

@@ -8,7 +8,7 @@ pub mod field;
 pub mod number;
 pub mod slider;
 
-pub use control::{member_owner, owner, ControlId};
+pub use control::{member_owner, owner, shown_problem, ControlId};
 pub use field::{Field, Reading};
 pub use number::{format_for_box, parse_number, NumberError};
 pub use slider::Slider;

@@ -160,8 +160,19 @@ mod tests {
             for position in 0..=slider.positions() {
                 let value = slider.value_at(position);
                 assert!(value > previous, "{field:?}: not increasing at {position}");
-                let typed: f64 = format!("{value}").parse().unwrap();
-                assert_eq!(typed, value, "{field:?} at {position}");
+                // Round: two significant digits on a log scale, whole hundredths on a linear one.
+                let round = match slider.scale {
+                    Scale::Decades { .. } => {
+                        let text = format!("{value:e}");
+                        let mantissa = text.split('e').next().unwrap_or("");
+                        mantissa.chars().filter(char::is_ascii_digit).count() <= 2
+                    }
+                    Scale::Linear { per_unit, .. } => {
+                        let steps = value * f64::from(per_unit);
+                        (steps - steps.round()).abs() < 1e-9
+                    }
+                };
+                assert!(round, "{field:?} at {position}: {value}");
                 assert_eq!(slider.position_of(value), position, "{field:?}: {value}");
                 previous = value;
             }

@@ -70,8 +70,9 @@ pub enum Problem {
     /// The first stage's dry mass, liftoff mass less what it carries, is too small: the
     /// liftoff mass is not more than the fuel, motor and upper stages it includes.
     #[error(
-        "leaves {} kg for the rocket's structure: its liftoff mass, {} kg, must be more than the {} kg of {carried} it includes",
-        format_number(*dry_mass_kg), format_number(dry_mass_kg + carried_kg), format_number(*carried_kg)
+        "leaves {} kg for the rocket's structure: its liftoff mass, {} kg, must be at least {} kg more than the {} kg of {carried} it includes",
+        format_number(*dry_mass_kg), format_number(dry_mass_kg + carried_kg),
+        format_number(super::limits::DRY_MASS.min), format_number(*carried_kg)
     )]
     CarriesTooMuch {
         /// The dry mass left, kg.

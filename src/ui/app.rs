@@ -6,6 +6,7 @@ use super::events_table::EventsTable;
 use super::example_picker::ExamplePicker;
 use super::field_control::FieldControl;
 use super::integrator_select::IntegratorSelect;
+use super::lift_advice::LiftAdvice;
 use super::persistence::{keep, restore};
 use super::share_controls::ShareControls;
 use super::state::AppState;
@@ -74,6 +75,7 @@ pub fn Page(
                 <p class="general-error" data-testid="general-error" hidden=move || general.get().is_none()>
                     {move || general.get()}
                 </p>
+                <LiftAdvice state=state id="summary" />
                 <SummaryPanel flight=shown stale=stale />
                 <div class="charts">{charts}</div>
                 <details class="more-results" data-testid="more-results">

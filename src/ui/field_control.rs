@@ -118,7 +118,7 @@ fn SliderRow(
         state.drafts.update(|d| {
             d.remove(&control);
         });
-        state.edit(control, |s| field.write(s, slider.value_at(position)));
+        state.set_number(control, slider.value_at(position));
     };
     let on_keydown = move |ev: KeyboardEvent| {
         let Some(now) = position.try_get_untracked() else { return };
@@ -145,7 +145,12 @@ fn SliderRow(
                     aria-label=accessible_name.clone()
                     aria-valuetext=value_text
                     aria-describedby=error_id.clone()
-                    prop:value=move || position.get().to_string()
+                    prop:value=move || {
+                        // Also when only the value changed: a refused drag moved the thumb,
+                        // and it goes back to the last accepted position.
+                        value.track();
+                        position.get().to_string()
+                    }
                     on:input=move |ev| {
                         if let Ok(position) = event_target_value(&ev).parse::<u32>() {
                             set_position(position);

@@ -20,10 +20,11 @@ pub fn LabeledNumber(
     let id = field_id(&control.label());
     let error = Memo::new(move |_| state.error_for(control));
     let unit = Memo::new(move |_| state.scenario.with(|s| control.unit(s)));
-    let accessible_name = match state.scenario.with_untracked(|s| control.unit(s)) {
+    // The unit can change (a parachute opening by delay or by altitude).
+    let accessible_name = Signal::derive(move || match unit.get() {
         "" => control.label(),
         unit => format!("{} ({unit})", control.label()),
-    };
+    });
     let error_id = format!("{id}-error");
     view! {
         <div class="inline-number" class:invalid=move || error.get().is_some()>

@@ -12,6 +12,7 @@ mod field_control;
 mod files;
 mod integrator_select;
 mod labeled_number;
+mod lift_advice;
 mod motor_picker;
 mod number_box;
 mod panic_banner;

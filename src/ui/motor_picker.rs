@@ -3,10 +3,10 @@
 //! lift the rocket, what it can lift and an example rocket that flies on it.
 
 use super::files;
+use super::lift_advice::LiftAdvice;
 use super::state::AppState;
 use crate::controls::ControlId;
 use crate::edits::{constant_like, set_motor};
-use crate::presets::{for_motor, Preset};
 use crate::sim::motor::{builtin_motors, parse_eng};
 use crate::sim::{format_number, MotorFigures, MotorSpec, Scenario};
 use leptos::prelude::*;
@@ -43,31 +43,6 @@ fn describe(figures: &MotorFigures) -> String {
         grams(figures.loaded_mass_kg),
         grams(figures.propellant_mass_kg)
     )
-}
-
-/// What a first-stage curve motor can lift, when the rocket is heavier, and the example rocket
-/// that flies on it.
-fn lift_advice(scenario: &Scenario) -> Option<(String, Option<&'static Preset>)> {
-    let motor = scenario.stages.first().map(|s| &s.motor)?;
-    if matches!(motor, MotorSpec::Constant { .. }) {
-        return None;
-    }
-    let figures = motor.figures()?;
-    let (liftoff_kg, most_kg) = (scenario.liftoff_mass_kg(), figures.lifts_at_most_kg());
-    if liftoff_kg < most_kg {
-        return None;
-    }
-    let article =
-        if figures.manufacturer.starts_with(['A', 'E', 'I', 'O', 'U']) { "An" } else { "A" };
-    let message = format!(
-        "{article} {} {}\u{2019}s peak thrust of {} N lifts at most {} kg; this rocket weighs {} kg at liftoff.",
-        figures.manufacturer,
-        figures.name,
-        format_number(figures.peak_thrust_n),
-        format_number(most_kg),
-        format_number(liftoff_kg)
-    );
-    Some((message, for_motor(&figures.name)))
 }
 
 /// A select of motors plus a file picker and drop zone for `.eng` files, for stage `index`.
@@ -125,8 +100,6 @@ pub fn MotorPicker(
         _ => None,
     };
     let message = Memo::new(move |_| read_error.get().or_else(|| state.error_for(control)));
-    let advice =
-        Memo::new(move |_| if index == 0 { state.scenario.with(lift_advice) } else { None });
     view! {
         <div
             class="control motor-picker"
@@ -162,7 +135,9 @@ pub fn MotorPicker(
                 />
             </label>
             <p class="field-error" data-testid=format!("{id}-error") aria-live="polite">{move || message.get()}</p>
-            <LiftAdvice state=state advice=advice id=id.clone() />
+            <Show when=move || index == 0>
+                <LiftAdvice state=state id="motor" />
+            </Show>
         </div>
     }
 }
@@ -211,34 +186,5 @@ fn FileMotorSelect(
                 {move || names.get().into_iter().map(|n| view! { <option value=n.clone()>{n.clone()}</option> }).collect_view()}
             </select>
         </label>
-    }
-}
-
-/// What the first stage's motor can lift, with a button to the example rocket that flies on it.
-#[component]
-fn LiftAdvice(
-    /// The app state.
-    state: AppState,
-    /// The advice, if the motor cannot lift the rocket.
-    advice: Memo<Option<(String, Option<&'static Preset>)>>,
-    /// Test id stem.
-    id: String,
-) -> impl IntoView {
-    let text = move || advice.get().map(|a| a.0);
-    let preset = move || advice.get().and_then(|a| a.1);
-    let (advice_id, button_id) = (format!("{id}-advice"), format!("{id}-use-example"));
-    view! {
-        <div class="advice" data-testid=advice_id hidden=move || advice.get().is_none()>
-            <p>{text}</p>
-            <Show when=move || preset().is_some()>
-                <button type="button" data-testid=button_id.clone() on:click=move |_| {
-                    if let Some(p) = preset() {
-                        state.replace(p.scenario.clone());
-                    }
-                }>
-                    {move || preset().map(|p| format!("Use the example rocket: {}", p.scenario.name))}
-                </button>
-            </Show>
-        </div>
     }
 }

@@ -21,7 +21,8 @@ pub fn NumberBox(
     /// Element id (also its test id).
     id: String,
     /// Accessible name, with the unit.
-    accessible_name: String,
+    #[prop(into)]
+    accessible_name: Signal<String>,
     /// Id of the element holding its message.
     error_id: String,
 ) -> impl IntoView {
@@ -52,7 +53,7 @@ pub fn NumberBox(
             d.insert(control, text);
         });
         match parsed {
-            Ok(number) => state.edit(control, |s| control.write(s, number)),
+            Ok(number) => state.set_number(control, number),
             Err(_) => state.last_changed.set(Some(control)),
         }
     };
@@ -73,7 +74,7 @@ pub fn NumberBox(
             class="number"
             id=id.clone()
             data-testid=id
-            aria-label=accessible_name
+            aria-label=move || accessible_name.get()
             aria-invalid=move || invalid.get()
             aria-describedby=error_id
             prop:value=text

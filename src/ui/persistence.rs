@@ -1,9 +1,13 @@
-//! The scenario kept across reloads (in `localStorage`) and in the address (its fragment), so
-//! that a reload restores it and a copied link reproduces it.
+//! The scenario kept across reloads and visits, and in the address (its fragment), so that a
+//! reload restores it, reopening the page finds it again, and a copied link reproduces it.
 //!
-//! Which wins at start: a link opened (typed, clicked, pasted) wins over what this browser
-//! stored; a reload restores what was stored, which is never older than the address. Both
-//! follow [`SAVE_DELAY`] after the last change, and at once when the page is left or hidden
+//! Three copies: this tab's (`sessionStorage`, which a reload keeps and other tabs do not
+//! share), this browser's (`localStorage`, the last change in any tab, for the next visit) and
+//! the address's. At start: a reload restores this tab's copy; a link opened (typed, clicked,
+//! pasted) wins over what this browser stored; a plain visit restores this browser's copy. A
+//! copy that does not read is reported and the page starts from the report's example, without
+//! overwriting what was stored until the user changes something. All three follow
+//! [`SAVE_DELAY`] after the last change, and at once when the page is left or hidden
 //! (`pagehide`, `visibilitychange`), so that a slider drag does not write them on every tick;
 //! the address by `history.replaceState` (so the back button is not flooded, and within
 //! browsers' limits on how often it may be called: Safari refuses more than 100 calls in 30 s).
@@ -29,8 +33,18 @@ pub struct Restored {
     pub notice: Option<String>,
 }
 
+/// This browser's storage (every tab's).
 fn storage() -> Option<web_sys::Storage> {
     web_sys::window()?.local_storage().ok().flatten()
+}
+
+/// This tab's storage (kept by a reload, not shared with other tabs).
+fn tab_storage() -> Option<web_sys::Storage> {
+    web_sys::window()?.session_storage().ok().flatten()
+}
+
+fn stored_in(storage: Option<web_sys::Storage>) -> Option<String> {
+    storage.and_then(|s| s.get_item(STORAGE_KEY).ok().flatten())
 }
 
 fn fragment() -> String {
@@ -47,12 +61,15 @@ fn is_reload() -> bool {
     timing.is_some_and(|t| t.type_() == web_sys::NavigationType::Reload)
 }
 
-/// The scenario the page starts from: the link's, what was stored, or the report's example.
+/// The scenario the page starts from: this tab's on a reload, the link's, what this browser
+/// stored, or the report's example.
 pub fn restore() -> Restored {
-    let stored = storage().and_then(|s| s.get_item(STORAGE_KEY).ok().flatten());
+    let tab = is_reload().then(|| stored_in(tab_storage())).flatten();
+    if let Some(Ok(scenario)) = tab.map(|text| from_stored(&text)) {
+        return Restored { scenario, notice: None };
+    }
     let hash = fragment();
-    let has_link = hash.trim_start_matches('#').starts_with(FRAGMENT_PREFIX);
-    if has_link && !(is_reload() && stored.is_some()) {
+    if hash.trim_start_matches('#').starts_with(FRAGMENT_PREFIX) {
         return match from_fragment(&hash) {
             Ok(scenario) => Restored { scenario, notice: None },
             Err(error) => Restored {
@@ -61,7 +78,7 @@ pub fn restore() -> Restored {
             },
         };
     }
-    match stored.map(|text| from_stored(&text)) {
+    match stored_in(storage()).map(|text| from_stored(&text)) {
         Some(Ok(scenario)) => Restored { scenario, notice: None },
         Some(Err(error)) => Restored {
             scenario: Scenario::default(),
@@ -83,16 +100,23 @@ fn write_address(scenario: &Scenario) {
     }
 }
 
-/// The address of the current scenario (brought up to date first).
+/// The link to the current scenario (and the address brought up to date): built from the
+/// page's address rather than read back, in case the browser refused the update.
 pub fn current_link(state: AppState) -> String {
     state.scenario.with_untracked(write_address);
-    web_sys::window().and_then(|w| w.location().href().ok()).unwrap_or_default()
+    let Some(location) = web_sys::window().map(|w| w.location()) else { return String::new() };
+    let part = |p: Result<String, wasm_bindgen::JsValue>| p.unwrap_or_default();
+    let (origin, path, query) =
+        (part(location.origin()), part(location.pathname()), part(location.search()));
+    let fragment = state.scenario.with_untracked(to_fragment);
+    format!("{origin}{path}{query}#{fragment}")
 }
 
-/// Stores `scenario` in this browser and puts it in the address.
+/// Stores `scenario` for this tab and this browser and puts it in the address.
 fn save(scenario: &Scenario) {
-    if let Some(storage) = storage() {
-        let _ = storage.set_item(STORAGE_KEY, &to_stored(scenario));
+    let text = to_stored(scenario);
+    for storage in [tab_storage(), storage()].into_iter().flatten() {
+        let _ = storage.set_item(STORAGE_KEY, &text);
     }
     write_address(scenario);
 }
@@ -100,7 +124,9 @@ fn save(scenario: &Scenario) {
 /// Keeps the scenario stored and in the address from now on, and follows a link pasted into
 /// the address bar of the open page.
 pub fn keep(state: AppState) {
-    state.scenario.with_untracked(save);
+    // Only the address at start: what was stored stays until the user changes something
+    // (a damaged link must not overwrite this browser's rocket with the report's example).
+    state.scenario.with_untracked(write_address);
     let pending = StoredValue::new(None::<TimeoutHandle>);
     let flush = move || {
         if let Some(handle) = pending.get_value() {

@@ -1,7 +1,9 @@
 //! The app's reactive state: the scenario in one signal (the one model of the inputs), the
 //! text of number boxes while they are being typed in, and the simulation derived from them.
 
-use crate::controls::{owner, parse_number, ControlId, NumberError};
+use crate::controls::field::with_low_speed_cd;
+use crate::controls::{owner, parse_number, shown_problem, ControlId, Field, NumberError};
+use crate::sim::drag::DragModel;
 use crate::sim::{simulate_scenario_keeping, Flight, Scenario, ScenarioError};
 use leptos::prelude::*;
 use std::collections::BTreeMap;
@@ -21,6 +23,13 @@ impl PartialEq for SharedFlight {
     fn eq(&self, other: &Self) -> bool {
         Arc::ptr_eq(&self.flight, &other.flight)
     }
+}
+
+/// `scenario`'s Cd–Mach table, if it has one whose low-speed Cd is more than 0.
+fn table_of(scenario: &Scenario) -> Option<DragModel> {
+    let table =
+        matches!(scenario.drag, DragModel::MachTable { .. }) && scenario.drag.cd_at(0.0) > 0.0;
+    table.then(|| scenario.drag.clone())
 }
 
 /// Samples kept for display (between this and twice as many): several per device pixel of
@@ -48,6 +57,9 @@ pub struct AppState {
     /// A one-line notice for the general area (a link or a stored rocket that could not be
     /// read), until dismissed.
     pub notice: RwSignal<Option<String>>,
+    /// The last Cd–Mach table set other than by the drag coefficient: the drag coefficient
+    /// scales it, so that its shape survives a Cd of 0 and repeated scaling does not drift.
+    drag_shape: StoredValue<Option<DragModel>>,
     /// The simulation of the scenario.
     pub simulation: Memo<Result<SharedFlight, ScenarioError>>,
     /// The flight on show: the current one, or the last valid one while the scenario is not.
@@ -57,6 +69,7 @@ pub struct AppState {
 impl AppState {
     /// State holding `scenario`.
     pub fn new(scenario: Scenario) -> AppState {
+        let drag_shape = StoredValue::new(table_of(&scenario));
         let scenario = RwSignal::new(scenario);
         let simulation = Memo::new(move |_| scenario.with(timed_simulation));
         let shown =
@@ -69,15 +82,53 @@ impl AppState {
             drafts: RwSignal::new(BTreeMap::new()),
             last_changed: RwSignal::new(None),
             notice: RwSignal::new(None),
+            drag_shape,
             simulation,
             shown,
         }
     }
 
-    /// Applies `edit` to the scenario on behalf of `control`.
+    /// Applies `edit` to the scenario on behalf of `control`. An edit that changes nothing
+    /// does not simulate again; typed text of controls that no longer apply is dropped.
     pub fn edit(&self, control: ControlId, edit: impl FnOnce(&mut Scenario)) {
         self.last_changed.set(Some(control));
-        self.scenario.update(edit);
+        let mut next = self.scenario.get_untracked();
+        edit(&mut next);
+        if self.scenario.with_untracked(|now| *now == next) {
+            return;
+        }
+        if control != ControlId::Field(Field::DragCoefficient) {
+            if let Some(table) = table_of(&next) {
+                self.drag_shape.set_value(Some(table));
+            }
+        }
+        self.drop_stale_drafts(control, &next);
+        self.scenario.set(next);
+    }
+
+    /// Sets number control `control` to `value` (a Cd–Mach table is scaled from its shape).
+    pub fn set_number(&self, control: ControlId, value: f64) {
+        let shape = self.drag_shape.get_value();
+        self.edit(control, |s| match (control, shape, &s.drag) {
+            (
+                ControlId::Field(Field::DragCoefficient),
+                Some(shape),
+                DragModel::MachTable { .. },
+            ) => s.drag = with_low_speed_cd(&shape, value),
+            _ => control.write(s, value),
+        });
+    }
+
+    /// Drops the typed text of controls that `next` no longer has (a field now set by the
+    /// motor, a parachute turned off) and, when stages change, of every stage's boxes, whose
+    /// indices may now be another stage's.
+    fn drop_stale_drafts(&self, control: ControlId, next: &Scenario) {
+        let stale = |c: &ControlId| {
+            c.read(next).is_none() || (control == ControlId::Stages && c.stage_index().is_some())
+        };
+        if self.drafts.with_untracked(|d| d.keys().any(stale)) {
+            self.drafts.update(|d| d.retain(|c, _| !stale(c)));
+        }
     }
 
     /// Replaces the whole scenario (a file, an example rocket, a reset): typed text is
@@ -85,6 +136,7 @@ impl AppState {
     pub fn replace(&self, scenario: Scenario) {
         self.drafts.set(BTreeMap::new());
         self.last_changed.set(None);
+        self.drag_shape.set_value(table_of(&scenario));
         self.scenario.set(scenario);
     }
 
@@ -116,7 +168,8 @@ impl AppState {
         let last = self.last_changed.get();
         self.simulation.with(|s| match s {
             Err(error) if owner(error, last) == Some(control) => {
-                Some(format!("{}: {}", control.label(), error.problem))
+                let problem = self.scenario.with_untracked(|s| shown_problem(error, control, s));
+                Some(format!("{}: {problem}", control.label()))
             }
             _ => None,
         })

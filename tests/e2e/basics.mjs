@@ -104,7 +104,7 @@ export async function basics(page, url) {
     await page.getByTestId("fuel-mass-number").fill("1500");
     await page.waitForTimeout(200);
     const message = await text(page, "fuel-mass-error");
-    assert(/must be more than the 1 500 kg of fuel/.test(message), `message: ${message}`);
+    assert(/more than the 1 500 kg of fuel it includes/.test(message), `message: ${message}`);
     assert(await page.getByTestId("stale-note").isVisible(), "stale note hidden");
     assert(/Fuel mass/.test(await text(page, "stale-note")), await text(page, "stale-note"));
     const dimmed = await page.evaluate(() => getComputedStyle(document.querySelector("canvas")).opacity);

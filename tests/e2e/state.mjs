@@ -7,7 +7,8 @@ import { waitForRenders } from "./harness.mjs";
 import { check, assert, text, exact, agree } from "./checks.mjs";
 
 /** How closely the page's apogee and flight time must match the command line's: both run the
- * same Rust code; wasm and native differ only in libm's last bits (US 1976's pow and exp). */
+ * same Rust code with the same libm (the `libm` crate), so they agree to the last bit today;
+ * the tolerance leaves room for a compiler that orders floating-point operations otherwise. */
 const SAME_FLIGHT = 1e-9;
 
 /** `rocket-sim --json FILE`, parsed. */
@@ -47,6 +48,22 @@ export async function state(browser, url, root, consoleErrors) {
     await waitForRenders(page, 1);
     assert((await page.getByTestId("thrust-number").inputValue()) === "25 000", await page.getByTestId("thrust-number").inputValue());
     assert((await exact(page, "apogee")) === apogee, `apogee ${await exact(page, "apogee")} after reload, ${apogee} before`);
+  });
+
+  await check("state: two tabs keep their own rockets across reloads", async () => {
+    const other = await context.newPage();
+    other.on("pageerror", (error) => consoleErrors.push(String(error)));
+    await other.goto(url);
+    await waitForRenders(other, 1);
+    await other.getByTestId("thrust-number").fill("30 000");
+    await other.getByTestId("thrust-number").blur();
+    await page.reload();
+    await waitForRenders(page, 1);
+    assert((await page.getByTestId("thrust-number").inputValue()) === "25 000", `this tab now shows ${await page.getByTestId("thrust-number").inputValue()}`);
+    await other.reload();
+    await waitForRenders(other, 1);
+    assert((await other.getByTestId("thrust-number").inputValue()) === "30 000", "the other tab lost its rocket");
+    await other.close();
   });
 
   await check("state: the address holds the scenario, short for the report's example", async () => {
@@ -108,6 +125,13 @@ export async function state(browser, url, root, consoleErrors) {
     assert(/link could not be opened: it was cut short or edited/.test(notice), notice);
     assert((await text(other.page, "summary-apogee")) === "40 070 m", "not the report's example");
     await other.context.close();
+    // The cut link must not overwrite the rocket this browser stored.
+    await page.goto(cut);
+    await waitForRenders(page, 1);
+    await page.goto("about:blank");
+    await page.goto(url);
+    await waitForRenders(page, 1);
+    assert((await page.getByTestId("time-step-number").inputValue()) === "0.02", "the stored rocket was overwritten");
   });
 
   await check("state: a corrupt stored entry gives its message and the report's example", async () => {

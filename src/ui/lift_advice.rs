@@ -1,0 +1,61 @@
+//! What the first stage's thrust-curve motor can lift when the rocket is heavier, with a
+//! button to the example rocket that flies on that motor. Shown at the motor picker, where
+//! the motor is chosen, and above the summary, where a "does not lift off" is read.
+
+use super::state::AppState;
+use crate::presets::{for_motor, Preset};
+use crate::sim::{format_number, MotorSpec, Scenario};
+use leptos::prelude::*;
+
+/// What a first-stage curve motor can lift, when the rocket is heavier, and the example rocket
+/// that flies on it.
+fn lift_advice(scenario: &Scenario) -> Option<(String, Option<&'static Preset>)> {
+    let motor = scenario.stages.first().map(|s| &s.motor)?;
+    if matches!(motor, MotorSpec::Constant { .. }) {
+        return None;
+    }
+    let figures = motor.figures()?;
+    let (liftoff_kg, most_kg) = (scenario.liftoff_mass_kg(), figures.lifts_at_most_kg());
+    if liftoff_kg < most_kg {
+        return None;
+    }
+    let article =
+        if figures.manufacturer.starts_with(['A', 'E', 'I', 'O', 'U']) { "An" } else { "A" };
+    let message = format!(
+        "{article} {} {}\u{2019}s peak thrust of {} N lifts at most {} kg; this rocket weighs {} kg at liftoff.",
+        figures.manufacturer,
+        figures.name,
+        format_number(figures.peak_thrust_n),
+        format_number(most_kg),
+        format_number(liftoff_kg)
+    );
+    Some((message, for_motor(&figures.name)))
+}
+
+/// What the first stage's motor can lift, with a button to the example rocket that flies on it.
+#[component]
+pub fn LiftAdvice(
+    /// The app state.
+    state: AppState,
+    /// Test id stem.
+    id: &'static str,
+) -> impl IntoView {
+    let advice = Memo::new(move |_| state.scenario.with(lift_advice));
+    let text = move || advice.get().map(|a| a.0);
+    let preset = move || advice.get().and_then(|a| a.1);
+    let (advice_id, button_id) = (format!("{id}-advice"), format!("{id}-use-example"));
+    view! {
+        <div class="advice" data-testid=advice_id hidden=move || advice.get().is_none()>
+            <p>{text}</p>
+            <Show when=move || preset().is_some()>
+                <button type="button" data-testid=button_id.clone() on:click=move |_| {
+                    if let Some(p) = preset() {
+                        state.replace(p.scenario.clone());
+                    }
+                }>
+                    {move || preset().map(|p| format!("Use the example rocket: {}", p.scenario.name))}
+                </button>
+            </Show>
+        </div>
+    }
+}
