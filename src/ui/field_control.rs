@@ -115,9 +115,7 @@ fn SliderRow(
     });
     let value_text = move || with_unit(value.get().unwrap_or(0.0), unit);
     let set_position = move |position: u32| {
-        state.drafts.update(|d| {
-            d.remove(&control);
-        });
+        state.forget_draft(control);
         state.set_number(control, slider.value_at(position));
     };
     let on_keydown = move |ev: KeyboardEvent| {

@@ -60,9 +60,7 @@ pub fn NumberBox(
     // Leaving the box (or Enter) shows the value as the page writes numbers, if it parses.
     let on_change = move |ev: leptos::ev::Event| {
         if parse_number(&event_target_value(&ev), unit_now()).is_ok() {
-            state.drafts.update(|d| {
-                d.remove(&control);
-            });
+            state.forget_draft(control);
         }
     };
     view! {

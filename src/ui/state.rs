@@ -91,7 +91,11 @@ impl AppState {
     /// Applies `edit` to the scenario on behalf of `control`. An edit that changes nothing
     /// does not simulate again; typed text of controls that no longer apply is dropped.
     pub fn edit(&self, control: ControlId, edit: impl FnOnce(&mut Scenario)) {
-        self.last_changed.set(Some(control));
+        // Signals notify even when set to the value they hold: on a slider tick this would
+        // re-run every control's message for nothing.
+        if self.last_changed.get_untracked() != Some(control) {
+            self.last_changed.set(Some(control));
+        }
         let mut next = self.scenario.get_untracked();
         edit(&mut next);
         if self.scenario.with_untracked(|now| *now == next) {
@@ -104,6 +108,16 @@ impl AppState {
         }
         self.drop_stale_drafts(control, &next);
         self.scenario.set(next);
+    }
+
+    /// Drops `control`'s typed text, if it has some (only then are the boxes told: a slider
+    /// tick must not make every box rewrite its text).
+    pub fn forget_draft(&self, control: ControlId) {
+        if self.drafts.with_untracked(|d| d.contains_key(&control)) {
+            self.drafts.update(|d| {
+                d.remove(&control);
+            });
+        }
     }
 
     /// Sets number control `control` to `value` (a Cd–Mach table is scaled from its shape).

@@ -18,7 +18,8 @@ await waitForRenders(page, 1);
 
 console.log("| time step (s) | moves | median | p95 | max | core median | core p95 |");
 console.log("|---|---|---|---|---|---|---|");
-for (const dt of ["0.1", "0.001"]) {
+// DTS=0.1 measures the default step only.
+for (const dt of (process.env.DTS ?? "0.1,0.001").split(",")) {
   await page.getByTestId("time-step-number").fill(dt);
   await page.waitForTimeout(500);
   const { latencies, simulate } = await page.evaluate(async ([moves, selector]) => {
@@ -30,14 +31,18 @@ for (const dt of ["0.1", "0.001"]) {
     const simulate = [];
     for (let i = 0; i < moves; i++) {
       // A drag back and forth across the thrust slider's positions 142 to 156: 12 to 32 kN
-      // around the report's 20 kN (position 150), every one of them flies. (The slider's
+      // around the report's 20 kN (position 150), every one of them flies, one position a
+      // move (a move to the same position changes nothing and redraws nothing). (The slider's
       // earlier scale of 100 positions a decade moved through 12.6 to 31.6 kN.)
-      const position = 142 + (i % 2 === 0 ? i % 15 : 14 - (i % 15));
+      const position = 142 + (i % 28 < 14 ? i % 28 : 28 - (i % 28));
       const before = counts();
       const t0 = performance.now();
       slider.value = String(position);
       slider.dispatchEvent(new Event("input", { bubbles: true }));
-      while (counts().some((n, k) => n <= before[k])) await yieldToTasks();
+      while (counts().some((n, k) => n <= before[k])) {
+        if (performance.now() - t0 > 10000) throw new Error(`move ${i} to position ${position} redrew nothing`);
+        await yieldToTasks();
+      }
       result.push(Math.max(...canvases.map((c) => Number(c.dataset.renderedAt))) - t0);
       simulate.push(Number(canvases[0].dataset.simulateMs));
     }
