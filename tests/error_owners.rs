@@ -29,6 +29,7 @@ fn variant(problem: &Problem) -> &'static str {
         Problem::Eng(_) => "Eng",
         Problem::NoMotorInFile { .. } => "NoMotorInFile",
         Problem::EmptyTable => "EmptyTable",
+        Problem::TooManyPoints { .. } => "TooManyPoints",
         Problem::PointOutOfRange { .. } => "PointOutOfRange",
         Problem::NotIncreasing { .. } => "NotIncreasing",
         Problem::TooManySteps { .. } => "TooManySteps",
@@ -37,7 +38,7 @@ fn variant(problem: &Problem) -> &'static str {
     }
 }
 
-const VARIANTS: usize = 15;
+const VARIANTS: usize = 16;
 
 /// One case: what is broken, the control changed last, and the control that must show it.
 struct Case {
@@ -202,6 +203,17 @@ fn cases() -> Vec<Case> {
             None,
             stage(0, S::Motor(M::FileMotor)),
             Some(ControlId::Motor(0)),
+        ),
+        case(
+            "a table too long",
+            |s| {
+                s.drag = DragModel::MachTable {
+                    points: (0..1001).map(|i| (f64::from(i) * 0.01, 0.3)).collect(),
+                }
+            },
+            None,
+            Member::Drag(rocket_sim::sim::member::DragMember::Points),
+            Some(ControlId::Drag),
         ),
         case(
             "empty table",

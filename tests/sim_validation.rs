@@ -9,6 +9,7 @@ use rocket_sim::sim::limits::{self, Range};
 use rocket_sim::sim::member::{
     DragMember, IntegratorMember, MotorMember, ParachuteMember, StageMember,
 };
+use rocket_sim::sim::motor::MAX_CURVE_POINTS;
 use rocket_sim::sim::recovery::Deployment;
 use rocket_sim::sim::{
     simulate, simulate_scenario, Carried, EventKind, Flight, Inputs, Integrator, Member, MotorSpec,
@@ -534,4 +535,43 @@ fn sweep_never_panics_and_states_stay_physical() {
 #[test]
 fn sweep_ok_flights_have_only_finite_samples() {
     assert_none_found(&sweep_report().non_finite_forces, "flights with non-finite samples");
+}
+
+/// An `.eng` text of one motor with `points` time-thrust points over 2 s.
+fn long_curve(points: usize) -> String {
+    let mut text = String::from("X9 98 700 P 3.1 5.2 Test\n");
+    for i in 1..=points {
+        let t_s = 2.0 * i as f64 / points as f64;
+        let f_n = if i == points { 0.0 } else { 1500.0 + (i % 37) as f64 };
+        text.push_str(&format!("{t_s:.9} {f_n}\n"));
+    }
+    text
+}
+
+fn eng_rocket(file_text: String) -> Scenario {
+    let mut scenario = Scenario::default();
+    scenario.stages[0].dry_mass_kg = 9.0;
+    scenario.stages[0].motor = MotorSpec::Eng { file_text, motor: None };
+    scenario.area_m2 = 0.0075;
+    scenario
+}
+
+#[test]
+fn bounded_work_a_huge_thrust_curve_is_refused_at_once() {
+    // 300 000 points took 50 s to fly: the scan for the next knot started from the first.
+    let started = Instant::now();
+    let error = simulate_scenario(&eng_rocket(long_curve(300_000))).unwrap_err();
+    let elapsed = started.elapsed();
+    assert_eq!(error.member, Member::Stage(0, StageMember::Motor(MotorMember::FileText)));
+    assert!(error.to_string().contains("more than 10 000 time-thrust points"), "{error}");
+    assert!(elapsed < Duration::from_secs(1), "took {elapsed:?}");
+}
+
+#[test]
+fn bounded_work_the_longest_accepted_thrust_curve_flies_in_a_second() {
+    let started = Instant::now();
+    let flight = simulate_scenario(&eng_rocket(long_curve(MAX_CURVE_POINTS))).expect("flies");
+    let elapsed = started.elapsed();
+    assert_eq!(flight.outcome, Outcome::Landed);
+    assert!(elapsed < Duration::from_secs(1), "took {elapsed:?} (a debug build)");
 }

@@ -120,6 +120,12 @@ pub enum Problem {
     /// A Cd–Mach table without points.
     #[error("a Cd\u{2013}Mach table needs at least one (Mach, Cd) point")]
     EmptyTable,
+    /// A Cd–Mach table with more points than any real one.
+    #[error("must hold at most {} (Mach, Cd) points, not {}", format_number(super::limits::MAX_TABLE_POINTS as f64), format_number(*found as f64))]
+    TooManyPoints {
+        /// Points given.
+        found: usize,
+    },
     /// A Cd–Mach point outside the accepted ranges.
     #[error(
         "must have a Mach number {} and a Cd {}, not ({}, {})",

@@ -79,6 +79,9 @@ pub const AREA: Range = Range::closed(0.0, 100.0, "m²");
 pub const DRAG_COEFFICIENT: Range = Range::closed(0.0, 5.0, "");
 /// A Mach number in a Cd–Mach table: up to Mach 50, past any rocket in the atmosphere.
 pub const MACH: Range = Range::closed(0.0, 50.0, "");
+/// Most points of a Cd–Mach table: published tables have tens; this bounds the work of
+/// checking one and refuses only damaged or generated files.
+pub const MAX_TABLE_POINTS: usize = 1_000;
 /// A parachute's nominal diameter: up to 100 m (the largest canopies flown are about 40 m).
 pub const CHUTE_DIAMETER: Range = Range::closed(0.0, 100.0, "m");
 /// A delay (stage ignition after the burnout below, parachute opening): up to an hour.

@@ -296,10 +296,12 @@ impl Run {
                 let propulsion = &stages[self.phase.stage].propulsion;
                 consider(ignited_s + propulsion.burn_time_s(), Scheduled::Burnout);
                 // Compared in absolute time: `ignited + knot` is what the step ends on, and it
-                // must lie ahead of now (a relative comparison can round to a knot now).
-                let ahead =
-                    propulsion.knots_s().iter().map(|k| ignited_s + k).find(|&t_s| t_s > self.t_s);
-                if let Some(knot_s) = ahead {
+                // must lie ahead of now (a relative comparison can round to a knot now). The
+                // knots increase, and so does `ignited + knot`: a binary search, not a scan
+                // from the first knot at every knot (quadratic in a long curve's points).
+                let knots = propulsion.knots_s();
+                let next = knots.partition_point(|k| ignited_s + k <= self.t_s);
+                if let Some(knot_s) = knots.get(next).map(|k| ignited_s + k) {
                     consider(knot_s, Scheduled::Knot);
                 }
             }

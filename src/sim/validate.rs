@@ -70,6 +70,10 @@ fn check_drag(drag: &DragModel) -> Result<(), ScenarioError> {
     if points.is_empty() {
         return Err(Problem::EmptyTable.at(Member::Drag(DragMember::Points)));
     }
+    if points.len() > limits::MAX_TABLE_POINTS {
+        let problem = Problem::TooManyPoints { found: points.len() };
+        return Err(problem.at(Member::Drag(DragMember::Points)));
+    }
     for (index, &(mach, cd)) in points.iter().enumerate() {
         let member = Member::Drag(DragMember::Point(index));
         if !(limits::MACH.contains(mach) && limits::DRAG_COEFFICIENT.contains(cd)) {

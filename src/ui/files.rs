@@ -4,12 +4,23 @@
 use wasm_bindgen::JsCast;
 use wasm_bindgen_futures::JsFuture;
 
+/// Largest file the page reads, bytes: a scenario or a `.eng` file of the largest accepted
+/// curve (10 000 points) is a few hundred kilobytes; a larger file is refused before it is
+/// read, so that a wrong file dropped on the page cannot freeze it.
+const MAX_FILE_BYTES: f64 = 1024.0 * 1024.0;
+
 /// Reads `file` as text and passes `(name, text)` to `done` (or an error message).
 pub fn read_text(
     file: web_sys::File,
     done: impl FnOnce(Result<(String, String), String>) + 'static,
 ) {
     let name = file.name();
+    if file.size() > MAX_FILE_BYTES {
+        let megabytes = crate::sim::format_number(file.size() / (1024.0 * 1024.0));
+        return done(Err(format!(
+            "{name} is {megabytes} MB: the page reads scenario and .eng files of up to 1 MB"
+        )));
+    }
     leptos::task::spawn_local(async move {
         let result = JsFuture::from(file.text()).await;
         let text = result.ok().and_then(|value| value.as_string());

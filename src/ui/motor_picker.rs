@@ -81,6 +81,7 @@ pub fn MotorPicker(
         })
         .collect_view();
     let on_change = move |ev: leptos::ev::Event| {
+        read_error.set(None);
         let current = state.scenario.with_untracked(|s| motor_of(s, index));
         let spec = match event_target_value(&ev).as_str() {
             FILE_ID => return,

@@ -55,6 +55,17 @@ export async function advanced(page) {
     await page.getByTestId("motor").selectOption("C6");
   });
 
+  await check("advanced: a huge .eng file is refused at once, the page stays responsive", async () => {
+    const lines = (n) => "X9 98 700 P 3.1 5.2 Test\n" + Array.from({ length: n }, (_, i) => `${((i + 1) * 2 / n).toFixed(9)} ${i + 1 === n ? 0 : 1500}`).join("\n");
+    const started = Date.now();
+    await page.getByTestId("motor-file").setInputFiles({ name: "long.eng", mimeType: "text/plain", buffer: Buffer.from(lines(20000)) });
+    await page.waitForFunction(() => /more than 10 000 time-thrust points/.test(document.querySelector('[data-testid="motor-error"]').innerText));
+    await page.getByTestId("motor-file").setInputFiles({ name: "huge.eng", mimeType: "text/plain", buffer: Buffer.alloc(3 * 1024 * 1024, "1 2\n") });
+    await page.waitForFunction(() => /huge\.eng is 3 MB: the page reads .* up to 1 MB/.test(document.querySelector('[data-testid="motor-error"]').innerText));
+    assert(Date.now() - started < 5000, `took ${Date.now() - started} ms`);
+    await page.getByTestId("motor").selectOption("C6");
+  });
+
   await check("advanced: save the scenario and load it back", async () => {
     const saved = await downloaded(page, "save-scenario");
     assert(saved.version === 1 && saved.stages[0].motor.name === "C6" && saved.atmosphere === "us1976", JSON.stringify(saved).slice(0, 200));

@@ -21,6 +21,11 @@ use thiserror::Error;
 /// What to write for the seven header fields, quoted in error messages.
 const HEADER_FIELDS: &str = "name diameter length delays propellant-kg total-kg manufacturer";
 
+/// Most time-thrust points one motor may have: the published curves of real motors have tens
+/// to a few hundred (thrustcurve.org), so this refuses only damaged or generated files, and
+/// bounds the work of reading and flying one (a file of 300 000 points took 50 s to fly).
+pub const MAX_CURVE_POINTS: usize = 10_000;
+
 /// Longest excerpt of a line quoted in an error message, in characters.
 const EXCERPT_CHARS: usize = 60;
 
@@ -83,6 +88,14 @@ pub enum EngError {
         line: usize,
         /// The text found instead (shortened if long).
         found: String,
+    },
+    /// A curve with more points than any real motor's file has.
+    #[error("line {line}: motor \"{name}\" has more than {} time-thrust points; the thrust curves of real motors have fewer than 1 000", super::super::format::format_number(MAX_CURVE_POINTS as f64))]
+    TooManyPoints {
+        /// Line number of the first point over the limit, from 1.
+        line: usize,
+        /// The motor's name.
+        name: String,
     },
     /// A header is followed by no data line.
     #[error("line {line}: motor \"{name}\" has no time-thrust lines after its header")]
@@ -248,6 +261,9 @@ impl PendingMotor {
 
     /// Reads a `time thrust` line and checks it against the point before.
     fn push_point(&mut self, line: usize, content: &str) -> Result<(), EngError> {
+        if self.points.len() >= MAX_CURVE_POINTS {
+            return Err(EngError::TooManyPoints { line, name: self.header.name.clone() });
+        }
         let mut fields = content.split_whitespace().map(parse_finite);
         let point = match (fields.next(), fields.next(), fields.next()) {
             (Some(Some(time_s)), Some(Some(thrust_n)), None) => (time_s, thrust_n),

@@ -17,7 +17,7 @@ mod eng_tests;
 mod fuzz_tests;
 
 pub use curve::{CurveError, ThrustCurve};
-pub use eng::{parse_eng, EngError};
+pub use eng::{parse_eng, EngError, MAX_CURVE_POINTS};
 
 use std::sync::OnceLock;
 
