@@ -177,6 +177,33 @@ fn csv_to_a_file_keeps_the_summary_on_stdout() {
     assert!(stdout(&output).contains("Stage 2 burnout"));
     let csv = std::fs::read_to_string(&path).expect("the CSV file is written");
     assert!(csv.contains(",separation ignition\n"), "both events on one row");
+    let directory = std::fs::read_dir(env!("CARGO_TARGET_TMPDIR")).expect("scratch directory");
+    let leftovers: Vec<_> = directory
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().starts_with("cli-two-stage.csv."))
+        .collect();
+    assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+}
+
+#[test]
+fn csv_never_overwrites_the_scenario_it_reads() {
+    let text = std::fs::read_to_string(example("report-example.json")).expect("example");
+    let scenario = scratch_file("own-input.json", text.as_bytes());
+    let path = scenario.to_str().expect("UTF-8 path");
+    for csv in [
+        path.to_string(),
+        format!(
+            "{}/./{}",
+            scenario.parent().unwrap().display(),
+            scenario.file_name().unwrap().to_string_lossy()
+        ),
+    ] {
+        let output = run(&[path, "--csv", &csv]);
+        assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
+        assert!(stderr(&output).contains("is the scenario file itself"), "{}", stderr(&output));
+        assert!(output.stdout.is_empty());
+        assert_eq!(std::fs::read_to_string(&scenario).expect("still there"), text, "overwritten");
+    }
 }
 
 /// Runs the tool on `bytes` as a scenario file; expects exit status 1, nothing on stdout, and

@@ -343,3 +343,29 @@ fn defect_time_lag_fixed() {
         }
     }
 }
+
+/// issue 12, item 1: with the sustainer lit 4 s after the booster burns out, the two-stage
+/// example turns over twice; the summary's apogee is the higher one, at its own time.
+#[test]
+fn regress_two_apogees_the_summary_gives_the_highest_at_its_time() {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/two-stage.json"))
+            .expect("example file");
+    let mut scenario = rocket_sim::sim::Scenario::from_json(&text).expect("parses");
+    scenario.stages[1].ignition_delay_s = 4.0;
+    let flight = rocket_sim::sim::simulate_scenario(&scenario).expect("flies");
+    let apogees: Vec<_> = flight.events.iter().filter(|e| e.kind == EventKind::Apogee).collect();
+    assert_eq!(apogees.len(), 2, "{apogees:?}");
+    let highest =
+        apogees.iter().max_by(|a, b| a.at.altitude_m.total_cmp(&b.at.altitude_m)).unwrap();
+    assert_eq!(flight.summary.apogee_time_s, Some(highest.at.t_s));
+    let (first, second) = (apogees[0].at, apogees[1].at);
+    assert!(
+        second.altitude_m > first.altitude_m,
+        "the sustainer climbs higher: {first:?} {second:?}"
+    );
+    assert!(highest.at.t_s > first.t_s, "the second apogee, at {} s", highest.at.t_s);
+    let top = flight.samples.iter().map(|s| s.altitude_m).fold(0.0, f64::max);
+    assert_close(flight.summary.apogee_m, top, Tol::Rel(1e-12), "apogee");
+    assert!(highest.at.altitude_m >= top * (1.0 - 1e-12), "the apogee event is the top");
+}

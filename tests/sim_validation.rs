@@ -575,3 +575,64 @@ fn bounded_work_the_longest_accepted_thrust_curve_flies_in_a_second() {
     assert_eq!(flight.outcome, Outcome::Landed);
     assert!(elapsed < Duration::from_secs(1), "took {elapsed:?} (a debug build)");
 }
+
+/// issue 12, item 4: the adaptive method's output stopped at 1 000 001 samples and the flight
+/// came back with a gap before landing, when one long step of the descent both filled the
+/// limit and reached the ground. Over the limit is a refusal, never a silent cut.
+#[test]
+fn rejects_an_output_spacing_that_needs_more_samples_than_the_limit() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/transonic-h242.json");
+    let text = std::fs::read_to_string(path).expect("example file");
+    let mut scenario = Scenario::from_json(&text).expect("parses");
+    // Samples are the output every dt plus a fixed number more (step ends, events), whatever
+    // dt is: from one flight, the spacing at which the limit is passed in the last step.
+    let flight = simulate_scenario(&scenario).expect("flies");
+    let landing_s = flight.samples.last().unwrap().t_s;
+    let outputs = (landing_s / scenario.integrator.dt_s).floor();
+    let others = flight.samples.len() as f64 - outputs;
+    let filled_in_the_last_step = landing_s / (MAX_STEPS as f64 - others + 0.5);
+    // Around that spacing the flight either fits (then whole, without a gap) or is refused.
+    let mut refused = 0;
+    for k in [-2.0, -1.0, 0.0, 1.0, 2.0, 5.0] {
+        let dt_s = filled_in_the_last_step * (1.0 - k * 2e-7);
+        scenario.integrator.dt_s = dt_s;
+        match simulate_scenario(&scenario) {
+            Ok(flight) => {
+                assert!(
+                    flight.samples.len() <= MAX_STEPS,
+                    "dt {dt_s}: {} samples",
+                    flight.samples.len()
+                );
+                let gap =
+                    flight.samples.windows(2).map(|w| w[1].t_s - w[0].t_s).fold(0.0, f64::max);
+                assert!(gap <= dt_s * (1.0 + 1e-6), "dt {dt_s}: a gap of {gap} s");
+            }
+            Err(error) => {
+                assert!(
+                    matches!(error.problem, Problem::TooManySteps { .. }),
+                    "dt {dt_s}: {error}"
+                );
+                assert_eq!(error.member, Member::Integrator(IntegratorMember::TimeStep));
+                refused += 1;
+            }
+        }
+    }
+    assert!(refused > 0, "no spacing passed the limit: the test does not reach its case");
+}
+
+#[test]
+fn a_cd_mach_point_says_which_number_is_wrong() {
+    let mut scenario = full_scenario();
+    scenario.drag = DragModel::MachTable { points: vec![(0.0, 0.3), (1.2, 9.0), (2.0, 0.4)] };
+    let error = refused(&scenario, "cd");
+    assert_eq!(
+        error.to_string(),
+        "drag.points[1]: its Cd must be between 0 and 5, not 9 (at Mach 1.2)"
+    );
+    scenario.drag = DragModel::MachTable { points: vec![(0.0, 0.3), (-1e-300, 0.4)] };
+    let error = refused(&scenario, "mach");
+    assert_eq!(
+        error.to_string(),
+        "drag.points[1]: its Mach number must be between 0 and 50, not -1e-300"
+    );
+}

@@ -105,7 +105,7 @@ fn simulate(options: &args::Options) -> Result<(), Failure> {
             let mut stdout = std::io::BufWriter::new(std::io::stdout().lock());
             return csv::write(&mut stdout, &flight).map_err(Failure::stdout);
         }
-        input::write_csv(path, &flight).map_err(Failure::Run)?;
+        input::write_csv(path, &options.scenario, &flight).map_err(Failure::Run)?;
     }
     if options.json {
         print(&json::report(&source, &scenario, &flight))

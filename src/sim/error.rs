@@ -127,10 +127,7 @@ pub enum Problem {
         found: usize,
     },
     /// A Cd–Mach point outside the accepted ranges.
-    #[error(
-        "must have a Mach number {} and a Cd {}, not ({}, {})",
-        super::limits::MACH, super::limits::DRAG_COEFFICIENT, format_number(*mach), format_number(*cd)
-    )]
+    #[error("{}", point_problem(*mach, *cd))]
     PointOutOfRange {
         /// Mach number given.
         mach: f64,
@@ -191,6 +188,20 @@ impl Problem {
     /// This problem at `member`.
     pub fn at(self, member: Member) -> ScenarioError {
         ScenarioError::new(member, self)
+    }
+}
+
+/// Which of a Cd–Mach point's two numbers is wrong, with its value and what is accepted.
+fn point_problem(mach: f64, cd: f64) -> String {
+    use super::limits::{DRAG_COEFFICIENT, MACH};
+    if MACH.contains(mach) {
+        format!(
+            "its Cd must be {DRAG_COEFFICIENT}, not {} (at Mach {})",
+            format_number(cd),
+            format_number(mach)
+        )
+    } else {
+        format!("its Mach number must be {MACH}, not {}", format_number(mach))
     }
 }
 

@@ -12,6 +12,7 @@ use super::atmosphere::{Air, AtmosphereModel};
 use super::drag::DragModel;
 use super::gravity::GravityModel;
 use super::motor::Motor;
+use super::vehicle::fuel_left_kg;
 
 /// The ingredients of the forces in one phase.
 pub(crate) trait Laws: Copy {
@@ -88,7 +89,7 @@ impl Laws for AnyLaws<'_> {
     fn motor_at(&self, t_s: f64) -> (f64, f64) {
         match self.motor {
             MotorLaw::Constant { thrust_n, fuel_kg, burn_rate_kg_s, ignited_s } => {
-                (thrust_n, fuel_kg - burn_rate_kg_s * (t_s - ignited_s))
+                (thrust_n, fuel_left_kg(fuel_kg, burn_rate_kg_s, t_s - ignited_s))
             }
             MotorLaw::Curve { motor, ignited_s } => {
                 let burning_s = t_s - ignited_s;
@@ -134,7 +135,7 @@ impl Laws for ReportLaws {
 
     #[inline(always)]
     fn motor_at(&self, t_s: f64) -> (f64, f64) {
-        (self.thrust_n, self.mass_kg - self.burn_rate_kg_s * (t_s - self.ignited_s))
+        (self.thrust_n, fuel_left_kg(self.mass_kg, self.burn_rate_kg_s, t_s - self.ignited_s))
     }
 
     #[inline(always)]

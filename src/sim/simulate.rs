@@ -101,6 +101,9 @@ struct Output {
     dt_s: f64,
     /// Next output time, s.
     next_s: f64,
+    /// Whether samples were due when the sample limit was reached (the flight is then
+    /// refused, never returned with a gap).
+    cut: bool,
 }
 
 impl Output {
@@ -120,7 +123,11 @@ impl Output {
         if !self.enabled {
             return;
         }
-        while self.next_s < until_s && recorder.offered() < MAX_STEPS {
+        while self.next_s < until_s {
+            if recorder.offered() >= MAX_STEPS {
+                self.cut = true;
+                return;
+            }
             recorder.record(model.sample(phase, self.next_s, &step.state_at(f, self.next_s)));
             self.next_s += self.dt_s;
         }
@@ -174,6 +181,7 @@ impl Run {
                 enabled: settings.method.is_adaptive(),
                 dt_s: settings.dt_s,
                 next_s: settings.dt_s,
+                cut: false,
             },
             steps: 0,
             recorder: Recorder::new(max_samples, expected_samples),
@@ -199,7 +207,7 @@ impl Run {
                 let plan = self.plan();
                 self.take_quiet_steps(&plan);
             }
-            if self.steps >= MAX_STEPS || self.recorder.offered() >= MAX_STEPS {
+            if self.steps >= MAX_STEPS || self.recorder.offered() >= MAX_STEPS || self.output.cut {
                 // The adaptive method's dt only spaces its output: a larger one would not help.
                 let stopped_at_s = self.t_s;
                 return Err(if self.method.is_adaptive() && self.steps >= MAX_STEPS {
@@ -210,7 +218,10 @@ impl Run {
                 });
             }
             if let Some(outcome) = self.advance()? {
-                return Ok(outcome);
+                // A last step that reached the ground past the sample limit: refused below.
+                if !self.output.cut && self.recorder.offered() <= MAX_STEPS {
+                    return Ok(outcome);
+                }
             }
         }
     }
@@ -440,11 +451,13 @@ fn changes_sign(g_start: f64, g_end: f64) -> bool {
     g_start > 0.0 && g_end <= 0.0
 }
 
-/// Airborne at pad height and going down (e.g. lifted off just as the fuel ran out): it lands
-/// where it is, at the step's start.
+/// Airborne at pad height, or a rounding error below it, and going down (e.g. lifted off just
+/// as the fuel ran out, or an apogee located at h = −4.9e-24 m): it lands where it is, at the
+/// step's start. Ground contact must not depend on the sign of a rounding error (issue 12:
+/// the landing never fired and the rocket sank 16.9 m into the ground).
 #[inline(always)]
 fn lands_where_it_is(kind: EventKind, g_start: f64, g_end: f64) -> bool {
-    kind == EventKind::Landing && g_start == 0.0 && g_end < 0.0
+    kind == EventKind::Landing && g_start <= 0.0 && g_end < g_start
 }
 
 /// Whether something happens in a step with these ends: a watched event function crosses.

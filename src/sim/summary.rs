@@ -77,9 +77,14 @@ impl Summary {
         let burnouts =
             events.iter().filter(|e| e.kind == EventKind::Burnout).map(|e| EventState::from(&e.at));
         let stage_burnouts: Vec<EventState> = burnouts.collect();
+        // A stage lit after a coast makes a second apogee: the summary's is the highest.
+        let highest = events
+            .iter()
+            .filter(|e| e.kind == EventKind::Apogee)
+            .max_by(|a, b| a.at.altitude_m.total_cmp(&b.at.altitude_m));
         Summary {
             apogee_m: extremes.altitude_m,
-            apogee_time_s: at(EventKind::Apogee).map(|s| s.t_s),
+            apogee_time_s: highest.map(|e| e.at.t_s),
             max_speed_m_s: extremes.speed_m_s,
             max_acceleration_m_s2: extremes.acceleration_m_s2,
             max_deceleration_m_s2: extremes.deceleration_m_s2,

@@ -40,7 +40,7 @@ impl Propulsion {
     pub fn mass_kg(&self, burning_s: f64) -> f64 {
         match self {
             Propulsion::Constant { fuel_kg, burn_rate_kg_s, .. } => {
-                fuel_kg - burn_rate_kg_s * burning_s
+                fuel_left_kg(*fuel_kg, *burn_rate_kg_s, burning_s)
             }
             Propulsion::Curve(motor) => motor.mass_kg(burning_s),
         }
@@ -74,6 +74,20 @@ impl Propulsion {
             Propulsion::Constant { .. } => &[],
             Propulsion::Curve(motor) => motor.curve.breakpoints_s(),
         }
+    }
+}
+
+/// Fuel left `burning_s` seconds after the ignition of a constant motor, kg: the one place the
+/// report's linear burn is written. Never below 0: at burnout, `burning_s` is formed as the
+/// burnout time less the ignition time, which can round past `fuel / rate` (issue 12 saw
+/// −5e-7 kg, and an acceleration of −3e11 m/s²).
+#[inline(always)]
+pub(crate) fn fuel_left_kg(fuel_kg: f64, burn_rate_kg_s: f64, burning_s: f64) -> f64 {
+    let left_kg = fuel_kg - burn_rate_kg_s * burning_s;
+    if left_kg > 0.0 {
+        left_kg
+    } else {
+        0.0
     }
 }
 
@@ -189,5 +203,28 @@ pub(crate) fn resolve_motor(spec: &MotorSpec) -> Result<Propulsion, (MotorMember
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fuel_left_kg;
+
+    #[test]
+    fn fuel_left_at_a_rounded_burnout_is_never_negative() {
+        // Ignition times and fuel loads for which (ignition + burn) − ignition rounds past the
+        // burn time, so that the plain formula gives a negative mass.
+        let mut found = 0;
+        for i in 1..2000 {
+            let (fuel_kg, rate_kg_s, ignited_s) =
+                (0.1 * f64::from(i), 0.7, 1000.0 + f64::from(i) / 3.0);
+            let burning_s = (ignited_s + fuel_kg / rate_kg_s) - ignited_s;
+            if fuel_kg - rate_kg_s * burning_s < 0.0 {
+                found += 1;
+                assert_eq!(fuel_left_kg(fuel_kg, rate_kg_s, burning_s), 0.0);
+            }
+        }
+        assert!(found > 0, "no rounding case found: the test does not test anything");
+        assert_eq!(fuel_left_kg(10.0, 2.0, 1.0), 8.0);
     }
 }

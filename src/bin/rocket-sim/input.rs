@@ -84,10 +84,33 @@ fn json_message(error: &serde_json::Error) -> String {
     }
 }
 
-/// Writes the CSV time series of `flight` to the file at `path`.
-pub fn write_csv(path: &Path, flight: &Flight) -> Result<(), String> {
+/// Writes the CSV time series of `flight` to the file at `path`, never over `input` (the
+/// scenario read), and through a temporary file beside it renamed at the end, so that a
+/// failure leaves no half-written file (and an existing one as it was).
+pub fn write_csv(path: &Path, input: &Path, flight: &Flight) -> Result<(), String> {
     let name = shown(path);
-    let file = File::create(path).map_err(|e| format!("cannot create CSV file {name}: {e}"))?;
-    super::csv::write(&mut BufWriter::new(file), flight)
-        .map_err(|e| format!("cannot write CSV file {name}: {e}"))
+    let same_file = match (std::fs::canonicalize(path), std::fs::canonicalize(input)) {
+        (Ok(out), Ok(read)) => out == read,
+        _ => false,
+    };
+    if same_file {
+        return Err(format!("--csv {name} is the scenario file itself: give another file name"));
+    }
+    let mut temporary = path.as_os_str().to_owned();
+    temporary.push(format!(".{}.tmp", std::process::id()));
+    let temporary = std::path::PathBuf::from(temporary);
+    let written = File::create(&temporary)
+        .map_err(|e| format!("cannot create CSV file {name}: {e}"))
+        .and_then(|file| {
+            super::csv::write(&mut BufWriter::new(file), flight)
+                .map_err(|e| format!("cannot write CSV file {name}: {e}"))
+        })
+        .and_then(|()| {
+            std::fs::rename(&temporary, path)
+                .map_err(|e| format!("cannot write CSV file {name}: {e}"))
+        });
+    if written.is_err() {
+        let _ = std::fs::remove_file(&temporary);
+    }
+    written
 }
