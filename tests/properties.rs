@@ -16,8 +16,8 @@ use rocket_sim::sim::drag::DragModel;
 use rocket_sim::sim::gravity::GravityModel;
 use rocket_sim::sim::recovery::{Deployment, Parachute};
 use rocket_sim::sim::{
-    simulate_scenario, Flight, Integrator, IntegratorSettings, MotorSpec, Problem, Sample,
-    Scenario, ScenarioError, Stage,
+    simulate_scenario, EventKind, Flight, Integrator, IntegratorSettings, MotorSpec, Outcome,
+    Problem, Sample, Scenario, ScenarioError, Stage, MAX_STEPS,
 };
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::OnceLock;
@@ -298,9 +298,37 @@ fn check_flight(flight: &Flight) -> Result<(), TestCaseError> {
         prop_assert!(s.altitude_m >= GROUND_SLACK_M, "sample {i}: below the pad: {s:?}");
         prop_assert!(s.mass_kg > 0.0, "sample {i}: mass {}", s.mass_kg);
     }
+    prop_assert!(flight.samples.len() <= MAX_STEPS, "{} samples", flight.samples.len());
     let summary = &flight.summary;
-    let figures = [summary.apogee_m, summary.max_speed_m_s, summary.max_mach];
+    let figures = [
+        summary.apogee_m,
+        summary.max_speed_m_s,
+        summary.max_acceleration_m_s2,
+        summary.max_deceleration_m_s2,
+        summary.max_mach,
+        summary.max_dynamic_pressure_pa,
+    ];
     prop_assert!(figures.iter().all(|v| v.is_finite()), "{summary:?}");
+    check_apogee(flight)
+}
+
+/// A landed flight that rose above the pad has at least one apogee event, and the summary's
+/// apogee is the highest of them, at its time, and above every sample. (A burn too short to
+/// move the rocket lands where it is, with no apogee.)
+fn check_apogee(flight: &Flight) -> Result<(), TestCaseError> {
+    let rose = flight.samples.iter().any(|s| s.altitude_m > 0.0);
+    if flight.outcome != Outcome::Landed || !rose {
+        return Ok(());
+    }
+    let apogees = flight.events.iter().filter(|e| e.kind == EventKind::Apogee);
+    let highest = apogees.max_by(|a, b| a.at.altitude_m.total_cmp(&b.at.altitude_m));
+    let Some(highest) = highest else {
+        return Err(TestCaseError::fail(format!("landed without an apogee: {:?}", flight.events)));
+    };
+    let summary = &flight.summary;
+    prop_assert_eq!(summary.apogee_time_s, Some(highest.at.t_s));
+    let top = flight.samples.iter().map(|s| s.altitude_m).fold(0.0, f64::max);
+    prop_assert!(summary.apogee_m >= top, "apogee {} below a sample at {top}", summary.apogee_m);
     Ok(())
 }
 

@@ -636,3 +636,24 @@ fn a_cd_mach_point_says_which_number_is_wrong() {
         "drag.points[1]: its Mach number must be between 0 and 50, not -1e-300"
     );
 }
+
+/// Found by the property test: RK4 at dt = 1 s on a 2 kg rocket with 0.64 m² of drag area (a
+/// drag time constant of a few hundredths of a second) "landed" at 5.7e23 m/s without ever
+/// turning over. Such a flight is refused, naming the time step.
+#[test]
+fn rejects_an_unstable_flight_that_comes_down_without_an_apogee() {
+    let mut scenario = Scenario::default();
+    scenario.stages[0].dry_mass_kg = 1.0;
+    scenario.stages[0].motor =
+        MotorSpec::Constant { thrust_n: 209.968991837094, fuel_mass_kg: 1.0, burn_rate_kg_s: 1.0 };
+    scenario.area_m2 = 0.6374286472781228;
+    scenario.drag = DragModel::Constant { cd: 0.9880667226395963 };
+    scenario.atmosphere = rocket_sim::sim::atmosphere::AtmosphereModel::Us1976;
+    scenario.integrator.dt_s = 1.0;
+    let error = simulate_scenario(&scenario).unwrap_err();
+    assert_eq!(error.member, Member::Integrator(IntegratorMember::TimeStep), "{error}");
+    assert!(error.to_string().contains("without turning over"), "{error}");
+    scenario.integrator.dt_s = 0.01;
+    let flight = simulate_scenario(&scenario).expect("a small step flies");
+    assert_eq!(apogee_count(&flight), 1);
+}

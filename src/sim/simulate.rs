@@ -257,6 +257,11 @@ impl Run {
                 // Only an unstable integration reaches the ground moving up.
                 return Err(self.diverged("it reached the ground moving upward".into()));
             }
+            if crossing.kind == EventKind::Landing && crossed_down && self.apogee_s.is_none() {
+                // From above the pad, a flight turns over (an apogee, located first even in
+                // the same step) before it comes down; only an unstable step skips it.
+                return Err(self.diverged("it came down without turning over at an apogee".into()));
+            }
             if crossing.kind == EventKind::Apogee
                 && (self.coasted_since_apogee() || self.apogee_just_before())
             {
