@@ -79,13 +79,36 @@ const DEFAULT_MEMBERS: [&str; 6] = [
 ];
 
 /// The scenario's compact JSON without the members that are at their defaults: a shorter link.
-/// (Through a `serde_json::Value` this took 12 KB more of the gzipped bundle.)
+/// Formed from the saved file's JSON with its layout taken out, so that the bundle holds one
+/// JSON writer for scenarios (a second, compact one cost 3 KB gzipped; through a
+/// `serde_json::Value` the compaction took 12 KB).
 fn compact_json(scenario: &Scenario) -> String {
-    let mut json = serde_json::to_string(scenario).unwrap_or_default();
+    let mut json = without_layout(&scenario.to_json());
     for member in DEFAULT_MEMBERS {
         json = json.replace(member, "");
     }
     json
+}
+
+/// `json` without the spaces and line breaks between its tokens (those inside strings kept).
+fn without_layout(json: &str) -> String {
+    let mut compact = String::with_capacity(json.len());
+    let (mut in_string, mut escaped) = (false, false);
+    for c in json.chars() {
+        if in_string {
+            compact.push(c);
+            (in_string, escaped) = match (escaped, c) {
+                (true, _) => (true, false),
+                (false, '\\') => (true, true),
+                (false, '"') => (false, false),
+                _ => (true, false),
+            };
+        } else if !matches!(c, ' ' | '\n' | '\r' | '\t') {
+            in_string = c == '"';
+            compact.push(c);
+        }
+    }
+    compact
 }
 
 #[cfg(test)]
@@ -127,7 +150,8 @@ mod tests {
     #[test]
     fn defaults_left_out_of_links_are_the_scenarios_defaults() {
         // Each, in turn, is how compact JSON writes the default (once those before are gone).
-        let mut json = serde_json::to_string(&Scenario::default()).unwrap();
+        let mut json = without_layout(&Scenario::default().to_json());
+        assert_eq!(json, serde_json::to_string(&Scenario::default()).unwrap());
         for member in DEFAULT_MEMBERS {
             assert!(json.contains(member), "{member} is not how the default is written: {json}");
             json = json.replace(member, "");
@@ -137,6 +161,14 @@ mod tests {
         // Text that looks like a member inside a name stays: its quotes are escaped.
         let named = Scenario { name: r#","gravity":"constant""#.into(), ..Scenario::default() };
         assert_eq!(Scenario::from_json(&compact_json(&named)).unwrap(), named);
+    }
+
+    #[test]
+    fn layout_comes_out_but_not_from_strings() {
+        let named =
+            Scenario { name: "a \"quoted\" name,\n with  spaces\\".into(), ..Scenario::default() };
+        let compact = without_layout(&named.to_json());
+        assert_eq!(compact, serde_json::to_string(&named).unwrap());
     }
 
     #[test]

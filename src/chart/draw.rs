@@ -1,5 +1,6 @@
 //! Drawing one chart with plotters, generic over the backend.
 
+use super::markers::{label_places, markers, LabelPlace, Marker, MarkerKind};
 use super::series::Quantity;
 use crate::sim::{format_number, EventKind, Flight};
 use plotters::coord::Shift;
@@ -22,20 +23,32 @@ impl Default for ChartStyle {
 const LINE_COLOR: RGBColor = RGBColor(29, 78, 216);
 const BURNOUT_COLOR: RGBColor = RGBColor(194, 65, 12);
 const APOGEE_COLOR: RGBColor = RGBColor(21, 128, 61);
+const STAGING_COLOR: RGBColor = RGBColor(126, 34, 206);
+const RECOVERY_COLOR: RGBColor = RGBColor(15, 118, 110);
+const MAX_Q_COLOR: RGBColor = RGBColor(190, 18, 60);
+const GROUND_COLOR: RGBColor = RGBColor(71, 85, 105);
+/// Marker labels' font size, CSS px, and the width of one character in it (about 0.6 em).
+const MARKER_FONT_PX: f64 = 12.0;
+const MARKER_CHAR_PX: f64 = 0.6 * MARKER_FONT_PX;
+/// Left and right margins and the value axis's label area, CSS px.
+const MARGIN_PX: f64 = 8.0;
+const MARGIN_RIGHT_PX: f64 = 16.0;
+const Y_LABEL_AREA_PX: f64 = 74.0;
 const GRID_COLOR: RGBColor = RGBColor(226, 232, 240);
 const AXIS_COLOR: RGBColor = RGBColor(71, 85, 105);
 const FONT: &str = "sans-serif";
 
 /// Draws `quantity` of `flight` against time on `area`: axes titled with their units, grid,
-/// the line through `points` (the quantity's, thinned: see [`super::thinned_points`]), and
-/// dashed markers at burnout and apogee.
+/// the line through `points` (the quantity's, thinned: see [`super::thinned_points`]), and a
+/// dashed marker at every event and at maximum dynamic pressure ([`markers`]), labelled in rows
+/// that do not overlap. Returns the labels of the markers drawn, in time order.
 pub fn draw_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     flight: &Flight,
     points: &[(f64, f64)],
     quantity: Quantity,
     style: &ChartStyle,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+) -> Result<Vec<String>, DrawingAreaErrorKind<DB::ErrorType>> {
     let px = |css: f64| (css * style.pixel_ratio).round().max(1.0);
     area.fill(&WHITE)?;
     let (x_range, y_range) = ranges(points);
@@ -43,10 +56,10 @@ pub fn draw_chart<DB: DrawingBackend>(
     // The page shows the chart's title above the canvas; the value axis carries it too, so
     // the canvas spends its height on the plot.
     let mut chart = ChartBuilder::on(area)
-        .margin(px(8.0) as i32)
-        .margin_right(px(16.0) as i32)
+        .margin(px(MARGIN_PX) as i32)
+        .margin_right(px(MARGIN_RIGHT_PX) as i32)
         .x_label_area_size(px(36.0) as i32)
-        .y_label_area_size(px(74.0) as i32)
+        .y_label_area_size(px(Y_LABEL_AREA_PX) as i32)
         .build_cartesian_2d(x_range.clone(), y_range.clone())?;
     let label_font = (FONT, px(13.0)).into_font().color(&AXIS_COLOR);
     chart
@@ -69,23 +82,29 @@ pub fn draw_chart<DB: DrawingBackend>(
     }
     let line = LINE_COLOR.stroke_width(px(2.0) as u32);
     chart.draw_series(LineSeries::new(points.iter().copied(), line))?;
-    let markers = [(EventKind::Burnout, BURNOUT_COLOR), (EventKind::Apogee, APOGEE_COLOR)];
-    for (row, (kind, color)) in markers.into_iter().enumerate() {
-        if let Some(event) = flight.event(kind) {
-            let marker = Marker { t_s: event.at.t_s, label: kind.label(), color, row };
-            draw_marker(&mut chart, &marker, &y_range, px)?;
-        }
+    let marked = markers(flight);
+    let plot_px =
+        f64::from(area.dim_in_pixel().0) - px(MARGIN_PX + MARGIN_RIGHT_PX + Y_LABEL_AREA_PX);
+    let time_per_char_s = px(MARKER_CHAR_PX) / plot_px.max(1.0) * (x_range.end - x_range.start);
+    let places = label_places(&marked, time_per_char_s, x_range.end);
+    for (marker, place) in marked.iter().zip(places) {
+        draw_marker(&mut chart, marker, place, &y_range, &px)?;
     }
-    area.present()
+    area.present()?;
+    Ok(marked.into_iter().map(|m| m.label).collect())
 }
 
-/// A vertical marker line at an event.
-struct Marker {
-    t_s: f64,
-    label: &'static str,
-    color: RGBColor,
-    /// Text row of the label from the top, so that labels of close events do not overlap.
-    row: usize,
+/// The colour of a marker: burnouts orange, staging purple, apogee green, recovery teal,
+/// max Q red, the ground grey.
+fn marker_color(kind: MarkerKind) -> RGBColor {
+    match kind {
+        MarkerKind::Event(EventKind::Burnout) => BURNOUT_COLOR,
+        MarkerKind::Event(EventKind::Separation | EventKind::Ignition) => STAGING_COLOR,
+        MarkerKind::Event(EventKind::Apogee) => APOGEE_COLOR,
+        MarkerKind::Event(EventKind::Deployment) => RECOVERY_COLOR,
+        MarkerKind::Event(EventKind::Liftoff | EventKind::Landing) => GROUND_COLOR,
+        MarkerKind::MaxQ => MAX_Q_COLOR,
+    }
 }
 
 fn draw_marker<DB: DrawingBackend>(
@@ -94,18 +113,20 @@ fn draw_marker<DB: DrawingBackend>(
         Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
     >,
     marker: &Marker,
+    place: LabelPlace,
     y_range: &Range<f64>,
-    px: impl Fn(f64) -> f64,
+    px: &impl Fn(f64) -> f64,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let style = marker.color.stroke_width(px(1.5) as u32);
+    let color = marker_color(marker.kind);
+    let style = color.stroke_width(px(1.5) as u32);
     let dashes = dashed_vertical(marker.t_s, y_range, 24);
     chart.draw_series(dashes.into_iter().map(|segment| PathElement::new(segment, style)))?;
-    let font = (FONT, px(12.0)).into_font().color(&marker.color);
+    let font = (FONT, px(MARKER_FONT_PX)).into_font().color(&color);
     let row_height = 0.09 * (y_range.end - y_range.start);
-    let top = y_range.end - 0.01 * (y_range.end - y_range.start) - marker.row as f64 * row_height;
+    let top = y_range.end - 0.01 * (y_range.end - y_range.start) - place.row as f64 * row_height;
     chart.draw_series(std::iter::once(Text::new(
         format!(" {}", marker.label),
-        (marker.t_s, top),
+        (place.start_s, top),
         font,
     )))?;
     Ok(())

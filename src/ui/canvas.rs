@@ -44,7 +44,9 @@ pub fn draw_on_canvas(
     let style = ChartStyle { pixel_ratio };
     let area = backend.into_drawing_area();
     let points = thinned_points(&flight.flight, quantity, POINTS_PER_PIXEL * width as usize);
-    draw_chart(&area, &flight.flight, &points, quantity, &style).map_err(|e| e.to_string())?;
+    let labels =
+        draw_chart(&area, &flight.flight, &points, quantity, &style).map_err(|e| e.to_string())?;
+    let _ = canvas.set_attribute("data-markers", &labels.join(","));
     mark_rendered(canvas, &window, flight.simulate_ms);
     Ok(())
 }

@@ -23,7 +23,7 @@ where
     G: Fn(&Scenario) -> &'static str + Copy + Send + Sync + 'static,
     S: Fn(&mut Scenario, &str) + Copy + Send + Sync + 'static,
 {
-    let id = label.to_lowercase();
+    let id = label.to_ascii_lowercase();
     let current = Memo::new(move |_| state.scenario.with(get));
     let options = options
         .into_iter()

@@ -12,9 +12,9 @@ pub fn EventsTable(
 ) -> impl IntoView {
     let rows = move || {
         let Some(shared) = flight.get() else { return Vec::new() };
-        let several_stages = shared.flight.summary.stage_burnouts.len() > 1;
-        shared
-            .flight
+        let flight = &shared.flight;
+        let several_stages = flight.summary.stage_burnouts.len() > 1;
+        let mut rows: Vec<(f64, String, String, String)> = flight
             .events
             .iter()
             .map(|event| {
@@ -23,12 +23,31 @@ pub fn EventsTable(
                 } else {
                     event.kind.label().to_string()
                 };
+                let (altitude, velocity) = (event.at.altitude_m, event.at.velocity_m_s);
+                let cells = (
+                    format!("{} m", format_number(altitude)),
+                    format!("{} m/s", format_number(velocity)),
+                );
+                (event.at.t_s, name, cells.0, cells.1)
+            })
+            .collect();
+        let summary = &flight.summary;
+        if summary.max_dynamic_pressure_pa > 0.0 {
+            // Max Q is not an event of the flight's log but an extreme, with its time.
+            let name = format!("Max Q ({} Pa)", format_number(summary.max_dynamic_pressure_pa));
+            let dash = "\u{2014}".to_string();
+            let row = (summary.max_dynamic_pressure_time_s, name, dash.clone(), dash);
+            let at = rows.partition_point(|r| r.0 <= row.0);
+            rows.insert(at, row);
+        }
+        rows.into_iter()
+            .map(|(t_s, name, altitude, velocity)| {
                 view! {
                     <tr>
                         <th scope="row">{name}</th>
-                        <td>{format!("{} s", format_number(event.at.t_s))}</td>
-                        <td>{format!("{} m", format_number(event.at.altitude_m))}</td>
-                        <td>{format!("{} m/s", format_number(event.at.velocity_m_s))}</td>
+                        <td>{format!("{} s", format_number(t_s))}</td>
+                        <td>{altitude}</td>
+                        <td>{velocity}</td>
                     </tr>
                 }
             })

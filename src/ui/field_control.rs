@@ -10,7 +10,8 @@ use leptos::prelude::*;
 
 /// The element id stem of a label ("Initial mass" → "initial-mass").
 pub fn field_id(label: &str) -> String {
-    label.to_lowercase().replace(' ', "-")
+    // The labels are ASCII: Unicode lower-casing would cost 3 KB of tables in the bundle.
+    label.to_ascii_lowercase().replace(' ', "-")
 }
 
 /// "1 234 kg", or the bare number for a dimensionless field.

@@ -82,6 +82,22 @@ export async function advanced(page) {
     await apogeeIs(page, "40 070 m");
   });
 
+  await check("the charts mark every event of the two-stage example with a parachute, and the table lists them", async () => {
+    await page.getByTestId("examples").selectOption("two-stage");
+    await page.waitForFunction(() => /Ignition 2/.test(document.querySelector('canvas[data-testid="chart-altitude"]').dataset.markers));
+    const expected = "Liftoff,Burnout 1,Separation 1,Ignition 2,Max Q,Burnout 2,Apogee,Deployment,Landing";
+    for (const id of ["altitude", "velocity", "acceleration"]) {
+      const markers = await page.locator(`canvas[data-testid="chart-${id}"]`).getAttribute("data-markers");
+      assert(markers === expected, `${id}: ${markers}`);
+    }
+    const table = await text(page, "events");
+    for (const row of ["Separation (stage 1)", "Ignition (stage 2)", "Burnout (stage 2)", "Deployment", "Max Q", "Landing"]) {
+      assert(table.includes(row), `no ${row} in the events table`);
+    }
+    await page.getByTestId("reset").click();
+    await apogeeIs(page, "40 070 m");
+  });
+
   await check("advanced: a second stage ignites after the first burns out", async () => {
     await page.getByTestId("motor").selectOption("C6");
     await page.getByTestId("initial-mass-number").fill("0.12");
