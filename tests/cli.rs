@@ -232,6 +232,12 @@ fn broken_scenarios_are_explained_on_stderr() {
     let motor =
         example_with(|v| v["stages"][0]["motor"] = json!({"kind": "builtin", "name": "Z9"}));
     assert_rejected("unknown-motor", motor.as_bytes(), &["stages[0].motor.name", "Z9"]);
+    let tiny = edited_example("\"area_m2\": 0.5", "\"area_m2\": 1e-400");
+    assert_rejected(
+        "tiny-number",
+        tiny.as_bytes(),
+        &["1e-400 is too small", ":15:14: not a valid scenario"],
+    );
     let huge = edited_example("\"thrust_n\": 20000.0", "\"thrust_n\": 1e400");
     assert_rejected("huge-number", huge.as_bytes(), &["number out of range"]);
     let infinite = edited_example("\"thrust_n\": 20000.0", "\"thrust_n\": 1e308");

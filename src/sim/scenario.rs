@@ -10,6 +10,7 @@ use super::error::ScenarioError;
 use super::gravity::GravityModel;
 use super::inputs::Inputs;
 use super::integrator::Integrator;
+use super::read::ReadError;
 use super::recovery::Parachute;
 use super::vehicle::Vehicle;
 use serde::{Deserialize, Serialize};
@@ -190,9 +191,10 @@ impl Scenario {
         Vehicle::resolve(self).map(drop)
     }
 
-    /// Reads a scenario from JSON text.
-    pub fn from_json(text: &str) -> Result<Scenario, serde_json::Error> {
-        serde_json::from_str(text)
+    /// Reads a scenario from JSON text (refusing numbers too small for a double, which
+    /// serde_json would read as 0).
+    pub fn from_json(text: &str) -> Result<Scenario, ReadError> {
+        super::read::from_json(text)
     }
 
     /// The scenario as pretty-printed JSON.

@@ -1,7 +1,7 @@
 //! Files in and out: reading a scenario (with messages that name the file, the line and the
 //! problem) and writing the CSV time series.
 
-use rocket_sim::sim::{Flight, Scenario};
+use rocket_sim::sim::{Flight, ReadError, Scenario};
 use std::fs::File;
 use std::io::{self, BufWriter, Read};
 use std::path::Path;
@@ -68,15 +68,12 @@ fn read_bytes(path: &Path) -> io::Result<Vec<u8>> {
 }
 
 /// `:line:column: problem` for a JSON error (serde_json puts the place at the end).
-fn json_message(error: &serde_json::Error) -> String {
+fn json_message(error: &ReadError) -> String {
     let (line, column) = (error.line(), error.column());
     let text = error.to_string();
     let suffix = format!(" at line {line} column {column}");
     let problem = text.strip_suffix(&suffix).unwrap_or(&text);
-    let kind = match error.classify() {
-        serde_json::error::Category::Syntax | serde_json::error::Category::Eof => "invalid JSON",
-        _ => "not a valid scenario",
-    };
+    let kind = if error.is_syntax() { "invalid JSON" } else { "not a valid scenario" };
     if line == 0 {
         format!(": {kind}: {problem}")
     } else {
