@@ -8,8 +8,17 @@ use std::fmt;
 /// Why a text is not a scenario.
 #[derive(Debug)]
 pub enum ReadError {
-    /// The text is not JSON, or not JSON of a scenario (serde_json says where and why).
-    Json(serde_json::Error),
+    /// The text is not JSON, or not JSON of a scenario: serde_json's error, and where it is
+    /// (serde_json's place, except for an unknown member inside a tagged object such as
+    /// `motor`, which serde_json places at the object's end: the member's own place then).
+    Json {
+        /// serde_json's error.
+        error: serde_json::Error,
+        /// Line, from 1.
+        line: usize,
+        /// Column, from 1.
+        column: usize,
+    },
     /// A number with digits other than zero that a double rounds to 0.
     TooSmall {
         /// Line of the number, from 1.
@@ -25,23 +34,21 @@ impl ReadError {
     /// Line of the problem, from 1 (0 where there is no one place).
     pub fn line(&self) -> usize {
         match self {
-            ReadError::Json(error) => error.line(),
-            ReadError::TooSmall { line, .. } => *line,
+            ReadError::Json { line, .. } | ReadError::TooSmall { line, .. } => *line,
         }
     }
 
     /// Column of the problem, from 1.
     pub fn column(&self) -> usize {
         match self {
-            ReadError::Json(error) => error.column(),
-            ReadError::TooSmall { column, .. } => *column,
+            ReadError::Json { column, .. } | ReadError::TooSmall { column, .. } => *column,
         }
     }
 
     /// Whether the text is not JSON at all (rather than JSON that is not a scenario).
     pub fn is_syntax(&self) -> bool {
         use serde_json::error::Category;
-        matches!(self, ReadError::Json(e) if matches!(e.classify(), Category::Syntax | Category::Eof))
+        matches!(self, ReadError::Json { error, .. } if matches!(error.classify(), Category::Syntax | Category::Eof))
     }
 }
 
@@ -49,7 +56,16 @@ impl fmt::Display for ReadError {
     /// serde_json's message, and for a number too small the same form: "… at line L column C".
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ReadError::Json(error) => write!(f, "{error}"),
+            ReadError::Json { error, line, column } => {
+                let text = error.to_string();
+                let suffix = format!(" at line {} column {}", error.line(), error.column());
+                let problem = text.strip_suffix(&suffix).unwrap_or(&text);
+                if *line == 0 {
+                    write!(f, "{problem}")
+                } else {
+                    write!(f, "{problem} at line {line} column {column}")
+                }
+            }
             ReadError::TooSmall { line, column, text } => write!(
                 f,
                 "{text} is too small for a number of this program (it would be read as 0): write 0, or a number of at least {} at line {line} column {column}",
@@ -63,11 +79,52 @@ impl std::error::Error for ReadError {}
 
 /// The scenario type's reader, with the check serde_json does not make.
 pub(crate) fn from_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, ReadError> {
-    let value = serde_json::from_str(text).map_err(ReadError::Json)?;
+    let value = serde_json::from_str(text).map_err(|error| located(text, error))?;
     match first_underflow(text) {
         Some(error) => Err(error),
         None => Ok(value),
     }
+}
+
+/// serde_json's `error` with its place, moved for an unknown member to the member's key: the
+/// last `"name":` before the place serde_json gives (the end of the object holding it).
+fn located(text: &str, error: serde_json::Error) -> ReadError {
+    let (line, column) = (error.line(), error.column());
+    let message = error.to_string();
+    let unknown = message.strip_prefix("unknown field `").and_then(|rest| rest.split('`').next());
+    let key_place = unknown.and_then(|name| {
+        let end = byte_offset(text, line, column)?;
+        let key = format!("\"{name}\"");
+        let before = &text[..end];
+        let mut search_end = before.len();
+        while let Some(at) = before[..search_end].rfind(&key) {
+            let after = before[at + key.len()..].trim_start();
+            if after.starts_with(':') {
+                return Some(place_of(text, at));
+            }
+            search_end = at;
+        }
+        None
+    });
+    let (line, column) = key_place.unwrap_or((line, column));
+    ReadError::Json { error, line, column }
+}
+
+/// The byte offset of line `line`, column `column` (both from 1), if the text has it.
+fn byte_offset(text: &str, line: usize, column: usize) -> Option<usize> {
+    let line_start =
+        if line <= 1 { 0 } else { text.match_indices('\n').nth(line - 2).map(|(at, _)| at + 1)? };
+    let rest = &text[line_start..];
+    let within = rest.char_indices().nth(column.saturating_sub(1)).map_or(rest.len(), |(at, _)| at);
+    Some(line_start + within)
+}
+
+/// The line and column (from 1) of byte offset `at`.
+fn place_of(text: &str, at: usize) -> (usize, usize) {
+    let before = &text[..at];
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |n| n + 1);
+    (line, before[line_start..].chars().count() + 1)
 }
 
 /// The first number in `text` (outside strings) that has a digit other than 0 but reads as 0.
@@ -124,6 +181,22 @@ mod tests {
         assert_eq!((error.line(), error.column()), (line, 14), "{error}");
         assert!(error.to_string().starts_with("1e-400 is too small"), "{error}");
         assert!(!error.is_syntax());
+    }
+
+    #[test]
+    fn an_unknown_member_inside_a_tagged_object_is_placed_at_its_key() {
+        let file = Scenario::default()
+            .to_json()
+            .replace("\"burn_rate_kg_s\": 5.0", "\"burn_rate_kg_s\": 5.0,\n        \"bogus\": 1");
+        let error = Scenario::from_json(&file).unwrap_err();
+        let line = file.lines().position(|l| l.contains("bogus")).unwrap() + 1;
+        assert_eq!((error.line(), error.column()), (line, 9), "{error}");
+        assert!(error.to_string().ends_with(&format!("at line {line} column 9")), "{error}");
+        // At the top level serde_json's place (just after the key) stays.
+        let top = Scenario::default().to_json().replace("\"area_m2\"", "\"area_m3\"");
+        let error = Scenario::from_json(&top).unwrap_err();
+        let line = top.lines().position(|l| l.contains("area_m3")).unwrap() + 1;
+        assert_eq!(error.line(), line, "{error}");
     }
 
     #[test]
