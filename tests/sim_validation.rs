@@ -657,3 +657,32 @@ fn rejects_an_unstable_flight_that_comes_down_without_an_apogee() {
     let flight = simulate_scenario(&scenario).expect("a small step flies");
     assert_eq!(apogee_count(&flight), 1);
 }
+
+/// issue 12, item 3: a late ignition's fuel rounded below 0 (burn rate 6.3e7 kg/s, dry mass
+/// 1.4e-7 kg: mass −5e-7 kg, acceleration −3e11 m/s²). Both values are now outside their
+/// ranges, named; within them, the fuel left never goes below 0 (unit test in vehicle.rs) and
+/// no sample's mass is below the dry mass (the property test).
+#[test]
+fn regress_the_negative_mass_scenario_is_refused_by_its_members_ranges() {
+    let mut scenario = full_scenario();
+    set_motor(&mut scenario, 1, MotorMember::BurnRate, 6.3e7);
+    let error = refused(&scenario, "burn rate");
+    assert_eq!(error.member, Member::Stage(1, StageMember::Motor(MotorMember::BurnRate)));
+    let mut scenario = full_scenario();
+    scenario.stages[1].dry_mass_kg = 1.4e-7;
+    let error = refused(&scenario, "dry mass");
+    assert_eq!(error.member, Member::Stage(1, StageMember::DryMass));
+}
+
+#[test]
+fn an_eng_file_without_the_named_motor_says_which_it_has() {
+    let mut scenario = full_scenario();
+    let file_text = "A1 18 70 0 0.01 0.02 X\n0.1 5\n0.5 0\nB2 18 70 0 0.01 0.02 X\n0.1 9\n0.9 0\n";
+    scenario.stages[1].motor =
+        MotorSpec::Eng { file_text: file_text.into(), motor: Some("C3".into()) };
+    let error = refused(&scenario, "motor name");
+    assert_eq!(
+        error.to_string(),
+        "stages[1].motor.motor: the file has no motor called \u{201c}C3\u{201d}; it has A1, B2"
+    );
+}
