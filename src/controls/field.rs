@@ -74,11 +74,6 @@ impl Field {
         }
     }
 
-    /// Whether the first stage's motor sets this field when it is a thrust curve.
-    pub fn is_motor_figure(self) -> bool {
-        matches!(self, Field::FuelMass | Field::Thrust | Field::BurnRate)
-    }
-
     /// The field's value in `scenario`.
     pub fn read(self, scenario: &Scenario) -> Reading {
         let motor = scenario.stages.first().map(|s| &s.motor);

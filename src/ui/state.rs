@@ -165,8 +165,7 @@ impl AppState {
 
     /// Whether `control` has a message (its value is not the one on show).
     pub fn has_error(&self, control: ControlId) -> bool {
-        matches!(self.draft_number(control), Some(Err(_)))
-            || self.scenario_error_for(control).is_some()
+        self.error_for(control).is_some()
     }
 
     /// The typed text of `control`, parsed, if it has some (tracks the state).
