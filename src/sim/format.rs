@@ -14,6 +14,15 @@ pub fn format_number(value: f64) -> String {
     format_significant(value, 4)
 }
 
+/// `value` as [`format_number`] writes it, then its unit: "1 500 kg"; the bare number for a
+/// pure number (an empty unit).
+pub fn format_with_unit(value: f64, unit: &str) -> String {
+    match unit {
+        "" => format_number(value),
+        unit => format!("{} {unit}", format_number(value)),
+    }
+}
+
 /// As [`format_number`], with `digits` significant digits (at least 1).
 pub fn format_significant(value: f64, digits: u32) -> String {
     if !value.is_finite() {

@@ -9,7 +9,7 @@
 //! SA-503*, MSFC-MAN-503, 1968, §1 and §2). Lower ends: an Estes C6 motor burns 10.8 g of
 //! propellant at about 6 g/s (the built-in `Estes_C6.eng`).
 
-use super::format::format_number;
+use super::format::{format_number, format_with_unit};
 use std::fmt;
 
 /// A closed (or, at its lower end, open) interval of accepted values, with their unit.
@@ -44,10 +44,7 @@ impl Range {
 
     /// `value` followed by the unit, as messages show it: "1 500 kg".
     pub fn with_unit(&self, value: f64) -> String {
-        match self.unit {
-            "" => format_number(value),
-            unit => format!("{} {unit}", format_number(value)),
-        }
+        format_with_unit(value, self.unit)
     }
 }
 

@@ -39,7 +39,7 @@ pub use constants::{AIR_DENSITY_KG_M3, GRAVITY_M_S2, MAX_STEPS};
 pub use error::{Carried, Problem, ScenarioError};
 pub use figures::MotorFigures;
 pub use flight::{Event, EventKind, Flight, Outcome, Sample};
-pub use format::{format_number, format_significant};
+pub use format::{format_number, format_significant, format_with_unit};
 pub use inputs::Inputs;
 pub use integrator::{Integrator, OdeState};
 pub use member::Member;

@@ -4,7 +4,7 @@
 use super::number_box::NumberBox;
 use super::state::AppState;
 use crate::controls::{ControlId, Field, Reading, Slider};
-use crate::sim::{format_number, MotorFigures};
+use crate::sim::{format_with_unit, MotorFigures};
 use leptos::ev::KeyboardEvent;
 use leptos::prelude::*;
 
@@ -14,29 +14,26 @@ pub fn field_id(label: &str) -> String {
     label.to_ascii_lowercase().replace(' ', "-")
 }
 
-/// "1 234 kg", or the bare number for a dimensionless field.
-fn with_unit(value: f64, unit: &str) -> String {
-    format!("{} {unit}", format_number(value)).trim_end().to_string()
-}
-
 /// What the motor sets in place of `field`, in words.
 fn motor_figure(field: Field, figures: Option<&MotorFigures>) -> String {
     let Some(f) = figures else {
         return "set by the motor (see the motor's message)".into();
     };
     match field {
-        Field::FuelMass => format!("{} of propellant", with_unit(f.propellant_mass_kg, "kg")),
+        Field::FuelMass => {
+            format!("{} of propellant", format_with_unit(f.propellant_mass_kg, "kg"))
+        }
         Field::Thrust => format!(
             "average {}, peak {}",
-            with_unit(f.average_thrust_n, "N"),
-            with_unit(f.peak_thrust_n, "N")
+            format_with_unit(f.average_thrust_n, "N"),
+            format_with_unit(f.peak_thrust_n, "N")
         ),
         _ => {
             let rate = if f.burn_time_s > 0.0 { f.propellant_mass_kg / f.burn_time_s } else { 0.0 };
             format!(
                 "burns for {} ({} on average)",
-                with_unit(f.burn_time_s, "s"),
-                with_unit(rate, "kg/s")
+                format_with_unit(f.burn_time_s, "s"),
+                format_with_unit(rate, "kg/s")
             )
         }
     }
@@ -114,7 +111,7 @@ fn SliderRow(
         (Some(value), _) => slider.position_of(value),
         (None, before) => before.copied().unwrap_or(0),
     });
-    let value_text = move || with_unit(value.get().unwrap_or(0.0), unit);
+    let value_text = move || format_with_unit(value.get().unwrap_or(0.0), unit);
     let set_position = move |position: u32| {
         state.forget_draft(control);
         state.set_number(control, slider.value_at(position));
@@ -129,8 +126,10 @@ fn SliderRow(
         ev.prevent_default();
         set_position(target);
     };
-    let ends =
-        (with_unit(slider.value_at(0), unit), with_unit(slider.value_at(slider.positions()), unit));
+    let ends = (
+        format_with_unit(slider.value_at(0), unit),
+        format_with_unit(slider.value_at(slider.positions()), unit),
+    );
     view! {
         <div class="control-row">
             <div class="slider">

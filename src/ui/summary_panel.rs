@@ -1,7 +1,7 @@
 //! The figures of the flight on show, with their units.
 
 use super::state::SharedFlight;
-use crate::sim::{format_number, Outcome, Summary};
+use crate::sim::{format_number, format_with_unit, Outcome, Summary};
 use leptos::prelude::*;
 
 /// One row of the summary: a label, a value with its unit, and a test id; and the number
@@ -15,7 +15,7 @@ struct Figure {
 
 /// "1 234 m", or "—" when the event did not happen.
 fn with_unit(value: Option<f64>, unit: &str) -> String {
-    value.map_or_else(|| "—".to_string(), |v| format!("{} {unit}", format_number(v)))
+    value.map_or_else(|| "—".to_string(), |v| format_with_unit(v, unit))
 }
 
 fn figures(summary: &Summary) -> Vec<Figure> {
