@@ -77,7 +77,7 @@ pub fn FieldControl(
                     </p>
                 }
             >
-                <SliderRow state=state field=field error_id=row_error_id.clone() />
+                <SliderRow state=state field=field reading=reading error_id=row_error_id.clone() />
             </Show>
             <p class="field-error" id=error_id.clone() data-testid=error_id aria-live="polite">
                 {move || error.get()}
@@ -93,6 +93,8 @@ fn SliderRow(
     state: AppState,
     /// The input.
     field: Field,
+    /// What the field reads in the scenario (read once for the whole control).
+    reading: Memo<Reading>,
     /// Id of the element holding its message.
     error_id: String,
 ) -> impl IntoView {
@@ -104,7 +106,10 @@ fn SliderRow(
         "" => format!("{label} (dimensionless)"),
         unit => format!("{label} ({unit})"),
     };
-    let value = Memo::new(move |_| state.scenario.with(|s| field.value(s)));
+    let value = Memo::new(move |_| match reading.get() {
+        Reading::Value(value) => Some(value),
+        Reading::SetByMotor(_) => None,
+    });
     // The slider stays where the last accepted value put it while the value is refused.
     let position = Memo::new(move |previous: Option<&u32>| match (value.get(), previous) {
         (_, Some(&before)) if state.has_error(control) => before,
@@ -164,6 +169,8 @@ fn SliderRow(
             <NumberBox
                 state=state
                 control=control
+                value=value
+                unit=unit
                 id=format!("{id}-number")
                 accessible_name=accessible_name
                 error_id=error_id

@@ -20,6 +20,7 @@ pub fn LabeledNumber(
     let id = field_id(&control.label());
     let error = Memo::new(move |_| state.error_for(control));
     let unit = Memo::new(move |_| state.scenario.with(|s| control.unit(s)));
+    let value = Memo::new(move |_| state.scenario.with(|s| control.read(s)));
     // The unit can change (a parachute opening by delay or by altitude).
     let accessible_name = Signal::derive(move || match unit.get() {
         "" => control.label(),
@@ -32,6 +33,8 @@ pub fn LabeledNumber(
             <NumberBox
                 state=state
                 control=control
+                value=value
+                unit=unit
                 id=id.clone()
                 accessible_name=accessible_name
                 error_id=error_id.clone()

@@ -18,6 +18,11 @@ pub fn NumberBox(
     state: AppState,
     /// The control it sets.
     control: ControlId,
+    /// The control's value (its caller reads the scenario once for all its parts).
+    value: Memo<Option<f64>>,
+    /// The control's unit.
+    #[prop(into)]
+    unit: Signal<&'static str>,
     /// Element id (also its test id).
     id: String,
     /// Accessible name, with the unit.
@@ -26,9 +31,7 @@ pub fn NumberBox(
     /// Id of the element holding its message.
     error_id: String,
 ) -> impl IntoView {
-    let value = Memo::new(move |_| state.scenario.with(|s| control.read(s)));
-    // Memos, so that a slider tick elsewhere (which changes the scenario) writes nothing here.
-    let unit = Memo::new(move |_| state.scenario.with(|s| control.unit(s)));
+    // A memo, so that a slider tick elsewhere (which changes the scenario) writes nothing here.
     let invalid = Memo::new(move |_| if state.has_error(control) { "true" } else { "false" });
     // The typed text while it is being edited, unless the value has since changed elsewhere
     // (a slider, a file): then the value.
