@@ -11,8 +11,7 @@
 //! §II.4 eqs. (4.11)–(4.13), starting step §II.4 p. 169, dense output (Shampine 1986) §II.6
 //! and their `dopri5` Fortran code (coefficients `d1..d7`, `contd5`).
 
-use super::integrator::{OdeState, System};
-use super::state::State;
+use super::ode::{OdeState, System};
 use thiserror::Error;
 
 /// Stage times as fractions of the step, c₁..c₇.
@@ -118,15 +117,6 @@ pub fn scaled_rms_norm(error: &[f64], y0: &[f64], y1: &[f64], tolerance: &Tolera
     }
     let sum: f64 = ratios().map(|r| (r / largest).powi(2)).sum();
     largest * (sum / ratios().count() as f64).sqrt()
-}
-
-impl ErrorNorm for State {
-    const ZERO: State = State { altitude_m: 0.0, velocity_m_s: 0.0 };
-
-    fn error_norm(&self, y_new: &State, error: &State, tolerance: &Tolerance) -> f64 {
-        let parts = |s: &State| [s.altitude_m, s.velocity_m_s];
-        scaled_rms_norm(&parts(error), &parts(self), &parts(y_new), tolerance)
-    }
 }
 
 /// Why a step could not be taken.
@@ -570,19 +560,5 @@ mod tests {
         ));
         let bad = step(&f, 1.0, &Vector([1.0]), &[1.0], 0.1, 1.0, &control(1e-8));
         assert!(matches!(bad, Err(StepError::InvalidRequest { .. })));
-    }
-
-    #[test]
-    fn rocket_state_norm_is_zero_for_no_error_and_finite_for_huge_values() {
-        let tol = Tolerance::default();
-        let y = State { altitude_m: 1000.0, velocity_m_s: -50.0 };
-        assert_eq!(y.error_norm(&y, &State::ZERO, &tol), 0.0);
-        let huge = State { altitude_m: 1e300, velocity_m_s: -1e300 };
-        for (y0, error) in [(huge, huge), (State::ZERO, huge), (huge, State::ZERO)] {
-            assert!(y0.error_norm(&y0, &error, &tol).is_finite());
-        }
-        let at_tolerance = State { altitude_m: tol.atol + tol.rtol * 1000.0, ..State::ZERO };
-        let expected = (1.0_f64 / 2.0).sqrt(); // one of two components exactly at tolerance
-        assert!((y.error_norm(&y, &at_tolerance, &tol) - expected).abs() < 1e-15);
     }
 }

@@ -2,6 +2,14 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Drag area of the rocket and its open parachute, m²: Cd·A + Cd_p·A_p. Drag areas of bodies
+/// in series along the flow add (the drag equation of NASA Glenn, "Drag Equation", applied to
+/// each; the parachute's `chute_drag_area_m2` is 0 while it is stowed).
+#[inline(always)]
+pub(crate) fn drag_area_m2(cd: f64, area_m2: f64, chute_drag_area_m2: f64) -> f64 {
+    cd * area_m2 + chute_drag_area_m2
+}
+
 /// The rocket's drag coefficient (referred to the cross-sectional area).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]

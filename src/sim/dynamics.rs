@@ -6,11 +6,11 @@
 //! Equation"). Phases change only at located events, never inside these equations.
 
 use super::atmosphere::{Air, AtmosphereModel};
-use super::drag::DragModel;
+use super::drag::{self, DragModel};
 use super::flight::Sample;
 use super::gravity::GravityModel;
-use super::integrator::System;
 use super::laws::{AnyLaws, DragLaw, Laws, MotorLaw, ReportLaws};
+use super::ode::System;
 use super::state::{Rate, State};
 use super::vehicle::{Propulsion, Vehicle};
 
@@ -84,8 +84,9 @@ impl Model {
     }
 
     /// Drag area Cd·A of rocket and open parachute at Mach `mach`, m².
-    fn drag_area_m2(&self, phase: &Phase, mach: f64) -> f64 {
-        self.vehicle.drag.cd_at(mach) * self.vehicle.area_m2 + self.chute_drag_area_m2(phase)
+    pub fn drag_area_m2(&self, phase: &Phase, mach: f64) -> f64 {
+        let cd = self.vehicle.drag.cd_at(mach);
+        drag::drag_area_m2(cd, self.vehicle.area_m2, self.chute_drag_area_m2(phase))
     }
 
     /// Drag area of the parachute if it is open, else 0, m².

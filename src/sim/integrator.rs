@@ -5,35 +5,8 @@
 //! §II.1, eq. (1.8) (RK4 tableau, Table 1.2); the adaptive Dormand–Prince 5(4) method is in
 //! [`super::dopri5`].
 
+use super::ode::{OdeState, System};
 use serde::{Deserialize, Serialize};
-
-/// A state that an integrator can advance: `y + dt · rate`.
-pub trait OdeState: Copy {
-    /// The time derivative of the state.
-    type Rate: Copy;
-
-    /// The state advanced by `dt_s` seconds at the constant rate `rate`.
-    fn advanced(&self, dt_s: f64, rate: &Self::Rate) -> Self;
-
-    /// Whether every component is finite (neither NaN nor infinite).
-    fn is_finite(&self) -> bool;
-}
-
-/// The right-hand side f of y' = f(t, y). Closures are systems; so is a rocket in one flight
-/// phase (`dynamics::Equations`), whose evaluation must be inlined into the integrators'
-/// stages: called through a closure LLVM kept it out of line, and passing the state through
-/// memory at each call cost more in wasm than the arithmetic.
-pub trait System<S: OdeState> {
-    /// dy/dt at `(t_s, y)`.
-    fn rate(&self, t_s: f64, y: &S) -> S::Rate;
-}
-
-impl<S: OdeState, F: Fn(f64, &S) -> S::Rate> System<S> for F {
-    #[inline(always)]
-    fn rate(&self, t_s: f64, y: &S) -> S::Rate {
-        self(t_s, y)
-    }
-}
 
 /// The integration method.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]

@@ -13,6 +13,7 @@ pub mod gravity;
 pub mod limits;
 pub mod member;
 pub mod motor;
+pub mod ode;
 pub mod recovery;
 pub mod scenario;
 
@@ -41,8 +42,9 @@ pub use figures::MotorFigures;
 pub use flight::{Event, EventKind, Flight, Outcome, Sample};
 pub use format::{format_number, format_significant, format_with_unit};
 pub use inputs::Inputs;
-pub use integrator::{Integrator, OdeState};
+pub use integrator::Integrator;
 pub use member::Member;
+pub use ode::{OdeState, System};
 pub use read::ReadError;
 pub use scenario::{IntegratorSettings, MotorSpec, Scenario, Stage};
 pub use simulate::{simulate, simulate_scenario, simulate_scenario_keeping};

@@ -8,8 +8,9 @@ use super::error::{Problem, ScenarioError};
 use super::events::locate_crossing;
 use super::flight::{Event, EventKind, Flight, Outcome};
 use super::inputs::Inputs;
-use super::integrator::{Integrator, OdeState, System};
+use super::integrator::Integrator;
 use super::member::{IntegratorMember, Member};
+use super::ode::{OdeState, System};
 use super::recorder::Recorder;
 use super::recovery::Deployment;
 use super::scenario::{IntegratorSettings, Scenario};
@@ -59,11 +60,16 @@ fn fly(
     let vehicle = Vehicle::resolve(scenario)?;
     let model = Model { vehicle, atmosphere: scenario.atmosphere, gravity: scenario.gravity };
     let mut run = Run::new(model, &scenario.integrator, max_samples);
-    run.quiet_runs = stepping == Stepping::QuietRuns && !run.method.is_adaptive();
+    run.settings.quiet_runs = stepping == Stepping::QuietRuns && !run.settings.method.is_adaptive();
     let outcome = run.fly()?;
-    let mut summary = Summary::from_extremes(&run.recorder.extremes, &run.events);
+    let mut summary = Summary::from_extremes(&run.log.recorder.extremes, &run.log.events);
     summary.descent_rate_m_s = run.descent_rate_m_s();
-    Ok(Flight { samples: run.recorder.into_samples(), events: run.events, outcome, summary })
+    Ok(Flight {
+        samples: run.log.recorder.into_samples(),
+        events: run.log.events,
+        outcome,
+        summary,
+    })
 }
 
 /// A time-known event: steps are cut to end on it.
@@ -83,14 +89,27 @@ struct Plan {
     stop_s: f64,
     scheduled: Option<Scheduled>,
     /// The state events to look for.
-    watched: &'static [EventKind],
+    watched: &'static [Watched],
     /// Altitude at which the parachute opens on the way down (−∞ if not by altitude), m.
     deploy_altitude_m: f64,
 }
 
+/// A state event: one whose time is found where its event function changes sign.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Watched {
+    /// Thrust reaches the weight on the pad.
+    Liftoff,
+    /// The velocity turns from up to down.
+    Apogee,
+    /// Down to the parachute's opening altitude.
+    Deployment,
+    /// Down to the pad's height.
+    Landing,
+}
+
 /// A state event found inside a step.
 struct Crossing {
-    kind: EventKind,
+    kind: Watched,
     t_s: f64,
     state: State,
 }
@@ -134,28 +153,50 @@ impl Output {
     }
 }
 
+/// Where the flight has got to: what moves at every step.
+#[derive(Clone, Copy)]
+pub(super) struct Cursor {
+    pub t_s: f64,
+    pub state: State,
+    /// f(t, state) in the current phase, kept so that each step evaluates it once.
+    pub rate: Rate,
+    /// Steps taken so far.
+    pub steps: usize,
+}
+
+/// How the steps are taken: fixed for the whole flight.
+struct Settings {
+    method: Integrator,
+    /// The fixed step, or the adaptive method's output spacing, s.
+    dt_s: f64,
+    /// Whether quiet fixed steps are taken in the tight loop.
+    quiet_runs: bool,
+}
+
+/// What the flight leaves behind: the samples, the events, and what the driver must
+/// remember of them.
+struct Log {
+    recorder: Recorder,
+    events: Vec<Event>,
+    apogee_s: Option<f64>,
+    /// The step count at the last apogee.
+    apogee_step: Option<usize>,
+}
+
 /// One simulation in progress.
 struct Run {
     model: Model,
     stepper: Stepper,
-    method: Integrator,
-    dt_s: f64,
-    /// Whether quiet fixed steps are taken in the tight loop.
-    quiet_runs: bool,
-    t_s: f64,
-    state: State,
+    settings: Settings,
+    /// What moves.
+    at: Cursor,
+    /// What the rocket is doing between two events.
     phase: Phase,
-    /// f(t, state) in the current phase, kept so that each step evaluates it once.
-    rate: Rate,
-    apogee_s: Option<f64>,
-    /// The step count at the last apogee.
-    apogee_step: Option<usize>,
     /// The events ahead; `None` after an event, until computed again.
     plan: Option<Plan>,
     output: Output,
-    steps: usize,
-    recorder: Recorder,
-    events: Vec<Event>,
+    /// What is logged.
+    log: Log,
 }
 
 impl Run {
@@ -167,15 +208,9 @@ impl Run {
         Run {
             model,
             stepper: Stepper::new(settings),
-            method: settings.method,
-            dt_s: settings.dt_s,
-            quiet_runs: false,
-            t_s: 0.0,
-            state: State::default(),
+            settings: Settings { method: settings.method, dt_s: settings.dt_s, quiet_runs: false },
+            at: Cursor { t_s: 0.0, state: State::default(), rate: Rate::default(), steps: 0 },
             phase,
-            rate: Rate::default(),
-            apogee_s: None,
-            apogee_step: None,
             plan: None,
             output: Output {
                 enabled: settings.method.is_adaptive(),
@@ -183,9 +218,12 @@ impl Run {
                 next_s: settings.dt_s,
                 cut: false,
             },
-            steps: 0,
-            recorder: Recorder::new(max_samples, expected_samples),
-            events: Vec::with_capacity(8),
+            log: Log {
+                recorder: Recorder::new(max_samples, expected_samples),
+                events: Vec::with_capacity(8),
+                apogee_s: None,
+                apogee_step: None,
+            },
         }
     }
 
@@ -203,23 +241,26 @@ impl Run {
             self.record();
         }
         loop {
-            if self.quiet_runs {
+            if self.settings.quiet_runs {
                 let plan = self.plan();
                 self.take_quiet_steps(&plan);
             }
-            if self.steps >= MAX_STEPS || self.recorder.offered() >= MAX_STEPS || self.output.cut {
+            if self.at.steps >= MAX_STEPS
+                || self.log.recorder.offered() >= MAX_STEPS
+                || self.output.cut
+            {
                 // The adaptive method's dt only spaces its output: a larger one would not help.
-                let stopped_at_s = self.t_s;
-                return Err(if self.method.is_adaptive() && self.steps >= MAX_STEPS {
+                let stopped_at_s = self.at.t_s;
+                return Err(if self.settings.method.is_adaptive() && self.at.steps >= MAX_STEPS {
                     Problem::TooLong { stopped_at_s }.at(self.integration_member())
                 } else {
-                    Problem::TooManySteps { dt_s: self.dt_s, stopped_at_s }
+                    Problem::TooManySteps { dt_s: self.settings.dt_s, stopped_at_s }
                         .at(Member::Integrator(IntegratorMember::TimeStep))
                 });
             }
             if let Some(outcome) = self.advance()? {
                 // A last step that reached the ground past the sample limit: refused below.
-                if !self.output.cut && self.recorder.offered() <= MAX_STEPS {
+                if !self.output.cut && self.log.recorder.offered() <= MAX_STEPS {
                     return Ok(outcome);
                 }
             }
@@ -231,50 +272,50 @@ impl Run {
     fn advance(&mut self) -> Result<Option<Outcome>, ScenarioError> {
         let plan = self.plan();
         let (t_stop_s, scheduled) = (plan.stop_s, plan.scheduled);
-        if let Some(event) = scheduled.filter(|_| t_stop_s <= self.t_s) {
+        if let Some(event) = scheduled.filter(|_| t_stop_s <= self.at.t_s) {
             // Due now (e.g. an ignition with no delay): no step to take first. Counted as a
             // step, so that even a chain of such events stays within the budget.
-            self.steps += 1;
+            self.at.steps += 1;
             return Ok(self.handle_scheduled(event));
         }
         let (model, phase) = (&self.model, self.phase);
         let f = model.equations(&phase);
-        let stepped = self.stepper.step(&f, self.t_s, &self.state, &self.rate, t_stop_s);
+        let stepped = self.stepper.step(&f, self.at.t_s, &self.at.state, &self.at.rate, t_stop_s);
         if let Err(reason) = stepped {
             return Err(self.diverged(reason));
         }
-        self.steps += 1;
+        self.at.steps += 1;
         let step = self.stepper.last();
         if !step.y1.is_finite() {
             return Err(self.diverged("a value became infinite".into()));
         }
         if let Some(crossing) = self.earliest_crossing(&plan, &f, step) {
-            let crossed_down = crossing.t_s > self.t_s;
-            if crossing.kind == EventKind::Landing
+            let crossed_down = crossing.t_s > self.at.t_s;
+            if crossing.kind == Watched::Landing
                 && crossed_down
                 && crossing.state.velocity_m_s > 0.0
             {
                 // Only an unstable integration reaches the ground moving up.
                 return Err(self.diverged("it reached the ground moving upward".into()));
             }
-            if crossing.kind == EventKind::Landing && crossed_down && self.apogee_s.is_none() {
+            if crossing.kind == Watched::Landing && crossed_down && self.log.apogee_s.is_none() {
                 // From above the pad, a flight turns over (an apogee, located first even in
                 // the same step) before it comes down; only an unstable step skips it.
                 return Err(self.diverged("it came down without turning over at an apogee".into()));
             }
-            if crossing.kind == EventKind::Apogee
+            if crossing.kind == Watched::Apogee
                 && (self.coasted_since_apogee() || self.apogee_just_before())
             {
                 // Without thrust a second apogee means the velocity oscillates from step to step.
                 return Err(self.diverged("the velocity oscillates from step to step".into()));
             }
-            self.output.fill(model, &phase, &f, step, crossing.t_s, &mut self.recorder);
-            (self.t_s, self.state) = (crossing.t_s, crossing.state);
+            self.output.fill(model, &phase, &f, step, crossing.t_s, &mut self.log.recorder);
+            (self.at.t_s, self.at.state) = (crossing.t_s, crossing.state);
             return Ok(self.handle(crossing.kind));
         }
-        self.output.fill(model, &phase, &f, step, step.t1_s, &mut self.recorder);
+        self.output.fill(model, &phase, &f, step, step.t1_s, &mut self.log.recorder);
         let reached_stop = step.t1_s == t_stop_s;
-        (self.t_s, self.state) = (step.t1_s, step.y1);
+        (self.at.t_s, self.at.state) = (step.t1_s, step.y1);
         match scheduled {
             Some(event) if reached_stop => Ok(self.handle_scheduled(event)),
             _ => {
@@ -285,13 +326,13 @@ impl Run {
     }
 
     fn diverged(&self, reason: String) -> ScenarioError {
-        Problem::Diverged { at_s: self.t_s, reason }.at(self.integration_member())
+        Problem::Diverged { at_s: self.at.t_s, reason }.at(self.integration_member())
     }
 
     /// The setting that governs the accuracy of the integration: the time step of a fixed-step
     /// method, the relative tolerance of the adaptive one.
     fn integration_member(&self) -> Member {
-        Member::Integrator(if self.method.is_adaptive() {
+        Member::Integrator(if self.settings.method.is_adaptive() {
             IntegratorMember::RelativeTolerance
         } else {
             IntegratorMember::TimeStep
@@ -316,7 +357,7 @@ impl Run {
                 // knots increase, and so does `ignited + knot`: a binary search, not a scan
                 // from the first knot at every knot (quadratic in a long curve's points).
                 let knots = propulsion.knots_s();
-                let next = knots.partition_point(|k| ignited_s + k <= self.t_s);
+                let next = knots.partition_point(|k| ignited_s + k <= self.at.t_s);
                 if let Some(knot_s) = knots.get(next).map(|k| ignited_s + k) {
                     consider(knot_s, Scheduled::Knot);
                 }
@@ -329,7 +370,7 @@ impl Run {
         }
         match (self.deployment(), self.phase.motor) {
             (Some(Deployment::Apogee { delay_s }), _) => {
-                if let Some(apogee_s) = self.apogee_s {
+                if let Some(apogee_s) = self.log.apogee_s {
                     consider(apogee_s + delay_s, Scheduled::Deployment);
                 }
             }
@@ -347,12 +388,12 @@ impl Run {
     /// an unstable integration every other step.
     fn apogee_just_before(&self) -> bool {
         const FEW_STEPS: usize = 3;
-        self.apogee_step.is_some_and(|step| self.steps - step <= FEW_STEPS)
+        self.log.apogee_step.is_some_and(|step| self.at.steps - step <= FEW_STEPS)
     }
 
     /// Whether an apogee was passed with the motor already spent (so no thrust since).
     fn coasted_since_apogee(&self) -> bool {
-        match (self.apogee_s, self.phase.motor) {
+        match (self.log.apogee_s, self.phase.motor) {
             (Some(apogee_s), MotorPhase::Spent { burnout_s }) => apogee_s >= burnout_s,
             _ => false,
         }
@@ -399,15 +440,15 @@ impl Run {
         earliest
     }
 
-    fn watched_events(&self) -> &'static [EventKind] {
-        const HELD: &[EventKind] = &[EventKind::Liftoff];
-        const AIRBORNE: &[EventKind] = &[EventKind::Apogee, EventKind::Landing];
-        const DESCENDING_TO_DEPLOY: &[EventKind] =
-            &[EventKind::Apogee, EventKind::Landing, EventKind::Deployment];
+    fn watched_events(&self) -> &'static [Watched] {
+        const HELD: &[Watched] = &[Watched::Liftoff];
+        const AIRBORNE: &[Watched] = &[Watched::Apogee, Watched::Landing];
+        const DESCENDING_TO_DEPLOY: &[Watched] =
+            &[Watched::Apogee, Watched::Landing, Watched::Deployment];
         if self.phase.held {
             HELD
         } else if matches!(self.deployment(), Some(Deployment::Altitude { .. }))
-            && self.apogee_s.is_some()
+            && self.log.apogee_s.is_some()
         {
             DESCENDING_TO_DEPLOY
         } else {
@@ -438,15 +479,15 @@ fn event_function(
     model: &Model,
     phase: &Phase,
     plan: &Plan,
-    kind: EventKind,
+    kind: Watched,
     t_s: f64,
     state: &State,
 ) -> f64 {
     match kind {
-        EventKind::Liftoff => model.weight_excess_n(phase, t_s),
-        EventKind::Apogee => state.velocity_m_s,
-        EventKind::Deployment => state.altitude_m - plan.deploy_altitude_m,
-        _ => state.altitude_m,
+        Watched::Liftoff => model.weight_excess_n(phase, t_s),
+        Watched::Apogee => state.velocity_m_s,
+        Watched::Deployment => state.altitude_m - plan.deploy_altitude_m,
+        Watched::Landing => state.altitude_m,
     }
 }
 
@@ -461,8 +502,8 @@ fn changes_sign(g_start: f64, g_end: f64) -> bool {
 /// step's start. Ground contact must not depend on the sign of a rounding error (issue 12:
 /// the landing never fired and the rocket sank 16.9 m into the ground).
 #[inline(always)]
-fn lands_where_it_is(kind: EventKind, g_start: f64, g_end: f64) -> bool {
-    kind == EventKind::Landing && g_start <= 0.0 && g_end < g_start
+fn lands_where_it_is(kind: Watched, g_start: f64, g_end: f64) -> bool {
+    kind == Watched::Landing && g_start <= 0.0 && g_end < g_start
 }
 
 /// Whether something happens in a step with these ends: a watched event function crosses.

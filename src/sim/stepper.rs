@@ -2,7 +2,8 @@
 //! state anywhere inside the step for locating events.
 
 use super::dopri5::{self, AcceptedStep, StepControl, Tolerance};
-use super::integrator::{Integrator, System};
+use super::integrator::Integrator;
+use super::ode::System;
 use super::scenario::IntegratorSettings;
 use super::state::{Rate, State};
 

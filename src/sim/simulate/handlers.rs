@@ -1,42 +1,42 @@
 //! What happens at each event, and the recording of samples and events.
 
-use super::{Run, Scheduled};
+use super::{Run, Scheduled, Watched};
 use crate::sim::dynamics::MotorPhase;
 use crate::sim::flight::{Event, EventKind, Outcome};
 use crate::sim::recovery::Deployment;
 
 impl Run {
     /// Handles a state event at the current state; returns the outcome if the flight is over.
-    pub(super) fn handle(&mut self, kind: EventKind) -> Option<Outcome> {
+    pub(super) fn handle(&mut self, kind: Watched) -> Option<Outcome> {
         self.plan = None;
         match kind {
-            EventKind::Liftoff => {
+            Watched::Liftoff => {
                 self.record();
                 self.phase.held = false;
-                self.log(kind);
+                self.log(EventKind::Liftoff);
                 self.restart_phase();
                 None
             }
-            EventKind::Apogee => {
-                self.state.velocity_m_s = 0.0;
+            Watched::Apogee => {
+                self.at.state.velocity_m_s = 0.0;
                 self.record();
-                self.log(kind);
-                self.apogee_s = Some(self.t_s);
-                self.apogee_step = Some(self.steps);
+                self.log(EventKind::Apogee);
+                self.log.apogee_s = Some(self.at.t_s);
+                self.log.apogee_step = Some(self.at.steps);
                 if let Some(Deployment::Altitude { altitude_m }) = self.deployment() {
-                    if self.state.altitude_m <= altitude_m {
+                    if self.at.state.altitude_m <= altitude_m {
                         self.deploy();
                     }
                 }
                 None
             }
-            EventKind::Deployment => {
+            Watched::Deployment => {
                 self.record();
                 self.deploy();
                 None
             }
-            _ => {
-                self.state.altitude_m = 0.0;
+            Watched::Landing => {
+                self.at.state.altitude_m = 0.0;
                 self.record();
                 self.log(EventKind::Landing);
                 Some(Outcome::Landed)
@@ -57,7 +57,7 @@ impl Run {
                 self.record();
                 self.log(EventKind::Separation);
                 let next = self.phase.stage + 1;
-                self.phase = self.model.burning(next, self.t_s, false, self.phase.chute_open);
+                self.phase = self.model.burning(next, self.at.t_s, false, self.phase.chute_open);
                 self.log(EventKind::Ignition);
                 self.restart_phase();
                 self.record();
@@ -77,11 +77,11 @@ impl Run {
         let propulsion = &self.model.vehicle.stages[self.phase.stage].propulsion;
         if self.phase.held {
             let thrust_n = propulsion.peak_thrust_n();
-            let weight_n = self.model.weight_excess_n(&self.phase, self.t_s)
-                + self.model.thrust_n(&self.phase, self.t_s);
+            let weight_n = self.model.weight_excess_n(&self.phase, self.at.t_s)
+                + self.model.thrust_n(&self.phase, self.at.t_s);
             return Some(Outcome::NoLiftoff { thrust_n, weight_n });
         }
-        self.phase.motor = MotorPhase::Spent { burnout_s: self.t_s };
+        self.phase.motor = MotorPhase::Spent { burnout_s: self.at.t_s };
         self.restart_phase();
         self.record();
         None
@@ -98,22 +98,22 @@ impl Run {
     fn restart_phase(&mut self) {
         self.model.refresh(&mut self.phase);
         self.stepper.restart();
-        self.rate = self.model.rate(&self.phase, self.t_s, &self.state);
+        self.at.rate = self.model.rate(&self.phase, self.at.t_s, &self.at.state);
     }
 
     /// Appends the current state to the time series and refreshes the cached rate.
     pub(super) fn record(&mut self) {
         let equations = self.model.equations(&self.phase);
-        let sample = equations.sample(self.t_s, &self.state);
-        self.rate = equations.rate_from(&sample);
-        self.recorder.record(sample);
+        let sample = equations.sample(self.at.t_s, &self.at.state);
+        self.at.rate = equations.rate_from(&sample);
+        self.log.recorder.record(sample);
     }
 
     /// At a step's end: fixed-step methods record every step; the adaptive one records its
     /// evenly spaced outputs instead and only refreshes the rate.
     pub(super) fn record_step_end(&mut self) {
-        if self.method.is_adaptive() {
-            self.rate = self.model.rate(&self.phase, self.t_s, &self.state);
+        if self.settings.method.is_adaptive() {
+            self.at.rate = self.model.rate(&self.phase, self.at.t_s, &self.at.state);
         } else {
             self.record();
         }
@@ -121,22 +121,20 @@ impl Run {
 
     /// Logs an event at the last recorded sample.
     pub(super) fn log(&mut self, kind: EventKind) {
-        if let Some(at) = self.recorder.last() {
-            self.recorder.pin_last();
-            self.events.push(Event { kind, stage: self.phase.stage, at });
+        if let Some(at) = self.log.recorder.last() {
+            self.log.recorder.pin_last();
+            self.log.events.push(Event { kind, stage: self.phase.stage, at });
         }
     }
 
     /// Steady descent speed under the open canopy at the pad, m/s: √(2 m g / (ρ Cd A)).
     pub(super) fn descent_rate_m_s(&self) -> Option<f64> {
-        let chute = self.model.vehicle.parachute.as_ref()?;
         if !self.phase.chute_open {
             return None;
         }
         let air = self.model.atmosphere.air_at(0.0);
-        let drag_area_m2 =
-            chute.drag_area_m2() + self.model.vehicle.drag.cd_at(0.0) * self.model.vehicle.area_m2;
-        let weight_n = self.model.mass_kg(&self.phase, self.t_s) * self.model.gravity.at(0.0);
+        let drag_area_m2 = self.model.drag_area_m2(&self.phase, 0.0);
+        let weight_n = self.model.mass_kg(&self.phase, self.at.t_s) * self.model.gravity.at(0.0);
         Some((2.0 * weight_n / (air.density_kg_m3 * drag_area_m2)).sqrt())
     }
 }

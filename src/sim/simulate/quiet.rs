@@ -6,11 +6,12 @@
 //! bare loop of the same arithmetic (measured in Node's V8); here it lives in locals of a
 //! small function of its own.
 
-use super::{any_crossing, Plan, Run};
+use super::{any_crossing, Cursor, Plan, Run};
 use crate::sim::constants::MAX_STEPS;
 use crate::sim::dynamics::{Equations, Model, Phase};
-use crate::sim::integrator::{euler_step, rk4_step, Integrator, OdeState};
+use crate::sim::integrator::{euler_step, rk4_step, Integrator};
 use crate::sim::laws::Laws;
+use crate::sim::ode::OdeState;
 use crate::sim::recorder::Recorder;
 use crate::sim::state::{Rate, State};
 use crate::sim::stepper::fixed_step_end_s;
@@ -21,31 +22,20 @@ impl Run {
     /// reach a non-finite state, and at the step budget: [`Run::advance`] then takes that step
     /// again (the same arithmetic, so the same result) and handles it.
     pub(super) fn take_quiet_steps(&mut self, plan: &Plan) {
-        let Run { model, phase, method, dt_s, t_s, state, rate, steps, recorder, .. } = self;
-        let mut at = Cursor { t_s: *t_s, state: *state, rate: *rate, steps: *steps };
-        let mut run = QuietRun { model, phase, plan, dt_s: *dt_s, recorder };
+        let Run { model, phase, settings, at, log, .. } = self;
+        let mut run =
+            QuietRun { model, phase, plan, dt_s: settings.dt_s, recorder: &mut log.recorder };
         let equations = model.equations(phase);
         // One loop per method and kind of laws, so that no choice is made again at each step.
-        match (*method, equations.as_report()) {
-            (Integrator::Euler, Some(report)) => run.steps(&report, &mut at, euler_step),
-            (Integrator::Euler, None) => run.steps(&equations, &mut at, euler_step),
-            (Integrator::Rk4, Some(report)) => run.steps(&report, &mut at, rk4_step),
-            (Integrator::Rk4, None) => run.steps(&equations, &mut at, rk4_step),
+        match (settings.method, equations.as_report()) {
+            (Integrator::Euler, Some(report)) => run.steps(&report, at, euler_step),
+            (Integrator::Euler, None) => run.steps(&equations, at, euler_step),
+            (Integrator::Rk4, Some(report)) => run.steps(&report, at, rk4_step),
+            (Integrator::Rk4, None) => run.steps(&equations, at, rk4_step),
             // Its steps are not fixed: all of them go through `advance`.
             (Integrator::Dopri5, _) => {}
         }
-        (*t_s, *state, *rate, *steps) = (at.t_s, at.state, at.rate, at.steps);
     }
-}
-
-/// Where the flight has got to.
-struct Cursor {
-    t_s: f64,
-    state: State,
-    /// The rate of change of the state there.
-    rate: Rate,
-    /// Steps taken so far.
-    steps: usize,
 }
 
 /// What a run of quiet steps reads and records into.

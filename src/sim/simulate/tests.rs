@@ -1,8 +1,7 @@
 //! The quiet loop against stepping one by one: the same flights, bit for bit.
 
-use super::{fly, lands_where_it_is, Stepping};
+use super::{fly, lands_where_it_is, Stepping, Watched};
 use crate::sim::drag::DragModel;
-use crate::sim::EventKind;
 use crate::sim::{Integrator, Outcome, Scenario};
 
 fn example(text: &str) -> Scenario {
@@ -71,9 +70,9 @@ fn quiet_runs_stop_at_the_step_budget_as_one_step_at_a_time() {
 #[test]
 fn a_step_from_at_or_just_below_the_pad_and_going_down_lands_where_it_is() {
     for start_m in [0.0, -0.0, -4.9e-24, -1e-300] {
-        assert!(lands_where_it_is(EventKind::Landing, start_m, -1e-3), "from {start_m} m");
-        assert!(!lands_where_it_is(EventKind::Landing, start_m, 1e-3), "rising from {start_m} m");
+        assert!(lands_where_it_is(Watched::Landing, start_m, -1e-3), "from {start_m} m");
+        assert!(!lands_where_it_is(Watched::Landing, start_m, 1e-3), "rising from {start_m} m");
     }
-    assert!(!lands_where_it_is(EventKind::Landing, 1.0, -1.0), "a crossing, located as such");
-    assert!(!lands_where_it_is(EventKind::Apogee, 0.0, -1.0));
+    assert!(!lands_where_it_is(Watched::Landing, 1.0, -1.0), "a crossing, located as such");
+    assert!(!lands_where_it_is(Watched::Apogee, 0.0, -1.0));
 }
