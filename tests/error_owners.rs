@@ -35,9 +35,13 @@ fn variant(problem: &Problem) -> &'static str {
         Problem::TooManySteps { .. } => "TooManySteps",
         Problem::TooLong { .. } => "TooLong",
         Problem::Diverged { .. } => "Diverged",
+        Problem::Unstable { .. } => "Unstable",
     }
 }
 
+/// Every variant but `Diverged`: a guard behind the stability check (`Unstable`), which
+/// refuses every unstable step found here first (issue 8: the same stiff rocket diverged
+/// before that check).
 const VARIANTS: usize = 16;
 
 /// One case: what is broken, the control changed last, and the control that must show it.

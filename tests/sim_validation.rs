@@ -638,10 +638,11 @@ fn a_cd_mach_point_says_which_number_is_wrong() {
 }
 
 /// Found by the property test: RK4 at dt = 1 s on a 2 kg rocket with 0.64 m² of drag area (a
-/// drag time constant of a few hundredths of a second) "landed" at 5.7e23 m/s without ever
-/// turning over. Such a flight is refused, naming the time step.
+/// drag time constant of a tenth of a second) "landed" at 5.7e23 m/s without ever turning
+/// over. Such a flight is refused, naming the time step, the drag's time constant and a step
+/// that is stable, and that step flies.
 #[test]
-fn rejects_an_unstable_flight_that_comes_down_without_an_apogee() {
+fn refuses_an_unstable_step_and_names_one_that_flies() {
     let mut scenario = Scenario::default();
     scenario.stages[0].dry_mass_kg = 1.0;
     scenario.stages[0].motor =
@@ -649,13 +650,46 @@ fn rejects_an_unstable_flight_that_comes_down_without_an_apogee() {
     scenario.area_m2 = 0.6374286472781228;
     scenario.drag = DragModel::Constant { cd: 0.9880667226395963 };
     scenario.atmosphere = rocket_sim::sim::atmosphere::AtmosphereModel::Us1976;
+    for method in [Integrator::Rk4, Integrator::Euler] {
+        scenario.integrator.method = method;
+        scenario.integrator.dt_s = 1.0;
+        let error = simulate_scenario(&scenario).unwrap_err();
+        assert_eq!(error.member, Member::Integrator(IntegratorMember::TimeStep), "{error}");
+        let Problem::Unstable { largest_step_s, drag_time_s, .. } = error.problem else {
+            panic!("{method:?}: {error}");
+        };
+        let text = error.to_string();
+        assert!(
+            text.starts_with(
+                "integrator.dt_s: the time step 1 s is too large for this rocket: at t = "
+            ),
+            "{text}"
+        );
+        assert!(text.ends_with(", or Dormand–Prince"), "{text}");
+        assert!((0.05..0.5).contains(&drag_time_s), "{method:?}: {drag_time_s} s");
+        scenario.integrator.dt_s = largest_step_s;
+        let flight = simulate_scenario(&scenario)
+            .unwrap_or_else(|e| panic!("{method:?} at the suggested {largest_step_s} s: {e}"));
+        assert_eq!(apogee_count(&flight), 1);
+    }
+}
+
+/// Issue 8's stiffest rocket, within the ranges: 0.1 g with 3 N of thrust and 1 m² of area at
+/// dt = 1 s. Reported as a flight to 3.4e27 m before; now drag's microsecond time constant
+/// is named.
+#[test]
+fn refuses_a_step_a_million_times_too_large() {
+    let mut scenario = Scenario::default();
+    scenario.stages[0].dry_mass_kg = 1e-4;
+    scenario.stages[0].motor =
+        MotorSpec::Constant { thrust_n: 3.0, fuel_mass_kg: 1e-5, burn_rate_kg_s: 1e-5 };
+    scenario.area_m2 = 1.0;
+    scenario.atmosphere = rocket_sim::sim::atmosphere::AtmosphereModel::Us1976;
     scenario.integrator.dt_s = 1.0;
     let error = simulate_scenario(&scenario).unwrap_err();
-    assert_eq!(error.member, Member::Integrator(IntegratorMember::TimeStep), "{error}");
-    assert!(error.to_string().contains("without turning over"), "{error}");
-    scenario.integrator.dt_s = 0.01;
-    let flight = simulate_scenario(&scenario).expect("a small step flies");
-    assert_eq!(apogee_count(&flight), 1);
+    let Problem::Unstable { drag_time_s, .. } = error.problem else { panic!("{error}") };
+    assert!(drag_time_s < 1e-4, "{error}");
+    assert!(error.to_string().contains(" µs; use a step below "), "{error}");
 }
 
 /// issue 12, item 3: a late ignition's fuel rounded below 0 (burn rate 6.3e7 kg/s, dry mass

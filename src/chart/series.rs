@@ -181,7 +181,11 @@ mod tests {
         let points = thinned_points(&flight, Quantity::Acceleration, 1000);
         let highest = points.iter().map(|p| p.1).fold(f64::MIN, f64::max);
         let lowest = points.iter().map(|p| p.1).fold(f64::MAX, f64::min);
-        assert_eq!(highest, flight.summary.max_acceleration_m_s2);
-        assert_eq!(lowest, -flight.summary.max_deceleration_m_s2);
+        // The summary's maxima are located between steps, so they are at least the largest
+        // sample, and at dt = 1 ms within 1e-9 of it.
+        let (max, min) =
+            (flight.summary.max_acceleration_m_s2, -flight.summary.max_deceleration_m_s2);
+        assert!(highest <= max && (max - highest) <= 1e-9 * max.abs(), "{highest} against {max}");
+        assert!(lowest >= min && (lowest - min) <= 1e-9 * min.abs(), "{lowest} against {min}");
     }
 }

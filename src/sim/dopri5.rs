@@ -273,6 +273,19 @@ where
     stages(f, t_s, y, rate, dt_s, t_s + dt_s).0
 }
 
+/// The step from `(t_s, y)`, where `rate = f(t_s, y)`, to `t1_s` without error control, with
+/// its dense output: for going back over a step already accepted (its arithmetic is that of
+/// [`step`] landing on `t1_s`, so the same step gives the same solution).
+pub fn step_to<S, F>(f: &F, t_s: f64, y: &S, rate: &S::Rate, t1_s: f64) -> AcceptedStep<S>
+where
+    S: OdeState,
+    F: System<S>,
+{
+    let h_s = t1_s - t_s;
+    let (y1, k) = stages(f, t_s, y, rate, h_s, t1_s);
+    AcceptedStep { t0_s: t_s, t1_s, y0: *y, y1, next_step_s: h_s, rejections: 0, h_s, k }
+}
+
 /// Takes one accepted step from `(t_s, y)`, where `rate = f(t_s, y)`, trying `h_try_s` first
 /// (capped by `control.max_step_s`) and never going past `t_stop_s`; a step that reaches it
 /// ends exactly on it. Costs 6 evaluations of `f` per attempt.

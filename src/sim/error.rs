@@ -4,7 +4,7 @@
 //! `member: problem`, the page shows the problem beside the control that owns the member.
 
 use super::constants::MAX_STEPS;
-use super::format::format_number;
+use super::format::{format_duration, format_number};
 use super::limits::Range;
 use super::member::Member;
 use super::motor::{builtin_motors, EngError};
@@ -156,6 +156,19 @@ pub enum Problem {
         /// Simulated time reached when the budget ran out, s.
         stopped_at_s: f64,
     },
+    /// The fixed step is beyond the method's stability limit for the drag: each step would
+    /// overcorrect the speed, and the integration oscillate or blow up.
+    #[error("the time step {} is too large for this rocket: at t = {} s drag changes its speed in about {}; use a step below {}, or Dormand–Prince", format_duration(*dt_s), format_number(*at_s), format_duration(*drag_time_s), format_duration(*largest_step_s))]
+    Unstable {
+        /// The time step given, s.
+        dt_s: f64,
+        /// Simulated time of the first unstable step's end, s.
+        at_s: f64,
+        /// The drag's time constant there, 1/|∂a/∂v| = m / (ρ Cd A |v|), s.
+        drag_time_s: f64,
+        /// A step that is stable there, with a margin, s.
+        largest_step_s: f64,
+    },
     /// The integration became unstable or could not meet its tolerance.
     #[error("the flight could not be integrated past t = {} s ({reason}); use a smaller time step, a higher-order method, or a looser tolerance", format_number(*at_s))]
     Diverged {
@@ -181,7 +194,10 @@ impl Problem {
     pub fn arises_in_flight(&self) -> bool {
         matches!(
             self,
-            Problem::TooManySteps { .. } | Problem::TooLong { .. } | Problem::Diverged { .. }
+            Problem::TooManySteps { .. }
+                | Problem::TooLong { .. }
+                | Problem::Diverged { .. }
+                | Problem::Unstable { .. }
         )
     }
 

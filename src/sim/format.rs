@@ -23,6 +23,19 @@ pub fn format_with_unit(value: f64, unit: &str) -> String {
     }
 }
 
+/// A duration in the unit that keeps it readable, to two significant digits: "10 µs",
+/// "2.3 ms", "0.8 s".
+pub fn format_duration(seconds: f64) -> String {
+    let (value, unit) = if seconds.abs() < 1e-3 {
+        (seconds * 1e6, "µs")
+    } else if seconds.abs() < 0.1 {
+        (seconds * 1e3, "ms")
+    } else {
+        (seconds, "s")
+    };
+    format!("{} {unit}", format_significant(value, 2))
+}
+
 /// As [`format_number`], with `digits` significant digits (at least 1).
 pub fn format_significant(value: f64, digits: u32) -> String {
     if !value.is_finite() {
@@ -92,7 +105,7 @@ fn group_digits(text: &str) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::{format_number, format_significant};
+    use super::{format_duration, format_number, format_significant};
 
     #[test]
     fn groups_thousands_with_spaces() {
@@ -121,6 +134,13 @@ mod tests {
         assert_eq!(format_significant(0.000123456789, 6), "0.000 123 457");
         assert_eq!(format_significant(20_000.0, 6), "20 000");
         assert_eq!(format_significant(1234.5678, 6), "1 234.57");
+    }
+
+    #[test]
+    fn durations_in_readable_units() {
+        assert_eq!(format_duration(1.04e-5), "10 µs");
+        assert_eq!(format_duration(0.00234), "2.3 ms");
+        assert_eq!(format_duration(0.8), "0.8 s");
     }
 
     #[test]

@@ -57,6 +57,19 @@ impl Integrator {
         }
     }
 
+    /// How far along the negative real axis a step h·λ may reach and stay stable (|R(hλ)| ≤ 1
+    /// for the method's stability function R): 2 for Euler (R = 1 + z), 2.785 for RK4
+    /// (R = 1 + z + z²/2 + z³/6 + z⁴/24; Hairer & Wanner, *Solving Ordinary Differential
+    /// Equations II*, 2nd ed. (1996), §IV.2, Fig. 2.1). The adaptive method keeps itself stable
+    /// by its error control, so it has no fixed limit here.
+    pub fn stability_limit(self) -> f64 {
+        match self {
+            Integrator::Euler => 2.0,
+            Integrator::Rk4 => 2.785,
+            Integrator::Dopri5 => f64::INFINITY,
+        }
+    }
+
     /// Whether the step size is chosen by error control rather than given.
     pub fn is_adaptive(self) -> bool {
         self == Integrator::Dopri5

@@ -1,8 +1,7 @@
 //! Recording the time series: every step, or evenly thinned to a bounded number of samples
-//! for the browser, with the figures of merit taken over every step either way.
+//! for the browser (the figures of merit are followed over every step by `peaks.rs`).
 
 use super::flight::Sample;
-use super::summary::Extremes;
 
 /// Keeps the samples of one simulation.
 pub(crate) struct Recorder {
@@ -20,8 +19,6 @@ pub(crate) struct Recorder {
     /// Whether each kept sample is an event's (never thinned out).
     pinned: Vec<bool>,
     last: Option<Sample>,
-    /// Over every sample offered, kept or not.
-    pub extremes: Extremes,
 }
 
 impl Recorder {
@@ -37,7 +34,6 @@ impl Recorder {
             kept: Vec::with_capacity(capacity),
             pinned: Vec::with_capacity(if max == usize::MAX { 0 } else { capacity }),
             last: None,
-            extremes: Extremes::default(),
         }
     }
 
@@ -51,7 +47,7 @@ impl Recorder {
     /// Starts a run of samples offered in a loop: see [`Batch`].
     #[inline(always)]
     pub fn batch(&mut self) -> Batch<'_> {
-        Batch { extremes: self.extremes, skip: self.skip, offered: self.offered, recorder: self }
+        Batch { skip: self.skip, offered: self.offered, recorder: self }
     }
 
     /// Makes sure the last sample offered is kept: an event happened there.
@@ -113,13 +109,12 @@ impl Recorder {
     }
 }
 
-/// Samples offered one per step of a hot loop. The running figures (extremes, countdown,
-/// count) are held by value here, so that they can stay in registers, and are written back
+/// Samples offered one per step of a hot loop. The running figures (countdown, count) are
+/// held by value here, so that they can stay in registers, and are written back
 /// by [`Batch::finish`]; updated in the recorder's memory at every step, they made a
 /// fine-stepped flight about 6 % slower in wasm.
 pub(crate) struct Batch<'a> {
     recorder: &'a mut Recorder,
-    extremes: Extremes,
     skip: usize,
     offered: usize,
 }
@@ -128,7 +123,6 @@ impl Batch<'_> {
     /// Offers a sample of the time series.
     #[inline(always)]
     pub fn record(&mut self, sample: Sample) {
-        self.extremes.include(&sample);
         if self.skip == 0 {
             self.skip = self.recorder.stride - 1;
             self.recorder.push(sample, false);
@@ -152,8 +146,7 @@ impl Batch<'_> {
         if last.is_some() {
             recorder.last = last;
         }
-        (recorder.extremes, recorder.skip, recorder.offered) =
-            (self.extremes, self.skip, self.offered);
+        (recorder.skip, recorder.offered) = (self.skip, self.offered);
     }
 }
 

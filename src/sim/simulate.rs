@@ -6,11 +6,12 @@ use super::constants::MAX_STEPS;
 use super::dynamics::{Model, MotorPhase, Phase};
 use super::error::{Problem, ScenarioError};
 use super::events::locate_crossing;
-use super::flight::{Event, EventKind, Flight, Outcome};
+use super::flight::{Event, EventKind, Flight, Outcome, Sample};
 use super::inputs::Inputs;
 use super::integrator::Integrator;
 use super::member::{IntegratorMember, Member};
 use super::ode::{OdeState, System};
+use super::peaks::Peaks;
 use super::recorder::Recorder;
 use super::recovery::Deployment;
 use super::scenario::{IntegratorSettings, Scenario};
@@ -62,7 +63,7 @@ fn fly(
     let mut run = Run::new(model, &scenario.integrator, max_samples);
     run.settings.quiet_runs = stepping == Stepping::QuietRuns && !run.settings.method.is_adaptive();
     let outcome = run.fly()?;
-    let mut summary = Summary::from_extremes(&run.log.recorder.extremes, &run.log.events);
+    let mut summary = Summary::new(run.log.peaks.located(), &run.log.events);
     summary.descent_rate_m_s = run.descent_rate_m_s();
     Ok(Flight {
         samples: run.log.recorder.into_samples(),
@@ -177,6 +178,8 @@ struct Settings {
 /// remember of them.
 struct Log {
     recorder: Recorder,
+    /// The figures of merit, over every step.
+    peaks: Peaks,
     events: Vec<Event>,
     apogee_s: Option<f64>,
     /// The step count at the last apogee.
@@ -221,6 +224,7 @@ impl Run {
             log: Log {
                 recorder: Recorder::new(max_samples, expected_samples),
                 events: Vec::with_capacity(8),
+                peaks: Peaks::default(),
                 apogee_s: None,
                 apogee_step: None,
             },
@@ -240,6 +244,7 @@ impl Run {
         } else {
             self.record();
         }
+        self.begin_peaks();
         loop {
             if self.settings.quiet_runs {
                 let plan = self.plan();
@@ -276,7 +281,7 @@ impl Run {
             // Due now (e.g. an ignition with no delay): no step to take first. Counted as a
             // step, so that even a chain of such events stays within the budget.
             self.at.steps += 1;
-            return Ok(self.handle_scheduled(event));
+            return Ok(self.at_event(|run| run.handle_scheduled(event)));
         }
         let (model, phase) = (&self.model, self.phase);
         let f = model.equations(&phase);
@@ -288,6 +293,15 @@ impl Run {
         let step = self.stepper.last();
         if !step.y1.is_finite() {
             return Err(self.diverged("a value became infinite".into()));
+        }
+        let step_end = f.sample(step.t1_s, &step.y1);
+        let limit = self.settings.method.stability_limit();
+        let start = (step.y0.velocity_m_s, self.at.rate.acceleration_m_s2);
+        // Error control keeps the adaptive method's steps stable (or refuses them).
+        let fixed = !self.settings.method.is_adaptive();
+        if fixed && step_unstable(start, &step_end, step.t1_s - step.t0_s, limit) {
+            let start = (step.t0_s, &step.y0);
+            return Err(self.unstable(start, &step_end, limit));
         }
         if let Some(crossing) = self.earliest_crossing(&plan, &f, step) {
             let crossed_down = crossing.t_s > self.at.t_s;
@@ -310,19 +324,90 @@ impl Run {
                 return Err(self.diverged("the velocity oscillates from step to step".into()));
             }
             self.output.fill(model, &phase, &f, step, crossing.t_s, &mut self.log.recorder);
+            let end = f.sample(crossing.t_s, &crossing.state);
+            self.log.peaks.step(step.t0_s, &step.y0, &end);
             (self.at.t_s, self.at.state) = (crossing.t_s, crossing.state);
-            return Ok(self.handle(crossing.kind));
+            return Ok(self.at_event(|run| run.handle(crossing.kind)));
         }
         self.output.fill(model, &phase, &f, step, step.t1_s, &mut self.log.recorder);
+        let end = step_end;
+        self.log.peaks.step(step.t0_s, &step.y0, &end);
         let reached_stop = step.t1_s == t_stop_s;
         (self.at.t_s, self.at.state) = (step.t1_s, step.y1);
         match scheduled {
-            Some(event) if reached_stop => Ok(self.handle_scheduled(event)),
+            // A bend of the thrust curve: the phase goes on.
+            Some(Scheduled::Knot) if reached_stop => {
+                self.plan = None;
+                self.record_step_end(&end);
+                Ok(None)
+            }
+            Some(event) if reached_stop => Ok(self.at_event(|run| run.handle_scheduled(event))),
             _ => {
-                self.record_step_end();
+                self.record_step_end(&end);
                 Ok(None)
             }
         }
+    }
+
+    /// Handles an event reached now: the phase that ends is settled first (its maxima
+    /// located by its own equations), the next one begun after.
+    fn at_event(&mut self, handle: impl FnOnce(&mut Run) -> Option<Outcome>) -> Option<Outcome> {
+        self.settle_peaks();
+        let outcome = handle(self);
+        self.begin_peaks();
+        outcome
+    }
+
+    /// Locates the maxima of the phase that ends now, by the integrator's own solution.
+    fn settle_peaks(&mut self) {
+        let f = self.model.equations(&self.phase);
+        let stepper = &self.stepper;
+        self.log.peaks.settle(|span| {
+            let step = stepper.retake(&f, span.t0_s, &span.y0, span.t1_s);
+            move |t_s| f.sample(t_s, &step.state_at(&f, t_s))
+        });
+    }
+
+    /// Starts following the maxima of the phase that begins now.
+    fn begin_peaks(&mut self) {
+        let sample = self.model.sample(&self.phase, self.at.t_s, &self.at.state);
+        self.log.peaks.begin_phase(&sample);
+    }
+
+    /// The refusal of the fixed step from `(t0_s, y0)` to `end`, found beyond the method's
+    /// stability limit there. The drag's rate at an unstable step's end is that of a state
+    /// already thrown off (it can be a million times too high), so the rate the message
+    /// gives is the larger of the step's start and the speed at which drag balances thrust
+    /// and weight (where the speed is being pulled), if the end's is above that.
+    fn unstable(&self, (t0_s, y0): (f64, &State), end: &Sample, limit: f64) -> ScenarioError {
+        let (model, phase) = (&self.model, &self.phase);
+        let start = model.sample(phase, t0_s, y0);
+        let air = model.atmosphere.air_at(y0.altitude_m);
+        let drag_factor_kg_m =
+            0.5 * air.density_kg_m3 * model.drag_area_m2(phase, air.mach(y0.velocity_m_s));
+        let g_m_s2 = model.gravity.at(y0.altitude_m);
+        // Thrust and mass depend on time alone, so the end's are right even where its state
+        // is not; the mass falls along the step, and the rate rises with it.
+        let balance_rate_per_s = |s: &Sample| {
+            let push_m_s2 = s.thrust_n / s.mass_kg - g_m_s2;
+            2.0 * (drag_factor_kg_m / s.mass_kg * push_m_s2.abs()).sqrt()
+        };
+        let balance_per_s = balance_rate_per_s(&start).max(balance_rate_per_s(end));
+        let dt_s = end.t_s - t0_s;
+        // The first estimate that explains the refusal; the end's own if none does.
+        let estimates =
+            [drag_rate_per_s(&start).max(drag_rate_per_s(end).min(balance_per_s)), balance_per_s];
+        let explains = |rate_per_s: &f64| *rate_per_s * dt_s > limit;
+        let rate_per_s =
+            estimates.into_iter().find(explains).unwrap_or_else(|| drag_rate_per_s(end));
+        let drag_time_s = 1.0 / rate_per_s;
+        Problem::Unstable {
+            dt_s: self.settings.dt_s,
+            at_s: end.t_s,
+            drag_time_s,
+            largest_step_s: STABILITY_MARGIN * limit * drag_time_s,
+        }
+        .at(Member::Integrator(IntegratorMember::TimeStep))
     }
 
     fn diverged(&self, reason: String) -> ScenarioError {
@@ -488,6 +573,49 @@ fn event_function(
         Watched::Apogee => state.velocity_m_s,
         Watched::Deployment => state.altitude_m - plan.deploy_altitude_m,
         Watched::Landing => state.altitude_m,
+    }
+}
+
+/// The share of the stability limit a suggested step may use. A step just at the limit
+/// neither grows nor damps an error; at 0.9 of it (of the rate estimated from the refused
+/// step), RK4 still overshot the speed at which drag balances thrust enough to be refused
+/// again (the test `refuses_an_unstable_step_and_names_one_that_flies`); at half of it, it
+/// flies.
+const STABILITY_MARGIN: f64 = 0.5;
+
+/// How many times the largest acceleration at its ends a step may change the velocity by:
+/// between step ends the acceleration is smooth, and for a step of an exact solution the
+/// ratio is at most about 1 (for drag alone, v' = −c v², 1/3 at Euler's stability limit).
+const IMPLAUSIBLE_CHANGE: f64 = 4.0;
+
+/// Whether a fixed step of `dt_s` from `(v0, a0)` to `end` is unstable: beyond the drag's
+/// stability limit at its end ([`drag_unstable`]), or with a change of velocity no
+/// acceleration at its ends explains (a step thrown so far that its end is in vacuum, where
+/// there is no drag to show it: issue 8's 3.4e27 m "apogee").
+#[inline(always)]
+fn step_unstable((v0_m_s, a0_m_s2): (f64, f64), end: &Sample, dt_s: f64, limit: f64) -> bool {
+    let largest_m_s2 = a0_m_s2.abs().max(end.acceleration_m_s2.abs());
+    drag_unstable(end, dt_s, limit)
+        || (end.velocity_m_s - v0_m_s).abs() > IMPLAUSIBLE_CHANGE * dt_s * largest_m_s2
+}
+
+/// Whether a fixed step of `dt_s` ending at `end` is beyond `limit`, the method's stability
+/// interval (see [`Integrator::stability_limit`]), for the drag: the linearised drag rate
+/// |∂a/∂v| = ρ Cd A |v| / m = 2 D / (m |v|), times the step, exceeds it. For Euler this is
+/// exactly "one step's change of speed from drag exceeds the speed itself". Written without
+/// a division: it runs at every step.
+#[inline(always)]
+fn drag_unstable(end: &Sample, dt_s: f64, limit: f64) -> bool {
+    2.0 * dt_s * end.drag_n > limit * end.mass_kg * end.velocity_m_s.abs()
+}
+
+/// The linearised drag rate |∂a/∂v| = 2 D / (m |v|) at a sample, per s (0 at rest).
+fn drag_rate_per_s(sample: &Sample) -> f64 {
+    let rate_per_s = 2.0 * sample.drag_n / (sample.mass_kg * sample.velocity_m_s.abs());
+    if rate_per_s.is_nan() {
+        0.0
+    } else {
+        rate_per_s
     }
 }
 

@@ -95,6 +95,19 @@ impl Stepper {
         Ok(())
     }
 
+    /// The step from `(t0_s, y0)` to `t1_s` again, by the same method (for the adaptive one,
+    /// without error control: the step was accepted once), in the same equations `f`.
+    pub fn retake<F: System<State>>(&self, f: &F, t0_s: f64, y0: &State, t1_s: f64) -> Step {
+        let rate0 = f.rate(t0_s, y0);
+        let (y1, dense) = if self.method.is_adaptive() {
+            let dense = dopri5::step_to(f, t0_s, y0, &rate0, t1_s);
+            (dense.y1, Some(dense))
+        } else {
+            (self.method.step(f, t0_s, y0, t1_s - t0_s, &rate0), None)
+        };
+        Step { t0_s, t1_s, y0: *y0, y1, rate0, method: self.method, dense }
+    }
+
     /// The last step taken.
     pub fn last(&self) -> &Step {
         &self.last

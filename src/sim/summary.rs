@@ -1,6 +1,8 @@
-//! The figures of merit of a flight, read off its samples and events.
+//! The figures of merit of a flight: its events' states and the maxima located over every
+//! integration step (`peaks.rs`). Each maximum is over the whole flight and at least 0.
 
 use super::flight::{Event, EventKind, Sample};
+use super::peaks::Located;
 
 /// Time, altitude and velocity at one event.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -32,10 +34,16 @@ pub struct Summary {
     pub apogee_time_s: Option<f64>,
     /// Largest speed (magnitude of velocity), m/s.
     pub max_speed_m_s: f64,
+    /// When the largest speed was reached, s.
+    pub max_speed_time_s: f64,
     /// Largest upward acceleration, m/s².
     pub max_acceleration_m_s2: f64,
+    /// When the largest acceleration was reached, s.
+    pub max_acceleration_time_s: f64,
     /// Largest deceleration (magnitude of the most negative acceleration), m/s².
     pub max_deceleration_m_s2: f64,
+    /// When the largest deceleration was reached, s.
+    pub max_deceleration_time_s: f64,
     /// Largest Mach number.
     pub max_mach: f64,
     /// When the largest Mach number was reached, s.
@@ -61,16 +69,8 @@ pub struct Summary {
 }
 
 impl Summary {
-    /// Summarises a flight from its time series and events (the descent rate, which needs
-    /// the model, is left `None` for the caller).
-    pub fn of(samples: &[Sample], events: &[Event]) -> Summary {
-        let mut extremes = Extremes::default();
-        samples.iter().for_each(|s| extremes.include(s));
-        Summary::from_extremes(&extremes, events)
-    }
-
-    /// Summarises a flight from extremes gathered while it was simulated, and its events.
-    pub(crate) fn from_extremes(extremes: &Extremes, events: &[Event]) -> Summary {
+    /// Summarises a flight from the maxima located while it was simulated, and its events.
+    pub(crate) fn new(located: &Located, events: &[Event]) -> Summary {
         let at = |kind| events.iter().find(|e| e.kind == kind).map(|e| e.at);
         let liftoff = at(EventKind::Liftoff);
         let landing = at(EventKind::Landing);
@@ -83,15 +83,18 @@ impl Summary {
             .filter(|e| e.kind == EventKind::Apogee)
             .max_by(|a, b| a.at.altitude_m.total_cmp(&b.at.altitude_m));
         Summary {
-            apogee_m: extremes.altitude_m,
+            apogee_m: highest.map_or(0.0, |e| e.at.altitude_m.max(0.0)),
             apogee_time_s: highest.map(|e| e.at.t_s),
-            max_speed_m_s: extremes.speed_m_s,
-            max_acceleration_m_s2: extremes.acceleration_m_s2,
-            max_deceleration_m_s2: extremes.deceleration_m_s2,
-            max_mach: extremes.mach.0,
-            max_mach_time_s: extremes.mach.1,
-            max_dynamic_pressure_pa: extremes.dynamic_pressure_pa.0,
-            max_dynamic_pressure_time_s: extremes.dynamic_pressure_pa.1,
+            max_speed_m_s: located.speed_m_s.value,
+            max_speed_time_s: located.speed_m_s.t_s,
+            max_acceleration_m_s2: located.acceleration_m_s2.value,
+            max_acceleration_time_s: located.acceleration_m_s2.t_s,
+            max_deceleration_m_s2: located.deceleration_m_s2.value,
+            max_deceleration_time_s: located.deceleration_m_s2.t_s,
+            max_mach: located.mach.value,
+            max_mach_time_s: located.mach.t_s,
+            max_dynamic_pressure_pa: located.dynamic_pressure_pa.value,
+            max_dynamic_pressure_time_s: located.dynamic_pressure_pa.t_s,
             burnout: stage_burnouts.first().copied(),
             stage_burnouts,
             liftoff_time_s: liftoff.map(|s| s.t_s),
@@ -100,44 +103,5 @@ impl Summary {
             flight_time_s: liftoff.zip(landing).map(|(up, down)| down.t_s - up.t_s),
             impact_speed_m_s: landing.map(|s| s.velocity_m_s.abs()),
         }
-    }
-}
-
-/// The largest values over a time series (each at least 0), gathered sample by sample; Mach
-/// and dynamic pressure with their times.
-#[derive(Clone, Copy, Debug, Default)]
-pub(crate) struct Extremes {
-    altitude_m: f64,
-    speed_m_s: f64,
-    acceleration_m_s2: f64,
-    deceleration_m_s2: f64,
-    mach: (f64, f64),
-    dynamic_pressure_pa: (f64, f64),
-}
-
-impl Extremes {
-    /// Takes `s` into account.
-    #[inline]
-    pub fn include(&mut self, s: &Sample) {
-        raise(&mut self.altitude_m, s.altitude_m);
-        raise(&mut self.speed_m_s, s.velocity_m_s.abs());
-        raise(&mut self.acceleration_m_s2, s.acceleration_m_s2);
-        raise(&mut self.deceleration_m_s2, -s.acceleration_m_s2);
-        if s.mach > self.mach.0 {
-            self.mach = (s.mach, s.t_s);
-        }
-        if s.dynamic_pressure_pa > self.dynamic_pressure_pa.0 {
-            self.dynamic_pressure_pa = (s.dynamic_pressure_pa, s.t_s);
-        }
-    }
-}
-
-/// Raises `largest` to `value` if it is larger, ignoring a NaN `value` as `f64::max` does.
-/// Not `f64::max` itself: in wasm that is a call to libm's `fmax` (for its NaN rules on both
-/// arguments), and this runs at every step.
-#[inline(always)]
-fn raise(largest: &mut f64, value: f64) {
-    if value > *largest {
-        *largest = value;
     }
 }

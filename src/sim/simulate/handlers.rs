@@ -2,7 +2,7 @@
 
 use super::{Run, Scheduled, Watched};
 use crate::sim::dynamics::MotorPhase;
-use crate::sim::flight::{Event, EventKind, Outcome};
+use crate::sim::flight::{Event, EventKind, Outcome, Sample};
 use crate::sim::recovery::Deployment;
 
 impl Run {
@@ -49,7 +49,8 @@ impl Run {
         self.plan = None;
         match event {
             Scheduled::Knot => {
-                self.record_step_end();
+                let end = self.model.sample(&self.phase, self.at.t_s, &self.at.state);
+                self.record_step_end(&end);
                 None
             }
             Scheduled::Burnout => self.burn_out(),
@@ -109,13 +110,12 @@ impl Run {
         self.log.recorder.record(sample);
     }
 
-    /// At a step's end: fixed-step methods record every step; the adaptive one records its
-    /// evenly spaced outputs instead and only refreshes the rate.
-    pub(super) fn record_step_end(&mut self) {
-        if self.settings.method.is_adaptive() {
-            self.at.rate = self.model.rate(&self.phase, self.at.t_s, &self.at.state);
-        } else {
-            self.record();
+    /// At a step's end, given its sample: fixed-step methods record every step; the adaptive
+    /// one records its evenly spaced outputs instead. The rate there is the sample's.
+    pub(super) fn record_step_end(&mut self, end: &Sample) {
+        self.at.rate = self.model.equations(&self.phase).rate_from(end);
+        if !self.settings.method.is_adaptive() {
+            self.log.recorder.record(*end);
         }
     }
 

@@ -6,12 +6,13 @@
 //! bare loop of the same arithmetic (measured in Node's V8); here it lives in locals of a
 //! small function of its own.
 
-use super::{any_crossing, Cursor, Plan, Run};
+use super::{any_crossing, step_unstable, Cursor, Plan, Run};
 use crate::sim::constants::MAX_STEPS;
 use crate::sim::dynamics::{Equations, Model, Phase};
 use crate::sim::integrator::{euler_step, rk4_step, Integrator};
 use crate::sim::laws::Laws;
 use crate::sim::ode::OdeState;
+use crate::sim::peaks::Peaks;
 use crate::sim::recorder::Recorder;
 use crate::sim::state::{Rate, State};
 use crate::sim::stepper::fixed_step_end_s;
@@ -23,8 +24,16 @@ impl Run {
     /// again (the same arithmetic, so the same result) and handles it.
     pub(super) fn take_quiet_steps(&mut self, plan: &Plan) {
         let Run { model, phase, settings, at, log, .. } = self;
-        let mut run =
-            QuietRun { model, phase, plan, dt_s: settings.dt_s, recorder: &mut log.recorder };
+        let recorder = &mut log.recorder;
+        let mut run = QuietRun {
+            model,
+            phase,
+            plan,
+            dt_s: settings.dt_s,
+            stability_limit: settings.method.stability_limit(),
+            recorder,
+            peaks: &mut log.peaks,
+        };
         let equations = model.equations(phase);
         // One loop per method and kind of laws, so that no choice is made again at each step.
         match (settings.method, equations.as_report()) {
@@ -44,7 +53,10 @@ struct QuietRun<'a> {
     phase: &'a Phase,
     plan: &'a Plan,
     dt_s: f64,
+    /// The method's stability limit (see `drag_unstable`).
+    stability_limit: f64,
     recorder: &'a mut Recorder,
+    peaks: &'a mut Peaks,
 }
 
 impl QuietRun<'_> {
@@ -58,7 +70,10 @@ impl QuietRun<'_> {
     {
         let (model, phase, plan, dt_s) = (self.model, self.phase, self.plan, self.dt_s);
         let (mut t0_s, mut y0, mut rate0, mut taken) = (at.t_s, at.state, at.rate, at.steps);
+        let stability_limit = self.stability_limit;
         let mut batch = self.recorder.batch();
+        // By value, as the batch's figures: so that the loop can keep them in registers.
+        let mut peaks = *self.peaks;
         while taken < MAX_STEPS && batch.offered() < MAX_STEPS {
             let t1_s = fixed_step_end_s(dt_s, t0_s, plan.stop_s);
             if t1_s == plan.stop_s {
@@ -68,14 +83,20 @@ impl QuietRun<'_> {
             if !y1.is_finite() || any_crossing(model, phase, plan, (t0_s, &y0), (t1_s, &y1)) {
                 break;
             }
-            taken += 1;
             let sample = f.sample(t1_s, &y1);
+            let start = (y0.velocity_m_s, rate0.acceleration_m_s2);
+            if step_unstable(start, &sample, t1_s - t0_s, stability_limit) {
+                break;
+            }
+            taken += 1;
             rate0 = f.rate_from(&sample);
+            peaks.step(t0_s, &y0, &sample);
             batch.record(sample);
             (t0_s, y0) = (t1_s, y1);
         }
         // The last sample offered, again (the same arithmetic, so the same sample).
         batch.finish((taken > at.steps).then(|| f.sample(t0_s, &y0)));
+        *self.peaks = peaks;
         *at = Cursor { t_s: t0_s, state: y0, rate: rate0, steps: taken };
     }
 }
