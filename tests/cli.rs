@@ -108,8 +108,11 @@ fn regress_json_report_of_the_report_example() {
         "apogee_m",
         "apogee_time_s",
         "max_speed_m_s",
+        "max_speed_time_s",
         "max_acceleration_m_s2",
+        "max_acceleration_time_s",
         "max_deceleration_m_s2",
+        "max_deceleration_time_s",
         "max_mach",
         "max_mach_time_s",
         "max_dynamic_pressure_pa",
@@ -166,6 +169,26 @@ fn csv_to_stdout_has_units_one_row_per_sample_and_events() {
     let named: Vec<&str> = events.into_iter().filter(|e| !e.is_empty()).collect();
     assert_eq!(named, ["liftoff", "burnout", "apogee", "landing"]);
     assert!(rows.last().is_some_and(|row| row.starts_with("291.7") && row.ends_with(",landing")));
+}
+
+/// Issue 8, item 5: times are computed, not accumulated. At dt = 0.1 s every time from ignition
+/// to the apogee (burnout falls on 100 s) is a one-decimal number as written, 0.3 and not
+/// 0.30000000000000004; after the apogee, t = t_apogee + n·dt exactly.
+#[test]
+fn csv_times_are_computed_not_accumulated() {
+    let output = run(&["--csv", "-", &example("report-example.json")]);
+    let text = stdout(&output);
+    let rows: Vec<Vec<&str>> = text.lines().skip(1).map(|row| row.split(',').collect()).collect();
+    let apogee = rows.iter().position(|row| row[9] == "apogee").expect("an apogee row");
+    for row in &rows[..apogee] {
+        let decimals = row[0].split_once('.').map_or(0, |(_, fraction)| fraction.len());
+        assert!(decimals <= 1, "t = {} before the apogee", row[0]);
+    }
+    let apogee_s: f64 = rows[apogee][0].parse().unwrap();
+    for (n, row) in rows[apogee + 1..rows.len() - 1].iter().enumerate() {
+        let t_s: f64 = row[0].parse().unwrap();
+        assert_eq!(t_s, apogee_s + (n + 1) as f64 / 10.0, "row {n} after the apogee");
+    }
 }
 
 #[test]

@@ -252,8 +252,9 @@ fn rejects_time_step_needing_more_than_max_steps_in_bounded_time() {
             panic!("{what}: {error:?}");
         };
         assert_eq!(reported, dt_s);
+        // Within a step of the budget: the first sample, at t = 0, counts among the samples.
         let budget_s = MAX_STEPS as f64 * dt_s;
-        common::assert_close(stopped_at_s, budget_s, common::Tol::Rel(1e-6), "stopped at");
+        common::assert_close(stopped_at_s, budget_s, common::Tol::Abs(1.5 * dt_s), "stopped at");
         assert!(elapsed < BUDGET_WALL_TIME, "{what}: took {elapsed:?}");
     }
     // Just inside the budget: the report's flight at dt = 0.001 s is ~292 000 steps.

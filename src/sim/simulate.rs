@@ -16,7 +16,7 @@ use super::recorder::Recorder;
 use super::recovery::Deployment;
 use super::scenario::{IntegratorSettings, Scenario};
 use super::state::{Rate, State};
-use super::stepper::{Step, Stepper};
+use super::stepper::{Grid, Step, StepSize, Stepper};
 use super::summary::Summary;
 use super::vehicle::Vehicle;
 
@@ -163,6 +163,8 @@ pub(super) struct Cursor {
     pub rate: Rate,
     /// Steps taken so far.
     pub steps: usize,
+    /// The fixed steps' times since the last event.
+    pub grid: Grid,
 }
 
 /// How the steps are taken: fixed for the whole flight.
@@ -172,6 +174,8 @@ struct Settings {
     dt_s: f64,
     /// Whether quiet fixed steps are taken in the tight loop.
     quiet_runs: bool,
+    /// `dt_s` as the fixed steps' grids use it.
+    step: StepSize,
 }
 
 /// What the flight leaves behind: the samples, the events, and what the driver must
@@ -211,8 +215,19 @@ impl Run {
         Run {
             model,
             stepper: Stepper::new(settings),
-            settings: Settings { method: settings.method, dt_s: settings.dt_s, quiet_runs: false },
-            at: Cursor { t_s: 0.0, state: State::default(), rate: Rate::default(), steps: 0 },
+            settings: Settings {
+                method: settings.method,
+                dt_s: settings.dt_s,
+                quiet_runs: false,
+                step: StepSize::new(settings.dt_s),
+            },
+            at: Cursor {
+                t_s: 0.0,
+                state: State::default(),
+                rate: Rate::default(),
+                steps: 0,
+                grid: Grid::starting_at(StepSize::new(settings.dt_s), 0.0),
+            },
             phase,
             plan: None,
             output: Output {
@@ -285,7 +300,8 @@ impl Run {
         }
         let (model, phase) = (&self.model, self.phase);
         let f = model.equations(&phase);
-        let stepped = self.stepper.step(&f, self.at.t_s, &self.at.state, &self.at.rate, t_stop_s);
+        let stops = (self.at.grid.next_s(), t_stop_s);
+        let stepped = self.stepper.step(&f, self.at.t_s, &self.at.state, &self.at.rate, stops);
         if let Err(reason) = stepped {
             return Err(self.diverged(reason));
         }
@@ -343,6 +359,7 @@ impl Run {
             }
             Some(event) if reached_stop => Ok(self.at_event(|run| run.handle_scheduled(event))),
             _ => {
+                self.at.grid.advance();
                 self.record_step_end(&end);
                 Ok(None)
             }
@@ -553,6 +570,8 @@ impl Run {
         };
         let plan = Plan { stop_s, scheduled, watched: self.watched_events(), deploy_altitude_m };
         self.plan = Some(plan);
+        // A new plan follows an event: the fixed steps' times start again from it.
+        self.at.grid = Grid::starting_at(self.settings.step, self.at.t_s);
         plan
     }
 }

@@ -64,14 +64,15 @@ impl Stepper {
     }
 
     /// Takes a step from `(t_s, y)` with `rate = f(t_s, y)`, ending at `t_stop_s` if it would
-    /// reach it; [`Stepper::last`] is then that step.
+    /// reach it, else (for a fixed step) at the grid's next time `next_s`; [`Stepper::last`]
+    /// is then that step.
     pub fn step<F>(
         &mut self,
         f: &F,
         t_s: f64,
         y: &State,
         rate: &Rate,
-        t_stop_s: f64,
+        (next_s, t_stop_s): (f64, f64),
     ) -> Result<(), String>
     where
         F: System<State>,
@@ -79,7 +80,7 @@ impl Stepper {
         let last = &mut self.last;
         (last.t0_s, last.y0, last.rate0) = (t_s, *y, *rate);
         if !self.method.is_adaptive() {
-            last.t1_s = fixed_step_end_s(self.dt_s, t_s, t_stop_s);
+            last.t1_s = fixed_step_end_s(next_s, t_s, self.dt_s, t_stop_s);
             last.y1 = self.method.step(f, t_s, y, last.t1_s - t_s, rate);
             return Ok(());
         }
@@ -114,14 +115,113 @@ impl Stepper {
     }
 }
 
-/// End of a fixed step: `t_s + dt_s`, or the stop time when it is at most a step away. The
-/// tolerance absorbs the rounding of t accumulated over many steps, so that no step of a few
+/// End of a fixed step: `next_s` (the grid's next time, about `t_s + dt_s`), or the stop time
+/// when it is at most a step away. The tolerance absorbs rounding, so that no step of a few
 /// ulps is left before a scheduled event.
-pub(crate) fn fixed_step_end_s(dt_s: f64, t_s: f64, t_stop_s: f64) -> f64 {
+#[inline(always)]
+pub(crate) fn fixed_step_end_s(next_s: f64, t_s: f64, dt_s: f64, t_stop_s: f64) -> f64 {
     let rounding_s = 1e-9 * (t_stop_s.abs() + dt_s);
     if t_stop_s.is_finite() && t_stop_s - t_s <= dt_s + rounding_s {
         t_stop_s
     } else {
-        t_s + dt_s
+        next_s
+    }
+}
+
+/// A fixed step as a short decimal where it is one: `dt = m / 10^d`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct StepSize {
+    dt_s: f64,
+    /// `(m, 10^d)` with m a whole number up to [`MAX_DECIMAL_UNITS`], if dt is such a decimal.
+    decimal: Option<(f64, f64)>,
+}
+
+/// Largest m of a decimal step m / 10^d: with at most a million steps, n·m stays below 2^53,
+/// so it is exact.
+const MAX_DECIMAL_UNITS: f64 = 1e6;
+
+impl StepSize {
+    pub fn new(dt_s: f64) -> StepSize {
+        let decimal = (0..=9).map(|d| 10f64.powi(d)).find_map(|scale| {
+            let units = (dt_s * scale).round();
+            ((1.0..=MAX_DECIMAL_UNITS).contains(&units) && units / scale == dt_s)
+                .then_some((units, scale))
+        });
+        StepSize { dt_s, decimal }
+    }
+}
+
+/// The times of a run of fixed steps from an event, computed rather than accumulated (issue 8,
+/// item 5): t_n = t₀ + n·dt, and where dt = m/10^d and t₀ are both on the decimal grid,
+/// t_n = (t₀·10^d + n·m) / 10^d with one rounding, so that t = 0.3 is 0.3 and not
+/// 0.30000000000000004 (the sum of three 0.1s).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Grid {
+    origin_s: f64,
+    /// t₀·10^d when it is a whole number below 2^52.
+    origin_units: Option<f64>,
+    /// Steps taken on this grid.
+    steps: f64,
+    step: StepSize,
+}
+
+impl Grid {
+    /// A grid of `step` from `origin_s`.
+    pub fn starting_at(step: StepSize, origin_s: f64) -> Grid {
+        let origin_units = step.decimal.and_then(|(_, scale)| {
+            let units = origin_s * scale;
+            (units.fract() == 0.0 && units.abs() < 2f64.powi(52)).then_some(units)
+        });
+        Grid { origin_s, origin_units, steps: 0.0, step }
+    }
+
+    /// The time of the grid's next point.
+    #[inline(always)]
+    pub fn next_s(&self) -> f64 {
+        let n = self.steps + 1.0;
+        match (self.step.decimal, self.origin_units) {
+            (Some((units, scale)), Some(origin_units)) => (origin_units + n * units) / scale,
+            (Some((units, scale)), None) => self.origin_s + n * units / scale,
+            (None, _) => self.origin_s + n * self.step.dt_s,
+        }
+    }
+
+    /// Moves to the next point.
+    #[inline(always)]
+    pub fn advance(&mut self) {
+        self.steps += 1.0;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimal_steps_give_decimal_times() {
+        let mut grid = Grid::starting_at(StepSize::new(0.1), 0.0);
+        let mut times = Vec::new();
+        for _ in 0..1000 {
+            times.push(grid.next_s());
+            grid.advance();
+        }
+        assert_eq!(times[2], 0.3);
+        for (n, t_s) in times.iter().enumerate() {
+            let text = t_s.to_string();
+            assert!(text.len() <= 5, "step {}: {text}", n + 1);
+        }
+        let after_burnout = Grid::starting_at(StepSize::new(0.01), 100.0);
+        assert_eq!(after_burnout.next_s().to_string(), "100.01");
+    }
+
+    #[test]
+    fn other_steps_are_multiplied_not_summed() {
+        let dt_s = 0.03257188592549478;
+        assert!(StepSize::new(dt_s).decimal.is_none());
+        let mut grid = Grid::starting_at(StepSize::new(dt_s), 1.5);
+        for _ in 0..999 {
+            grid.advance();
+        }
+        assert_eq!(grid.next_s(), 1.5 + 1000.0 * dt_s);
     }
 }

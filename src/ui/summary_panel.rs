@@ -18,6 +18,11 @@ fn with_unit(value: Option<f64>, unit: &str) -> String {
     value.map_or_else(|| "—".to_string(), |v| format_with_unit(v, unit))
 }
 
+/// "117.8 m/s at 1.23 s": a located maximum and its time.
+fn with_time(value: f64, unit: &str, t_s: f64) -> String {
+    format!("{} at {} s", format_with_unit(value, unit), format_number(t_s))
+}
+
 fn figures(summary: &Summary) -> Vec<Figure> {
     let burnout = summary.burnout;
     let row = |id, label, value| Figure { id, label, value, exact: None };
@@ -27,16 +32,20 @@ fn figures(summary: &Summary) -> Vec<Figure> {
             ..row("apogee", "Apogee", with_unit(Some(summary.apogee_m), "m"))
         },
         row("apogee-time", "Time of apogee", with_unit(summary.apogee_time_s, "s")),
-        row("max-speed", "Max speed", with_unit(Some(summary.max_speed_m_s), "m/s")),
+        row(
+            "max-speed",
+            "Max speed",
+            with_time(summary.max_speed_m_s, "m/s", summary.max_speed_time_s),
+        ),
         row(
             "max-acceleration",
             "Max acceleration",
-            with_unit(Some(summary.max_acceleration_m_s2), "m/s²"),
+            with_time(summary.max_acceleration_m_s2, "m/s²", summary.max_acceleration_time_s),
         ),
         row(
             "max-deceleration",
             "Max deceleration",
-            with_unit(Some(summary.max_deceleration_m_s2), "m/s²"),
+            with_time(summary.max_deceleration_m_s2, "m/s²", summary.max_deceleration_time_s),
         ),
         row("burnout-time", "Burnout time", with_unit(burnout.map(|b| b.t_s), "s")),
         row("burnout-altitude", "Burnout altitude", with_unit(burnout.map(|b| b.altitude_m), "m")),
@@ -50,23 +59,11 @@ fn figures(summary: &Summary) -> Vec<Figure> {
             ..row("flight-time", "Flight time", with_unit(summary.flight_time_s, "s"))
         },
         row("impact-speed", "Impact speed", with_unit(summary.impact_speed_m_s, "m/s")),
-        row(
-            "max-mach",
-            "Max Mach",
-            format!(
-                "{} at {} s",
-                format_number(summary.max_mach),
-                format_number(summary.max_mach_time_s)
-            ),
-        ),
+        row("max-mach", "Max Mach", with_time(summary.max_mach, "", summary.max_mach_time_s)),
         row(
             "max-q",
             "Max dynamic pressure",
-            format!(
-                "{} Pa at {} s",
-                format_number(summary.max_dynamic_pressure_pa),
-                format_number(summary.max_dynamic_pressure_time_s)
-            ),
+            with_time(summary.max_dynamic_pressure_pa, "Pa", summary.max_dynamic_pressure_time_s),
         ),
     ];
     if summary.deployment_speed_m_s.is_some() {

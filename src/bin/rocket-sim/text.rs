@@ -50,9 +50,11 @@ fn state(event: &Event) -> String {
 fn figures(out: &mut String, flight: &Flight) {
     let s = &flight.summary;
     line(out, "Apogee", at(s.apogee_m, "m", s.apogee_time_s));
-    line(out, "Max speed", at(s.max_speed_m_s, "m/s", None));
-    line(out, "Max acceleration", at(s.max_acceleration_m_s2, "m/s²", None));
-    line(out, "Max deceleration", at(s.max_deceleration_m_s2, "m/s²", None));
+    line(out, "Max speed", at(s.max_speed_m_s, "m/s", Some(s.max_speed_time_s)));
+    let acceleration = at(s.max_acceleration_m_s2, "m/s²", Some(s.max_acceleration_time_s));
+    line(out, "Max acceleration", acceleration);
+    let deceleration = at(s.max_deceleration_m_s2, "m/s²", Some(s.max_deceleration_time_s));
+    line(out, "Max deceleration", deceleration);
     line(out, "Max Mach", at(s.max_mach, "", Some(s.max_mach_time_s)));
     let q_time_s = Some(s.max_dynamic_pressure_time_s);
     line(out, "Max dynamic pressure", at(s.max_dynamic_pressure_pa, "Pa", q_time_s));

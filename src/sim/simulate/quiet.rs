@@ -70,12 +70,13 @@ impl QuietRun<'_> {
     {
         let (model, phase, plan, dt_s) = (self.model, self.phase, self.plan, self.dt_s);
         let (mut t0_s, mut y0, mut rate0, mut taken) = (at.t_s, at.state, at.rate, at.steps);
+        let mut grid = at.grid;
         let stability_limit = self.stability_limit;
         let mut batch = self.recorder.batch();
         // By value, as the batch's figures: so that the loop can keep them in registers.
         let mut peaks = *self.peaks;
         while taken < MAX_STEPS && batch.offered() < MAX_STEPS {
-            let t1_s = fixed_step_end_s(dt_s, t0_s, plan.stop_s);
+            let t1_s = fixed_step_end_s(grid.next_s(), t0_s, dt_s, plan.stop_s);
             if t1_s == plan.stop_s {
                 break;
             }
@@ -93,10 +94,11 @@ impl QuietRun<'_> {
             peaks.step(t0_s, &y0, &sample);
             batch.record(sample);
             (t0_s, y0) = (t1_s, y1);
+            grid.advance();
         }
         // The last sample offered, again (the same arithmetic, so the same sample).
         batch.finish((taken > at.steps).then(|| f.sample(t0_s, &y0)));
         *self.peaks = peaks;
-        *at = Cursor { t_s: t0_s, state: y0, rate: rate0, steps: taken };
+        *at = Cursor { t_s: t0_s, state: y0, rate: rate0, steps: taken, grid };
     }
 }
