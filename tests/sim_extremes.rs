@@ -16,17 +16,19 @@ use rocket_sim::sim::{
 /// The case: an Estes C6 (built in) under a 35 g, 24.8 mm rocket, Cd 0.5, constant
 /// air, no parachute. Its peak thrust, 14.09 N at 0.21 s, falls between output samples.
 fn c6_rocket(method: Integrator, dt_s: f64) -> Scenario {
-    let mut scenario = Scenario::default();
-    scenario.stages = vec![Stage {
+    let stage = Stage {
         dry_mass_kg: 0.035,
         motor: MotorSpec::Builtin { name: "C6".into() },
         ignition_delay_s: 0.0,
-    }];
-    scenario.area_m2 = std::f64::consts::PI * 0.0124 * 0.0124;
-    scenario.drag = DragModel::Constant { cd: 0.5 };
-    scenario.atmosphere = AtmosphereModel::Constant;
-    scenario.integrator.method = method;
-    scenario.integrator.dt_s = dt_s;
+    };
+    let mut scenario = Scenario {
+        stages: vec![stage],
+        area_m2: std::f64::consts::PI * 0.0124 * 0.0124,
+        drag: DragModel::Constant { cd: 0.5 },
+        atmosphere: AtmosphereModel::Constant,
+        ..Scenario::default()
+    };
+    (scenario.integrator.method, scenario.integrator.dt_s) = (method, dt_s);
     scenario
 }
 
