@@ -506,6 +506,108 @@ proptest! {
     }
 }
 
+/// A summary's maximum, its time, and the same quantity of a sample.
+type Maximum = (f64, f64, fn(&Sample) -> f64);
+
+/// Issue 8's invariants on every accepted flight, beyond [`check_flight`]: every summary
+/// figure finite and every maximum at least the largest sample's (they are located between
+/// steps), at a time within the flight; a flight that rose and landed has an apogee
+/// and any later one follows a burn since the one before; the highest apogee is above every
+/// sample (`check_apogee`).
+fn check_issue_8_invariants(
+    flight: &Flight,
+    settings: &IntegratorSettings,
+) -> Result<(), TestCaseError> {
+    check_flight(flight)?;
+    let summary = &flight.summary;
+    let end_s = flight.samples.last().map_or(0.0, |s| s.t_s);
+    // A fixed-step method's samples are its step ends, among which the maxima are located:
+    // at least as large, exactly. Dormand–Prince's output samples come from the dense output
+    // of any step, and the maxima are located in the steps next to the largest step end; a
+    // dense output may overshoot between step ends by its tolerance (seen: 0.45 m/s at
+    // 988 m/s with rtol = atol = 1e-3), so there, equal to ten tolerances.
+    let slack = |value: f64| match settings.method {
+        Integrator::Dopri5 => 10.0 * (settings.rtol * value.abs() + settings.atol),
+        _ => 1e-12 * value.abs(),
+    };
+    let maxima: [Maximum; 5] = [
+        (summary.max_speed_m_s, summary.max_speed_time_s, |s: &Sample| s.velocity_m_s.abs()),
+        (summary.max_acceleration_m_s2, summary.max_acceleration_time_s, |s: &Sample| {
+            s.acceleration_m_s2
+        }),
+        (summary.max_deceleration_m_s2, summary.max_deceleration_time_s, |s: &Sample| {
+            -s.acceleration_m_s2
+        }),
+        (summary.max_mach, summary.max_mach_time_s, |s: &Sample| s.mach),
+        (summary.max_dynamic_pressure_pa, summary.max_dynamic_pressure_time_s, |s: &Sample| {
+            s.dynamic_pressure_pa
+        }),
+    ];
+    for (index, (value, t_s, of)) in maxima.into_iter().enumerate() {
+        prop_assert!(value.is_finite() && t_s.is_finite(), "maximum {index}: {summary:?}");
+        prop_assert!((0.0..=end_s).contains(&t_s), "maximum {index} at {t_s} s of {end_s} s");
+        let largest = flight.samples.iter().map(of).fold(0.0, f64::max);
+        prop_assert!(value >= largest - slack(largest), "maximum {index}: {value} < {largest}");
+    }
+    let rose = flight.samples.iter().any(|s| s.altitude_m > 0.0);
+    if flight.outcome == Outcome::Landed && rose {
+        // A later apogee needs a motor burning since the one before (a thrust curve that
+        // dips below the weight, an upper stage lit): a coasting rocket turns over once.
+        let (mut apogees, mut burning, mut burned_since) = (0, true, true);
+        for event in &flight.events {
+            match event.kind {
+                EventKind::Burnout => burning = false,
+                EventKind::Ignition => (burning, burned_since) = (true, true),
+                EventKind::Apogee => {
+                    let events = &flight.events;
+                    prop_assert!(burned_since, "a second apogee without a burn: {events:?}");
+                    (apogees, burned_since) = (apogees + 1, burning);
+                }
+                _ => {}
+            }
+        }
+        prop_assert!(apogees >= 1, "landed without an apogee: {:?}", flight.events);
+    }
+    Ok(())
+}
+
+/// How many of the issue-8 property's scenarios flew (checked at the end of the run).
+static ACCEPTED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// Scenarios for the issue-8 property: the valid ones, and one in four with an invalid or zero
+/// member somewhere (refused, or flown and checked).
+fn issue_8_scenario() -> impl Strategy<Value = Scenario> {
+    let coarse = |mut scenario: Scenario| {
+        // Steps of 10 ms and more, so that 20 000 flights fit in CI's time in a debug build.
+        if scenario.integrator.dt_s < 0.01 {
+            scenario.integrator.dt_s = 0.01;
+        }
+        scenario
+    };
+    prop_oneof![3 => valid_scenario(), 1 => scenario(INVALID_OR_ZERO).prop_map(coarse)]
+}
+
+/// Issue 8, "done when": at least 20 000 random scenarios (fixed seed), with the invariants
+/// of [`check_issue_8_invariants`] on every accepted flight.
+#[test]
+fn twenty_thousand_scenarios_keep_every_invariant() {
+    const CASES: u32 = 20_000;
+    let mut runner = proptest::test_runner::TestRunner::new(config(CASES));
+    let result = runner.run(&issue_8_scenario(), |scenario| {
+        if let Ok(flight) = run(&scenario)? {
+            ACCEPTED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            check_issue_8_invariants(&flight, &scenario.integrator)?;
+        }
+        Ok(())
+    });
+    if let Err(error) = result {
+        panic!("{error}");
+    }
+    let accepted = ACCEPTED.load(std::sync::atomic::Ordering::Relaxed);
+    eprintln!("{CASES} scenarios, {accepted} flown and checked");
+    assert!(accepted >= CASES as usize / 2, "only {accepted} of {CASES} flew");
+}
+
 /// A first stage burning for 2e-300 s leaves the rocket airborne at exactly h = 0; with Euler
 /// it once sank to −2.5 mm (the landing event needs h > 0 at a step's start).
 #[test]
