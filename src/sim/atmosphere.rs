@@ -89,7 +89,8 @@ pub enum AtmosphereModel {
 /// The air at one altitude.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Air {
-    /// Density ρ, kg/m³; always finite and > 0 (floored at `f64::MIN_POSITIVE`).
+    /// Density ρ, kg/m³; always finite and ≥ 0: exactly 0 where it would be below
+    /// [`VACUUM_DENSITY_KG_M3`].
     pub density_kg_m3: f64,
     /// Static pressure p, Pa; always finite and > 0 (floored at `f64::MIN_POSITIVE`).
     pub pressure_pa: f64,
@@ -99,13 +100,30 @@ pub struct Air {
     pub speed_of_sound_m_s: f64,
 }
 
+/// Densities below this are vacuum, kg/m³ (reached about 2 500 km up in the isothermal
+/// continuation). Not for physics (the exosphere begins at about 500 km), but for speed: the
+/// density of the layer formula falls towards `f64::MIN_POSITIVE`, and the drag force formed
+/// from it falls into subnormal numbers, whose arithmetic is about a hundred times slower. A
+/// million RK4 steps climbing out of the atmosphere took 1.2 s instead of 0.1 s (issue 8's
+/// work budget), with drag forces below 1e-300 N that change nothing.
+pub const VACUUM_DENSITY_KG_M3: f64 = 1e-200;
+
+/// `density_kg_m3`, or 0 below [`VACUUM_DENSITY_KG_M3`] (NaN in, NaN out).
+fn vacuum_below_floor(density_kg_m3: f64) -> f64 {
+    if density_kg_m3 < VACUUM_DENSITY_KG_M3 {
+        0.0
+    } else {
+        density_kg_m3
+    }
+}
+
 impl Air {
     /// Ideal-gas air at temperature `temperature_k` and pressure `pressure_pa`.
     fn from_temperature_pressure(temperature_k: f64, pressure_pa: f64) -> Self {
         let pressure_pa = pressure_pa.max(f64::MIN_POSITIVE);
         let rt_j_kg = AIR_GAS_CONSTANT_J_KG_K * temperature_k;
         Self {
-            density_kg_m3: (pressure_pa / rt_j_kg).max(f64::MIN_POSITIVE),
+            density_kg_m3: vacuum_below_floor(pressure_pa / rt_j_kg),
             pressure_pa,
             temperature_k,
             speed_of_sound_m_s: (HEAT_CAPACITY_RATIO * rt_j_kg).sqrt(),
@@ -286,11 +304,14 @@ mod tests {
         let mut previous = us(86e3);
         for exponent in 0..=3080 {
             let air = us(86e3 * 10f64.powf(f64::from(exponent) / 10.0).min(f64::MAX / 86e3));
-            assert!(air.density_kg_m3 <= previous.density_kg_m3 && air.density_kg_m3 > 0.0);
+            assert!(air.density_kg_m3 <= previous.density_kg_m3 && air.density_kg_m3 >= 0.0);
+            let vacuum = air.density_kg_m3 == 0.0 || air.density_kg_m3 >= VACUUM_DENSITY_KG_M3;
+            assert!(vacuum, "{air:?}: a density near the subnormal numbers");
             assert!(air.pressure_pa <= previous.pressure_pa && air.pressure_pa > 0.0);
             previous = air;
         }
         assert!(us(1e6).density_kg_m3 > 0.0);
+        assert_eq!(us(1e7).density_kg_m3, 0.0);
     }
 
     #[test]
@@ -299,9 +320,10 @@ mod tests {
         for altitude_m in inputs.into_iter().chain([f64::MIN, f64::MIN_POSITIVE, -0.0, 1e6]) {
             let air = us(altitude_m);
             assert!(
-                values(&air).iter().all(|v| v.is_finite() && *v > 0.0),
+                values(&air).iter().all(|v| v.is_finite() && *v >= 0.0),
                 "{altitude_m}: {air:?}"
             );
+            assert!(air.pressure_pa > 0.0 && air.temperature_k > 0.0, "{altitude_m}: {air:?}");
         }
         assert_eq!(us(f64::NAN), us(0.0));
         assert_eq!(us(-1e9), us(MIN_ALTITUDE_M));

@@ -19,3 +19,11 @@ pub const AIR_DENSITY_KG_M3: f64 = 1.225;
 /// [`Problem::TooManySteps`](crate::sim::Problem::TooManySteps) instead of hanging the tab.
 /// The report's example at dt = 0.001 s needs about a quarter of it.
 pub const MAX_STEPS: usize = 1_000_000;
+
+/// Most step attempts (accepted or rejected) the adaptive method may make in one simulation.
+///
+/// Each attempt of Dormand–Prince evaluates the equations six times, a step of RK4 four: this
+/// bounds the adaptive method's work by that of [`MAX_STEPS`] RK4 steps (a million attempts
+/// of a stiff rocket in the standard atmosphere took 0.97 s natively, over the page's budget
+/// of a second per input event).
+pub const MAX_ADAPTIVE_ATTEMPTS: usize = 4 * MAX_STEPS / 6;

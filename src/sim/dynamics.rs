@@ -257,3 +257,21 @@ impl<L: Laws> System<State> for Equations<L> {
         Rate { climb_m_s: state.velocity_m_s, acceleration_m_s2 }
     }
 }
+
+/// The same equations, evaluated out of line: for the rare evaluations (locating events and
+/// maxima inside a step, taking a step again), where copies of the inlined forces in every
+/// method's stages only cost the bundle bytes. The same arithmetic, so the same bits.
+#[derive(Clone, Copy)]
+pub(crate) struct OutOfLine<'a, L>(pub &'a Equations<L>);
+
+impl<L: Laws> System<State> for OutOfLine<'_, L> {
+    #[inline(always)]
+    fn rate(&self, t_s: f64, state: &State) -> Rate {
+        rate_out_of_line(self.0, t_s, state)
+    }
+}
+
+#[inline(never)]
+fn rate_out_of_line<L: Laws>(f: &Equations<L>, t_s: f64, state: &State) -> Rate {
+    f.rate(t_s, state)
+}

@@ -3,7 +3,7 @@
 //! fix it. Every message is written once, here; the command line prints
 //! `member: problem`, the page shows the problem beside the control that owns the member.
 
-use super::constants::MAX_STEPS;
+use super::constants::{MAX_ADAPTIVE_ATTEMPTS, MAX_STEPS};
 use super::format::{format_duration, format_number};
 use super::limits::Range;
 use super::member::Member;
@@ -151,7 +151,7 @@ pub enum Problem {
         stopped_at_s: f64,
     },
     /// The adaptive integrator needs more steps than one simulation may take.
-    #[error("this flight needs more than {} adaptive steps (stopped at t = {} s): it is too long or too stiff; use less drag area, more mass or a looser tolerance", format_number(MAX_STEPS as f64), format_number(*stopped_at_s))]
+    #[error("this flight needs more than {} adaptive steps, tried ones included (stopped at t = {} s): it is too long or too stiff; use less drag area, more mass or a looser tolerance", format_number(MAX_ADAPTIVE_ATTEMPTS as f64), format_number(*stopped_at_s))]
     TooLong {
         /// Simulated time reached when the budget ran out, s.
         stopped_at_s: f64,

@@ -2,13 +2,14 @@
 //! thrust-curve knots, ignition, timed deployment) and locating state events (liftoff, apogee,
 //! altitude deployment, landing) inside the step where their event function changes sign.
 
-use super::constants::MAX_STEPS;
-use super::dynamics::{Model, MotorPhase, Phase};
+use super::constants::{MAX_ADAPTIVE_ATTEMPTS, MAX_STEPS};
+use super::dynamics::{Equations, Model, MotorPhase, OutOfLine, Phase};
 use super::error::{Problem, ScenarioError};
 use super::events::locate_crossing;
 use super::flight::{Event, EventKind, Flight, Outcome, Sample};
 use super::inputs::Inputs;
 use super::integrator::Integrator;
+use super::laws::AnyLaws;
 use super::member::{IntegratorMember, Member};
 use super::ode::{OdeState, System};
 use super::peaks::Peaks;
@@ -163,6 +164,8 @@ pub(super) struct Cursor {
     pub rate: Rate,
     /// Steps taken so far.
     pub steps: usize,
+    /// The adaptive method's step attempts so far, rejected ones included.
+    pub attempts: usize,
     /// The fixed steps' times since the last event.
     pub grid: Grid,
 }
@@ -226,6 +229,7 @@ impl Run {
                 state: State::default(),
                 rate: Rate::default(),
                 steps: 0,
+                attempts: 0,
                 grid: Grid::starting_at(StepSize::new(settings.dt_s), 0.0),
             },
             phase,
@@ -265,13 +269,16 @@ impl Run {
                 let plan = self.plan();
                 self.take_quiet_steps(&plan);
             }
+            let adaptive_budget_spent = self.at.attempts >= MAX_ADAPTIVE_ATTEMPTS;
             if self.at.steps >= MAX_STEPS
+                || adaptive_budget_spent
                 || self.log.recorder.offered() >= MAX_STEPS
                 || self.output.cut
             {
                 // The adaptive method's dt only spaces its output: a larger one would not help.
                 let stopped_at_s = self.at.t_s;
-                return Err(if self.settings.method.is_adaptive() && self.at.steps >= MAX_STEPS {
+                let adaptive = self.settings.method.is_adaptive();
+                return Err(if adaptive && (adaptive_budget_spent || self.at.steps >= MAX_STEPS) {
                     Problem::TooLong { stopped_at_s }.at(self.integration_member())
                 } else {
                     Problem::TooManySteps { dt_s: self.settings.dt_s, stopped_at_s }
@@ -302,8 +309,10 @@ impl Run {
         let f = model.equations(&phase);
         let stops = (self.at.grid.next_s(), t_stop_s);
         let stepped = self.stepper.step(&f, self.at.t_s, &self.at.state, &self.at.rate, stops);
-        if let Err(reason) = stepped {
-            return Err(self.diverged(reason));
+        match stepped {
+            Ok(attempts) if self.settings.method.is_adaptive() => self.at.attempts += attempts,
+            Ok(_) => {}
+            Err(reason) => return Err(self.diverged(reason)),
         }
         self.at.steps += 1;
         let step = self.stepper.last();
@@ -319,7 +328,7 @@ impl Run {
             let start = (step.t0_s, &step.y0);
             return Err(self.unstable(start, &step_end, limit));
         }
-        if let Some(crossing) = self.earliest_crossing(&plan, &f, step) {
+        if let Some(crossing) = self.earliest_crossing(&plan, &OutOfLine(&f), step) {
             let crossed_down = crossing.t_s > self.at.t_s;
             if crossing.kind == Watched::Landing
                 && crossed_down
@@ -380,8 +389,8 @@ impl Run {
         let f = self.model.equations(&self.phase);
         let stepper = &self.stepper;
         self.log.peaks.settle(|span| {
-            let step = stepper.retake(&f, span.t0_s, &span.y0, span.t1_s);
-            move |t_s| f.sample(t_s, &step.state_at(&f, t_s))
+            let step = stepper.retake(&OutOfLine(&f), span.t0_s, &span.y0, span.t1_s);
+            move |t_s| sample_along(&f, &step, t_s)
         });
     }
 
@@ -396,6 +405,8 @@ impl Run {
     /// already thrown off (it can be a million times too high), so the rate the message
     /// gives is the larger of the step's start and the speed at which drag balances thrust
     /// and weight (where the speed is being pulled), if the end's is above that.
+    #[cold]
+    #[inline(never)]
     fn unstable(&self, (t0_s, y0): (f64, &State), end: &Sample, limit: f64) -> ScenarioError {
         let (model, phase) = (&self.model, &self.phase);
         let start = model.sample(phase, t0_s, y0);
@@ -626,6 +637,14 @@ fn step_unstable((v0_m_s, a0_m_s2): (f64, f64), end: &Sample, dt_s: f64, limit: 
 #[inline(always)]
 fn drag_unstable(end: &Sample, dt_s: f64, limit: f64) -> bool {
     2.0 * dt_s * end.drag_n > limit * end.mass_kg * end.velocity_m_s.abs()
+}
+
+/// The sample at `t_s` inside `step`, by the method's own solution there. Out of line: the
+/// maximum search calls it from several places, and inlined each time it cost the bundle
+/// 11 KB of copies of the forces.
+#[inline(never)]
+fn sample_along(f: &Equations<AnyLaws<'_>>, step: &Step, t_s: f64) -> Sample {
+    f.sample(t_s, &step.state_at(&OutOfLine(f), t_s))
 }
 
 /// The linearised drag rate |∂a/∂v| = 2 D / (m |v|) at a sample, per s (0 at rest).

@@ -65,7 +65,7 @@ impl Stepper {
 
     /// Takes a step from `(t_s, y)` with `rate = f(t_s, y)`, ending at `t_stop_s` if it would
     /// reach it, else (for a fixed step) at the grid's next time `next_s`; [`Stepper::last`]
-    /// is then that step.
+    /// is then that step. Returns the attempts it took (1 for a fixed step).
     pub fn step<F>(
         &mut self,
         f: &F,
@@ -73,7 +73,7 @@ impl Stepper {
         y: &State,
         rate: &Rate,
         (next_s, t_stop_s): (f64, f64),
-    ) -> Result<(), String>
+    ) -> Result<usize, String>
     where
         F: System<State>,
     {
@@ -82,7 +82,7 @@ impl Stepper {
         if !self.method.is_adaptive() {
             last.t1_s = fixed_step_end_s(next_s, t_s, self.dt_s, t_stop_s);
             last.y1 = self.method.step(f, t_s, y, last.t1_s - t_s, rate);
-            return Ok(());
+            return Ok(1);
         }
         let control = &self.control;
         let h_try_s = self
@@ -93,7 +93,7 @@ impl Stepper {
         self.next_s = Some(accepted.next_step_s);
         (last.t1_s, last.y1) = (accepted.t1_s, accepted.y1);
         last.dense = Some(accepted);
-        Ok(())
+        Ok(1 + accepted.rejections as usize)
     }
 
     /// The step from `(t0_s, y0)` to `t1_s` again, by the same method (for the adaptive one,

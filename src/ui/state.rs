@@ -40,8 +40,20 @@ const DISPLAY_SAMPLES: usize = 8000;
 fn timed_simulation(scenario: &Scenario) -> Result<SharedFlight, ScenarioError> {
     let now = || web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now());
     let started_ms = now();
-    let flight = simulate_scenario_keeping(scenario, Some(DISPLAY_SAMPLES))?;
-    Ok(SharedFlight { flight: Arc::new(flight), simulate_ms: now() - started_ms })
+    let result = simulate_scenario_keeping(scenario, Some(DISPLAY_SAMPLES));
+    let simulate_ms = now() - started_ms;
+    mark_simulated(simulate_ms);
+    Ok(SharedFlight { flight: Arc::new(result?), simulate_ms })
+}
+
+/// Leaves the core's time for the last simulation, flown or refused, on the page's root
+/// element (`data-simulate-ms`): the end-to-end test measures the work budget's worst case
+/// with it, where no chart is drawn.
+fn mark_simulated(simulate_ms: f64) {
+    let root = web_sys::window().and_then(|w| w.document()).and_then(|d| d.document_element());
+    if let Some(root) = root {
+        let _ = root.set_attribute("data-simulate-ms", &simulate_ms.to_string());
+    }
 }
 
 /// Everything the components share. All members are `Copy` handles.

@@ -1,5 +1,6 @@
 // The advanced models: curve motors and what they set, .eng files, scenario files, stages.
 import { readFile } from "node:fs/promises";
+import { resolve } from "node:path";
 import { check, assert, text, apogeeIs } from "./checks.mjs";
 
 async function downloaded(page, buttonId) {
@@ -78,6 +79,28 @@ export async function advanced(page) {
     assert((await page.getByTestId("initial-mass-number").inputValue()) === "0.06", "initial mass after loading");
     await page.getByTestId("load-scenario").setInputFiles({ name: "broken.json", mimeType: "application/json", buffer: Buffer.from("{\"version\": 1,") });
     await page.waitForFunction(() => /broken\.json/.test(document.querySelector('[data-testid="scenario-status"]').innerText));
+    await page.getByTestId("reset").click();
+    await apogeeIs(page, "40 070 m");
+  });
+
+  await check("one input event's work is bounded: the costliest flights the budget allows are refused within a second, the last valid flight stays", async () => {
+    // The flights that use the whole step budget, each model at its dearest (tests/scenarios).
+    const directory = resolve(new URL("../..", import.meta.url).pathname, "tests/scenarios");
+    const measured = [];
+    for (const file of ["budget-fixed-step.json", "budget-adaptive.json", "budget-adaptive-us1976.json"]) {
+      await page.evaluate(() => delete document.documentElement.dataset.simulateMs);
+      await page.getByTestId("load-scenario").setInputFiles(resolve(directory, file));
+      await page.waitForFunction((f) => document.querySelector('[data-testid="scenario-status"]').innerText.includes(f), file);
+      await page.waitForFunction(() => document.documentElement.dataset.simulateMs !== undefined);
+      const ms = Number(await page.evaluate(() => document.documentElement.dataset.simulateMs));
+      measured.push(`${file}: ${ms.toFixed(0)} ms`);
+      assert(ms < 1000, `${file} took ${ms} ms in the page`);
+      await page.getByTestId("stale-note").waitFor();
+      const note = await text(page, "stale-note");
+      assert(/time step|tolerance/i.test(note), `${file}: ${note}`);
+      await apogeeIs(page, "40 070 m");
+    }
+    console.log(`    worst cases in the page: ${measured.join(", ")}`);
     await page.getByTestId("reset").click();
     await apogeeIs(page, "40 070 m");
   });

@@ -99,6 +99,6 @@ impl QuietRun<'_> {
         // The last sample offered, again (the same arithmetic, so the same sample).
         batch.finish((taken > at.steps).then(|| f.sample(t0_s, &y0)));
         *self.peaks = peaks;
-        *at = Cursor { t_s: t0_s, state: y0, rate: rate0, steps: taken, grid };
+        *at = Cursor { t_s: t0_s, state: y0, rate: rate0, steps: taken, grid, ..*at };
     }
 }
