@@ -7,8 +7,8 @@
 //! integrator's solution is known (every step's end, and the phase's first point at the event
 //! that began it), the one with the largest value brackets the phase's maximum between its
 //! neighbours, for a quantity with one maximum there; the maximum is then located by
-//! golden-section search ([`locate_maximum`]) over the integrator's own solution inside the
-//! step before and the step after that point (its partial step for Euler and RK4, its dense
+//! Brent's method ([`locate_maximum`]) over the integrator's own solution inside the step
+//! before and the step after that point (its partial step for Euler and RK4, its dense
 //! output for Dormand–Prince). At an event the value is the one-sided value of the phase:
 //! the acceleration just before burnout, not after.
 
@@ -142,13 +142,21 @@ impl Peaks {
             candidates.iter().zip(self.located.peaks_mut()).enumerate()
         {
             let mut peak = Peak { value: candidate.value, t_s: candidate.t_s };
-            for span in candidate.before.iter().chain(&candidate.after) {
-                let sample_at = along(span);
-                let value_at = |t_s: f64| values(&sample_at(t_s))[index];
-                let (t_s, value) = locate_maximum(value_at, span.t0_s, span.t1_s);
-                if value > peak.value {
-                    peak = Peak { value, t_s };
-                }
+            let before = candidate.before.as_ref().map(&mut along);
+            let after = candidate.after.as_ref().map(&mut along);
+            if before.is_some() || after.is_some() {
+                // One search over both steps: the solution is continuous at the point.
+                let t_point_s = candidate.t_s;
+                let start_s = candidate.before.map_or(t_point_s, |span| span.t0_s);
+                let end_s = candidate.after.map_or(t_point_s, |span| span.t1_s);
+                let value_at = |t_s: f64| {
+                    let side = if t_s <= t_point_s { &before } else { &after };
+                    side.as_ref()
+                        .map_or(f64::NEG_INFINITY, |sample_at| values(&sample_at(t_s))[index])
+                };
+                let (t_s, value) =
+                    locate_maximum(value_at, (start_s, end_s), (t_point_s, candidate.value));
+                peak = Peak { value, t_s };
             }
             if peak.value > best.value {
                 *best = peak;
