@@ -690,7 +690,12 @@ fn refuses_a_step_a_million_times_too_large() {
     let error = simulate_scenario(&scenario).unwrap_err();
     let Problem::Unstable { drag_time_s, .. } = error.problem else { panic!("{error}") };
     assert!(drag_time_s < 1e-4, "{error}");
-    assert!(error.to_string().contains(" µs; use a step below "), "{error}");
+    // The message docs/scenario-format.md and the README quote.
+    assert_eq!(
+        error.to_string(),
+        "integrator.dt_s: the time step 1 s is too large for this rocket: at t = 1 s drag \
+         changes its speed in about 82 µs; use a step below 115 µs, or Dormand–Prince"
+    );
 }
 
 /// issue 12, item 3: a late ignition's fuel rounded below 0 (burn rate 6.3e7 kg/s, dry mass
