@@ -66,6 +66,11 @@ fn fly(
     let outcome = run.fly()?;
     let mut summary = Summary::new(run.log.peaks.located(), &run.log.events);
     summary.descent_rate_m_s = run.descent_rate_m_s();
+    if !summary.is_finite() {
+        // Every step's state was finite, yet a figure formed from one is not (v² overflowing
+        // where v does not): nonsense, not a flight.
+        return Err(run.diverged("a figure of its summary is not finite".into()));
+    }
     Ok(Flight {
         samples: run.log.recorder.into_samples(),
         events: run.log.events,

@@ -69,6 +69,34 @@ pub struct Summary {
 }
 
 impl Summary {
+    /// Whether every figure is finite (a figure of an event that did not happen is).
+    pub fn is_finite(&self) -> bool {
+        let optional = [
+            self.apogee_time_s,
+            self.liftoff_time_s,
+            self.deployment_speed_m_s,
+            self.descent_rate_m_s,
+            self.flight_time_s,
+            self.impact_speed_m_s,
+        ];
+        let always = [
+            self.apogee_m,
+            self.max_speed_m_s,
+            self.max_speed_time_s,
+            self.max_acceleration_m_s2,
+            self.max_acceleration_time_s,
+            self.max_deceleration_m_s2,
+            self.max_deceleration_time_s,
+            self.max_mach,
+            self.max_mach_time_s,
+            self.max_dynamic_pressure_pa,
+            self.max_dynamic_pressure_time_s,
+        ];
+        let burnouts =
+            self.stage_burnouts.iter().flat_map(|b| [b.t_s, b.altitude_m, b.velocity_m_s]);
+        always.into_iter().chain(optional.into_iter().flatten()).chain(burnouts).all(f64::is_finite)
+    }
+
     /// Summarises a flight from the maxima located while it was simulated, and its events.
     pub(crate) fn new(located: &Located, events: &[Event]) -> Summary {
         let at = |kind| events.iter().find(|e| e.kind == kind).map(|e| e.at);
@@ -103,5 +131,22 @@ impl Summary {
             flight_time_s: liftoff.zip(landing).map(|(up, down)| down.t_s - up.t_s),
             impact_speed_m_s: landing.map(|s| s.velocity_m_s.abs()),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_summary_is_finite_unless_a_figure_is_not() {
+        assert!(Summary::default().is_finite(), "no events: every figure absent or 0");
+        let infinite_q = Summary { max_dynamic_pressure_pa: f64::INFINITY, ..Summary::default() };
+        assert!(!infinite_q.is_finite());
+        let nan_impact = Summary { impact_speed_m_s: Some(f64::NAN), ..Summary::default() };
+        assert!(!nan_impact.is_finite());
+        let burnout = EventState { velocity_m_s: f64::NEG_INFINITY, ..EventState::default() };
+        let bad_burnout = Summary { stage_burnouts: vec![burnout], ..Summary::default() };
+        assert!(!bad_burnout.is_finite());
     }
 }

@@ -18,9 +18,10 @@ fn with_unit(value: Option<f64>, unit: &str) -> String {
     value.map_or_else(|| "—".to_string(), |v| format_with_unit(v, unit))
 }
 
-/// "117.8 m/s at 1.23 s": a located maximum and its time.
+/// "117.8 m/s at 1.23 s": a located maximum and its time (a no-break space before the "s", so
+/// that a narrow column does not leave it alone on a line).
 fn with_time(value: f64, unit: &str, t_s: f64) -> String {
-    format!("{} at {} s", format_with_unit(value, unit), format_number(t_s))
+    format!("{} at {}\u{a0}s", format_with_unit(value, unit), format_number(t_s))
 }
 
 fn figures(summary: &Summary) -> Vec<Figure> {
