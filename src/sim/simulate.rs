@@ -220,6 +220,7 @@ impl Run {
         let burn_s = model.vehicle.stages[0].propulsion.burn_time_s();
         // Room for a typical flight (about three burn times) without regrowing and copying.
         let expected_samples = (3.0 * burn_s / settings.dt_s).min(MAX_STEPS as f64) as usize;
+        let step = StepSize::new(settings.dt_s);
         Run {
             model,
             stepper: Stepper::new(settings),
@@ -227,7 +228,7 @@ impl Run {
                 method: settings.method,
                 dt_s: settings.dt_s,
                 quiet_runs: false,
-                step: StepSize::new(settings.dt_s),
+                step,
             },
             at: Cursor {
                 t_s: 0.0,
@@ -235,7 +236,7 @@ impl Run {
                 rate: Rate::default(),
                 steps: 0,
                 attempts: 0,
-                grid: Grid::starting_at(StepSize::new(settings.dt_s), 0.0),
+                grid: Grid::starting_at(step, 0.0),
             },
             phase,
             plan: None,
@@ -360,21 +361,16 @@ impl Run {
             return Ok(self.at_event(|run| run.handle(crossing.kind)));
         }
         self.output.fill(model, &phase, &f, step, step.t1_s, &mut self.log.recorder);
-        let end = step_end;
-        self.log.peaks.step(step.t0_s, &step.y0, &end);
+        self.log.peaks.step(step.t0_s, &step.y0, &step_end);
         let reached_stop = step.t1_s == t_stop_s;
         (self.at.t_s, self.at.state) = (step.t1_s, step.y1);
         match scheduled {
-            // A bend of the thrust curve: the phase goes on.
-            Some(Scheduled::Knot) if reached_stop => {
-                self.plan = None;
-                self.record_step_end(&end);
-                Ok(None)
-            }
+            // A bend of the thrust curve: the phase goes on, so no phase to settle.
+            Some(Scheduled::Knot) if reached_stop => Ok(self.handle_scheduled(Scheduled::Knot)),
             Some(event) if reached_stop => Ok(self.at_event(|run| run.handle_scheduled(event))),
             _ => {
                 self.at.grid.advance();
-                self.record_step_end(&end);
+                self.record_step_end(&step_end);
                 Ok(None)
             }
         }

@@ -42,14 +42,17 @@ fn timed_simulation(scenario: &Scenario) -> Result<SharedFlight, ScenarioError> 
     let started_ms = now();
     let result = simulate_scenario_keeping(scenario, Some(DISPLAY_SAMPLES));
     let simulate_ms = now() - started_ms;
-    mark_simulated(simulate_ms);
+    if result.is_err() {
+        mark_refused(simulate_ms);
+    }
     Ok(SharedFlight { flight: Arc::new(result?), simulate_ms })
 }
 
-/// Leaves the core's time for the last simulation, flown or refused, on the page's root
-/// element (`data-simulate-ms`): the end-to-end test measures the work budget's worst case
-/// with it, where no chart is drawn.
-fn mark_simulated(simulate_ms: f64) {
+/// Leaves the core's time for a refused simulation on the page's root element
+/// (`data-simulate-ms`): the end-to-end test measures the work budget's worst cases with it,
+/// where no chart is drawn (a flown flight's time is on its canvases). Only then: a write to
+/// the root element on every slider tick would be DOM work the charts do not need.
+fn mark_refused(simulate_ms: f64) {
     let root = web_sys::window().and_then(|w| w.document()).and_then(|d| d.document_element());
     if let Some(root) = root {
         let _ = root.set_attribute("data-simulate-ms", &simulate_ms.to_string());

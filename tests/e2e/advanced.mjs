@@ -84,7 +84,8 @@ export async function advanced(page) {
   });
 
   await check("one input event's work is bounded: the costliest flights the budget allows are refused within a second, the last valid flight stays", async () => {
-    // The flights that use the whole step budget, each model at its dearest (tests/scenarios).
+    // The flights that use the whole step budget, each model at its dearest (tests/scenarios);
+    // the page leaves a refused flight's core time on <html data-simulate-ms>.
     const directory = resolve(new URL("../..", import.meta.url).pathname, "tests/scenarios");
     const measured = [];
     for (const file of ["budget-fixed-step.json", "budget-adaptive.json", "budget-adaptive-us1976.json"]) {
