@@ -7,15 +7,23 @@
 //! - [`edits`]: the page's edits of the scenario (motors, stages, parachute, drag model).
 //! - [`presets`]: the example rockets, embedded from `scenarios/`.
 //! - [`share`]: the scenario in a link and in the browser's storage.
+//! - [`compare`]: what a pinned flight changes, and the figures a comparison shows.
+//! - [`units`]: SI or US customary units at the display edge.
+//! - [`csv`]: a flight's time series as CSV (the command line's and the page's download).
+//! - [`summary_rows`]: the flight summary's rows as the page shows them, in its units.
 //! - [`chart`]: plotters drawing, generic over any `DrawingBackend`.
 //! - `ui` (wasm32 only): the Leptos components.
 
 pub mod chart;
+pub mod compare;
 pub mod controls;
+pub mod csv;
 pub mod edits;
 pub mod presets;
 pub mod share;
 pub mod sim;
+pub mod summary_rows;
+pub mod units;
 
 #[cfg(target_arch = "wasm32")]
 pub mod ui;

@@ -36,13 +36,15 @@ fn variant(problem: &Problem) -> &'static str {
         Problem::TooLong { .. } => "TooLong",
         Problem::Diverged { .. } => "Diverged",
         Problem::Unstable { .. } => "Unstable",
+        Problem::TooManyPinned { .. } => "TooManyPinned",
+        Problem::NestedPinned => "NestedPinned",
     }
 }
 
 /// Every variant but `Diverged`: a guard behind the stability check (`Unstable`), which
 /// refuses every unstable step found here first (issue 8: the same stiff rocket diverged
 /// before that check).
-const VARIANTS: usize = 16;
+const VARIANTS: usize = 18;
 
 /// One case: what is broken, the control changed last, and the control that must show it.
 struct Case {
@@ -256,6 +258,18 @@ fn cases() -> Vec<Case> {
             None,
             Member::Integrator(IntegratorMember::RelativeTolerance),
             Some(ControlId::RelativeTolerance),
+        ),
+        case("six pinned flights", |s| s.pinned = vec![s.to_pin(); 6], None, Member::Pinned, None),
+        case(
+            "a pinned flight with its own",
+            |s| {
+                let mut nested = s.to_pin();
+                nested.pinned.push(s.to_pin());
+                s.pinned = vec![s.to_pin(), nested];
+            },
+            None,
+            Member::PinnedFlight(1),
+            None,
         ),
         case(
             "unstable step",

@@ -266,6 +266,8 @@ fn scenario(nasty: &'static [f64]) -> impl Strategy<Value = Scenario> {
             gravity,
             parachute,
             integrator,
+            pinned: Vec::new(),
+            units: Default::default(),
         },
     )
 }

@@ -17,6 +17,7 @@ use rocket_sim::sim::recovery::{Deployment, Parachute};
 use rocket_sim::sim::scenario::SCENARIO_VERSION;
 use rocket_sim::sim::{
     simulate_scenario, Integrator, IntegratorSettings, Member, MotorSpec, Problem, Scenario, Stage,
+    Units,
 };
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -98,9 +99,14 @@ fn scenario_with<S: Strategy<Value = f64> + Clone + 'static>(
         integrator,
     );
     let head = (any::<u32>(), awkward_text(), prop::collection::vec(stage, 0..4), n());
-    (head, models).prop_map(
-        |((version, name, stages, area_m2), (drag, atmosphere, gravity, parachute, integrator))| {
-            Scenario {
+    let view = (0..3usize, any::<bool>());
+    (head, models, view).prop_map(
+        |(
+            (version, name, stages, area_m2),
+            (drag, atmosphere, gravity, parachute, integrator),
+            (pins, us),
+        )| {
+            let flight = Scenario {
                 version,
                 name: name.clone(),
                 description: name,
@@ -111,7 +117,12 @@ fn scenario_with<S: Strategy<Value = f64> + Clone + 'static>(
                 gravity,
                 parachute,
                 integrator,
-            }
+                pinned: Vec::new(),
+                units: Units::Si,
+            };
+            // Pinned flights are scenarios too: here, copies of this one.
+            let units = if us { Units::UsCustomary } else { Units::Si };
+            Scenario { pinned: vec![flight.clone(); pins], units, ..flight }
         },
     )
 }

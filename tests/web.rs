@@ -282,3 +282,96 @@ async fn the_drag_coefficient_scales_a_cd_mach_table_without_losing_its_shape() 
     // Back at the table's own low-speed Cd after 0 and three scalings: the same table.
     assert_eq!(state.scenario.get_untracked().drag, transonic.drag);
 }
+
+fn click(root: &Element, selector: &str) {
+    let element: web_sys::HtmlElement = root
+        .query_selector(selector)
+        .unwrap()
+        .unwrap_or_else(|| panic!("no {selector}"))
+        .dyn_into()
+        .unwrap();
+    element.click();
+}
+
+fn lines_drawn(root: &Element) -> Vec<String> {
+    ["altitude", "velocity", "acceleration"]
+        .iter()
+        .map(|id| {
+            let canvas: Element = by_test_id(root, &format!("chart-{id}"));
+            canvas.get_attribute("data-lines").unwrap_or_default()
+        })
+        .collect()
+}
+
+fn count(root: &Element, selector: &str) -> u32 {
+    root.query_selector_all(selector).unwrap().length()
+}
+
+#[wasm_bindgen_test]
+async fn pinning_keeps_a_flight_drawn_named_and_tabled_until_removed() {
+    let (root, state) = mount_page().await;
+    assert_eq!(lines_drawn(&root), ["1", "1", "1"]);
+    click(&root, "[data-testid='pin']");
+    settle().await;
+    assert_eq!(state.scenario.get_untracked().pinned.len(), 1);
+    assert_eq!(lines_drawn(&root), ["2", "2", "2"]);
+    let before = chart_hashes(&root);
+    type_into(&root, "thrust-number", "15000").await;
+    assert_ne!(chart_hashes(&root), before, "the current flight redraws beside the pinned one");
+    assert_eq!(lines_drawn(&root), ["2", "2", "2"], "the pinned flight stays");
+    let legend =
+        root.query_selector("[data-testid='legend-pinned'] .legend-name").unwrap().unwrap();
+    assert_eq!(legend.text_content().unwrap(), "Thrust 20 000 N");
+    assert_eq!(count(&root, "[data-testid='compare-pinned']"), 1);
+    let table = text_of(&root, "compare-table");
+    assert!(table.contains("Thrust 20 000 N") && table.contains("40 070 m"), "{table}");
+    click(&root, "[data-testid='pin']");
+    settle().await;
+    assert_eq!(count(&root, "[data-testid='legend-pinned']"), 2);
+    // Removing the first leaves the second, drawn in its own colour.
+    click(&root, "[data-testid='legend-pinned'] button");
+    settle().await;
+    let pinned = state.scenario.get_untracked().pinned;
+    assert_eq!(pinned.len(), 1);
+    assert_eq!(Field::Thrust.value(&pinned[0]), Some(15_000.0));
+    click(&root, "[data-testid='clear-pins']");
+    settle().await;
+    assert!(state.scenario.get_untracked().pinned.is_empty());
+    assert_eq!(lines_drawn(&root), ["1", "1", "1"]);
+    let comparison: web_sys::HtmlElement = by_test_id(&root, "comparison");
+    assert!(comparison.hidden(), "no table without pinned flights");
+}
+
+#[wasm_bindgen_test]
+async fn five_pinned_flights_at_most() {
+    let (root, state) = mount_page().await;
+    for _ in 0..7 {
+        click(&root, "[data-testid='pin']");
+        settle().await;
+    }
+    assert_eq!(state.scenario.get_untracked().pinned.len(), rocket_sim::sim::MAX_PINNED);
+    let pin: web_sys::HtmlButtonElement = by_test_id(&root, "pin");
+    assert!(pin.disabled() && pin.text_content().unwrap().contains("5 of 5"));
+}
+
+#[wasm_bindgen_test]
+async fn us_units_change_what_is_shown_and_typed_but_not_the_scenario() {
+    let (root, state) = mount_page().await;
+    let select: HtmlSelectElement = by_test_id(&root, "units");
+    select.set_value("us");
+    select.dispatch_event(&web_sys::Event::new("change").unwrap()).unwrap();
+    settle().await;
+    let thrust: HtmlInputElement = by_test_id(&root, "thrust-number");
+    assert_eq!(thrust.value(), "4 496.18");
+    assert!(text_of(&root, "summary-apogee").ends_with(" ft"));
+    assert_eq!(Field::Thrust.value(&state.scenario.get_untracked()), Some(20_000.0));
+    type_into(&root, "thrust-number", "5000").await;
+    let thrust_n = Field::Thrust.value(&state.scenario.get_untracked()).unwrap();
+    assert!((thrust_n - 5000.0 * 4.448_221_615_260_5).abs() < 1e-9, "{thrust_n}");
+    select.set_value("si");
+    select.dispatch_event(&web_sys::Event::new("change").unwrap()).unwrap();
+    settle().await;
+    assert!(text_of(&root, "summary-apogee").ends_with(" m"));
+    let thrust: HtmlInputElement = by_test_id(&root, "thrust-number");
+    assert_eq!(thrust.value(), "22 241.1");
+}

@@ -11,8 +11,6 @@
 #[path = "rocket-sim/args.rs"]
 mod args;
 #[cfg(not(target_arch = "wasm32"))]
-#[path = "rocket-sim/csv.rs"]
-mod csv;
 #[cfg(not(target_arch = "wasm32"))]
 #[path = "rocket-sim/input.rs"]
 mod input;
@@ -103,9 +101,10 @@ fn simulate(options: &args::Options) -> Result<(), Failure> {
     if let Some(path) = &options.csv {
         if args::is_std_stream(path) {
             let mut stdout = std::io::BufWriter::new(std::io::stdout().lock());
-            return csv::write(&mut stdout, &flight).map_err(Failure::stdout);
+            let units = scenario.units;
+            return rocket_sim::csv::write(&mut stdout, &flight, units).map_err(Failure::stdout);
         }
-        input::write_csv(path, &options.scenario, &flight).map_err(Failure::Run)?;
+        input::write_csv(path, &options.scenario, &flight, scenario.units).map_err(Failure::Run)?;
     }
     if options.json {
         print(&json::report(&source, &scenario, &flight))

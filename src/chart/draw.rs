@@ -2,25 +2,102 @@
 
 use super::markers::{label_places, markers, LabelPlace, Marker, MarkerKind};
 use super::series::Quantity;
-use crate::sim::{format_number, EventKind, Flight};
+use crate::sim::{format_number, EventKind, Flight, Units, MAX_PINNED};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::ops::Range;
 
-/// Sizes and density of a chart drawing.
+/// Sizes, density and units of a chart drawing.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ChartStyle {
     /// Device pixels per CSS pixel (`window.devicePixelRatio`): text and lines scale with it.
     pub pixel_ratio: f64,
+    /// The units the value axis is shown in (the points are SI).
+    pub units: Units,
+    /// Text size relative to normal (1; larger for the back row of a classroom).
+    pub text_scale: f64,
 }
 
 impl Default for ChartStyle {
     fn default() -> Self {
-        ChartStyle { pixel_ratio: 1.0 }
+        ChartStyle { pixel_ratio: 1.0, units: Units::Si, text_scale: 1.0 }
     }
 }
 
+/// How a line is drawn: the current flight solid, each pinned flight in its own colour and
+/// dash pattern.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LineLook {
+    /// The current flight.
+    Current,
+    /// Pinned flight `index` (from 0).
+    Pinned(usize),
+}
+
+/// One line of a chart: SI points (thinned: see [`super::thinned_points`]) and its look.
+#[derive(Clone, Copy, Debug)]
+pub struct ChartLine<'a> {
+    /// (time s, value SI) points in time order.
+    pub points: &'a [(f64, f64)],
+    /// How it is drawn.
+    pub look: LineLook,
+}
+
+/// Where a chart's plot lies on its drawing, in the backend's pixels, and the times at its
+/// left and right edges: what a crosshair needs to turn a pointer position into a time.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlotFrame {
+    /// Left edge of the plot, px.
+    pub left_px: f64,
+    /// Right edge of the plot, px.
+    pub right_px: f64,
+    /// Top edge of the plot, px.
+    pub top_px: f64,
+    /// Bottom edge of the plot, px.
+    pub bottom_px: f64,
+    /// Time at the left edge, s.
+    pub t_start_s: f64,
+    /// Time at the right edge, s.
+    pub t_end_s: f64,
+}
+
+impl PlotFrame {
+    /// The time at horizontal position `x_px`, held to the plot's ends.
+    pub fn time_at(&self, x_px: f64) -> f64 {
+        let width = (self.right_px - self.left_px).max(1.0);
+        let fraction = ((x_px - self.left_px) / width).clamp(0.0, 1.0);
+        self.t_start_s + fraction * (self.t_end_s - self.t_start_s)
+    }
+
+    /// The horizontal position of time `t_s`, px.
+    pub fn x_of(&self, t_s: f64) -> f64 {
+        let span = self.t_end_s - self.t_start_s;
+        let fraction = if span > 0.0 { (t_s - self.t_start_s) / span } else { 0.0 };
+        self.left_px + fraction * (self.right_px - self.left_px)
+    }
+}
+
+/// What [`draw_chart`] drew: the markers' labels in time order and the plot's frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Drawn {
+    /// The labels of the markers drawn, in time order.
+    pub labels: Vec<String>,
+    /// Where the plot is.
+    pub frame: PlotFrame,
+}
+
 const LINE_COLOR: RGBColor = RGBColor(29, 78, 216);
+/// Pinned flights' colours and dash patterns (dash, gap; CSS px): the Okabe–Ito palette for
+/// colour-blind readers (Okabe & Ito 2008, "Color Universal Design"), vermillion, bluish
+/// green, reddish purple, orange and black, each with its own dashes so that a grey print
+/// tells them apart too.
+const PINNED_LOOKS: [(RGBColor, f64, f64); MAX_PINNED] = [
+    (RGBColor(213, 94, 0), 12.0, 5.0),
+    (RGBColor(0, 158, 115), 3.0, 4.0),
+    (RGBColor(204, 121, 167), 20.0, 6.0),
+    (RGBColor(230, 159, 0), 7.0, 7.0),
+    (RGBColor(60, 60, 60), 2.0, 9.0),
+];
 const BURNOUT_COLOR: RGBColor = RGBColor(194, 65, 12);
 const APOGEE_COLOR: RGBColor = RGBColor(21, 128, 61);
 const STAGING_COLOR: RGBColor = RGBColor(126, 34, 206);
@@ -29,46 +106,65 @@ const MAX_Q_COLOR: RGBColor = RGBColor(190, 18, 60);
 const GROUND_COLOR: RGBColor = RGBColor(71, 85, 105);
 /// Marker labels' font size, CSS px, and the width of one character in it (about 0.6 em).
 const MARKER_FONT_PX: f64 = 12.0;
-const MARKER_CHAR_PX: f64 = 0.6 * MARKER_FONT_PX;
-/// Left and right margins and the value axis's label area, CSS px.
+const CHAR_WIDTH_EM: f64 = 0.6;
+/// Axis labels' font size, CSS px.
+const LABEL_FONT_PX: f64 = 13.0;
+/// Left and right margins and the value axis's label area, CSS px (at normal text size).
 const MARGIN_PX: f64 = 8.0;
 const MARGIN_RIGHT_PX: f64 = 16.0;
 const Y_LABEL_AREA_PX: f64 = 74.0;
+const X_LABEL_AREA_PX: f64 = 36.0;
 const GRID_COLOR: RGBColor = RGBColor(226, 232, 240);
 const AXIS_COLOR: RGBColor = RGBColor(71, 85, 105);
 const FONT: &str = "sans-serif";
 
-/// Draws `quantity` of `flight` against time on `area`: axes titled with their units, grid,
-/// the line through `points` (the quantity's, thinned: see [`super::thinned_points`]), and a
-/// dashed marker at every event and at maximum dynamic pressure ([`markers`]), labelled in rows
-/// that do not overlap. Returns the labels of the markers drawn, in time order.
+/// The colour and dash pattern of a line as CSS would write them ("#1d4ed8", "12 5"; empty
+/// for a solid line), for a legend drawn beside the chart.
+pub fn line_css(look: LineLook) -> (String, String) {
+    let (color, dash) = match look {
+        LineLook::Current => (LINE_COLOR, String::new()),
+        LineLook::Pinned(index) => {
+            let (color, on, off) = PINNED_LOOKS[index % MAX_PINNED];
+            (color, format!("{on} {off}"))
+        }
+    };
+    (format!("#{:02x}{:02x}{:02x}", color.0, color.1, color.2), dash)
+}
+
+/// Draws `quantity` against time on `area`: axes titled with their units (in
+/// `style.units`), grid, every line of `lines` (pinned flights first, the current one on
+/// top), and a dashed marker at every event of `flight` (the current flight) and at its
+/// maximum dynamic pressure ([`markers`]), labelled in rows that do not overlap. The axes fit
+/// every line.
 pub fn draw_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     flight: &Flight,
-    points: &[(f64, f64)],
+    lines: &[ChartLine],
     quantity: Quantity,
     style: &ChartStyle,
-) -> Result<Vec<String>, DrawingAreaErrorKind<DB::ErrorType>> {
+) -> Result<Drawn, DrawingAreaErrorKind<DB::ErrorType>> {
     let px = |css: f64| (css * style.pixel_ratio).round().max(1.0);
+    let text = |css: f64| px(css * style.text_scale);
     area.fill(&WHITE)?;
-    let (x_range, y_range) = ranges(points);
-    let title = format!("{} ({})", quantity.title(), quantity.unit());
+    let dimension = quantity.dimension();
+    let shown = |p: &(f64, f64)| (p.0, dimension.shown(p.1, style.units));
+    let (x_range, y_range) = ranges(lines.iter().flat_map(|l| l.points.iter().map(shown)));
     // The page shows the chart's title above the canvas; the value axis carries it too, so
     // the canvas spends its height on the plot.
     let mut chart = ChartBuilder::on(area)
         .margin(px(MARGIN_PX) as i32)
         .margin_right(px(MARGIN_RIGHT_PX) as i32)
-        .x_label_area_size(px(36.0) as i32)
-        .y_label_area_size(px(Y_LABEL_AREA_PX) as i32)
+        .x_label_area_size(text(X_LABEL_AREA_PX) as i32)
+        .y_label_area_size(text(Y_LABEL_AREA_PX) as i32)
         .build_cartesian_2d(x_range.clone(), y_range.clone())?;
-    let label_font = (FONT, px(13.0)).into_font().color(&AXIS_COLOR);
+    let label_font = (FONT, text(LABEL_FONT_PX)).into_font().color(&AXIS_COLOR);
     chart
         .configure_mesh()
         .light_line_style(GRID_COLOR)
         .bold_line_style(GRID_COLOR.mix(0.9))
         .axis_style(AXIS_COLOR)
         .x_desc("Time (s)")
-        .y_desc(title)
+        .y_desc(quantity.heading(style.units))
         .label_style(label_font.clone())
         .axis_desc_style(label_font)
         .x_label_formatter(&|t| format_number(*t))
@@ -80,18 +176,42 @@ pub fn draw_chart<DB: DrawingBackend>(
         let zero = [(x_range.start, 0.0), (x_range.end, 0.0)];
         chart.draw_series(LineSeries::new(zero, AXIS_COLOR.stroke_width(px(1.0) as u32)))?;
     }
-    let line = LINE_COLOR.stroke_width(px(2.0) as u32);
-    chart.draw_series(LineSeries::new(points.iter().copied(), line))?;
+    let pinned = lines.iter().filter(|l| l.look != LineLook::Current);
+    for line in pinned.chain(lines.iter().filter(|l| l.look == LineLook::Current)) {
+        let points = line.points.iter().map(shown);
+        match line.look {
+            LineLook::Current => {
+                let stroke = LINE_COLOR.stroke_width(px(2.0) as u32);
+                chart.draw_series(LineSeries::new(points, stroke))?;
+            }
+            LineLook::Pinned(index) => {
+                let (color, on, off) = PINNED_LOOKS[index % MAX_PINNED];
+                let stroke = color.stroke_width(px(2.0) as u32);
+                let (on, off) = (px(on) as u32, px(off) as u32);
+                chart.draw_series(DashedLineSeries::new(points, on, off, stroke))?;
+            }
+        }
+    }
+    let (x_pixels, y_pixels) = chart.plotting_area().get_pixel_range();
+    let frame = PlotFrame {
+        left_px: f64::from(x_pixels.start),
+        right_px: f64::from(x_pixels.end),
+        top_px: f64::from(y_pixels.start),
+        bottom_px: f64::from(y_pixels.end),
+        t_start_s: x_range.start,
+        t_end_s: x_range.end,
+    };
     let marked = markers(flight);
-    let plot_px =
-        f64::from(area.dim_in_pixel().0) - px(MARGIN_PX + MARGIN_RIGHT_PX + Y_LABEL_AREA_PX);
-    let time_per_char_s = px(MARKER_CHAR_PX) / plot_px.max(1.0) * (x_range.end - x_range.start);
+    let char_px = text(MARKER_FONT_PX) * CHAR_WIDTH_EM;
+    let time_per_char_s =
+        char_px / (frame.right_px - frame.left_px).max(1.0) * (x_range.end - x_range.start);
     let places = label_places(&marked, time_per_char_s, x_range.end);
+    let font_px = text(MARKER_FONT_PX);
     for (marker, place) in marked.iter().zip(places) {
-        draw_marker(&mut chart, marker, place, &y_range, &px)?;
+        draw_marker(&mut chart, marker, place, &y_range, &px, font_px)?;
     }
     area.present()?;
-    Ok(marked.into_iter().map(|m| m.label).collect())
+    Ok(Drawn { labels: marked.into_iter().map(|m| m.label).collect(), frame })
 }
 
 /// The colour of a marker: burnouts orange, staging purple, apogee green, recovery teal,
@@ -116,12 +236,13 @@ fn draw_marker<DB: DrawingBackend>(
     place: LabelPlace,
     y_range: &Range<f64>,
     px: &impl Fn(f64) -> f64,
+    font_px: f64,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let color = marker_color(marker.kind);
     let style = color.stroke_width(px(1.5) as u32);
     let dashes = dashed_vertical(marker.t_s, y_range, 24);
     chart.draw_series(dashes.into_iter().map(|segment| PathElement::new(segment, style)))?;
-    let font = (FONT, px(MARKER_FONT_PX)).into_font().color(&color);
+    let font = (FONT, font_px).into_font().color(&color);
     let row_height = 0.09 * (y_range.end - y_range.start);
     let top = y_range.end - 0.01 * (y_range.end - y_range.start) - place.row as f64 * row_height;
     chart.draw_series(std::iter::once(Text::new(
@@ -144,15 +265,13 @@ fn dashed_vertical(t_s: f64, y_range: &Range<f64>, dashes: usize) -> Vec<Vec<(f6
 }
 
 /// Axis ranges that hold every point with a little headroom, never empty.
-fn ranges(points: &[(f64, f64)]) -> (Range<f64>, Range<f64>) {
-    let fold = |pick: fn(&(f64, f64)) -> f64| {
-        points
-            .iter()
-            .map(pick)
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)))
-    };
-    let (t_min, t_max) = fold(|p| p.0);
-    let (y_min, y_max) = fold(|p| p.1);
+fn ranges(points: impl Iterator<Item = (f64, f64)>) -> (Range<f64>, Range<f64>) {
+    let (mut t_min, mut t_max) = (f64::INFINITY, f64::NEG_INFINITY);
+    let (mut y_min, mut y_max) = (f64::INFINITY, f64::NEG_INFINITY);
+    for (t, y) in points {
+        (t_min, t_max) = (t_min.min(t), t_max.max(t));
+        (y_min, y_max) = (y_min.min(y), y_max.max(y));
+    }
     let t_range = padded(t_min, t_max, 0.0);
     let y_range = padded(y_min.min(0.0), y_max.max(0.0), 0.05);
     (t_range, y_range)
@@ -174,14 +293,81 @@ mod tests {
     use crate::chart::thinned_points;
     use crate::sim::{simulate, Inputs};
 
-    fn svg_of(flight: &Flight, quantity: Quantity) -> String {
+    fn drawn_with(
+        flight: &Flight,
+        pinned: &[&Flight],
+        quantity: Quantity,
+        style: &ChartStyle,
+    ) -> (String, Drawn) {
         let mut svg = String::new();
-        {
+        let drawn = {
             let area = SVGBackend::with_string(&mut svg, (640, 320)).into_drawing_area();
-            let points = thinned_points(flight, quantity, 2000);
-            draw_chart(&area, flight, &points, quantity, &ChartStyle::default()).unwrap();
+            let current = thinned_points(flight, quantity, 2000);
+            let others: Vec<_> = pinned.iter().map(|f| thinned_points(f, quantity, 2000)).collect();
+            let mut lines: Vec<ChartLine> = others
+                .iter()
+                .enumerate()
+                .map(|(i, points)| ChartLine { points, look: LineLook::Pinned(i) })
+                .collect();
+            lines.push(ChartLine { points: &current, look: LineLook::Current });
+            draw_chart(&area, flight, &lines, quantity, style).unwrap()
+        };
+        (svg, drawn)
+    }
+
+    fn svg_of(flight: &Flight, quantity: Quantity) -> String {
+        drawn_with(flight, &[], quantity, &ChartStyle::default()).0
+    }
+
+    #[test]
+    fn pinned_flights_are_drawn_dashed_in_their_colours_and_the_axes_fit_all() {
+        let current = simulate(&Inputs::default()).unwrap();
+        let higher = simulate(&Inputs { initial_mass_kg: 800.0, ..Inputs::default() }).unwrap();
+        let style = ChartStyle::default();
+        let (alone, alone_drawn) = drawn_with(&current, &[], Quantity::Altitude, &style);
+        let (both, drawn) = drawn_with(&current, &[&higher], Quantity::Altitude, &style);
+        let (pinned_color, _) = line_css(LineLook::Pinned(0));
+        assert!(!alone.contains(&pinned_color) && both.contains(&pinned_color.to_uppercase()));
+        // Dashes: the pinned line is many short paths, the current one a single polyline.
+        assert!(both.matches("<polyline").count() > alone.matches("<polyline").count() + 20);
+        // The time axis reaches the longer flight's landing.
+        let landing = higher.samples.last().unwrap().t_s;
+        assert!(landing > current.samples.last().unwrap().t_s);
+        assert!(drawn.frame.t_end_s >= landing && alone_drawn.frame.t_end_s < landing);
+        assert_eq!(drawn.labels, alone_drawn.labels, "markers are the current flight's");
+    }
+
+    #[test]
+    fn a_frame_turns_positions_into_times_and_back() {
+        let flight = simulate(&Inputs::default()).unwrap();
+        let (_, drawn) = drawn_with(&flight, &[], Quantity::Velocity, &ChartStyle::default());
+        let frame = drawn.frame;
+        assert!(frame.left_px > 0.0 && frame.right_px < 640.0 && frame.left_px < frame.right_px);
+        assert_eq!(frame.time_at(frame.left_px - 50.0), frame.t_start_s);
+        assert_eq!(frame.time_at(frame.right_px + 50.0), frame.t_end_s);
+        let t = 0.3 * frame.t_end_s;
+        assert!((frame.time_at(frame.x_of(t)) - t).abs() < 1e-9);
+    }
+
+    #[test]
+    fn us_units_label_and_scale_the_value_axis() {
+        let flight = simulate(&Inputs::default()).unwrap();
+        let us = ChartStyle { units: Units::UsCustomary, ..ChartStyle::default() };
+        let (svg, _) = drawn_with(&flight, &[], Quantity::Altitude, &us);
+        assert!(svg.contains("Altitude (ft)"), "no feet");
+        // 40 070 m is 131 464 ft: the axis reaches beyond 100 000 (in metres it ends at 40 000).
+        assert!(svg.contains(">\n100 000\n<"), "axis not in feet: {svg}");
+    }
+
+    #[test]
+    fn css_looks_are_solid_for_the_current_flight_and_distinct_for_pinned_ones() {
+        assert_eq!(line_css(LineLook::Current), ("#1d4ed8".to_string(), String::new()));
+        let looks: Vec<_> = (0..MAX_PINNED).map(|i| line_css(LineLook::Pinned(i))).collect();
+        for (i, a) in looks.iter().enumerate() {
+            for b in &looks[i + 1..] {
+                assert!(a.0 != b.0 && a.1 != b.1, "{a:?} and {b:?}");
+            }
         }
-        svg
     }
 
     #[test]
@@ -189,10 +375,7 @@ mod tests {
         let flight = simulate(&Inputs::default()).unwrap();
         for quantity in Quantity::ALL {
             let svg = svg_of(&flight, quantity);
-            assert!(
-                svg.contains(&format!("{} ({})", quantity.title(), quantity.unit())),
-                "{quantity:?}"
-            );
+            assert!(svg.contains(&quantity.heading(Units::Si)), "{quantity:?}");
             assert!(svg.contains("Time (s)"));
             assert!(svg.contains("Burnout") && svg.contains("Apogee"));
             assert!(svg.contains("<polyline"), "no line drawn for {quantity:?}");
@@ -216,9 +399,9 @@ mod tests {
 
     #[test]
     fn ranges_are_never_empty() {
-        let (t, y) = ranges(&[(0.0, 0.0)]);
+        let (t, y) = ranges([(0.0, 0.0)].into_iter());
         assert!(t.end > t.start && y.end > y.start);
-        let (t, y) = ranges(&[]);
+        let (t, y) = ranges(std::iter::empty());
         assert!(t.end > t.start && y.end > y.start);
     }
 }

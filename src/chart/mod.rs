@@ -5,10 +5,14 @@
 //! available); [`draw_chart`] draws them against time with the chart's title, axis labels,
 //! units, grid and a marker at every event ([`markers`]).
 
+mod describe;
 mod draw;
 mod markers;
+mod report;
 mod series;
 
-pub use draw::{draw_chart, ChartStyle};
+pub use describe::{describe, table_rows, TableRow};
+pub use draw::{draw_chart, line_css, ChartLine, ChartStyle, Drawn, LineLook, PlotFrame};
 pub use markers::{label_places, markers, LabelPlace, Marker, MarkerKind};
-pub use series::{thinned_points, Quantity};
+pub use report::{draw_report, report_height_css, ReportContent, ReportFlight};
+pub use series::{thinned_points, value_at, Quantity};

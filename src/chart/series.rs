@@ -1,6 +1,7 @@
 //! The points of one chart: a quantity against time, thinned to at most a few points per pixel.
 
-use crate::sim::{Flight, Sample};
+use crate::sim::{Flight, Sample, Units};
+use crate::units::Dimension;
 
 /// A quantity plotted against time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -42,14 +43,27 @@ impl Quantity {
         }
     }
 
-    /// The unit of the value axis.
-    pub fn unit(self) -> &'static str {
+    /// What kind of quantity it is, which decides its unit.
+    pub fn dimension(self) -> Dimension {
         match self {
-            Quantity::Altitude => "m",
-            Quantity::Velocity => "m/s",
-            Quantity::Acceleration => "m/s²",
-            Quantity::Mach => "–",
-            Quantity::DynamicPressure => "Pa",
+            Quantity::Altitude => Dimension::Length,
+            Quantity::Velocity => Dimension::Speed,
+            Quantity::Acceleration => Dimension::Acceleration,
+            Quantity::Mach => Dimension::Dimensionless,
+            Quantity::DynamicPressure => Dimension::Pressure,
+        }
+    }
+
+    /// The unit of the value axis in `units` (empty for the Mach number).
+    pub fn unit(self, units: Units) -> &'static str {
+        self.dimension().unit(units)
+    }
+
+    /// The chart's heading: its title and unit, "Altitude (m)"; "Mach number" alone.
+    pub fn heading(self, units: Units) -> String {
+        match self.unit(units) {
+            "" => self.title().to_string(),
+            unit => format!("{} ({unit})", self.title()),
         }
     }
 
@@ -74,6 +88,23 @@ impl Quantity {
             Quantity::DynamicPressure => sample.dynamic_pressure_pa,
         }
     }
+}
+
+/// The value of `quantity` in `flight` at `t_s`, SI: linear between the samples on either
+/// side (the later value at an event's jump), `None` outside the flight.
+pub fn value_at(flight: &Flight, quantity: Quantity, t_s: f64) -> Option<f64> {
+    let samples = &flight.samples;
+    let (first, last) = (samples.first()?, samples.last()?);
+    if !(first.t_s..=last.t_s).contains(&t_s) {
+        return None;
+    }
+    let after = samples.partition_point(|s| s.t_s <= t_s);
+    if after == samples.len() {
+        return Some(quantity.of(last));
+    }
+    let (a, b) = (&samples[after - 1], &samples[after]);
+    let fraction = (t_s - a.t_s) / (b.t_s - a.t_s);
+    Some(quantity.of(a) + fraction * (quantity.of(b) - quantity.of(a)))
 }
 
 /// The (time, value) points of `quantity` in `flight`, at most about `max_points` of them.
@@ -154,6 +185,24 @@ impl Column {
 mod tests {
     use super::*;
     use crate::sim::{simulate, Inputs};
+
+    #[test]
+    fn values_between_samples_are_interpolated_and_none_outside() {
+        let flight = simulate(&Inputs::default()).unwrap();
+        let (a, b) = (&flight.samples[10], &flight.samples[11]);
+        let middle = 0.5 * (a.t_s + b.t_s);
+        let altitude = value_at(&flight, Quantity::Altitude, middle).unwrap();
+        assert!((altitude - 0.5 * (a.altitude_m + b.altitude_m)).abs() < 1e-9);
+        assert_eq!(value_at(&flight, Quantity::Velocity, a.t_s), Some(a.velocity_m_s));
+        let last = flight.samples.last().unwrap();
+        assert_eq!(value_at(&flight, Quantity::Altitude, last.t_s), Some(last.altitude_m));
+        assert_eq!(value_at(&flight, Quantity::Altitude, last.t_s + 1.0), None);
+        assert_eq!(value_at(&flight, Quantity::Altitude, -1.0), None);
+        // At burnout the acceleration jumps: the value at the event is the one after it.
+        let burnout = flight.summary.burnout.unwrap().t_s;
+        let after = value_at(&flight, Quantity::Acceleration, burnout).unwrap();
+        assert!(after < 0.0, "{after}");
+    }
 
     #[test]
     fn short_flights_keep_every_sample() {

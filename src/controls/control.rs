@@ -9,6 +9,7 @@ use crate::sim::member::{
 };
 use crate::sim::recovery::Deployment;
 use crate::sim::{MotorSpec, Problem, Scenario, ScenarioError};
+use crate::units::Dimension;
 
 /// A control of the page.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -79,21 +80,27 @@ impl ControlId {
         }
     }
 
-    /// The unit of a number control ("" for pure numbers and for other controls).
-    pub fn unit(self, scenario: &Scenario) -> &'static str {
+    /// What kind of quantity a number control sets (a pure number for other controls).
+    pub fn dimension(self, scenario: &Scenario) -> Dimension {
         match self {
-            ControlId::Field(field) => field.unit(),
-            ControlId::StageDryMass(_) | ControlId::StageFuel(_) => "kg",
-            ControlId::StageDelay(_) => "s",
-            ControlId::StageThrust(_) => "N",
-            ControlId::StageBurnRate(_) => "kg/s",
-            ControlId::ChuteDiameter => "m",
+            ControlId::Field(field) => field.dimension(),
+            ControlId::StageDryMass(_) | ControlId::StageFuel(_) => Dimension::Mass,
+            ControlId::StageDelay(_) => Dimension::Time,
+            ControlId::StageThrust(_) => Dimension::Force,
+            ControlId::StageBurnRate(_) => Dimension::MassFlow,
+            ControlId::ChuteDiameter => Dimension::Length,
             ControlId::ChuteDeploy => match scenario.parachute.map(|p| p.deploy) {
-                Some(Deployment::Altitude { .. }) => "m",
-                _ => "s",
+                Some(Deployment::Altitude { .. }) => Dimension::Length,
+                _ => Dimension::Time,
             },
-            _ => "",
+            _ => Dimension::Dimensionless,
         }
+    }
+
+    /// The unit a number control shows and is typed in, in the scenario's units ("" for pure
+    /// numbers and for other controls).
+    pub fn unit(self, scenario: &Scenario) -> &'static str {
+        self.dimension(scenario).unit(scenario.units)
     }
 
     /// The value a number control shows, if it applies to `scenario`.
@@ -219,7 +226,10 @@ pub fn shown_problem(error: &ScenarioError, control: ControlId, scenario: &Scena
 /// The control that sets `member`, if the page has one.
 pub fn member_owner(member: Member) -> Option<ControlId> {
     Some(match member {
-        Member::Version | Member::Stage(0, StageMember::IgnitionDelay) => return None,
+        Member::Version
+        | Member::Stage(0, StageMember::IgnitionDelay)
+        | Member::Pinned
+        | Member::PinnedFlight(_) => return None,
         Member::Stages => ControlId::Stages,
         Member::Stage(0, StageMember::DryMass) => ControlId::Field(Field::InitialMass),
         Member::Stage(0, StageMember::Motor(MotorMember::Thrust)) => {

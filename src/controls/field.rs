@@ -7,7 +7,8 @@
 //! thrust-curve motor they are set by the motor ([`Reading::SetByMotor`]).
 
 use crate::sim::drag::DragModel;
-use crate::sim::{MotorFigures, MotorSpec, Scenario};
+use crate::sim::{MotorFigures, MotorSpec, Scenario, Units};
+use crate::units::Dimension;
 
 /// One of the report's inputs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -62,16 +63,21 @@ impl Field {
         }
     }
 
+    /// What kind of quantity the field is, which decides its unit.
+    pub fn dimension(self) -> Dimension {
+        match self {
+            Field::InitialMass | Field::FuelMass => Dimension::Mass,
+            Field::Thrust => Dimension::Force,
+            Field::BurnRate => Dimension::MassFlow,
+            Field::DragCoefficient => Dimension::Dimensionless,
+            Field::Area => Dimension::Area,
+            Field::TimeStep => Dimension::Time,
+        }
+    }
+
     /// The SI unit the field is entered in (empty for dimensionless fields).
     pub fn unit(self) -> &'static str {
-        match self {
-            Field::InitialMass | Field::FuelMass => "kg",
-            Field::Thrust => "N",
-            Field::BurnRate => "kg/s",
-            Field::DragCoefficient => "",
-            Field::Area => "m²",
-            Field::TimeStep => "s",
-        }
+        self.dimension().unit(Units::Si)
     }
 
     /// The field's value in `scenario`.

@@ -148,7 +148,7 @@ impl AtmosphereModel {
     /// Human-readable name for the UI.
     pub fn label(self) -> &'static str {
         match self {
-            AtmosphereModel::Constant => "Constant density (as in the report)",
+            AtmosphereModel::Constant => "Constant density, 1.225 kg/m³",
             AtmosphereModel::Us1976 => "US Standard Atmosphere 1976",
         }
     }

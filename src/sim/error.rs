@@ -8,7 +8,7 @@ use super::format::{format_duration, format_number};
 use super::limits::Range;
 use super::member::Member;
 use super::motor::{builtin_motors, EngError};
-use super::scenario::{MAX_STAGES, SCENARIO_VERSION};
+use super::scenario::{MAX_PINNED, MAX_STAGES, SCENARIO_VERSION};
 use std::fmt;
 use thiserror::Error;
 
@@ -91,6 +91,15 @@ pub enum Problem {
         /// Stages given.
         found: usize,
     },
+    /// More pinned flights than a chart can tell apart.
+    #[error("must hold at most {MAX_PINNED} flights, not {found}")]
+    TooManyPinned {
+        /// Pinned flights given.
+        found: usize,
+    },
+    /// A pinned flight with pinned flights of its own.
+    #[error("holds pinned flights of its own: a pinned flight is one flight")]
+    NestedPinned,
     /// A file of another format version.
     #[error("must be {SCENARIO_VERSION}, the scenario version this program reads, not {found}")]
     UnsupportedVersion {

@@ -26,7 +26,7 @@ impl GravityModel {
     /// A name for people.
     pub fn label(self) -> &'static str {
         match self {
-            GravityModel::Constant => "Constant 9.81 m/s² (as in the report)",
+            GravityModel::Constant => "Constant, 9.81 m/s²",
             GravityModel::InverseSquare => "Inverse-square with altitude",
         }
     }

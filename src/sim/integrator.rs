@@ -28,7 +28,7 @@ impl Integrator {
     /// A name for people.
     pub fn label(self) -> &'static str {
         match self {
-            Integrator::Euler => "Euler (as in the report)",
+            Integrator::Euler => "Euler (simplest, least accurate)",
             Integrator::Rk4 => "Runge–Kutta 4",
             Integrator::Dopri5 => "Dormand–Prince 5(4), adaptive",
         }

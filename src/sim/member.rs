@@ -22,6 +22,10 @@ pub enum Member {
     Parachute(ParachuteMember),
     /// A member of `integrator`.
     Integrator(IntegratorMember),
+    /// `pinned`, the list itself (how many there are).
+    Pinned,
+    /// Pinned flight `index` (from 0) as a whole.
+    PinnedFlight(usize),
 }
 
 /// A member of one stage.
@@ -97,6 +101,8 @@ impl fmt::Display for Member {
             Member::Drag(member) => write!(f, "drag.{member}"),
             Member::Parachute(member) => write!(f, "parachute.{member}"),
             Member::Integrator(member) => write!(f, "integrator.{member}"),
+            Member::Pinned => f.write_str("pinned"),
+            Member::PinnedFlight(index) => write!(f, "pinned[{index}]"),
         }
     }
 }
@@ -168,6 +174,7 @@ mod tests {
             (Member::Drag(DragMember::Point(3)), "drag.points[3]"),
             (Member::Parachute(ParachuteMember::DeployDelay), "parachute.deploy.delay_s"),
             (Member::Integrator(IntegratorMember::RelativeTolerance), "integrator.rtol"),
+            (Member::PinnedFlight(2), "pinned[2]"),
         ];
         for (member, path) in cases {
             assert_eq!(member.to_string(), path);

@@ -47,6 +47,6 @@ pub use integrator::Integrator;
 pub use member::Member;
 pub use ode::{OdeState, System};
 pub use read::ReadError;
-pub use scenario::{IntegratorSettings, MotorSpec, Scenario, Stage};
+pub use scenario::{IntegratorSettings, MotorSpec, Scenario, Stage, Units, MAX_PINNED};
 pub use simulate::{simulate, simulate_scenario, simulate_scenario_keeping};
 pub use summary::{EventState, Summary};

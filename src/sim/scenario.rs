@@ -21,6 +21,29 @@ pub const SCENARIO_VERSION: u32 = 1;
 /// Most stages a rocket may have.
 pub const MAX_STAGES: usize = 3;
 
+/// Most flights a scenario keeps pinned for comparison: beyond five, lines of distinct
+/// colour and dash pattern can no longer be told apart on a chart.
+pub const MAX_PINNED: usize = 5;
+
+/// The units the page shows and takes typed values in. The scenario's numbers are SI
+/// whatever this says: it is how they are shown, converted only at the display edge.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Units {
+    /// SI: m, m/s, m/s², N, kg, m², Pa.
+    #[default]
+    Si,
+    /// US customary: ft, ft/s, ft/s², lbf, lb, in², lbf/ft².
+    UsCustomary,
+}
+
+impl Units {
+    /// Whether these are the default units (left out of files and links).
+    pub fn is_si(&self) -> bool {
+        *self == Units::Si
+    }
+}
+
 /// Every input of one simulation.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -52,6 +75,14 @@ pub struct Scenario {
     /// The integration method and its step or tolerances.
     #[serde(default)]
     pub integrator: IntegratorSettings,
+    /// Flights kept for comparison, up to [`MAX_PINNED`]: each a whole scenario of its own
+    /// (with no pinned flights of its own), drawn beside this one. They do not change this
+    /// scenario's flight.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub pinned: Vec<Scenario>,
+    /// The units the page shows (SI when omitted). Display only: every number above is SI.
+    #[serde(default, skip_serializing_if = "Units::is_si")]
+    pub units: Units,
 }
 
 /// One stage: its structure and its motor.
@@ -180,6 +211,8 @@ impl From<&Inputs> for Scenario {
                 dt_s: inputs.dt_s,
                 ..Default::default()
             },
+            pinned: Vec::new(),
+            units: Units::Si,
         }
     }
 }
@@ -189,6 +222,19 @@ impl Scenario {
     /// file, numbers against their ranges before relations between members).
     pub fn validate(&self) -> Result<(), ScenarioError> {
         Vehicle::resolve(self).map(drop)
+    }
+
+    /// This scenario as a flight to pin: without pinned flights of its own, and in SI (the
+    /// units are the page's, not the flight's).
+    pub fn to_pin(&self) -> Scenario {
+        Scenario { pinned: Vec::new(), units: Units::Si, ..self.clone() }
+    }
+
+    /// Whether this scenario flies the same flight as `other`: equal but for pinned flights
+    /// and units.
+    pub fn flies_like(&self, other: &Scenario) -> bool {
+        let strip = |s: &Scenario| Scenario { pinned: Vec::new(), units: Units::Si, ..s.clone() };
+        strip(self) == strip(other)
     }
 
     /// Reads a scenario from JSON text (refusing numbers too small for a double, which

@@ -11,7 +11,7 @@ use super::member::{
 };
 use super::recovery::{Deployment, Parachute};
 use super::scenario::{
-    IntegratorSettings, MotorSpec, Scenario, Stage, MAX_STAGES, SCENARIO_VERSION,
+    IntegratorSettings, MotorSpec, Scenario, Stage, MAX_PINNED, MAX_STAGES, SCENARIO_VERSION,
 };
 
 /// Checks the version, the number of stages and every number against its range.
@@ -31,7 +31,20 @@ pub(crate) fn check_ranges(scenario: &Scenario) -> Result<(), ScenarioError> {
     if let Some(parachute) = &scenario.parachute {
         check_parachute(parachute)?;
     }
-    check_integrator(&scenario.integrator)
+    check_integrator(&scenario.integrator)?;
+    check_pinned(&scenario.pinned)
+}
+
+/// The list of pinned flights: how many, and that none holds its own. Each pinned flight's
+/// numbers are checked when it is simulated, so that a bad one does not stop this flight.
+fn check_pinned(pinned: &[Scenario]) -> Result<(), ScenarioError> {
+    if pinned.len() > MAX_PINNED {
+        return Err(Problem::TooManyPinned { found: pinned.len() }.at(Member::Pinned));
+    }
+    match pinned.iter().position(|p| !p.pinned.is_empty()) {
+        Some(index) => Err(Problem::NestedPinned.at(Member::PinnedFlight(index))),
+        None => Ok(()),
+    }
 }
 
 fn check_stage(index: usize, stage: &Stage) -> Result<(), ScenarioError> {

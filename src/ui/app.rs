@@ -2,12 +2,18 @@
 
 use super::advanced_panel::AdvancedPanel;
 use super::chart_canvas::ChartCanvas;
+use super::comparison::{ComparisonTable, PinButton, PinnedLegend};
+use super::display_options::DisplayOptions;
 use super::events_table::EventsTable;
 use super::example_picker::ExamplePicker;
 use super::field_control::FieldControl;
+use super::help::AboutModel;
 use super::integrator_select::IntegratorSelect;
+use super::key_figures::KeyFigures;
 use super::lift_advice::LiftAdvice;
 use super::persistence::{keep, restore};
+use super::result_actions::ResultActions;
+use super::samples_table::SamplesTable;
 use super::share_controls::ShareControls;
 use super::state::AppState;
 use super::summary_panel::SummaryPanel;
@@ -37,23 +43,28 @@ pub fn Page(
     let shown = Signal::from(state.shown);
     let stale = Signal::from(Memo::new(move |_| state.stale_reason()));
     let charts = Quantity::REPORT.map(|quantity| {
-        view! { <ChartCanvas quantity=quantity flight=shown /> }
+        view! { <ChartCanvas state=state quantity=quantity flight=shown /> }
     });
     let flow_charts = [Quantity::Mach, Quantity::DynamicPressure].map(|quantity| {
-        view! { <ChartCanvas quantity=quantity flight=shown /> }
+        view! { <ChartCanvas state=state quantity=quantity flight=shown /> }
     });
     let general = Memo::new(move |_| state.general_error());
     view! {
         <header class="page-header">
-            <h1>"Rocket flight simulator"</h1>
-            <p class="tagline">
-                "A rocket flying straight up under thrust, air drag and its weight. Move a slider or type a value: the flight is simulated again at once."
-            </p>
+            <div>
+                <h1>"Rocket flight simulator"</h1>
+                <p class="tagline">
+                    "A rocket flying straight up under thrust, drag and its weight: move a slider or type a value and the flight is simulated again."
+                </p>
+            </div>
+            <DisplayOptions state=state />
         </header>
+        <KeyFigures state=state />
         <main class="layout">
             <section class="inputs" aria-labelledby="inputs-title">
                 <h2 id="inputs-title">"Rocket and simulation"</h2>
                 <ExamplePicker state=state />
+                <AboutModel />
                 {controls}
                 <IntegratorSelect state=state />
                 <details class="advanced" data-testid="advanced">
@@ -62,27 +73,42 @@ pub fn Page(
                 </details>
                 <div class="actions">
                     <button type="button" class="reset" data-testid="reset" on:click=move |_| state.replace(Scenario::default())>
-                        "Reset to the report's example"
+                        "Reset to the starting rocket"
                     </button>
                     <ShareControls state=state />
                 </div>
             </section>
             <section class="results" class:is-stale=move || stale.get().is_some() aria-label="Results">
-                <div class="notice" data-testid="notice" role="status" hidden=move || state.notice.get().is_none()>
-                    <span>{move || state.notice.get()}</span>
-                    <button type="button" class="small" aria-label="Dismiss" on:click=move |_| state.notice.set(None)>"\u{d7}"</button>
+                <div class="results-side">
+                    <div class="notice" data-testid="notice" role="status" hidden=move || state.notice.get().is_none()>
+                        <span>{move || state.notice.get()}</span>
+                        <button type="button" class="small" aria-label="Dismiss" on:click=move |_| state.notice.set(None)>"\u{d7}"</button>
+                    </div>
+                    <p class="general-error" data-testid="general-error" hidden=move || general.get().is_none()>
+                        {move || general.get()}
+                    </p>
+                    <LiftAdvice state=state id="summary" />
+                    <SummaryPanel flight=shown stale=stale units=Signal::from(state.units) />
+                    <div class="result-actions">
+                        <PinButton state=state />
+                        <ResultActions state=state />
+                    </div>
+                    <PinnedLegend state=state />
                 </div>
-                <p class="general-error" data-testid="general-error" hidden=move || general.get().is_none()>
-                    {move || general.get()}
-                </p>
-                <LiftAdvice state=state id="summary" />
-                <SummaryPanel flight=shown stale=stale />
-                <div class="charts">{charts}</div>
-                <details class="more-results" data-testid="more-results">
-                    <summary>"Mach number, dynamic pressure and the list of events"</summary>
-                    <div class="charts">{flow_charts}</div>
-                    <EventsTable flight=shown />
-                </details>
+                <div class="results-main">
+                    <div class="charts">{charts}</div>
+                    <ComparisonTable state=state />
+                    <details
+                        class="more-results"
+                        data-testid="more-results"
+                        on:toggle=move |ev| state.flow_open.set(event_target::<web_sys::HtmlDetailsElement>(&ev).open())
+                    >
+                        <summary>"Mach number, dynamic pressure and the list of events"</summary>
+                        <div class="charts">{flow_charts}</div>
+                        <EventsTable flight=shown />
+                    </details>
+                    <SamplesTable state=state />
+                </div>
             </section>
         </main>
     }

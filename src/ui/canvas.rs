@@ -1,8 +1,11 @@
 //! Drawing a chart on a `<canvas>`: HiDPI sizing, the plotters canvas backend, and the
 //! attributes that tests and benchmarks read.
 
-use super::state::SharedFlight;
-use crate::chart::{draw_chart, thinned_points, ChartStyle, Quantity};
+use super::state::{PinnedFlight, SharedFlight};
+use crate::chart::{
+    draw_chart, thinned_points, ChartLine, ChartStyle, LineLook, PlotFrame, Quantity,
+};
+use crate::sim::Units;
 use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
@@ -21,7 +24,18 @@ pub struct CssSize {
     pub height: f64,
 }
 
-/// Draws `quantity` of `flight` on `canvas`, sized to its CSS box `size` times the device
+/// What a chart is drawn with besides its flight: the pinned flights, units and text size.
+#[derive(Clone, Copy)]
+pub struct Overlay<'a> {
+    /// The pinned flights (those that do not fly are left out).
+    pub pinned: &'a [PinnedFlight],
+    /// The units shown.
+    pub units: Units,
+    /// Text size relative to normal.
+    pub text_scale: f64,
+}
+
+/// Draws `quantity` of `flight` and of each pinned flight of `overlay` on `canvas`, sized to its CSS box `size` times the device
 /// pixel ratio so that lines and text stay sharp (plotters-canvas draws in canvas pixels and
 /// does not scale by itself), with the line thinned to the canvas's width. Afterwards `data-render-count` is incremented, `data-rendered-at` holds
 /// `performance.now()` and `data-simulate-ms` the core's time for this flight, for the browser
@@ -31,24 +45,44 @@ pub fn draw_on_canvas(
     flight: &SharedFlight,
     quantity: Quantity,
     size: CssSize,
-) -> Result<(), String> {
+    overlay: Overlay,
+) -> Result<PlotFrame, String> {
     let window = web_sys::window().ok_or("no window")?;
     let pixel_ratio = window.device_pixel_ratio().clamp(1.0, 4.0);
     let (css_width, css_height) = (size.width.max(200.0), size.height.max(150.0));
-    let (width, height) = ((css_width * pixel_ratio) as u32, (css_height * pixel_ratio) as u32);
+    let (width, height) =
+        ((css_width * pixel_ratio).round() as u32, (css_height * pixel_ratio).round() as u32);
     if canvas.width() != width || canvas.height() != height {
         canvas.set_width(width);
         canvas.set_height(height);
     }
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D context")?;
-    let style = ChartStyle { pixel_ratio };
+    let style = ChartStyle { pixel_ratio, units: overlay.units, text_scale: overlay.text_scale };
     let area = backend.into_drawing_area();
-    let points = thinned_points(&flight.flight, quantity, POINTS_PER_PIXEL * width as usize);
-    let labels =
-        draw_chart(&area, &flight.flight, &points, quantity, &style).map_err(|e| e.to_string())?;
-    let _ = canvas.set_attribute("data-markers", &labels.join(","));
+    let max_points = POINTS_PER_PIXEL * width as usize;
+    let flying =
+        overlay.pinned.iter().enumerate().filter_map(|(i, p)| Some((i, p.flight.as_ref().ok()?)));
+    let pinned: Vec<(usize, Vec<(f64, f64)>)> =
+        flying.map(|(i, f)| (i, thinned_points(&f.flight, quantity, max_points))).collect();
+    let current = thinned_points(&flight.flight, quantity, max_points);
+    let mut lines: Vec<ChartLine> =
+        pinned.iter().map(|(i, points)| ChartLine { points, look: LineLook::Pinned(*i) }).collect();
+    lines.push(ChartLine { points: &current, look: LineLook::Current });
+    let drawn =
+        draw_chart(&area, &flight.flight, &lines, quantity, &style).map_err(|e| e.to_string())?;
+    let _ = canvas.set_attribute("data-markers", &drawn.labels.join(","));
+    let _ = canvas.set_attribute("data-lines", &lines.len().to_string());
     mark_rendered(canvas, &window, flight.simulate_ms);
-    Ok(())
+    // The frame in CSS pixels, where pointer events are.
+    let css = |device_px: f64| device_px / pixel_ratio;
+    let frame = drawn.frame;
+    Ok(PlotFrame {
+        left_px: css(frame.left_px),
+        right_px: css(frame.right_px),
+        top_px: css(frame.top_px),
+        bottom_px: css(frame.bottom_px),
+        ..frame
+    })
 }
 
 fn mark_rendered(canvas: &HtmlCanvasElement, window: &web_sys::Window, simulate_ms: f64) {

@@ -1,11 +1,13 @@
 //! One of the report's inputs: a slider and a number box kept in sync, with its unit, the
 //! slider's ends and its message; or, with a thrust-curve motor, the motor's own figure.
 
+use super::help::{Help, Term};
 use super::number_box::NumberBox;
 use super::state::AppState;
 use crate::controls::{ControlId, Field, Reading, Slider};
-use crate::sim::{format_with_unit, MotorFigures};
-use leptos::ev::KeyboardEvent;
+use crate::sim::{format_with_unit, MotorFigures, Units};
+use crate::units::Dimension;
+use leptos::ev::{KeyboardEvent, PointerEvent};
 use leptos::prelude::*;
 
 /// The element id stem of a label ("Initial mass" → "initial-mass").
@@ -15,28 +17,39 @@ pub fn field_id(label: &str) -> String {
 }
 
 /// What the motor sets in place of `field`, in words.
-fn motor_figure(field: Field, figures: Option<&MotorFigures>) -> String {
+fn motor_figure(field: Field, figures: Option<&MotorFigures>, units: Units) -> String {
     let Some(f) = figures else {
         return "set by the motor (see the motor's message)".into();
     };
     match field {
         Field::FuelMass => {
-            format!("{} of propellant", format_with_unit(f.propellant_mass_kg, "kg"))
+            format!("{} of propellant", Dimension::Mass.format(f.propellant_mass_kg, units))
         }
         Field::Thrust => format!(
             "average {}, peak {}",
-            format_with_unit(f.average_thrust_n, "N"),
-            format_with_unit(f.peak_thrust_n, "N")
+            Dimension::Force.format(f.average_thrust_n, units),
+            Dimension::Force.format(f.peak_thrust_n, units)
         ),
         _ => {
             let rate = if f.burn_time_s > 0.0 { f.propellant_mass_kg / f.burn_time_s } else { 0.0 };
             format!(
                 "burns for {} ({} on average)",
                 format_with_unit(f.burn_time_s, "s"),
-                format_with_unit(rate, "kg/s")
+                Dimension::MassFlow.format(rate, units)
             )
         }
     }
+}
+
+/// How far a finger must move along a slider before it changes the value, CSS px.
+const TOUCH_DRAG_PX: i32 = 8;
+
+/// A touch on a slider: where it started, the slider's position then, whether it has moved.
+#[derive(Clone, Copy)]
+struct TouchDrag {
+    start_x: i32,
+    position: u32,
+    moved: bool,
 }
 
 /// A slider plus a typed number box for one of the report's inputs.
@@ -57,7 +70,7 @@ pub fn FieldControl(
     let row_error_id = error_id.clone();
     let figure_id = format!("{id}-figure");
     let figure = move || match reading.get() {
-        Reading::SetByMotor(figures) => motor_figure(field, figures.as_ref()),
+        Reading::SetByMotor(figures) => motor_figure(field, figures.as_ref(), state.units.get()),
         Reading::Value(_) => String::new(),
     };
     view! {
@@ -68,6 +81,7 @@ pub fn FieldControl(
             data-testid=format!("control-{id}")
         >
             <label class="control-label" for=format!("{id}-number")>{label}</label>
+            {(field == Field::DragCoefficient).then(|| view! { <Help term=Term::Cd /> })}
             <Show
                 when=move || !set_by_motor.get()
                 fallback=move || view! {
@@ -100,12 +114,15 @@ fn SliderRow(
 ) -> impl IntoView {
     let control = ControlId::Field(field);
     let slider = Slider::for_field(field);
-    let (label, unit) = (field.label(), field.unit());
+    let label = field.label();
+    let dimension = field.dimension();
+    let units = state.units;
+    let unit = Signal::derive(move || dimension.unit(units.get()));
     let id = field_id(label);
-    let accessible_name = match unit {
+    let accessible_name = Signal::derive(move || match unit.get() {
         "" => format!("{label} (dimensionless)"),
         unit => format!("{label} ({unit})"),
-    };
+    });
     let value = Memo::new(move |_| match reading.get() {
         Reading::Value(value) => Some(value),
         Reading::SetByMotor(_) => None,
@@ -116,7 +133,7 @@ fn SliderRow(
         (Some(value), _) => slider.position_of(value),
         (None, before) => before.copied().unwrap_or(0),
     });
-    let value_text = move || format_with_unit(value.get().unwrap_or(0.0), unit);
+    let value_text = move || dimension.format(value.get().unwrap_or(0.0), units.get());
     let set_position = move |position: u32| {
         state.forget_draft(control);
         state.set_number(control, slider.value_at(position));
@@ -131,10 +148,28 @@ fn SliderRow(
         ev.prevent_default();
         set_position(target);
     };
-    let ends = (
-        format_with_unit(slider.value_at(0), unit),
-        format_with_unit(slider.value_at(slider.positions()), unit),
-    );
+    // On a touch screen a tap on the track would jump the value there (a decade or more on a
+    // log scale): a touch changes the value only once the finger has moved along the slider.
+    let touch = StoredValue::new(None::<TouchDrag>);
+    let on_pointerdown = move |ev: PointerEvent| {
+        if ev.pointer_type() == "touch" {
+            let at = position.get_untracked();
+            touch.set_value(Some(TouchDrag { start_x: ev.client_x(), position: at, moved: false }));
+        }
+    };
+    let on_pointermove = move |ev: PointerEvent| {
+        touch.update_value(|drag| {
+            if let Some(drag) = drag {
+                drag.moved |= (ev.client_x() - drag.start_x).abs() >= TOUCH_DRAG_PX;
+            }
+        });
+    };
+    let end_touch = move |_: PointerEvent| touch.set_value(None);
+    let ends = move || {
+        let units = units.get();
+        let end = |position| dimension.format(slider.value_at(position), units);
+        (end(0), end(slider.positions()))
+    };
     view! {
         <div class="control-row">
             <div class="slider">
@@ -145,7 +180,7 @@ fn SliderRow(
                     min="0"
                     max=slider.positions().to_string()
                     step="1"
-                    aria-label=accessible_name.clone()
+                    aria-label=move || accessible_name.get()
                     aria-valuetext=value_text
                     aria-describedby=error_id.clone()
                     prop:value=move || {
@@ -155,15 +190,25 @@ fn SliderRow(
                         position.get().to_string()
                     }
                     on:input=move |ev| {
+                        if let Some(drag) = touch.get_value().filter(|d| !d.moved) {
+                            // A tap so far: the thumb goes back to where it was.
+                            let input: web_sys::HtmlInputElement = event_target(&ev);
+                            input.set_value(&drag.position.to_string());
+                            return;
+                        }
                         if let Ok(position) = event_target_value(&ev).parse::<u32>() {
                             set_position(position);
                         }
                     }
+                    on:pointerdown=on_pointerdown
+                    on:pointermove=on_pointermove
+                    on:pointerup=end_touch
+                    on:pointercancel=end_touch
                     on:keydown=on_keydown
                 />
                 <div class="slider-ends" aria-hidden="true">
-                    <span>{ends.0}</span>
-                    <span>{ends.1}</span>
+                    <span>{move || ends().0}</span>
+                    <span>{move || ends().1}</span>
                 </div>
             </div>
             <NumberBox
@@ -175,7 +220,7 @@ fn SliderRow(
                 accessible_name=accessible_name
                 error_id=error_id
             />
-            <span class="unit" aria-hidden="true">{if unit.is_empty() { "\u{2013}" } else { unit }}</span>
+            <span class="unit" aria-hidden="true">{move || unit.get()}</span>
         </div>
     }
 }

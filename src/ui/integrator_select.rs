@@ -1,5 +1,6 @@
 //! The choice of integration method.
 
+use super::help::{Help, Term};
 use super::state::AppState;
 use crate::sim::Integrator;
 use leptos::prelude::*;
@@ -15,6 +16,7 @@ pub fn IntegratorSelect(
     view! {
         <div class="control integrator">
             <label class="control-label" for="integrator">"Integrator"</label>
+            <Help term=Term::DormandPrince />
             <select
                 id="integrator"
                 data-testid="integrator"

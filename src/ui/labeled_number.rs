@@ -16,6 +16,9 @@ pub fn LabeledNumber(
     control: ControlId,
     /// The visible label, without the unit (the unit follows the box).
     label: &'static str,
+    /// A label that changes with the scenario, in place of `label`.
+    #[prop(optional, into)]
+    changing_label: Option<Signal<String>>,
 ) -> impl IntoView {
     let id = field_id(&control.label());
     let error = Memo::new(move |_| state.error_for(control));
@@ -29,7 +32,7 @@ pub fn LabeledNumber(
     let error_id = format!("{id}-error");
     view! {
         <div class="inline-number" class:invalid=move || error.get().is_some()>
-            <label for=id.clone()>{label}</label>
+            <label for=id.clone()>{move || changing_label.map_or_else(|| label.to_string(), |l| l.get())}</label>
             <NumberBox
                 state=state
                 control=control

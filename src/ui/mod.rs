@@ -6,11 +6,15 @@ mod app;
 mod canvas;
 mod chart_canvas;
 mod choice_select;
+mod comparison;
+mod display_options;
 mod events_table;
 mod example_picker;
 mod field_control;
 mod files;
+mod help;
 mod integrator_select;
+mod key_figures;
 mod labeled_number;
 mod lift_advice;
 mod motor_picker;
@@ -18,7 +22,10 @@ mod number_box;
 mod panic_banner;
 mod parachute_controls;
 mod persistence;
+mod readout;
 mod resize;
+mod result_actions;
+mod samples_table;
 mod scenario_io;
 mod share_controls;
 mod stages_editor;
@@ -26,7 +33,7 @@ mod state;
 mod summary_panel;
 
 pub use app::{App, Page};
-pub use state::{AppState, SharedFlight};
+pub use state::{AppState, PinnedFlight, SharedFlight};
 
 /// Starts the app in the page: installs the panic banner, removes the loading notice and
 /// mounts [`App`] to `<body>`.

@@ -3,6 +3,7 @@
 //! lift the rocket, what it can lift and an example rocket that flies on it.
 
 use super::files;
+use super::help::{Help, Term};
 use super::lift_advice::LiftAdvice;
 use super::state::AppState;
 use crate::controls::ControlId;
@@ -118,14 +119,19 @@ pub fn MotorPicker(
                 prop:value=move || motor.get().map(|m| choice_id(&m)).unwrap_or_default()
                 on:change=on_change
             >
-                <option value=CONSTANT_ID>"Constant thrust (the report's motor)"</option>
+                <option value=CONSTANT_ID>"Constant thrust and burn rate"</option>
                 {options}
                 <option value=FILE_ID hidden=move || !is_file()>"Your .eng file"</option>
             </select>
             <Show when=is_file>
                 <FileMotorSelect state=state index=index />
             </Show>
-            <p class="hint motor-figures" data-testid=format!("{id}-figures")>{figures}</p>
+            <div class="with-help">
+                <p class="hint motor-figures" data-testid=format!("{id}-figures")>{figures}</p>
+                <Show when=move || figures().is_some()>
+                    <Help term=Term::NewtonSeconds />
+                </Show>
+            </div>
             <label class="file-drop">
                 "Your own RASP .eng file: choose or drop it here "
                 <input
@@ -135,6 +141,7 @@ pub fn MotorPicker(
                     on:change=move |ev| load(files::picked_file(&ev))
                 />
             </label>
+            <Help term=Term::Eng />
             <p class="field-error" data-testid=format!("{id}-error") aria-live="polite">{move || message.get()}</p>
             <Show when=move || index == 0>
                 <LiftAdvice state=state id="motor" />

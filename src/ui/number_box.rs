@@ -33,14 +33,20 @@ pub fn NumberBox(
 ) -> impl IntoView {
     // A memo, so that a slider tick elsewhere (which changes the scenario) writes nothing here.
     let invalid = Memo::new(move |_| if state.has_error(control) { "true" } else { "false" });
+    // The scenario is SI; the box shows and takes the page's units (converted here only).
+    let dimension = move || state.scenario.with_untracked(|s| control.dimension(s));
     // The typed text while it is being edited, unless the value has since changed elsewhere
     // (a slider, a file): then the value.
     let text = move || {
+        let units = state.units.get();
         let current = value.get();
-        let shown = || current.map(format_for_box).unwrap_or_default();
+        let shown =
+            || current.map(|v| format_for_box(dimension().shown(v, units))).unwrap_or_default();
         match state.drafts.with(|d| d.get(&control).cloned()) {
             Some(text) => match (parse_number(&text, unit.get()), current) {
-                (Ok(typed), Some(now)) if !same_value(typed, now) => shown(),
+                (Ok(typed), Some(now)) if !same_value(dimension().to_si(typed, units), now) => {
+                    shown()
+                }
                 _ => text,
             },
             None => shown(),
@@ -55,8 +61,9 @@ pub fn NumberBox(
         state.drafts.update(|d| {
             d.insert(control, text);
         });
+        let units = state.scenario.with_untracked(|s| s.units);
         match parsed {
-            Ok(number) => state.set_number(control, number),
+            Ok(number) => state.set_number(control, dimension().to_si(number, units)),
             Err(_) => state.last_changed.set(Some(control)),
         }
     };

@@ -27,6 +27,14 @@ pub fn ParachuteControls(
             state.edit(ControlId::ChuteDeploy, |s| set_deploy_mode(s, mode));
         }
     };
+    let deploy_label = Signal::derive(move || {
+        match DeployMode::from_id(mode.get()) {
+            Some(DeployMode::Altitude) => "Opening altitude ",
+            Some(DeployMode::Burnout) => "Delay after burnout ",
+            _ => "Delay after apogee ",
+        }
+        .to_string()
+    });
     let options = DeployMode::ALL.map(|m| view! { <option value=m.id()>{m.label()}</option> });
     view! {
         <fieldset class="control parachute">
@@ -46,7 +54,7 @@ pub fn ParachuteControls(
                             {options.clone()}
                         </select>
                     </label>
-                    <LabeledNumber state=state control=ControlId::ChuteDeploy label="Delay or altitude " />
+                    <LabeledNumber state=state control=ControlId::ChuteDeploy label="" changing_label=deploy_label />
                 </div>
             </Show>
         </fieldset>

@@ -74,7 +74,7 @@ pub fn restore() -> Restored {
             Ok(scenario) => Restored { scenario, notice: None },
             Err(error) => Restored {
                 scenario: Scenario::default(),
-                notice: Some(format!("The rocket in this link could not be opened: {error}. Showing the report\u{2019}s example instead.")),
+                notice: Some(format!("The rocket in this link could not be opened: {error}. Showing the starting rocket instead.")),
             },
         };
     }
@@ -82,7 +82,7 @@ pub fn restore() -> Restored {
         Some(Ok(scenario)) => Restored { scenario, notice: None },
         Some(Err(error)) => Restored {
             scenario: Scenario::default(),
-            notice: Some(format!("The rocket saved in this browser could not be restored: {error}. Starting from the report\u{2019}s example.")),
+            notice: Some(format!("The rocket saved in this browser could not be restored: {error}. Starting from the starting rocket (the original report’s example).")),
         },
         None => Restored { scenario: Scenario::default(), notice: None },
     }

@@ -14,7 +14,7 @@ pub fn ScenarioIo(
     let status = RwSignal::new(String::new());
     let save = move |_| {
         let json = state.scenario.with_untracked(Scenario::to_json);
-        match files::download("rocket-scenario.json", &json) {
+        match files::download("rocket-scenario.json", &json, "application/json") {
             Ok(()) => status.set("Saved rocket-scenario.json.".into()),
             Err(message) => status.set(format!("Could not save: {message}")),
         }

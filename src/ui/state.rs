@@ -1,10 +1,11 @@
 //! The app's reactive state: the scenario in one signal (the one model of the inputs), the
 //! text of number boxes while they are being typed in, and the simulation derived from them.
 
+use crate::chart::Quantity;
 use crate::controls::field::with_low_speed_cd;
 use crate::controls::{owner, parse_number, shown_problem, ControlId, Field, NumberError};
 use crate::sim::drag::DragModel;
-use crate::sim::{simulate_scenario_keeping, Flight, Scenario, ScenarioError};
+use crate::sim::{simulate_scenario_keeping, Flight, Scenario, ScenarioError, Units, MAX_PINNED};
 use leptos::prelude::*;
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -23,6 +24,39 @@ impl PartialEq for SharedFlight {
     fn eq(&self, other: &Self) -> bool {
         Arc::ptr_eq(&self.flight, &other.flight)
     }
+}
+
+/// The crosshair's time, and the chart that shows its readout (the one pointed at or focused).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cursor {
+    /// Time, s.
+    pub t_s: f64,
+    /// The chart pointed at or focused.
+    pub chart: Quantity,
+}
+
+/// A pinned flight: its scenario and its simulation (a pinned scenario from a file or a link
+/// may not fly; the legend says why).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PinnedFlight {
+    /// The pinned scenario.
+    pub scenario: Arc<Scenario>,
+    /// Its flight, or why it has none.
+    pub flight: Result<SharedFlight, ScenarioError>,
+}
+
+/// The pinned flights of `list`, reusing the simulations of `previous` for scenarios it has
+/// (pinning one more flight simulates that one only).
+fn pinned_flights(list: &[Scenario], previous: Option<&Vec<PinnedFlight>>) -> Vec<PinnedFlight> {
+    list.iter()
+        .map(|scenario| {
+            let known = previous.and_then(|p| p.iter().find(|old| *old.scenario == *scenario));
+            known.cloned().unwrap_or_else(|| PinnedFlight {
+                scenario: Arc::new(scenario.clone()),
+                flight: timed_simulation(scenario),
+            })
+        })
+        .collect()
 }
 
 /// `scenario`'s Cd–Mach table, if it has one whose low-speed Cd is more than 0.
@@ -79,6 +113,16 @@ pub struct AppState {
     pub simulation: Memo<Result<SharedFlight, ScenarioError>>,
     /// The flight on show: the current one, or the last valid one while the scenario is not.
     pub shown: Memo<Option<SharedFlight>>,
+    /// The pinned flights, in the order they were pinned.
+    pub pinned: Memo<Vec<PinnedFlight>>,
+    /// The units the page shows.
+    pub units: Memo<Units>,
+    /// Where the charts' crosshair and readout are (`None`: no readout).
+    pub cursor: RwSignal<Option<Cursor>>,
+    /// Larger text on the charts and the summary, for the back row.
+    pub large_text: RwSignal<bool>,
+    /// Whether the Mach number and dynamic pressure charts are open (the readout adds them).
+    pub flow_open: RwSignal<bool>,
 }
 
 impl AppState {
@@ -92,6 +136,12 @@ impl AppState {
                 Ok(flight) => Some(flight),
                 Err(_) => previous.cloned().flatten(),
             });
+        // The list is compared on every tick (a few small scenarios); the flights are
+        // simulated only when it changes.
+        let pinned_list = Memo::new(move |_| scenario.with(|s| s.pinned.clone()));
+        let pinned = Memo::new(move |previous: Option<&Vec<PinnedFlight>>| {
+            pinned_list.with(|list| pinned_flights(list, previous))
+        });
         AppState {
             scenario,
             drafts: RwSignal::new(BTreeMap::new()),
@@ -100,6 +150,51 @@ impl AppState {
             drag_shape,
             simulation,
             shown,
+            pinned,
+            units: Memo::new(move |_| scenario.with(|s| s.units)),
+            cursor: RwSignal::new(None),
+            large_text: RwSignal::new(false),
+            flow_open: RwSignal::new(false),
+        }
+    }
+
+    /// Whether the current flight can be pinned: it flies and fewer than [`MAX_PINNED`] are.
+    pub fn can_pin(&self) -> bool {
+        let room = self.scenario.with(|s| s.pinned.len() < MAX_PINNED);
+        room && self.simulation.with(Result::is_ok)
+    }
+
+    /// Pins the current flight (kept in the scenario, so saved and shared with it).
+    pub fn pin_current(&self) {
+        if self.can_pin() {
+            self.scenario.update(|s| {
+                let pin = s.to_pin();
+                s.pinned.push(pin);
+            });
+        }
+    }
+
+    /// Removes pinned flight `index`.
+    pub fn unpin(&self, index: usize) {
+        self.scenario.update(|s| {
+            if index < s.pinned.len() {
+                s.pinned.remove(index);
+            }
+        });
+    }
+
+    /// Removes every pinned flight.
+    pub fn clear_pins(&self) {
+        if self.scenario.with_untracked(|s| !s.pinned.is_empty()) {
+            self.scenario.update(|s| s.pinned.clear());
+        }
+    }
+
+    /// Shows the page in `units` (typed text is dropped: it was in the other units).
+    pub fn set_units(&self, units: Units) {
+        if self.scenario.with_untracked(|s| s.units) != units {
+            self.drafts.set(BTreeMap::new());
+            self.scenario.update(|s| s.units = units);
         }
     }
 

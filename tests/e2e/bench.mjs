@@ -16,10 +16,24 @@ const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
 await page.goto(server.url);
 await waitForRenders(page, 1);
 
-console.log("| time step (s) | moves | median | p95 | max | core median | core p95 |");
-console.log("|---|---|---|---|---|---|---|");
-// DTS=0.1 measures the default step only.
+/** Pins `count` flights of other thrusts (12 to 30 kN) beside the report's 20 kN, or none. */
+async function pinFlights(count) {
+  await page.getByTestId("time-step-number").fill("0.1");
+  if (await page.getByTestId("clear-pins").isVisible()) await page.getByTestId("clear-pins").click();
+  for (let i = 0; i < count; i++) {
+    await page.getByTestId("thrust-number").fill(String(12000 + 4500 * i));
+    await page.getByTestId("pin").click();
+  }
+  await page.getByTestId("thrust-number").fill("20000");
+  await page.getByTestId("thrust-number").blur();
+}
+
+console.log("| pinned flights | time step (s) | moves | median | p95 | max | core median | core p95 |");
+console.log("|---|---|---|---|---|---|---|---|");
+// DTS=0.1 measures the default step only; PINS=0 without pinned flights only.
+for (const pins of (process.env.PINS ?? "0,5").split(",").map(Number))
 for (const dt of (process.env.DTS ?? "0.1,0.001").split(",")) {
+  await pinFlights(pins);
   await page.getByTestId("time-step-number").fill(dt);
   await page.waitForTimeout(500);
   const { latencies, simulate } = await page.evaluate(async ([moves, selector]) => {
@@ -52,7 +66,7 @@ for (const dt of (process.env.DTS ?? "0.1,0.001").split(",")) {
   simulate.sort((a, b) => a - b);
   const at = (q) => latencies[Math.min(latencies.length - 1, Math.floor(q * latencies.length))];
   const core = (q) => simulate[Math.min(simulate.length - 1, Math.floor(q * simulate.length))];
-  console.log(`| ${dt} | ${latencies.length} | ${at(0.5).toFixed(1)} ms | ${at(0.95).toFixed(1)} ms | ${latencies.at(-1).toFixed(1)} ms | ${core(0.5).toFixed(1)} ms | ${core(0.95).toFixed(1)} ms |`);
+  console.log(`| ${pins} | ${dt} | ${latencies.length} | ${at(0.5).toFixed(1)} ms | ${at(0.95).toFixed(1)} ms | ${latencies.at(-1).toFixed(1)} ms | ${core(0.5).toFixed(1)} ms | ${core(0.95).toFixed(1)} ms |`);
 }
 await browser.close();
 server.close();

@@ -10,6 +10,8 @@ import { basics } from "./basics.mjs";
 import { advanced } from "./advanced.mjs";
 import { state } from "./state.mjs";
 import { layout } from "./layout.mjs";
+import { compare } from "./compare.mjs";
+import { classroom } from "./classroom.mjs";
 
 const root = resolve(new URL("../..", import.meta.url).pathname);
 const screenshots = resolve(root, "target/screenshots");
@@ -28,6 +30,8 @@ try {
   await advanced(page);
   await state(browser, server.url, root, consoleErrors);
   await layout(browser, page, server.url, screenshots, consoleErrors);
+  await compare(browser, server.url, root, screenshots, consoleErrors);
+  await classroom(browser, server.url, screenshots, consoleErrors);
   await check("no console errors", async () => {
     assert(consoleErrors.length === 0, consoleErrors.join("\n"));
   });

@@ -2,10 +2,13 @@
 import { waitForRenders, REPORT_CHARTS } from "./harness.mjs";
 import { check, assert } from "./checks.mjs";
 
-export const SIZES = [["laptop", 1366, 768], ["projector", 1920, 1080], ["phone", 390, 844]];
+export const SIZES = [["laptop", 1366, 768], ["projector", 1920, 1080], ["small-laptop", 1024, 768], ["phone", 390, 844]];
+
+/** Sizes at which the report's three charts must be wholly in view without scrolling. */
+const CHARTS_IN_VIEW = ["laptop", "projector"];
 
 export async function layout(browser, page, url, screenshots, consoleErrors) {
-  await check("no horizontal scroll at laptop, projector and phone sizes; charts follow the window; screenshots", async () => {
+  await check("no horizontal scroll at laptop, projector, small-laptop and phone sizes; all three charts in view on a laptop and a projector; screenshots", async () => {
     await page.goto(url);
     await waitForRenders(page, 1);
     for (const [name, width, height] of SIZES) {
@@ -15,7 +18,12 @@ export async function layout(browser, page, url, screenshots, consoleErrors) {
       assert(overflow <= 0, `${width}×${height}: ${overflow} px of horizontal scroll`);
       const sizes = await page.evaluate((selector) =>
         [...document.querySelectorAll(selector)].map((c) => [c.width, c.clientWidth]), REPORT_CHARTS);
-      assert(sizes.every(([w, css]) => w === css), `canvas not resized with the window: ${JSON.stringify(sizes)}`);
+      assert(sizes.every(([w, css]) => Math.abs(w - css) <= 1), `canvas not resized with the window: ${JSON.stringify(sizes)}`);
+      if (CHARTS_IN_VIEW.includes(name)) {
+        const bottoms = await page.evaluate((selector) =>
+          [...document.querySelectorAll(selector)].map((c) => Math.ceil(c.getBoundingClientRect().bottom)), REPORT_CHARTS);
+        assert(bottoms.every((b) => b <= height), `${width}×${height}: charts end at ${bottoms} px`);
+      }
       await page.screenshot({ path: `${screenshots}/app-${name}-${width}x${height}.png`, fullPage: true });
     }
     await page.setViewportSize({ width: 1366, height: 768 });
@@ -28,7 +36,10 @@ export async function layout(browser, page, url, screenshots, consoleErrors) {
     await waitForRenders(hidpi, 1);
     const sizes = await hidpi.evaluate((selector) =>
       [...document.querySelectorAll(selector)].map((c) => [c.width, c.clientWidth, c.height, c.clientHeight]), REPORT_CHARTS);
-    assert(sizes.every(([w, cw, h, ch]) => w === 2 * cw && h === 2 * ch), `not scaled: ${JSON.stringify(sizes)}`);
+    // clientWidth/Height are CSS sizes rounded to whole pixels; the canvas is the exact CSS size
+    // times two, rounded: within a device pixel of twice the rounded size.
+    const near = (device, css) => Math.abs(device - 2 * css) <= 1;
+    assert(sizes.every(([w, cw, h, ch]) => near(w, cw) && near(h, ch)), `not scaled: ${JSON.stringify(sizes)}`);
     await hidpi.screenshot({ path: `${screenshots}/app-laptop-1366x768@2x.png` });
     await hidpi.close();
   });

@@ -1,7 +1,7 @@
 //! Files in and out: reading a scenario (with messages that name the file, the line and the
 //! problem) and writing the CSV time series.
 
-use rocket_sim::sim::{Flight, ReadError, Scenario};
+use rocket_sim::sim::{Flight, ReadError, Scenario, Units};
 use std::fs::File;
 use std::io::{self, BufWriter, Read};
 use std::path::Path;
@@ -84,7 +84,7 @@ fn json_message(error: &ReadError) -> String {
 /// Writes the CSV time series of `flight` to the file at `path`, never over `input` (the
 /// scenario read), and through a temporary file beside it renamed at the end, so that a
 /// failure leaves no half-written file (and an existing one as it was).
-pub fn write_csv(path: &Path, input: &Path, flight: &Flight) -> Result<(), String> {
+pub fn write_csv(path: &Path, input: &Path, flight: &Flight, units: Units) -> Result<(), String> {
     let name = shown(path);
     let same_file = match (std::fs::canonicalize(path), std::fs::canonicalize(input)) {
         (Ok(out), Ok(read)) => out == read,
@@ -99,7 +99,7 @@ pub fn write_csv(path: &Path, input: &Path, flight: &Flight) -> Result<(), Strin
     let written = File::create(&temporary)
         .map_err(|e| format!("cannot create CSV file {name}: {e}"))
         .and_then(|file| {
-            super::csv::write(&mut BufWriter::new(file), flight)
+            rocket_sim::csv::write(&mut BufWriter::new(file), flight, units)
                 .map_err(|e| format!("cannot write CSV file {name}: {e}"))
         })
         .and_then(|()| {

@@ -4,10 +4,7 @@
 use rocket_sim::sim::{Event, EventKind, Flight, Outcome, Scenario};
 use serde::Serialize;
 
-/// A stable identifier for an event kind: its label in snake case ("burnout", "apogee").
-pub fn kind_id(kind: EventKind) -> String {
-    kind.label().to_ascii_lowercase().replace([' ', '-'], "_")
-}
+use rocket_sim::csv::kind_id;
 
 /// A stable identifier for an outcome.
 fn outcome_id(outcome: &Outcome) -> &'static str {

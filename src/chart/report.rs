@@ -1,0 +1,185 @@
+//! The whole result as one picture for a lab report: a title, the summary's figures, the
+//! legend of the flights drawn, and the report's three charts under each other. Generic over
+//! the backend: a canvas for "Download PNG" in the page, SVG in tests.
+
+use super::draw::{draw_chart, line_css, ChartLine, ChartStyle, LineLook};
+use super::series::{thinned_points, Quantity};
+use crate::sim::Flight;
+use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+
+/// Heights in the picture, CSS px (times the style's pixel ratio and, for text, its scale).
+const TITLE_PX: f64 = 30.0;
+const FIGURE_ROW_PX: f64 = 22.0;
+const LEGEND_ROW_PX: f64 = 26.0;
+const CHART_PX: f64 = 300.0;
+const PADDING_PX: f64 = 16.0;
+/// Summary figures per row.
+const FIGURE_COLUMNS: usize = 3;
+/// Legend entries per row.
+const LEGEND_COLUMNS: usize = 2;
+
+/// One flight of the picture: its flight, how its line is drawn and its legend's name.
+#[derive(Clone, Copy, Debug)]
+pub struct ReportFlight<'a> {
+    /// The flight.
+    pub flight: &'a Flight,
+    /// How its lines are drawn.
+    pub look: LineLook,
+    /// The legend's name for it.
+    pub name: &'a str,
+}
+
+/// What the picture shows.
+#[derive(Clone, Debug)]
+pub struct ReportContent<'a> {
+    /// The title ("Rocket flight: Estes Alpha III").
+    pub title: String,
+    /// The summary's (label, value) rows of the current flight.
+    pub figures: Vec<(String, String)>,
+    /// The current flight (its events are marked).
+    pub current: ReportFlight<'a>,
+    /// The pinned flights drawn beside it.
+    pub pinned: Vec<ReportFlight<'a>>,
+}
+
+/// The picture's size in CSS px for a width of `width_css`: what the backend must be.
+pub fn report_height_css(content: &ReportContent) -> f64 {
+    let figure_rows = content.figures.len().div_ceil(FIGURE_COLUMNS) as f64;
+    let legend_rows = (content.pinned.len() + 1).div_ceil(LEGEND_COLUMNS) as f64;
+    2.0 * PADDING_PX
+        + TITLE_PX
+        + figure_rows * FIGURE_ROW_PX
+        + legend_rows * LEGEND_ROW_PX
+        + 3.0 * CHART_PX
+}
+
+/// Draws the picture of `content` on `area` (sized by [`report_height_css`] times the pixel
+/// ratio).
+pub fn draw_report<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    content: &ReportContent,
+    style: &ChartStyle,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let px = |css: f64| css * style.pixel_ratio;
+    let text_px = |css: f64| px(css * style.text_scale);
+    area.fill(&WHITE)?;
+    let (width, _) = area.dim_in_pixel();
+    let column = |count: usize| (f64::from(width) - 2.0 * px(PADDING_PX)) / count as f64;
+    let ink = RGBColor(15, 23, 42);
+    let title_font = ("sans-serif", text_px(20.0)).into_font().color(&ink);
+    let at = |x: f64, y: f64| (x.round() as i32, y.round() as i32);
+    let mut y = px(PADDING_PX);
+    area.draw(&Text::new(content.title.clone(), at(px(PADDING_PX), y), title_font))?;
+    y += px(TITLE_PX);
+    let figure_font = ("sans-serif", text_px(13.0)).into_font().color(&ink);
+    for (i, (label, value)) in content.figures.iter().enumerate() {
+        let x = px(PADDING_PX) + (i % FIGURE_COLUMNS) as f64 * column(FIGURE_COLUMNS);
+        let row_y = y + (i / FIGURE_COLUMNS) as f64 * px(FIGURE_ROW_PX);
+        let text = format!("{label}: {}", value.replace('\u{a0}', " "));
+        area.draw(&Text::new(text, at(x, row_y), figure_font.clone()))?;
+    }
+    y += content.figures.len().div_ceil(FIGURE_COLUMNS) as f64 * px(FIGURE_ROW_PX);
+    let flights: Vec<&ReportFlight> =
+        std::iter::once(&content.current).chain(&content.pinned).collect();
+    for (i, flight) in flights.iter().enumerate() {
+        let x = px(PADDING_PX) + (i % LEGEND_COLUMNS) as f64 * column(LEGEND_COLUMNS);
+        let row_y = y + (i / LEGEND_COLUMNS) as f64 * px(LEGEND_ROW_PX);
+        draw_legend_entry(area, flight, at(x, row_y + px(8.0)), style)?;
+    }
+    y += (flights.len()).div_ceil(LEGEND_COLUMNS) as f64 * px(LEGEND_ROW_PX);
+    let (_, charts) = area.split_vertically(y.round() as u32);
+    let max_points = 2 * width as usize;
+    for (quantity, chart_area) in Quantity::REPORT.into_iter().zip(charts.split_evenly((3, 1))) {
+        let points: Vec<Vec<(f64, f64)>> =
+            flights.iter().map(|f| thinned_points(f.flight, quantity, max_points)).collect();
+        let lines: Vec<ChartLine> = points
+            .iter()
+            .zip(&flights)
+            .map(|(points, f)| ChartLine { points, look: f.look })
+            .collect();
+        draw_chart(&chart_area, content.current.flight, &lines, quantity, style)?;
+    }
+    Ok(())
+}
+
+/// A legend entry: a short line in the flight's colour and dashes, then its name.
+fn draw_legend_entry<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    flight: &ReportFlight,
+    (x, y): (i32, i32),
+    style: &ChartStyle,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let px = |css: f64| (css * style.pixel_ratio).round() as i32;
+    let (hex, dash) = line_css(flight.look);
+    let channel = |i: usize| u8::from_str_radix(&hex[i..i + 2], 16).unwrap_or(0);
+    let color = RGBColor(channel(1), channel(3), channel(5));
+    let stroke = color.stroke_width(px(3.0).max(1) as u32);
+    let segment = [(x, y), (x + px(36.0), y)];
+    let dashes: Vec<i32> = dash.split(' ').filter_map(|d| d.parse::<f64>().ok()).map(px).collect();
+    match dashes[..] {
+        [on, off] => area.draw(&DashedPathElement::new(
+            segment,
+            on.max(1) as u32,
+            off.max(1) as u32,
+            stroke,
+        ))?,
+        _ => area.draw(&PathElement::new(segment, stroke))?,
+    }
+    let font =
+        ("sans-serif", (13.0 * style.text_scale * style.pixel_ratio)).into_font().color(&BLACK);
+    area.draw(&Text::new(flight.name.to_string(), (x + px(44.0), y - px(8.0)), font))?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::{simulate, Inputs};
+
+    #[test]
+    fn the_picture_holds_title_figures_legend_and_three_charts() {
+        let current = simulate(&Inputs::default()).unwrap();
+        let pinned = simulate(&Inputs { thrust_n: 15_000.0, ..Inputs::default() }).unwrap();
+        let content = ReportContent {
+            title: "Rocket flight".into(),
+            figures: vec![
+                ("Apogee".into(), "40 070 m".into()),
+                ("Flight time".into(), "291.8\u{a0}s".into()),
+            ],
+            current: ReportFlight {
+                flight: &current,
+                look: LineLook::Current,
+                name: "Current flight",
+            },
+            pinned: vec![ReportFlight {
+                flight: &pinned,
+                look: LineLook::Pinned(0),
+                name: "Thrust 15 000 N",
+            }],
+        };
+        let height = report_height_css(&content);
+        assert_eq!(height, 32.0 + 30.0 + 22.0 + 26.0 + 900.0);
+        let mut svg = String::new();
+        {
+            let backend = SVGBackend::with_string(&mut svg, (900, height as u32));
+            draw_report(&backend.into_drawing_area(), &content, &ChartStyle::default()).unwrap();
+        }
+        for text in [
+            "Rocket flight",
+            "Apogee: 40 070 m",
+            "Flight time: 291.8 s",
+            "Current flight",
+            "Thrust 15 000 N",
+        ] {
+            assert!(svg.contains(text), "no {text:?}");
+        }
+        for quantity in Quantity::REPORT {
+            assert!(
+                svg.contains(&quantity.heading(crate::sim::Units::Si)),
+                "no {quantity:?} chart"
+            );
+        }
+    }
+}

@@ -1,0 +1,148 @@
+//! The rows of the flight summary as the page shows them, in the page's units: a label, a
+//! value with its unit, a stable id, and the number in full for tests that compare the page
+//! with the command line. The page's summary and the downloaded image use the same rows.
+
+use crate::sim::{format_number, Summary, Units};
+use crate::units::Dimension;
+
+/// One row of the summary.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SummaryRow {
+    /// A stable identifier ("apogee"), for test hooks.
+    pub id: &'static str,
+    /// The label ("Apogee").
+    pub label: &'static str,
+    /// The value with its unit ("40 070 m"), "—" for an event that did not happen.
+    pub value: String,
+    /// The number in full, SI (for the figures the page compares with the command line).
+    pub exact: Option<f64>,
+}
+
+/// The summary's rows for `summary` in `units`.
+pub fn summary_rows(summary: &Summary, units: Units) -> Vec<SummaryRow> {
+    // "1 234 m", or "—" when the event did not happen.
+    let with_unit = |value: Option<f64>, dimension: Dimension| {
+        value.map_or_else(|| "—".to_string(), |v| dimension.format(v, units))
+    };
+    // "117.8 m/s at 1.23 s": a located maximum and its time (a no-break space before the "s",
+    // so that a narrow column does not leave it alone on a line).
+    let with_time = |value: f64, dimension: Dimension, t_s: f64| {
+        format!("{} at {}\u{a0}s", dimension.format(value, units), format_number(t_s))
+    };
+    let burnout = summary.burnout;
+    let row = |id, label, value| SummaryRow { id, label, value, exact: None };
+    let mut rows = vec![
+        SummaryRow {
+            exact: Some(summary.apogee_m),
+            ..row("apogee", "Apogee", with_unit(Some(summary.apogee_m), Dimension::Length))
+        },
+        row("apogee-time", "Time of apogee", with_unit(summary.apogee_time_s, Dimension::Time)),
+        row(
+            "max-speed",
+            "Max speed",
+            with_time(summary.max_speed_m_s, Dimension::Speed, summary.max_speed_time_s),
+        ),
+        row(
+            "max-acceleration",
+            "Max acceleration",
+            with_time(
+                summary.max_acceleration_m_s2,
+                Dimension::Acceleration,
+                summary.max_acceleration_time_s,
+            ),
+        ),
+        row(
+            "max-deceleration",
+            "Max deceleration",
+            with_time(
+                summary.max_deceleration_m_s2,
+                Dimension::Acceleration,
+                summary.max_deceleration_time_s,
+            ),
+        ),
+        row("burnout-time", "Burnout time", with_unit(burnout.map(|b| b.t_s), Dimension::Time)),
+        row(
+            "burnout-altitude",
+            "Burnout altitude",
+            with_unit(burnout.map(|b| b.altitude_m), Dimension::Length),
+        ),
+        row(
+            "burnout-speed",
+            "Burnout speed",
+            with_unit(burnout.map(|b| b.velocity_m_s.abs()), Dimension::Speed),
+        ),
+        SummaryRow {
+            exact: summary.flight_time_s,
+            ..row("flight-time", "Flight time", with_unit(summary.flight_time_s, Dimension::Time))
+        },
+        row("impact-speed", "Impact speed", with_unit(summary.impact_speed_m_s, Dimension::Speed)),
+        row(
+            "max-mach",
+            "Max Mach",
+            with_time(summary.max_mach, Dimension::Dimensionless, summary.max_mach_time_s),
+        ),
+        row(
+            "max-q",
+            "Max dynamic pressure",
+            with_time(
+                summary.max_dynamic_pressure_pa,
+                Dimension::Pressure,
+                summary.max_dynamic_pressure_time_s,
+            ),
+        ),
+    ];
+    if summary.deployment_speed_m_s.is_some() {
+        rows.push(row(
+            "deployment-speed",
+            "Speed at deployment",
+            with_unit(summary.deployment_speed_m_s, Dimension::Speed),
+        ));
+        rows.push(row(
+            "descent-rate",
+            "Descent rate under parachute",
+            with_unit(summary.descent_rate_m_s, Dimension::Speed),
+        ));
+    }
+    for (stage, burnout) in summary.stage_burnouts.iter().enumerate().skip(1) {
+        let altitude = Dimension::Length.format(burnout.altitude_m, units);
+        let value = format!("{} s, {altitude}", format_number(burnout.t_s));
+        rows.push(SummaryRow {
+            id: "stage-burnout",
+            label: stage_label(stage),
+            value,
+            exact: None,
+        });
+    }
+    rows
+}
+
+fn stage_label(stage: usize) -> &'static str {
+    match stage {
+        1 => "Stage 2 burnout",
+        2 => "Stage 3 burnout",
+        _ => "Stage burnout",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::{simulate, Inputs};
+
+    #[test]
+    fn rows_follow_the_units_and_keep_the_exact_si_number() {
+        let summary = simulate(&Inputs::default()).unwrap().summary;
+        let si = summary_rows(&summary, Units::Si);
+        let us = summary_rows(&summary, Units::UsCustomary);
+        let apogee = |rows: &[SummaryRow]| rows.iter().find(|r| r.id == "apogee").unwrap().clone();
+        assert_eq!(apogee(&si).value, format!("{} m", format_number(summary.apogee_m)));
+        let feet = format_number(summary.apogee_m / 0.3048);
+        assert_eq!(apogee(&us).value, format!("{feet} ft"));
+        assert_eq!(apogee(&us).exact, Some(summary.apogee_m), "the exact number stays SI");
+        let time =
+            |rows: &[SummaryRow]| rows.iter().find(|r| r.id == "flight-time").unwrap().clone();
+        assert_eq!(time(&si).value, time(&us).value, "seconds in both");
+        let speed = us.iter().find(|r| r.id == "max-speed").unwrap();
+        assert!(speed.value.contains("ft/s at "), "{}", speed.value);
+    }
+}

@@ -1,0 +1,106 @@
+//! The readout of the charts' crosshair: at the time the pointer or the arrow keys chose,
+//! each flight's altitude, velocity and acceleration (and Mach number and dynamic pressure
+//! while their charts are open), with units. It floats over the chart pointed at, in the
+//! half of the plot away from the crosshair, so that nothing moves under the pointer.
+
+use super::state::{AppState, SharedFlight};
+use crate::chart::{value_at, PlotFrame, Quantity};
+use crate::compare::legend_name;
+use crate::sim::{format_number, Units};
+use leptos::prelude::*;
+
+/// The quantities the readout shows.
+fn shown_quantities(flow_open: bool) -> Vec<Quantity> {
+    if flow_open {
+        Quantity::ALL.to_vec()
+    } else {
+        Quantity::REPORT.to_vec()
+    }
+}
+
+/// The cells of one flight at `t_s`: each quantity with its unit, "landed" after its end.
+fn cells(flight: &SharedFlight, quantities: &[Quantity], t_s: f64, units: Units) -> Vec<String> {
+    quantities
+        .iter()
+        .map(|&q| match value_at(&flight.flight, q, t_s) {
+            Some(value) => q.dimension().format(value, units),
+            None => "ended".to_string(),
+        })
+        .collect()
+}
+
+/// The readout over `chart`, hidden unless that chart is pointed at or focused.
+#[component]
+pub fn Readout(
+    /// The app state.
+    state: AppState,
+    /// The chart it belongs to.
+    chart: Quantity,
+    /// Where that chart's plot is, CSS px.
+    frame: RwSignal<Option<PlotFrame>>,
+) -> impl IntoView {
+    let here = Memo::new(move |_| state.cursor.get().filter(|c| c.chart == chart).map(|c| c.t_s));
+    let quantities = move || shown_quantities(state.flow_open.get());
+    let headings = move || {
+        let units = state.units.get();
+        quantities()
+            .into_iter()
+            .map(|q| view! { <th scope="col">{q.heading(units)}</th> })
+            .collect_view()
+    };
+    let rows = move || {
+        let Some(t_s) = here.get() else { return Vec::new() };
+        let units = state.units.get();
+        let quantities = quantities();
+        let mut rows = Vec::new();
+        if let Some(current) = state.shown.get() {
+            rows.push(("Current flight".to_string(), cells(&current, &quantities, t_s, units)));
+        }
+        state.pinned.with(|pinned| {
+            state.scenario.with(|scenario| {
+                for p in pinned {
+                    if let Ok(flight) = &p.flight {
+                        let name = legend_name(scenario, &p.scenario, units);
+                        rows.push((name, cells(flight, &quantities, t_s, units)));
+                    }
+                }
+            })
+        });
+        rows.into_iter()
+            .map(|(name, cells)| {
+                let cells = cells.into_iter().map(|c| view! { <td>{c}</td> }).collect_view();
+                view! { <tr><th scope="row">{name}</th>{cells}</tr> }
+            })
+            .collect::<Vec<_>>()
+    };
+    let time = move || here.get().map(|t| format!("At t = {} s", format_number(t)));
+    // In the half of the plot away from the crosshair.
+    let on_left = move || match (here.get(), frame.get()) {
+        (Some(t_s), Some(f)) => f.x_of(t_s) > 0.5 * (f.left_px + f.right_px),
+        _ => false,
+    };
+    let left =
+        move || frame.get().filter(|_| on_left()).map(|f| format!("{:.0}px", f.left_px + 6.0));
+    let right = move || (!on_left()).then_some("0.5rem");
+    let top = move || frame.get().map(|f| format!("{:.0}px", f.top_px + 4.0));
+    view! {
+        <section
+            class="readout"
+            data-testid=format!("readout-{}", chart.id())
+            aria-live="polite"
+            hidden=move || here.get().is_none()
+            style:left=left
+            style:right=right
+            style:top=top
+        >
+            <div class="table-scroll">
+                <table>
+                    <caption class="readout-time">{time}</caption>
+                    <thead><tr><th scope="col">"Flight"</th>{headings}</tr></thead>
+                    <tbody>{rows}</tbody>
+                </table>
+            </div>
+            <button type="button" class="small" aria-label="Hide the readout" on:click=move |_| state.cursor.set(None)>"\u{d7}"</button>
+        </section>
+    }
+}

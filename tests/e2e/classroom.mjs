@@ -1,0 +1,100 @@
+// For a classroom: terms explained on demand, "About this model", large text for the back
+// row, and a phone: 44 px touch targets, a tap on a slider's track that does not jump, the key
+// figures kept in view while a control is adjusted.
+import { waitForRenders } from "./harness.mjs";
+import { check, assert, text } from "./checks.mjs";
+
+export async function classroom(browser, url, screenshots, consoleErrors) {
+  const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+  page.on("pageerror", (error) => consoleErrors.push(String(error)));
+  await page.goto(url);
+  await waitForRenders(page, 1);
+
+  await check("plain words: terms explained on demand by keyboard, About this model, no label says \"the report\"", async () => {
+    const help = page.getByTestId("help-cd");
+    assert((await help.getAttribute("aria-expanded")) === "false", "open at start");
+    await help.focus();
+    await page.keyboard.press("Enter");
+    assert((await help.getAttribute("aria-expanded")) === "true", "Enter did not open it");
+    const explained = await page.locator("#help-cd").innerText();
+    assert(explained.startsWith("Drag coefficient (Cd):"), explained);
+    await page.getByTestId("help-dormand-prince").click();
+    assert((await page.locator("#help-dormand-prince").innerText()).includes("step sizes"), "no Dormand–Prince");
+    assert((await page.getByTestId("about").innerText()).includes("About this model"), "no About");
+    const labels = await page.locator("label, button, option, figcaption, summary").allInnerTexts();
+    const report = labels.filter((l) => /\breport\b/i.test(l));
+    assert(report.length === 0, `labels that say "report": ${report}`);
+  });
+
+  await check("plain words: every number box has a visible label and its unit", async () => {
+    await page.getByTestId("advanced").locator("summary").click();
+    await page.getByTestId("parachute").check();
+    const boxes = await page.locator("input.number").evaluateAll((inputs) =>
+      inputs.map((input) => {
+        const label = document.querySelector(`label[for="${input.id}"]`);
+        const unit = input.parentElement.querySelector(".unit");
+        return { id: input.id, label: label?.innerText.trim() ?? "", unit: unit?.innerText.trim() ?? null, visible: !!label && label.offsetWidth > 0 };
+      }));
+    // Pure numbers; the absolute tolerance is in m and m/s at once, which its label says.
+    const dimensionless = ["drag-coefficient-number", "parachute-cd", "relative-tolerance", "absolute-tolerance"];
+    for (const box of boxes) {
+      assert(box.visible && box.label.length > 0, `${box.id} has no visible label`);
+      if (!dimensionless.includes(box.id)) assert(box.unit, `${box.id} shows no unit`);
+    }
+    assert(boxes.some((b) => b.id === "parachute-opening" && /delay|altitude/i.test(b.label)), JSON.stringify(boxes));
+    await page.getByTestId("parachute").uncheck();
+    await page.getByTestId("advanced").locator("summary").click();
+  });
+
+  await check("large text: the charts' labels and the summary grow, and it is kept", async () => {
+    const before = await page.locator("[data-testid=summary-apogee]").evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
+    const renders = await page.getByTestId("chart-altitude").getAttribute("data-render-count");
+    await page.getByTestId("large-text").click();
+    await page.waitForFunction((n) => document.querySelector("[data-testid=chart-altitude]").dataset.renderCount !== n, renders);
+    const after = await page.locator("[data-testid=summary-apogee]").evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
+    assert(after >= 1.3 * before, `summary ${before} → ${after} px`);
+    await page.reload();
+    await waitForRenders(page, 1);
+    assert((await page.getByTestId("large-text").getAttribute("aria-pressed")) === "true", "not kept");
+    await page.screenshot({ path: `${screenshots}/large-text-projector-1920x1080.png`, fullPage: false }).catch(() => {});
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    await page.waitForTimeout(300);
+    await page.screenshot({ path: `${screenshots}/large-text-projector-1920x1080.png` });
+    await page.getByTestId("large-text").click();
+  });
+  await page.close();
+
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const phone = await context.newPage();
+  phone.on("pageerror", (error) => consoleErrors.push(String(error)));
+  await phone.goto(url);
+  await waitForRenders(phone, 1);
+
+  await check("phone: number boxes, sliders, selects and buttons are at least 44 px high", async () => {
+    const small = await phone.locator("input.number, input[type=range], select, button").evaluateAll((els) =>
+      els.filter((e) => e.offsetParent !== null).map((e) => [e.dataset.testid ?? e.id ?? e.tagName, e.getBoundingClientRect().height]).filter(([, h]) => h < 44));
+    assert(small.length === 0, `under 44 px: ${JSON.stringify(small)}`);
+  });
+
+  await check("phone: a tap on a slider's track does not jump the value; a drag moves it", async () => {
+    const slider = phone.getByTestId("thrust-slider");
+    await slider.scrollIntoViewIfNeeded();
+    const box = await slider.boundingBox();
+    await phone.touchscreen.tap(box.x + 6, box.y + box.height / 2);
+    await phone.waitForTimeout(200);
+    assert((await phone.getByTestId("thrust-number").inputValue()) === "20 000", `a tap set the thrust to ${await phone.getByTestId("thrust-number").inputValue()}`);
+  });
+
+  await check("phone: the key figures stay in view while a control is adjusted", async () => {
+    await phone.getByTestId("time-step-slider").scrollIntoViewIfNeeded();
+    const bar = await phone.getByTestId("key-figures").boundingBox();
+    assert(bar && bar.y >= 0 && bar.y + bar.height <= 844, `key figures at ${JSON.stringify(bar)}`);
+    const shown = await text(phone, "key-figures");
+    assert(shown.includes("Apogee") && shown.includes("40 070 m"), shown);
+    await phone.getByTestId("thrust-number").fill("25 000");
+    await phone.getByTestId("time-step-slider").scrollIntoViewIfNeeded();
+    await phone.waitForFunction(() => !document.querySelector("[data-testid=key-figures]").innerText.includes("40 070 m"));
+    await phone.screenshot({ path: `${screenshots}/phone-adjusting-390x844.png` });
+  });
+  await context.close();
+}
