@@ -12,6 +12,7 @@ use rocket_sim::sim::drag::DragModel;
 use rocket_sim::sim::member::{IntegratorMember, MotorMember, StageMember};
 use rocket_sim::sim::{
     simulate_scenario, Integrator, Member, MotorSpec, Problem, Scenario, ScenarioError, Stage,
+    Units,
 };
 use std::collections::BTreeSet;
 
@@ -355,4 +356,29 @@ fn the_initial_mass_shows_its_range_in_its_own_terms() {
     let control = owner(&error, Some(ControlId::Field(Field::InitialMass))).unwrap();
     let message = shown_problem(&error, control, &scenario).to_string();
     assert_eq!(message, "must be between 650 and 10 000 650 kg, not 20 000 000 kg");
+}
+
+#[test]
+fn out_of_range_messages_are_in_the_pages_units() {
+    let mut scenario = Scenario { units: Units::UsCustomary, ..Scenario::default() };
+    Field::Thrust.write(&mut scenario, 1e9);
+    let error = error_of(&scenario).expect("a thrust of 1e9 N is refused");
+    let shown = shown_problem(&error, ControlId::Field(Field::Thrust), &scenario).to_string();
+    // 100 000 000 N and 1e9 N in pounds-force.
+    let max = rocket_sim::sim::format_number(1e8 / 4.448_221_615_260_5);
+    let typed = rocket_sim::sim::format_number(1e9 / 4.448_221_615_260_5);
+    assert_eq!(shown, format!("must be between 0 and {max} lbf, not {typed} lbf"));
+    // The initial mass: shifted by what the stage carries, then in pounds.
+    let mut heavy = Scenario { units: Units::UsCustomary, ..Scenario::default() };
+    Field::InitialMass.write(&mut heavy, 2e7);
+    let error = error_of(&heavy).expect("20 000 t is refused");
+    let shown = shown_problem(&error, ControlId::Field(Field::InitialMass), &heavy).to_string();
+    let typed = rocket_sim::sim::format_number(2e7 / 0.453_592_37);
+    assert!(shown.ends_with(&format!("not {typed} lb")), "{shown}");
+    // SI stays as it was.
+    Field::Thrust.write(&mut scenario, 1e9);
+    scenario.units = Units::Si;
+    let error = error_of(&scenario).unwrap();
+    let shown = shown_problem(&error, ControlId::Field(Field::Thrust), &scenario).to_string();
+    assert_eq!(shown, "must be between 0 and 100 000 000 N, not 1 000 000 000 N");
 }

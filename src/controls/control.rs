@@ -8,7 +8,7 @@ use crate::sim::member::{
     DragMember, IntegratorMember, Member, MotorMember, ParachuteMember, StageMember,
 };
 use crate::sim::recovery::Deployment;
-use crate::sim::{MotorSpec, Problem, Scenario, ScenarioError};
+use crate::sim::{MotorSpec, Problem, Scenario, ScenarioError, Units};
 use crate::units::Dimension;
 
 /// A control of the page.
@@ -205,10 +205,35 @@ pub fn owner(error: &ScenarioError, last_changed: Option<ControlId>) -> Option<C
     }
 }
 
-/// `error`'s problem as `control` shows it: in the control's own terms. The initial mass is
-/// the first stage's dry mass plus what it carries, so a range of the dry mass is shown
-/// shifted by that (20 000 000 kg typed is "not 20 000 000 kg", not the dry mass left).
+/// `error`'s problem as `control` shows it: in the control's own terms and in the page's
+/// units. The initial mass is the first stage's dry mass plus what it carries, so a range of
+/// the dry mass is shown shifted by that (20 000 000 kg typed is "not 20 000 000 kg", not the
+/// dry mass left).
 pub fn shown_problem(error: &ScenarioError, control: ControlId, scenario: &Scenario) -> Problem {
+    let problem = in_control_terms(error, control, scenario);
+    in_shown_units(problem, control.dimension(scenario), scenario.units)
+}
+
+/// An out-of-range value and its range in `units`, as the box shows and takes them.
+fn in_shown_units(problem: Problem, dimension: Dimension, units: Units) -> Problem {
+    match problem {
+        Problem::OutOfRange { value, range }
+            if units != Units::Si && range.unit == dimension.unit(Units::Si) =>
+        {
+            let shown = |si: f64| dimension.shown(si, units);
+            let range = Range {
+                min: shown(range.min),
+                max: shown(range.max),
+                unit: dimension.unit(units),
+                ..range
+            };
+            Problem::OutOfRange { value: shown(value), range }
+        }
+        problem => problem,
+    }
+}
+
+fn in_control_terms(error: &ScenarioError, control: ControlId, scenario: &Scenario) -> Problem {
     let dry_mass = Member::Stage(0, StageMember::DryMass);
     match &error.problem {
         Problem::OutOfRange { value, range }

@@ -73,6 +73,14 @@ export async function compare(browser, url, root, screenshots, consoleErrors) {
     assert(crosshairs === 3, `${crosshairs} crosshairs`);
     await page.mouse.move(5, 5);
     await readout.waitFor({ state: "hidden" });
+    // With the Mach number and dynamic pressure charts open, the readout adds them.
+    await page.getByTestId("more-results").locator("summary").click();
+    await page.getByTestId("chart-velocity").hover({ position: { x: box.width * 0.35, y: box.height * 0.5 } });
+    await readout.waitFor({ state: "visible" });
+    const more = await readout.innerText();
+    assert(more.includes("Mach number") && more.includes("Dynamic pressure (Pa)"), more);
+    await page.mouse.move(5, 5);
+    await page.getByTestId("more-results").locator("summary").click();
   });
 
   await check("compare: a focused chart moves its readout with the arrow keys; it describes itself", async () => {
