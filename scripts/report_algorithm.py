@@ -4,6 +4,8 @@ inputs given as arguments instead of input() prompts and without plotting, so th
 timed beside the Rust core on the same machine.
 
     python3 scripts/report_algorithm.py --bench        # times dt = 0.1, 0.01, 0.001
+    python3 scripts/report_algorithm.py --samples 0.01 # every sample of the example, as
+                                                       # t,altitude,velocity,acceleration (repr)
 """
 import sys
 import time
@@ -62,9 +64,17 @@ def bench():
         print(f"| {dt} | {len(t)} | {median * 1e3:.1f} ms | {len(times)} | {max(h):.0f} | {abs(v[-1]):.0f} |")
 
 
+def samples(dt):
+    """Every sample of the example at `dt`, each number in repr (shortest exact) form."""
+    for row in zip(*report_simulation(dt=dt, **EXAMPLE)):
+        print(",".join(repr(float(x)) for x in row))
+
+
 if __name__ == "__main__":
     if "--bench" in sys.argv:
         bench()
+    elif "--samples" in sys.argv:
+        samples(float(sys.argv[sys.argv.index("--samples") + 1]))
     else:
         t, h, v, a = report_simulation(dt=0.1, **EXAMPLE)
         print(f"apogee {max(h):.1f} m, impact speed {abs(v[-1]):.1f} m/s after {t[-1]:.1f} s")

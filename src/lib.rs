@@ -11,9 +11,11 @@
 //! - [`units`]: SI or US customary units at the display edge.
 //! - [`csv`]: a flight's time series as CSV (the command line's and the page's download).
 //! - [`summary_rows`]: the flight summary's rows as the page shows them, in its units.
+//! - [`analysis`]: what-if sweeps, dispersion and the integrator's accuracy.
 //! - [`chart`]: plotters drawing, generic over any `DrawingBackend`.
 //! - `ui` (wasm32 only): the Leptos components.
 
+pub mod analysis;
 pub mod chart;
 pub mod compare;
 pub mod controls;

@@ -365,3 +365,61 @@ fn docs_give_the_codes_defaults_and_ranges() {
         assert!(deploy.contains(form), "{form} not documented");
     }
 }
+
+#[test]
+fn a_sweep_point_is_the_single_flight_at_that_value() {
+    let report = example("report-example.json");
+    let output = run(&[
+        "sweep", "--input", "thrust", "--from", "10000", "--to", "30000", "--points", "5",
+        "--json", &report,
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let sweep: serde_json::Value = serde_json::from_str(&stdout(&output)).unwrap();
+    let middle = &sweep["points"][2];
+    assert_eq!(middle["value"], 20000.0);
+    let single = run(&["--json", &report]);
+    let flight: serde_json::Value = serde_json::from_str(&stdout(&single)).unwrap();
+    assert_eq!(
+        middle["apogee_m"], flight["apogee_m"],
+        "the sweep's 20 kN point is the example's flight"
+    );
+    assert_eq!(sweep["best_apogee"]["value"], 30000.0);
+    let text = stdout(&run(&["sweep", "--input", "thrust", "--points", "3", &report]));
+    assert!(text.starts_with("Apogee is highest at thrust 30 000 N"), "{text}");
+    let unknown = run(&["sweep", "--input", "colour", &report]);
+    assert_eq!(unknown.status.code(), Some(1));
+    assert!(stderr(&unknown).contains("time-step"), "names the inputs: {}", stderr(&unknown));
+}
+
+#[test]
+fn a_dispersion_is_reproducible_for_a_seed_and_writes_every_flight() {
+    let report = example("report-example.json");
+    let args = |seed: &'static str| {
+        [
+            "dispersion",
+            "--flights",
+            "300",
+            "--seed",
+            seed,
+            "--json",
+            "--target",
+            "40000",
+            "--tolerance",
+            "2000",
+        ]
+    };
+    let once = stdout(&run(&[&args("7")[..], &[report.as_str()]].concat()));
+    let again = stdout(&run(&[&args("7")[..], &[report.as_str()]].concat()));
+    let other = stdout(&run(&[&args("8")[..], &[report.as_str()]].concat()));
+    assert_eq!(once, again);
+    assert_ne!(once, other);
+    let json: serde_json::Value = serde_json::from_str(&once).unwrap();
+    assert_eq!(json["flights"], 300);
+    let mean = json["apogee_m"]["mean"].as_f64().unwrap();
+    assert!((mean - 40_070.0).abs() < 1_000.0, "{mean}");
+    let share = json["target"]["share"].as_f64().unwrap();
+    assert!(share > 0.3 && share < 1.0, "{share}");
+    let csv = stdout(&run(&["dispersion", "--flights", "50", "--csv", "-", &report]));
+    assert_eq!(csv.lines().count(), 51);
+    assert!(csv.starts_with("flight,apogee_m,flight_time_s\n"));
+}

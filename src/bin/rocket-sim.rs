@@ -20,6 +20,9 @@ mod json;
 #[cfg(not(target_arch = "wasm32"))]
 #[path = "rocket-sim/text.rs"]
 mod text;
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "rocket-sim/tools.rs"]
+mod tools;
 
 #[cfg(target_arch = "wasm32")]
 fn main() {
@@ -55,7 +58,7 @@ impl Failure {
         let mut stderr = std::io::stderr().lock();
         let code = match self {
             Failure::Usage(message) => {
-                let _ = writeln!(stderr, "rocket-sim: {message}\n\n{}", args::USAGE);
+                let _ = writeln!(stderr, "{}", message.trim_end());
                 2
             }
             Failure::Run(message) => {
@@ -78,38 +81,59 @@ impl Failure {
 
 #[cfg(not(target_arch = "wasm32"))]
 fn run(arguments: impl IntoIterator<Item = std::ffi::OsString>) -> Result<(), Failure> {
-    use args::Command;
+    use args::{Parsed, Tool};
     use rocket_sim::sim::Scenario;
-    match args::parse(arguments).map_err(Failure::Usage)? {
-        Command::Help => print(args::USAGE),
-        Command::Version => print(&format!("rocket-sim {}", env!("CARGO_PKG_VERSION"))),
-        Command::Example => {
-            let report = rocket_sim::presets::preset("report-example");
-            print(&report.map_or_else(Scenario::default, |p| p.scenario.clone()).to_json())
+    let cli = match args::parse(arguments).map_err(Failure::Usage)? {
+        Parsed::Print(text) => return print(text.trim_end()),
+        Parsed::Run(cli) => cli,
+    };
+    if cli.example {
+        let report = rocket_sim::presets::preset("report-example");
+        return print(&report.map_or_else(Scenario::default, |p| p.scenario.clone()).to_json());
+    }
+    let path = match &cli.tool {
+        Some(Tool::Sweep(a)) => a.scenario.clone(),
+        Some(Tool::Dispersion(a)) => a.scenario.clone(),
+        None => cli.scenario.first().cloned().unwrap_or_default(),
+    };
+    let (source, scenario) = input::read_scenario(&path).map_err(Failure::Run)?;
+    let in_file = |e: String| Failure::Run(format!("{source}: {e}"));
+    match &cli.tool {
+        Some(Tool::Sweep(a)) => {
+            let report = tools::run_sweep(a, &scenario).map_err(in_file)?;
+            print(&tools::emit(&report, &a.output, &path).map_err(Failure::Run)?)
         }
-        Command::Simulate(options) => simulate(&options),
+        Some(Tool::Dispersion(a)) => {
+            let report = tools::run_dispersion(a, &scenario).map_err(in_file)?;
+            print(&tools::emit(&report, &a.output, &path).map_err(Failure::Run)?)
+        }
+        None => simulate(&cli, &path, &source, &scenario),
     }
 }
 
 /// Reads, simulates and reports one scenario. The CSV file is written before the summary is
 /// printed, so that a failure leaves nothing on stdout.
 #[cfg(not(target_arch = "wasm32"))]
-fn simulate(options: &args::Options) -> Result<(), Failure> {
-    let (source, scenario) = input::read_scenario(&options.scenario).map_err(Failure::Run)?;
-    let flight = rocket_sim::sim::simulate_scenario(&scenario)
+fn simulate(
+    options: &args::Cli,
+    path: &std::path::Path,
+    source: &str,
+    scenario: &rocket_sim::sim::Scenario,
+) -> Result<(), Failure> {
+    let flight = rocket_sim::sim::simulate_scenario(scenario)
         .map_err(|e| Failure::Run(format!("{source}: {e}")))?;
-    if let Some(path) = &options.csv {
-        if args::is_std_stream(path) {
+    if let Some(csv) = &options.csv {
+        if args::is_std_stream(csv) {
             let mut stdout = std::io::BufWriter::new(std::io::stdout().lock());
             let units = scenario.units;
             return rocket_sim::csv::write(&mut stdout, &flight, units).map_err(Failure::stdout);
         }
-        input::write_csv(path, &options.scenario, &flight, scenario.units).map_err(Failure::Run)?;
+        input::write_csv(csv, path, &flight, scenario.units).map_err(Failure::Run)?;
     }
     if options.json {
-        print(&json::report(&source, &scenario, &flight))
+        print(&json::report(source, scenario, &flight))
     } else {
-        print(text::report(&source, &scenario, &flight).trim_end())
+        print(text::report(source, scenario, &flight).trim_end())
     }
 }
 

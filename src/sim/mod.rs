@@ -15,6 +15,7 @@ pub mod member;
 pub mod motor;
 pub mod ode;
 pub mod recovery;
+pub mod report_algorithm;
 pub mod scenario;
 
 mod constants;

@@ -85,6 +85,20 @@ fn json_message(error: &ReadError) -> String {
 /// scenario read), and through a temporary file beside it renamed at the end, so that a
 /// failure leaves no half-written file (and an existing one as it was).
 pub fn write_csv(path: &Path, input: &Path, flight: &Flight, units: Units) -> Result<(), String> {
+    write_file(path, input, |out| rocket_sim::csv::write(out, flight, units))
+}
+
+/// Writes `text` to the file at `path` as [`write_csv`] does.
+pub fn write_text(path: &Path, input: &Path, text: &str) -> Result<(), String> {
+    use std::io::Write;
+    write_file(path, input, |out| out.write_all(text.as_bytes()).and_then(|()| out.flush()))
+}
+
+fn write_file(
+    path: &Path,
+    input: &Path,
+    write: impl FnOnce(&mut BufWriter<File>) -> io::Result<()>,
+) -> Result<(), String> {
     let name = shown(path);
     let same_file = match (std::fs::canonicalize(path), std::fs::canonicalize(input)) {
         (Ok(out), Ok(read)) => out == read,
@@ -99,7 +113,7 @@ pub fn write_csv(path: &Path, input: &Path, flight: &Flight, units: Units) -> Re
     let written = File::create(&temporary)
         .map_err(|e| format!("cannot create CSV file {name}: {e}"))
         .and_then(|file| {
-            rocket_sim::csv::write(&mut BufWriter::new(file), flight, units)
+            write(&mut BufWriter::new(file))
                 .map_err(|e| format!("cannot write CSV file {name}: {e}"))
         })
         .and_then(|()| {

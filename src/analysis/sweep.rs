@@ -1,0 +1,283 @@
+//! What if one input were different? A sweep flies the scenario at evenly spaced values of one
+//! input and reports a figure of each flight: "apogee is highest at fuel mass 620 kg".
+//!
+//! For speed a sweep may fly each point with Dormand–Prince at a loose tolerance
+//! ([`SweepAccuracy::Fast`]) instead of the scenario's own method; it says how far that is
+//! from the scenario's own flight at the current value ([`check`]).
+
+use crate::compare::ComparedFigure;
+use crate::controls::{ControlId, Field};
+use crate::sim::{simulate_scenario_keeping, Integrator, Scenario, Summary};
+
+/// Samples each swept flight keeps: a sweep needs only the summary.
+const KEPT_SAMPLES: usize = 16;
+/// Dormand–Prince's tolerances for a fast sweep, relative and absolute (m, m/s): about 1e-6
+/// relative on apogee and flight time, at a tenth of the cost of the default 1e-9.
+pub const FAST_TOLERANCE: f64 = 1e-6;
+/// Points of a sweep when none is asked for: a smooth curve on a chart a few hundred pixels wide.
+pub const DEFAULT_POINTS: usize = 101;
+/// Most points of a sweep: bounds the work of one sweep by that of this many flights.
+pub const MAX_POINTS: usize = 1001;
+
+/// The inputs a sweep can vary.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SweepInput {
+    /// One of the report's seven inputs (the drag coefficient among them).
+    Field(Field),
+    /// The parachute's diameter.
+    ChuteDiameter,
+    /// The second stage's ignition delay.
+    StageDelay,
+}
+
+impl SweepInput {
+    /// Every input a sweep can vary, in the page's order.
+    pub const ALL: [SweepInput; 9] = [
+        SweepInput::Field(Field::InitialMass),
+        SweepInput::Field(Field::FuelMass),
+        SweepInput::Field(Field::Thrust),
+        SweepInput::Field(Field::BurnRate),
+        SweepInput::Field(Field::DragCoefficient),
+        SweepInput::Field(Field::Area),
+        SweepInput::Field(Field::TimeStep),
+        SweepInput::ChuteDiameter,
+        SweepInput::StageDelay,
+    ];
+
+    /// The control that sets it.
+    pub fn control(self) -> ControlId {
+        match self {
+            SweepInput::Field(field) => ControlId::Field(field),
+            SweepInput::ChuteDiameter => ControlId::ChuteDiameter,
+            SweepInput::StageDelay => ControlId::StageDelay(1),
+        }
+    }
+
+    /// A stable identifier (for files, links and the command line): "thrust", "time-step".
+    pub fn id(self) -> String {
+        self.control().label().to_ascii_lowercase().replace(' ', "-")
+    }
+
+    /// The input with identifier `id`.
+    pub fn from_id(id: &str) -> Option<SweepInput> {
+        SweepInput::ALL.into_iter().find(|input| input.id() == id)
+    }
+
+    /// Its value in `scenario`, if the scenario has it (a thrust-curve motor has no thrust to
+    /// set, a rocket without a parachute no diameter).
+    pub fn value(self, scenario: &Scenario) -> Option<f64> {
+        self.control().read(scenario)
+    }
+
+    /// Whether the values are spread on a log scale (the time step spans decades).
+    pub fn logarithmic(self) -> bool {
+        self == SweepInput::Field(Field::TimeStep)
+    }
+
+    /// A sensible span around `value`: half to one and a half times it (a tenth to ten times
+    /// for the time step), or 0 to 1 for a value of 0 (a Cd of 0, no delay).
+    pub fn default_range(self, value: f64) -> (f64, f64) {
+        match (self.logarithmic(), value) {
+            (true, v) => (v / 10.0, (v * 10.0).min(1.0)),
+            (false, v) if v > 0.0 => (0.5 * v, 1.5 * v),
+            (false, _) => (0.0, 1.0),
+        }
+    }
+}
+
+/// How each point of a sweep is flown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SweepAccuracy {
+    /// With the scenario's own method and step (the time step sweep always is).
+    AsScenario,
+    /// With Dormand–Prince at [`FAST_TOLERANCE`].
+    Fast,
+}
+
+/// One sweep to run: the input, its range, how many points and how they are flown.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SweepSpec {
+    /// The input varied.
+    pub input: SweepInput,
+    /// The first value, SI.
+    pub from: f64,
+    /// The last value, SI.
+    pub to: f64,
+    /// How many values, 2 to [`MAX_POINTS`].
+    pub points: usize,
+    /// How each is flown.
+    pub accuracy: SweepAccuracy,
+}
+
+/// One point of a sweep: the input's value and its flight's summary (`None`: refused, with
+/// the reason in words).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepPoint {
+    /// The input's value, SI.
+    pub value: f64,
+    /// The flight's summary, or why it did not fly.
+    pub result: Result<Summary, String>,
+}
+
+/// A sweep's points, in the order of the values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sweep {
+    /// What was run.
+    pub spec: SweepSpec,
+    /// Every point.
+    pub points: Vec<SweepPoint>,
+}
+
+impl SweepSpec {
+    /// The values of the sweep, evenly spaced (in their logarithm for a log input).
+    pub fn values(&self) -> Vec<f64> {
+        let n = self.points.clamp(2, MAX_POINTS);
+        let log = self.input.logarithmic() && self.from > 0.0 && self.to > 0.0;
+        (0..n)
+            .map(|i| {
+                let fraction = i as f64 / (n - 1) as f64;
+                if log {
+                    (self.from.ln() + fraction * (self.to.ln() - self.from.ln())).exp()
+                } else {
+                    self.from + fraction * (self.to - self.from)
+                }
+            })
+            .collect()
+    }
+}
+
+/// `scenario` with the sweep's input at `value`, flown as `accuracy` says.
+pub fn point_scenario(scenario: &Scenario, spec: &SweepSpec, value: f64) -> Scenario {
+    let mut point = scenario.to_pin();
+    spec.input.control().write(&mut point, value);
+    if spec.accuracy == SweepAccuracy::Fast && spec.input != SweepInput::Field(Field::TimeStep) {
+        point.integrator.method = Integrator::Dopri5;
+        point.integrator.rtol = FAST_TOLERANCE;
+        point.integrator.atol = FAST_TOLERANCE;
+    }
+    point
+}
+
+/// The flight of one point.
+pub fn fly_point(scenario: &Scenario, spec: &SweepSpec, value: f64) -> SweepPoint {
+    let point = point_scenario(scenario, spec, value);
+    let result = simulate_scenario_keeping(&point, Some(KEPT_SAMPLES))
+        .map(|flight| flight.summary)
+        .map_err(|error| error.to_string());
+    SweepPoint { value, result }
+}
+
+/// Runs the sweep `spec` of `scenario`, one flight after another.
+pub fn sweep(scenario: &Scenario, spec: &SweepSpec) -> Sweep {
+    let points = spec.values().into_iter().map(|v| fly_point(scenario, spec, v)).collect();
+    Sweep { spec: *spec, points }
+}
+
+impl Sweep {
+    /// The value at which `figure` is highest, and that figure (`None` if no point flew or
+    /// the figure is absent everywhere).
+    pub fn best(&self, figure: ComparedFigure) -> Option<(f64, f64)> {
+        self.curve(figure).into_iter().max_by(|a, b| a.1.total_cmp(&b.1))
+    }
+
+    /// The (value, figure) pairs of the points that flew and have the figure.
+    pub fn curve(&self, figure: ComparedFigure) -> Vec<(f64, f64)> {
+        self.points
+            .iter()
+            .filter_map(|p| Some((p.value, figure.of(p.result.as_ref().ok()?)?)))
+            .collect()
+    }
+}
+
+/// How far a sweep's way of flying is from the scenario's own flight at the current value:
+/// the relative difference of `figure` (`None` if either does not fly or lacks it). The page
+/// prints it beside the sweep: "points within 0.000 2 % of the full flight".
+pub fn check(scenario: &Scenario, spec: &SweepSpec, figure: ComparedFigure) -> Option<f64> {
+    let value = spec.input.value(scenario)?;
+    let swept = fly_point(scenario, spec, value).result.ok()?;
+    let full = simulate_scenario_keeping(scenario, Some(KEPT_SAMPLES)).ok()?.summary;
+    let (a, b) = (figure.of(&swept)?, figure.of(&full)?);
+    Some(if b == 0.0 { (a - b).abs() } else { ((a - b) / b).abs() })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::simulate_scenario;
+
+    fn thrust_sweep(accuracy: SweepAccuracy) -> SweepSpec {
+        SweepSpec {
+            input: SweepInput::Field(Field::Thrust),
+            from: 10_000.0,
+            to: 30_000.0,
+            points: 5,
+            accuracy,
+        }
+    }
+
+    #[test]
+    fn points_are_single_simulations() {
+        let scenario = Scenario::default();
+        let spec = thrust_sweep(SweepAccuracy::AsScenario);
+        let swept = sweep(&scenario, &spec);
+        assert_eq!(swept.points.len(), 5);
+        for point in &swept.points {
+            let mut alone = scenario.clone();
+            Field::Thrust.write(&mut alone, point.value);
+            let summary = simulate_scenario(&alone).unwrap().summary;
+            assert_eq!(point.result.as_ref().unwrap(), &summary, "at {} N", point.value);
+        }
+        let values: Vec<f64> = swept.points.iter().map(|p| p.value).collect();
+        assert_eq!(values, [10_000.0, 15_000.0, 20_000.0, 25_000.0, 30_000.0]);
+    }
+
+    #[test]
+    fn the_best_value_is_the_highest_point() {
+        let scenario = Scenario::default();
+        let spec = SweepSpec {
+            input: SweepInput::Field(Field::FuelMass),
+            from: 100.0,
+            to: 900.0,
+            points: 41,
+            accuracy: SweepAccuracy::Fast,
+        };
+        let swept = sweep(&scenario, &spec);
+        let (best_fuel, best_apogee) = swept.best(ComparedFigure::Apogee).unwrap();
+        let curve = swept.curve(ComparedFigure::Apogee);
+        assert!(curve.iter().all(|p| p.1 <= best_apogee));
+        // The liftoff mass is kept, so more fuel replaces structure: the last point is best.
+        assert_eq!(best_fuel, 900.0);
+        assert_eq!(best_apogee, curve.last().unwrap().1);
+    }
+
+    #[test]
+    fn fast_points_are_close_to_the_scenarios_own_and_say_how_close() {
+        let scenario = Scenario::default();
+        let spec = thrust_sweep(SweepAccuracy::Fast);
+        let error = check(&scenario, &spec, ComparedFigure::Apogee).unwrap();
+        assert!(error < 1e-5, "{error}");
+        let exact =
+            check(&scenario, &thrust_sweep(SweepAccuracy::AsScenario), ComparedFigure::Apogee);
+        assert_eq!(exact, Some(0.0));
+    }
+
+    #[test]
+    fn refused_points_are_kept_with_their_reason_and_log_inputs_span_decades() {
+        let scenario = Scenario::default();
+        let spec = SweepSpec {
+            input: SweepInput::Field(Field::TimeStep),
+            from: 0.001,
+            to: 10.0,
+            points: 5,
+            accuracy: SweepAccuracy::Fast,
+        };
+        let values = spec.values();
+        assert!((values[1] - 0.01).abs() < 1e-15 && (values[4] - 10.0).abs() < 1e-12, "{values:?}");
+        let swept = sweep(&scenario, &spec);
+        assert!(swept.points.iter().any(|p| p.result.is_err()), "a 10 s step is refused");
+        assert!(swept.points[0].result.is_ok());
+        assert_eq!(SweepInput::from_id("time-step"), Some(SweepInput::Field(Field::TimeStep)));
+        assert_eq!(SweepInput::from_id("parachute-diameter"), Some(SweepInput::ChuteDiameter));
+        assert_eq!(SweepInput::Field(Field::FuelMass).default_range(500.0), (250.0, 750.0));
+    }
+}
