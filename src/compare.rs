@@ -2,7 +2,7 @@
 //! a legend ("Thrust 15 000 N", "Euler, Time step 0.5 s"), and the figures a comparison table
 //! shows with their differences. Pure: the page and the tests use the same functions.
 
-use crate::controls::Field;
+use crate::controls::{same_value, Field};
 use crate::sim::atmosphere::AtmosphereModel;
 use crate::sim::drag::DragModel;
 use crate::sim::gravity::GravityModel;
@@ -74,7 +74,7 @@ pub fn differences(current: &Scenario, pinned: &Scenario, units: Units) -> Vec<S
     }
     for field in Field::ALL {
         if let (Some(then), Some(now)) = (field.value(pinned), field.value(current)) {
-            if then != now {
+            if !same_value(then, now) {
                 let value = field.dimension().format(then, units);
                 named.push(format!("{} {value}", field.label()));
             }
@@ -277,6 +277,18 @@ mod tests {
         let current = Scenario::default();
         let fuel = with(|s| Field::FuelMass.write(s, 600.0));
         assert_eq!(differences(&current, &fuel, Units::Si), ["Fuel mass 600 kg"]);
+        // Values that do not add up exactly: the liftoff mass is read back as dry mass plus
+        // fuel, a round-off away from what was typed.
+        let odd = with(|s| {
+            Field::InitialMass.write(s, 1000.3);
+            Field::FuelMass.write(s, 500.1);
+        });
+        let more_fuel = {
+            let mut s = odd.clone();
+            Field::FuelMass.write(&mut s, 600.7);
+            s
+        };
+        assert_eq!(differences(&odd, &more_fuel, Units::Si), ["Fuel mass 600.7 kg"]);
     }
 
     #[test]

@@ -122,9 +122,25 @@ mod tests {
             let (a, b) = (cells(si_row), cells(us_row));
             assert_eq!(a[0], b[0], "time is seconds in both");
             assert_eq!(a[9], b[9], "the same events");
-            let altitude_m: f64 = a[1].parse().unwrap();
-            let altitude_ft: f64 = b[1].parse().unwrap();
-            assert_eq!(altitude_ft, altitude_m / 0.3048);
+            // Every column in its own US unit: ft, ft/s, ft/s², lb, lbf, lbf, Mach, lbf/ft².
+            let per_us_unit = [
+                1.0,
+                0.3048,
+                0.3048,
+                0.3048,
+                0.453_592_37,
+                4.448_221_615_260_5,
+                4.448_221_615_260_5,
+                1.0,
+                47.880_258_980_335_85,
+            ];
+            for (k, factor) in per_us_unit.iter().enumerate() {
+                let (si, us): (f64, f64) = (a[k].parse().unwrap(), b[k].parse().unwrap());
+                assert!(
+                    (us * factor - si).abs() <= 1e-12 * si.abs(),
+                    "column {k}: {us} against {si}"
+                );
+            }
         }
     }
 

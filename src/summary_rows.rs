@@ -2,7 +2,8 @@
 //! value with its unit, a stable id, and the number in full for tests that compare the page
 //! with the command line. The page's summary and the downloaded image use the same rows.
 
-use crate::sim::{format_number, Summary, Units};
+use crate::sim::drag::DragModel;
+use crate::sim::{format_number, MotorSpec, Scenario, Summary, Units};
 use crate::units::Dimension;
 
 /// One row of the summary.
@@ -124,6 +125,38 @@ fn stage_label(stage: usize) -> &'static str {
     }
 }
 
+/// The models and settings the seven inputs do not show, in one line for a printed page:
+/// "Motor: C6 · Air: US Standard Atmosphere 1976 · Gravity: constant, 9.81 m/s² · …".
+pub fn models_line(scenario: &Scenario, units: Units) -> String {
+    let motor = match scenario.stages.first().map(|s| &s.motor) {
+        Some(MotorSpec::Builtin { name }) => name.clone(),
+        // Named without reading the file: this runs on every change of the scenario.
+        Some(MotorSpec::Eng { motor: Some(name), .. }) => format!("{name} (.eng file)"),
+        Some(MotorSpec::Eng { motor: None, .. }) => "the first of an .eng file".to_string(),
+        _ => "constant thrust".to_string(),
+    };
+    let drag = match scenario.drag {
+        DragModel::Constant { .. } => "constant Cd",
+        DragModel::MachTable { .. } => "Cd–Mach table",
+    };
+    let mut parts = vec![
+        format!("Motor: {motor}"),
+        format!("Stages: {}", scenario.stages.len()),
+        format!("Drag: {drag}"),
+        format!("Air: {}", scenario.atmosphere.label()),
+        format!("Gravity: {}", scenario.gravity.label()),
+        format!("Method: {}", scenario.integrator.method.label()),
+    ];
+    if let Some(chute) = &scenario.parachute {
+        parts.push(format!(
+            "Parachute: {} across, Cd {}",
+            Dimension::Length.format(chute.diameter_m, units),
+            format_number(chute.cd)
+        ));
+    }
+    parts.join(" · ")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -144,5 +177,22 @@ mod tests {
         assert_eq!(time(&si).value, time(&us).value, "seconds in both");
         let speed = us.iter().find(|r| r.id == "max-speed").unwrap();
         assert!(speed.value.contains("ft/s at "), "{}", speed.value);
+    }
+
+    #[test]
+    fn the_models_line_names_what_the_inputs_do_not_show() {
+        let line = models_line(&Scenario::default(), Units::Si);
+        assert!(
+            line.starts_with("Motor: constant thrust · Stages: 1 · Drag: constant Cd"),
+            "{line}"
+        );
+        let c6 = crate::presets::preset("estes-c6-parachute").unwrap().scenario.clone();
+        let line = models_line(&c6, Units::UsCustomary);
+        assert!(
+            line.contains("Motor: C6")
+                && line.contains("Parachute: ")
+                && line.contains(" ft across"),
+            "{line}"
+        );
     }
 }

@@ -158,6 +158,28 @@ mod tests {
     }
 
     #[test]
+    fn a_shown_number_typed_back_shows_the_same() {
+        use crate::controls::{format_for_box, parse_number};
+        let us = Units::UsCustomary;
+        for (dimension, si) in [
+            (Dimension::Force, 20_000.0),
+            (Dimension::Mass, 1_000.0),
+            (Dimension::Mass, 0.0231),
+            (Dimension::MassFlow, 5.0),
+            (Dimension::Area, 0.5),
+            (Dimension::Length, 0.3),
+        ] {
+            let text = format_for_box(dimension.shown(si, us));
+            let typed = parse_number(&text, dimension.unit(us)).unwrap();
+            let back = dimension.to_si(typed, us);
+            // The box rounds to six digits: typed back, the value moves by less than that,
+            // and shows the same text (the page then keeps the value unchanged).
+            assert!((back - si).abs() <= 5e-6 * si, "{dimension:?} {si}: {text} gives {back}");
+            assert_eq!(format_for_box(dimension.shown(back, us)), text);
+        }
+    }
+
+    #[test]
     fn conversions_round_trip_to_a_few_ulps() {
         let us = Units::UsCustomary;
         for dimension in ALL {

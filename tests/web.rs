@@ -328,12 +328,20 @@ async fn pinning_keeps_a_flight_drawn_named_and_tabled_until_removed() {
     click(&root, "[data-testid='pin']");
     settle().await;
     assert_eq!(count(&root, "[data-testid='legend-pinned']"), 2);
-    // Removing the first leaves the second, drawn in its own colour.
+    // Removing the first leaves the second, drawn in its own colour still.
+    let second = rocket_sim::chart::line_css(rocket_sim::chart::LineLook::Pinned(1)).0;
     click(&root, "[data-testid='legend-pinned'] button");
     settle().await;
     let pinned = state.scenario.get_untracked().pinned;
     assert_eq!(pinned.len(), 1);
     assert_eq!(Field::Thrust.value(&pinned[0]), Some(15_000.0));
+    let swatch =
+        root.query_selector("[data-testid='legend-pinned'] .swatch line").unwrap().unwrap();
+    assert_eq!(
+        swatch.get_attribute("stroke"),
+        Some(second),
+        "the remaining flight kept its colour"
+    );
     click(&root, "[data-testid='clear-pins']");
     settle().await;
     assert!(state.scenario.get_untracked().pinned.is_empty());

@@ -77,13 +77,27 @@ impl PlotFrame {
     }
 }
 
-/// What [`draw_chart`] drew: the markers' labels in time order and the plot's frame.
+/// What [`draw_chart`] drew: the markers' labels in time order, the plot's frame and the
+/// size of its axis labels.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Drawn {
     /// The labels of the markers drawn, in time order.
     pub labels: Vec<String>,
     /// Where the plot is.
     pub frame: PlotFrame,
+    /// The axis labels' font size, CSS px.
+    pub label_font_px: f64,
+}
+
+/// Chart widths (CSS px) at which text starts to grow, and by how much at most: a chart
+/// twice as wide as a laptop's is seen from twice as far (a projector's back row), so its
+/// text grows with it, from 13 px at 700 px to 18 px from 980 px.
+const TEXT_GROWS_FROM_PX: f64 = 700.0;
+const MAX_WIDTH_TEXT_SCALE: f64 = 1.4;
+
+/// How much larger than normal a chart `css_width` wide draws its text.
+pub fn text_scale_for_width(css_width: f64) -> f64 {
+    (css_width / TEXT_GROWS_FROM_PX).clamp(1.0, MAX_WIDTH_TEXT_SCALE)
 }
 
 const LINE_COLOR: RGBColor = RGBColor(29, 78, 216);
@@ -211,7 +225,8 @@ pub fn draw_chart<DB: DrawingBackend>(
         draw_marker(&mut chart, marker, place, &y_range, &px, font_px)?;
     }
     area.present()?;
-    Ok(Drawn { labels: marked.into_iter().map(|m| m.label).collect(), frame })
+    let label_font_px = text(LABEL_FONT_PX) / style.pixel_ratio;
+    Ok(Drawn { labels: marked.into_iter().map(|m| m.label).collect(), frame, label_font_px })
 }
 
 /// The colour of a marker: burnouts orange, staging purple, apogee green, recovery teal,
@@ -357,6 +372,32 @@ mod tests {
         assert!(svg.contains("Altitude (ft)"), "no feet");
         // 40 070 m is 131 464 ft: the axis reaches beyond 100 000 (in metres it ends at 40 000).
         assert!(svg.contains(">\n100 000\n<"), "axis not in feet: {svg}");
+    }
+
+    #[test]
+    fn text_grows_on_wide_charts_and_with_large_text() {
+        assert_eq!(text_scale_for_width(400.0), 1.0);
+        assert_eq!(text_scale_for_width(700.0), 1.0);
+        assert_eq!(text_scale_for_width(1100.0), 1.4);
+        let flight = simulate(&Inputs::default()).unwrap();
+        let large = ChartStyle { text_scale: 1.4, ..ChartStyle::default() };
+        let (_, normal) = drawn_with(&flight, &[], Quantity::Altitude, &ChartStyle::default());
+        let (_, big) = drawn_with(&flight, &[], Quantity::Altitude, &large);
+        assert_eq!((normal.label_font_px, big.label_font_px), (13.0, 18.0));
+    }
+
+    #[test]
+    fn the_frame_is_where_the_line_is_drawn() {
+        let flight = simulate(&Inputs::default()).unwrap();
+        let (svg, drawn) = drawn_with(&flight, &[], Quantity::Altitude, &ChartStyle::default());
+        // The flight's line is the polyline in the line colour; it spans the time axis.
+        let line = svg.lines().find(|l| l.contains("<polyline") && l.contains("#1D4ED8")).unwrap();
+        let points = line.split("points=\"").nth(1).unwrap().split('"').next().unwrap();
+        let xs: Vec<f64> =
+            points.split(' ').filter_map(|p| p.split(',').next()?.parse().ok()).collect();
+        let (first, last) = (xs[0], *xs.last().unwrap());
+        assert!((first - drawn.frame.left_px).abs() <= 1.0, "{first} against {:?}", drawn.frame);
+        assert!((last - drawn.frame.right_px).abs() <= 1.0, "{last} against {:?}", drawn.frame);
     }
 
     #[test]

@@ -12,7 +12,9 @@ mod report;
 mod series;
 
 pub use describe::{describe, table_rows, TableRow};
-pub use draw::{draw_chart, line_css, ChartLine, ChartStyle, Drawn, LineLook, PlotFrame};
+pub use draw::{
+    draw_chart, line_css, text_scale_for_width, ChartLine, ChartStyle, Drawn, LineLook, PlotFrame,
+};
 pub use markers::{label_places, markers, LabelPlace, Marker, MarkerKind};
 pub use report::{draw_report, report_height_css, ReportContent, ReportFlight};
 pub use series::{thinned_points, value_at, Quantity};

@@ -44,7 +44,8 @@ pub struct ReportContent<'a> {
     pub pinned: Vec<ReportFlight<'a>>,
 }
 
-/// The picture's size in CSS px for a width of `width_css`: what the backend must be.
+/// The picture's height in CSS px (its width is the caller's): what the backend must be,
+/// times the pixel ratio.
 pub fn report_height_css(content: &ReportContent) -> f64 {
     let figure_rows = content.figures.len().div_ceil(FIGURE_COLUMNS) as f64;
     let legend_rows = (content.pinned.len() + 1).div_ceil(LEGEND_COLUMNS) as f64;

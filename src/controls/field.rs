@@ -143,6 +143,13 @@ impl Field {
     }
 }
 
+/// Whether two values are the same number up to the round-off of a view's arithmetic (the
+/// initial mass is read back as dry mass plus what it carries, the dry mass kept to 12
+/// significant digits by [`tidy`]).
+pub fn same_value(a: f64, b: f64) -> bool {
+    a == b || (a - b).abs() <= 1e-11 * a.abs().max(b.abs())
+}
+
 /// `value` to 12 significant digits. A mass a view forms as a difference (the liftoff mass
 /// less what it carries) carries the round-off of the larger terms, which would otherwise
 /// show in saved files as 0.040 000 000 000 002 27 kg; typed values have far fewer digits.

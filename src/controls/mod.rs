@@ -9,6 +9,6 @@ pub mod number;
 pub mod slider;
 
 pub use control::{member_owner, owner, shown_problem, ControlId};
-pub use field::{Field, Reading};
+pub use field::{same_value, Field, Reading};
 pub use number::{format_for_box, parse_number, NumberError};
 pub use slider::Slider;

@@ -224,17 +224,29 @@ impl Scenario {
         Vehicle::resolve(self).map(drop)
     }
 
-    /// This scenario as a flight to pin: without pinned flights of its own, and in SI (the
-    /// units are the page's, not the flight's).
+    /// This scenario as a flight to pin, or to simulate: without pinned flights of its own
+    /// (not even copied), and in SI (the units are the page's, not the flight's).
     pub fn to_pin(&self) -> Scenario {
-        Scenario { pinned: Vec::new(), units: Units::Si, ..self.clone() }
+        Scenario {
+            version: self.version,
+            name: self.name.clone(),
+            description: self.description.clone(),
+            stages: self.stages.clone(),
+            area_m2: self.area_m2,
+            drag: self.drag.clone(),
+            atmosphere: self.atmosphere,
+            gravity: self.gravity,
+            parachute: self.parachute,
+            integrator: self.integrator,
+            pinned: Vec::new(),
+            units: Units::Si,
+        }
     }
 
-    /// Whether this scenario flies the same flight as `other`: equal but for pinned flights
-    /// and units.
-    pub fn flies_like(&self, other: &Scenario) -> bool {
-        let strip = |s: &Scenario| Scenario { pinned: Vec::new(), units: Units::Si, ..s.clone() };
-        strip(self) == strip(other)
+    /// Checks the list of pinned flights only (how many, none with its own): what the page
+    /// checks when it simulates [`Scenario::to_pin`] of this scenario.
+    pub fn check_pinned(&self) -> Result<(), ScenarioError> {
+        super::validate::check_pinned(&self.pinned)
     }
 
     /// Reads a scenario from JSON text (refusing numbers too small for a double, which

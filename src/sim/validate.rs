@@ -37,7 +37,7 @@ pub(crate) fn check_ranges(scenario: &Scenario) -> Result<(), ScenarioError> {
 
 /// The list of pinned flights: how many, and that none holds its own. Each pinned flight's
 /// numbers are checked when it is simulated, so that a bad one does not stop this flight.
-fn check_pinned(pinned: &[Scenario]) -> Result<(), ScenarioError> {
+pub(crate) fn check_pinned(pinned: &[Scenario]) -> Result<(), ScenarioError> {
     if pinned.len() > MAX_PINNED {
         return Err(Problem::TooManyPinned { found: pinned.len() }.at(Member::Pinned));
     }

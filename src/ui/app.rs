@@ -49,6 +49,11 @@ pub fn Page(
         view! { <ChartCanvas state=state quantity=quantity flight=shown /> }
     });
     let general = Memo::new(move |_| state.general_error());
+    // Printed only; a memo, so that a slider tick rewrites nothing when the line is the same.
+    let models = Memo::new(move |_| {
+        let units = state.units.get();
+        state.scenario.with(|s| crate::summary_rows::models_line(s, units))
+    });
     view! {
         <header class="page-header">
             <div>
@@ -64,6 +69,7 @@ pub fn Page(
             <section class="inputs" aria-labelledby="inputs-title">
                 <h2 id="inputs-title">"Rocket and simulation"</h2>
                 <ExamplePicker state=state />
+                <p class="print-only models-line" data-testid="models-line">{move || models.get()}</p>
                 <AboutModel />
                 {controls}
                 <IntegratorSelect state=state />
@@ -72,7 +78,7 @@ pub fn Page(
                     <AdvancedPanel state=state />
                 </details>
                 <div class="actions">
-                    <button type="button" class="reset" data-testid="reset" on:click=move |_| state.replace(Scenario::default())>
+                    <button type="button" class="reset" data-testid="reset" on:click=move |_| state.replace_rocket(Scenario::default())>
                         "Reset to the starting rocket"
                     </button>
                     <ShareControls state=state />
@@ -105,7 +111,7 @@ pub fn Page(
                     >
                         <summary>"Mach number, dynamic pressure and the list of events"</summary>
                         <div class="charts">{flow_charts}</div>
-                        <EventsTable flight=shown />
+                        <EventsTable flight=shown units=Signal::from(state.units) />
                     </details>
                     <SamplesTable state=state />
                 </div>

@@ -3,7 +3,8 @@
 
 use super::state::{PinnedFlight, SharedFlight};
 use crate::chart::{
-    draw_chart, thinned_points, ChartLine, ChartStyle, LineLook, PlotFrame, Quantity,
+    draw_chart, text_scale_for_width, thinned_points, ChartLine, ChartStyle, LineLook, PlotFrame,
+    Quantity,
 };
 use crate::sim::Units;
 use plotters::prelude::IntoDrawingArea;
@@ -57,11 +58,11 @@ pub fn draw_on_canvas(
         canvas.set_height(height);
     }
     let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D context")?;
-    let style = ChartStyle { pixel_ratio, units: overlay.units, text_scale: overlay.text_scale };
+    let text_scale = overlay.text_scale * text_scale_for_width(css_width);
+    let style = ChartStyle { pixel_ratio, units: overlay.units, text_scale };
     let area = backend.into_drawing_area();
     let max_points = POINTS_PER_PIXEL * width as usize;
-    let flying =
-        overlay.pinned.iter().enumerate().filter_map(|(i, p)| Some((i, p.flight.as_ref().ok()?)));
+    let flying = overlay.pinned.iter().filter_map(|p| Some((p.look, p.flight.as_ref().ok()?)));
     let pinned: Vec<(usize, Vec<(f64, f64)>)> =
         flying.map(|(i, f)| (i, thinned_points(&f.flight, quantity, max_points))).collect();
     let current = thinned_points(&flight.flight, quantity, max_points);
@@ -72,6 +73,7 @@ pub fn draw_on_canvas(
         draw_chart(&area, &flight.flight, &lines, quantity, &style).map_err(|e| e.to_string())?;
     let _ = canvas.set_attribute("data-markers", &drawn.labels.join(","));
     let _ = canvas.set_attribute("data-lines", &lines.len().to_string());
+    let _ = canvas.set_attribute("data-label-px", &drawn.label_font_px.to_string());
     mark_rendered(canvas, &window, flight.simulate_ms);
     // The frame in CSS pixels, where pointer events are.
     let css = |device_px: f64| device_px / pixel_ratio;

@@ -76,7 +76,7 @@ pub fn ChartCanvas(
     let point_at = move |ev: &PointerEvent| {
         if let Some(frame) = frame.get_untracked() {
             let t_s = frame.time_at(f64::from(ev.offset_x()));
-            state.cursor.set(Some(Cursor { t_s, chart: quantity }));
+            state.cursor.set(Some(Cursor { t_s, chart: quantity, by_keyboard: false }));
         }
     };
     let leave = move |ev: PointerEvent| {
@@ -94,7 +94,7 @@ pub fn ChartCanvas(
         let at = state.cursor.get_untracked().map(|c| c.t_s);
         if let Some(t_s) = moved_cursor(&ev.key(), ev.shift_key(), at, &frame) {
             ev.prevent_default();
-            state.cursor.set(Some(Cursor { t_s, chart: quantity }));
+            state.cursor.set(Some(Cursor { t_s, chart: quantity, by_keyboard: true }));
         }
     };
     let crosshair_left = move || {

@@ -18,12 +18,20 @@ fn swatch(look: LineLook) -> impl IntoView {
     }
 }
 
+/// One pinned flight as the legend and the table show it.
+struct Named {
+    /// Its place in the list (what removing it takes).
+    index: usize,
+    /// Its line's look.
+    look: LineLook,
+    /// The legend's name for it.
+    name: String,
+    /// Its summary, or why it does not fly.
+    summary: Result<Summary, String>,
+}
+
 /// The legend's name of each pinned flight beside `current`, and its summary if it flies.
-fn named(
-    current: &Scenario,
-    pinned: &[PinnedFlight],
-    units: Units,
-) -> Vec<(usize, String, Result<Summary, String>)> {
+fn named(current: &Scenario, pinned: &[PinnedFlight], units: Units) -> Vec<Named> {
     pinned
         .iter()
         .enumerate()
@@ -33,7 +41,7 @@ fn named(
                 Ok(shared) => Ok(shared.flight.summary.clone()),
                 Err(error) => Err(format!("does not fly: {error}")),
             };
-            (i, name, summary)
+            Named { index: i, look: LineLook::Pinned(p.look), name, summary }
         })
         .collect()
 }
@@ -71,7 +79,7 @@ fn any_pinned(state: AppState) -> Memo<bool> {
 }
 
 /// The pinned flights, named beside the current scenario.
-fn named_rows(state: AppState) -> Vec<(usize, String, Result<Summary, String>)> {
+fn named_rows(state: AppState) -> Vec<Named> {
     let units = state.units.get();
     state.pinned.with(|pinned| state.scenario.with(|current| named(current, pinned, units)))
 }
@@ -88,15 +96,15 @@ pub fn PinnedLegend(
     let legend = move || {
         rows()
             .into_iter()
-            .map(|(i, name, summary)| {
+            .map(|Named { index, look, name, summary }| {
                 let problem = summary.err();
                 let remove_label = format!("Remove pinned flight: {name}");
                 view! {
                     <li data-testid="legend-pinned">
-                        {swatch(LineLook::Pinned(i))}
+                        {swatch(look)}
                         <span class="legend-name">{name}</span>
                         <span class="legend-problem" hidden=problem.is_none()>{problem.clone()}</span>
-                        <button type="button" class="small" aria-label=remove_label on:click=move |_| state.unpin(i)>
+                        <button type="button" class="small" aria-label=remove_label on:click=move |_| state.unpin(index)>
                             "Remove"
                         </button>
                     </li>
@@ -143,7 +151,7 @@ pub fn ComparisonTable(
         };
         let pinned_rows = rows()
             .into_iter()
-            .map(|(i, name, summary)| {
+            .map(|Named { look, name, summary, .. }| {
                 let cells = ComparedFigure::ALL
                     .into_iter()
                     .map(|figure| match &summary {
@@ -157,7 +165,7 @@ pub fn ComparisonTable(
                     .collect::<Vec<_>>();
                 view! {
                     <tr data-testid="compare-pinned">
-                        <th scope="row">{swatch(LineLook::Pinned(i))}" "{name}</th>
+                        <th scope="row">{swatch(look)}" "{name}</th>
                         {cells}
                     </tr>
                 }

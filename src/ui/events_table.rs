@@ -1,7 +1,8 @@
 //! The list of located events of the flight on show.
 
 use super::state::SharedFlight;
-use crate::sim::format_number;
+use crate::sim::{format_number, Units};
+use crate::units::Dimension;
 use leptos::prelude::*;
 
 /// A table of events: what, which stage, when, where, how fast.
@@ -9,8 +10,11 @@ use leptos::prelude::*;
 pub fn EventsTable(
     /// The flight on show.
     flight: Signal<Option<SharedFlight>>,
+    /// The units shown.
+    units: Signal<Units>,
 ) -> impl IntoView {
     let rows = move || {
+        let units = units.get();
         let Some(shared) = flight.get() else { return Vec::new() };
         let flight = &shared.flight;
         let several_stages = flight.summary.stage_burnouts.len() > 1;
@@ -25,8 +29,8 @@ pub fn EventsTable(
                 };
                 let (altitude, velocity) = (event.at.altitude_m, event.at.velocity_m_s);
                 let cells = (
-                    format!("{} m", format_number(altitude)),
-                    format!("{} m/s", format_number(velocity)),
+                    Dimension::Length.format(altitude, units),
+                    Dimension::Speed.format(velocity, units),
                 );
                 (event.at.t_s, name, cells.0, cells.1)
             })
@@ -34,7 +38,8 @@ pub fn EventsTable(
         let summary = &flight.summary;
         if summary.max_dynamic_pressure_pa > 0.0 {
             // Max Q is not an event of the flight's log but an extreme, with its time.
-            let name = format!("Max Q ({} Pa)", format_number(summary.max_dynamic_pressure_pa));
+            let q = Dimension::Pressure.format(summary.max_dynamic_pressure_pa, units);
+            let name = format!("Max Q ({q})");
             let dash = "\u{2014}".to_string();
             let row = (summary.max_dynamic_pressure_time_s, name, dash.clone(), dash);
             let at = rows.partition_point(|r| r.0 <= row.0);

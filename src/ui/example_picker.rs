@@ -35,7 +35,7 @@ pub fn ExamplePicker(
         .collect_view();
     let on_change = move |ev: leptos::ev::Event| {
         if let Some(p) = preset(&event_target_value(&ev)) {
-            state.replace(p.scenario.clone());
+            state.replace_rocket(p.scenario.clone());
         }
     };
     view! {

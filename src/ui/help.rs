@@ -62,12 +62,17 @@ pub fn Help(
     term: Term,
 ) -> impl IntoView {
     let open = RwSignal::new(false);
-    let id = format!("help-{}", term.id());
+    // The term can be explained in several places (a motor picker per stage): each
+    // explanation gets an id of its own for aria-controls.
+    static INSTANCES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = INSTANCES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let test_id = format!("help-{}", term.id());
+    let id = format!("{test_id}-{n}");
     view! {
         <button
             type="button"
             class="help"
-            data-testid=id.clone()
+            data-testid=test_id
             aria-expanded=move || if open.get() { "true" } else { "false" }
             aria-controls=id.clone()
             aria-label=format!("What is {}?", term.name())
@@ -75,7 +80,7 @@ pub fn Help(
         >
             "?"
         </button>
-        <span class="help-text" id=id role="note" hidden=move || !open.get()>
+        <span class="help-text" id=id data-testid="help-text" role="note" hidden=move || !open.get()>
             {term.explanation()}
         </span>
     }

@@ -2,14 +2,9 @@
 //! the text being typed, and writes every text that parses into the scenario at once.
 
 use super::state::AppState;
-use crate::controls::{format_for_box, parse_number, ControlId};
+use crate::controls::{format_for_box, parse_number, same_value, ControlId};
+use crate::sim::Units;
 use leptos::prelude::*;
-
-/// Whether two values are the same number up to the round-off of a view's arithmetic (the
-/// initial mass is read back as dry mass plus what it carries).
-fn same_value(a: f64, b: f64) -> bool {
-    a == b || (a - b).abs() <= 1e-12 * a.abs().max(b.abs())
-}
 
 /// A text box for `control`'s value.
 #[component]
@@ -62,7 +57,14 @@ pub fn NumberBox(
             d.insert(control, text);
         });
         let units = state.scenario.with_untracked(|s| s.units);
+        // The number the box shows for the current value, as typed back: in US units it is
+        // rounded (20 000 N shows as 4 496.18 lbf), and writing it would move the value.
+        let shown_now = state
+            .scenario
+            .with_untracked(|s| control.read(s))
+            .and_then(|si| parse_number(&format_for_box(dimension().shown(si, units)), "").ok());
         match parsed {
+            Ok(number) if units != Units::Si && shown_now == Some(number) => {}
             Ok(number) => state.set_number(control, dimension().to_si(number, units)),
             Err(_) => state.last_changed.set(Some(control)),
         }

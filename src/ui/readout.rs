@@ -18,7 +18,7 @@ fn shown_quantities(flow_open: bool) -> Vec<Quantity> {
     }
 }
 
-/// The cells of one flight at `t_s`: each quantity with its unit, "landed" after its end.
+/// The cells of one flight at `t_s`: each quantity with its unit, "ended" after its end.
 fn cells(flight: &SharedFlight, quantities: &[Quantity], t_s: f64, units: Units) -> Vec<String> {
     quantities
         .iter()
@@ -87,7 +87,10 @@ pub fn Readout(
         <section
             class="readout"
             data-testid=format!("readout-{}", chart.id())
-            aria-live="polite"
+            aria-live=move || {
+                let keyed = state.cursor.with(|c| c.is_some_and(|c| c.by_keyboard));
+                if keyed { "polite" } else { "off" }
+            }
             hidden=move || here.get().is_none()
             style:left=left
             style:right=right

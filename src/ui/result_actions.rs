@@ -35,9 +35,9 @@ fn picture(state: AppState) -> Result<String, String> {
     let pinned = state.pinned.get_untracked();
     let names: Vec<String> =
         pinned.iter().map(|p| legend_name(&scenario, &p.scenario, units)).collect();
-    let flights = pinned.iter().zip(&names).enumerate().filter_map(|(i, (p, name))| {
+    let flights = pinned.iter().zip(&names).filter_map(|(p, name)| {
         let flight = p.flight.as_ref().ok()?;
-        Some(ReportFlight { flight: &flight.flight, look: LineLook::Pinned(i), name })
+        Some(ReportFlight { flight: &flight.flight, look: LineLook::Pinned(p.look), name })
     });
     let title = match scenario.name.as_str() {
         "" => "Rocket flight".to_string(),
@@ -98,8 +98,10 @@ pub fn ResultActions(
         }
     };
     let none = move || state.shown.with(Option::is_none);
+    // The CSV is of the current inputs (every sample, simulated again): not while they fail.
+    let failing = move || state.simulation.with(Result::is_err);
     view! {
-        <button type="button" class="secondary" data-testid="download-csv" disabled=none on:click=csv>"Download CSV"</button>
+        <button type="button" class="secondary" data-testid="download-csv" disabled=failing on:click=csv>"Download CSV"</button>
         <button type="button" class="secondary" data-testid="download-png" disabled=none on:click=png>"Download PNG"</button>
         <button type="button" class="secondary" data-testid="print" on:click=print>"Print"</button>
         <p class="status" data-testid="download-status" role="status">{move || status.get()}</p>

@@ -33,28 +33,68 @@ pub struct Cursor {
     pub t_s: f64,
     /// The chart pointed at or focused.
     pub chart: Quantity,
+    /// Whether the keys moved it (then a screen reader announces the readout; a pointer's
+    /// every move would flood it).
+    pub by_keyboard: bool,
 }
 
-/// A pinned flight: its scenario and its simulation (a pinned scenario from a file or a link
-/// may not fly; the legend says why).
-#[derive(Clone, Debug, PartialEq)]
+/// A pinned flight: its scenario, its simulation (a pinned scenario from a file or a link
+/// may not fly; the legend says why), and the look of its line.
+#[derive(Clone, Debug)]
 pub struct PinnedFlight {
     /// The pinned scenario.
     pub scenario: Arc<Scenario>,
     /// Its flight, or why it has none.
     pub flight: Result<SharedFlight, ScenarioError>,
+    /// Which of the pinned looks (colour and dashes) its line has: kept while it stays
+    /// pinned, so that removing another does not repaint it.
+    pub look: usize,
 }
 
-/// The pinned flights of `list`, reusing the simulations of `previous` for scenarios it has
-/// (pinning one more flight simulates that one only).
+impl PartialEq for PinnedFlight {
+    /// The same pinned flight: the same scenario object and simulation (O(1), where comparing
+    /// scenarios would compare their `.eng` texts on every tick).
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.scenario, &other.scenario)
+            && self.flight == other.flight
+            && self.look == other.look
+    }
+}
+
+/// Whether `before` holds exactly the scenarios of `list`, in order.
+fn same_list(before: &[PinnedFlight], list: &[Scenario]) -> bool {
+    before.len() == list.len() && before.iter().zip(list).all(|(p, s)| *p.scenario == *s)
+}
+
+/// The pinned flights of `list`, reusing the simulations and looks of `previous` for
+/// scenarios it has (pinning one more flight simulates that one only); a new one takes the
+/// lowest look no other has.
 fn pinned_flights(list: &[Scenario], previous: Option<&Vec<PinnedFlight>>) -> Vec<PinnedFlight> {
+    let before = previous.map_or(&[][..], Vec::as_slice);
+    let mut taken: Vec<Option<&PinnedFlight>> =
+        list.iter().map(|s| before.iter().find(|old| *old.scenario == *s)).collect();
+    // One old flight per scenario (two equal pins get two lines).
+    for i in 0..taken.len() {
+        if let Some(old) = taken[i] {
+            if taken[..i].iter().flatten().any(|o| std::ptr::eq(*o, old)) {
+                taken[i] = None;
+            }
+        }
+    }
+    let mut used: Vec<usize> = taken.iter().flatten().map(|p| p.look).collect();
     list.iter()
-        .map(|scenario| {
-            let known = previous.and_then(|p| p.iter().find(|old| *old.scenario == *scenario));
-            known.cloned().unwrap_or_else(|| PinnedFlight {
-                scenario: Arc::new(scenario.clone()),
-                flight: timed_simulation(scenario),
-            })
+        .zip(taken)
+        .map(|(scenario, known)| match known {
+            Some(old) => old.clone(),
+            None => {
+                let look = (0..).find(|l| !used.contains(l)).unwrap_or(0);
+                used.push(look);
+                PinnedFlight {
+                    scenario: Arc::new(scenario.clone()),
+                    flight: timed_simulation(scenario),
+                    look,
+                }
+            }
         })
         .collect()
 }
@@ -130,17 +170,30 @@ impl AppState {
     pub fn new(scenario: Scenario) -> AppState {
         let drag_shape = StoredValue::new(table_of(&scenario));
         let scenario = RwSignal::new(scenario);
-        let simulation = Memo::new(move |_| scenario.with(timed_simulation));
+        // The flight depends on neither the pinned flights nor the units: pinning, removing or
+        // switching units does not simulate it again (only the pins' count is checked).
+        let flight_inputs = Memo::new(move |_| scenario.with(|s| (s.to_pin(), s.check_pinned())));
+        let simulation = Memo::new(move |_| {
+            flight_inputs.with(|(flight, pins)| match pins {
+                Ok(()) => timed_simulation(flight),
+                Err(error) => Err(error.clone()),
+            })
+        });
         let shown =
             Memo::new(move |previous: Option<&Option<SharedFlight>>| match simulation.get() {
                 Ok(flight) => Some(flight),
                 Err(_) => previous.cloned().flatten(),
             });
-        // The list is compared on every tick (a few small scenarios); the flights are
-        // simulated only when it changes.
-        let pinned_list = Memo::new(move |_| scenario.with(|s| s.pinned.clone()));
+        // The list is compared in place on every tick (not copied); the flights are simulated
+        // only for scenarios not pinned before.
         let pinned = Memo::new(move |previous: Option<&Vec<PinnedFlight>>| {
-            pinned_list.with(|list| pinned_flights(list, previous))
+            scenario.with(|s| {
+                let list = &s.pinned[..s.pinned.len().min(MAX_PINNED)];
+                match previous {
+                    Some(before) if same_list(before, list) => before.clone(),
+                    _ => pinned_flights(list, previous),
+                }
+            })
         });
         AppState {
             scenario,
@@ -255,8 +308,16 @@ impl AppState {
         }
     }
 
-    /// Replaces the whole scenario (a file, an example rocket, a reset): typed text is
-    /// dropped and the boxes show the new values.
+    /// Replaces the rocket (an example rocket, a reset, a motor's own rocket) but keeps the
+    /// page's units and pinned flights: choosing another rocket to compare with the pinned
+    /// ones must not lose them.
+    pub fn replace_rocket(&self, rocket: Scenario) {
+        let (units, pinned) = self.scenario.with_untracked(|s| (s.units, s.pinned.clone()));
+        self.replace(Scenario { units, pinned, ..rocket.to_pin() });
+    }
+
+    /// Replaces the whole scenario (a file, a link): typed text is dropped and the boxes show
+    /// the new values.
     pub fn replace(&self, scenario: Scenario) {
         self.drafts.set(BTreeMap::new());
         self.last_changed.set(None);

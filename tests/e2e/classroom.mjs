@@ -16,10 +16,11 @@ export async function classroom(browser, url, screenshots, consoleErrors) {
     await help.focus();
     await page.keyboard.press("Enter");
     assert((await help.getAttribute("aria-expanded")) === "true", "Enter did not open it");
-    const explained = await page.locator("#help-cd").innerText();
+    const explained = await page.locator(`#${await help.getAttribute("aria-controls")}`).innerText();
     assert(explained.startsWith("Drag coefficient (Cd):"), explained);
-    await page.getByTestId("help-dormand-prince").click();
-    assert((await page.locator("#help-dormand-prince").innerText()).includes("step sizes"), "no Dormand–Prince");
+    const dp = page.getByTestId("help-dormand-prince");
+    await dp.click();
+    assert((await page.locator(`#${await dp.getAttribute("aria-controls")}`).innerText()).includes("step sizes"), "no Dormand–Prince");
     assert((await page.getByTestId("about").innerText()).includes("About this model"), "no About");
     const labels = await page.locator("label, button, option, figcaption, summary").allInnerTexts();
     const report = labels.filter((l) => /\breport\b/i.test(l));
@@ -48,11 +49,14 @@ export async function classroom(browser, url, screenshots, consoleErrors) {
 
   await check("large text: the charts' labels and the summary grow, and it is kept", async () => {
     const before = await page.locator("[data-testid=summary-apogee]").evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
+    const labelBefore = Number(await page.getByTestId("chart-altitude").getAttribute("data-label-px"));
     const renders = await page.getByTestId("chart-altitude").getAttribute("data-render-count");
     await page.getByTestId("large-text").click();
     await page.waitForFunction((n) => document.querySelector("[data-testid=chart-altitude]").dataset.renderCount !== n, renders);
     const after = await page.locator("[data-testid=summary-apogee]").evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
+    const labelAfter = Number(await page.getByTestId("chart-altitude").getAttribute("data-label-px"));
     assert(after >= 1.3 * before, `summary ${before} → ${after} px`);
+    assert(labelAfter >= 1.3 * labelBefore, `chart labels ${labelBefore} → ${labelAfter} px`);
     await page.reload();
     await waitForRenders(page, 1);
     assert((await page.getByTestId("large-text").getAttribute("aria-pressed")) === "true", "not kept");

@@ -124,7 +124,7 @@ export async function compare(browser, url, root, screenshots, consoleErrors) {
     const pages = (pdf.match(/\/Type\s*\/Page[^s]/g) ?? []).length;
     assert(pages === 1, `${pages} pages`);
     await page.emulateMedia({ media: "print" });
-    for (const id of ["summary", "chart-altitude", "chart-velocity", "chart-acceleration", "thrust-number"]) {
+    for (const id of ["summary", "chart-altitude", "chart-velocity", "chart-acceleration", "thrust-number", "models-line"]) {
       assert(await page.getByTestId(id).isVisible(), `${id} not printed`);
     }
     assert(!(await page.getByTestId("pin").isVisible()), "buttons printed");

@@ -24,6 +24,11 @@ export async function layout(browser, page, url, screenshots, consoleErrors) {
           [...document.querySelectorAll(selector)].map((c) => Math.ceil(c.getBoundingClientRect().bottom)), REPORT_CHARTS);
         assert(bottoms.every((b) => b <= height), `${width}×${height}: charts end at ${bottoms} px`);
       }
+      if (name === "projector") {
+        // The issue measured 11 px labels at 1920 px wide: wide charts draw larger text.
+        const label = Number(await page.getByTestId("chart-altitude").getAttribute("data-label-px"));
+        assert(label >= 16, `labels of ${label} px on a projector`);
+      }
       await page.screenshot({ path: `${screenshots}/app-${name}-${width}x${height}.png`, fullPage: true });
     }
     await page.setViewportSize({ width: 1366, height: 768 });
