@@ -3,7 +3,7 @@
 //! with the command line. The page's summary and the downloaded image use the same rows.
 
 use crate::sim::drag::DragModel;
-use crate::sim::{format_number, MotorSpec, Scenario, Summary, Units};
+use crate::sim::{format_number, MotorSpec, Outcome, Scenario, Summary, Units};
 use crate::units::Dimension;
 
 /// One row of the summary.
@@ -125,6 +125,19 @@ fn stage_label(stage: usize) -> &'static str {
     }
 }
 
+/// The flight's outcome in words, in `units`: "Does not lift off: thrust 899.2 lbf is less than
+/// its weight 1 102 lbf, even with all its fuel burnt".
+pub fn outcome_text(outcome: &Outcome, units: Units) -> String {
+    match outcome {
+        Outcome::NoLiftoff { thrust_n, weight_n } => format!(
+            "Does not lift off: thrust {} is less than its weight {}, even with all its fuel burnt",
+            Dimension::Force.format(*thrust_n, units),
+            Dimension::Force.format(*weight_n, units)
+        ),
+        other => other.to_string(),
+    }
+}
+
 /// The models and settings the seven inputs do not show, in one line for a printed page:
 /// "Motor: C6 · Air: US Standard Atmosphere 1976 · Gravity: constant, 9.81 m/s² · …".
 pub fn models_line(scenario: &Scenario, units: Units) -> String {
@@ -177,6 +190,14 @@ mod tests {
         assert_eq!(time(&si).value, time(&us).value, "seconds in both");
         let speed = us.iter().find(|r| r.id == "max-speed").unwrap();
         assert!(speed.value.contains("ft/s at "), "{}", speed.value);
+    }
+
+    #[test]
+    fn the_outcome_is_in_the_pages_units_and_as_the_core_says_it_in_si() {
+        let outcome = Outcome::NoLiftoff { thrust_n: 4_000.0, weight_n: 4_905.0 };
+        assert_eq!(outcome_text(&outcome, Units::Si), outcome.to_string());
+        let us = outcome_text(&outcome, Units::UsCustomary);
+        assert!(us.contains("thrust 899.2 lbf") && us.contains("weight 1 103 lbf"), "{us}");
     }
 
     #[test]

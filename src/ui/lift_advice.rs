@@ -4,7 +4,8 @@
 
 use super::state::AppState;
 use crate::presets::{for_motor, Preset};
-use crate::sim::{format_number, MotorSpec, Scenario};
+use crate::sim::{MotorSpec, Scenario};
+use crate::units::Dimension;
 use leptos::prelude::*;
 
 /// What a first-stage curve motor can lift, when the rocket is heavier, and the example rocket
@@ -21,13 +22,14 @@ fn lift_advice(scenario: &Scenario) -> Option<(String, Option<&'static Preset>)>
     }
     let article =
         if figures.manufacturer.starts_with(['A', 'E', 'I', 'O', 'U']) { "An" } else { "A" };
+    let units = scenario.units;
     let message = format!(
-        "{article} {} {}\u{2019}s peak thrust of {} N lifts at most {} kg; this rocket weighs {} kg at liftoff.",
+        "{article} {} {}\u{2019}s peak thrust of {} lifts at most {}; this rocket weighs {} at liftoff.",
         figures.manufacturer,
         figures.name,
-        format_number(figures.peak_thrust_n),
-        format_number(most_kg),
-        format_number(liftoff_kg)
+        Dimension::Force.format(figures.peak_thrust_n, units),
+        Dimension::Mass.format(most_kg, units),
+        Dimension::Mass.format(liftoff_kg, units)
     );
     Some((message, for_motor(&figures.name)))
 }

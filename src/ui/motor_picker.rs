@@ -9,7 +9,8 @@ use super::state::AppState;
 use crate::controls::ControlId;
 use crate::edits::{constant_like, set_motor};
 use crate::sim::motor::{builtin_motors, parse_eng};
-use crate::sim::{format_number, MotorFigures, MotorSpec, Scenario};
+use crate::sim::{format_number, MotorFigures, MotorSpec, Scenario, Units};
+use crate::units::Dimension;
 use leptos::prelude::*;
 
 const CONSTANT_ID: &str = "constant";
@@ -31,18 +32,22 @@ fn motor_of(scenario: &Scenario, index: usize) -> Option<MotorSpec> {
     scenario.stages.get(index).map(|s| s.motor.clone())
 }
 
-/// "Estes C6: 8.8 N·s over 1.86 s, peak 14.09 N; 23.1 g loaded, 10.8 g of propellant".
-fn describe(figures: &MotorFigures) -> String {
-    let grams = |kg: f64| format!("{} g", format_number(kg * 1000.0));
+/// "Estes C6: 8.8 N·s over 1.86 s, peak 14.09 N; 23.1 g loaded, 10.8 g of propellant" (in
+/// grams in SI: a model motor's kilograms would be all zeros).
+fn describe(figures: &MotorFigures, units: Units) -> String {
+    let mass = |kg: f64| match units {
+        Units::Si => format!("{} g", format_number(kg * 1000.0)),
+        Units::UsCustomary => Dimension::Mass.format(kg, units),
+    };
     format!(
-        "{} {}: {} N\u{b7}s over {} s, peak {} N; {} loaded, {} of propellant",
+        "{} {}: {} over {} s, peak {}; {} loaded, {} of propellant",
         figures.manufacturer,
         figures.name,
-        format_number(figures.total_impulse_n_s),
+        Dimension::Impulse.format(figures.total_impulse_n_s, units),
         format_number(figures.burn_time_s),
-        format_number(figures.peak_thrust_n),
-        grams(figures.loaded_mass_kg),
-        grams(figures.propellant_mass_kg)
+        Dimension::Force.format(figures.peak_thrust_n, units),
+        mass(figures.loaded_mass_kg),
+        mass(figures.propellant_mass_kg)
     )
 }
 
@@ -97,7 +102,7 @@ pub fn MotorPicker(
     let is_file = move || matches!(motor.get(), Some(MotorSpec::Eng { .. }));
     let figures = move || match motor.get() {
         Some(spec @ (MotorSpec::Builtin { .. } | MotorSpec::Eng { .. })) => {
-            spec.figures().map(|f| describe(&f))
+            spec.figures().map(|f| describe(&f, state.units.get()))
         }
         _ => None,
     };

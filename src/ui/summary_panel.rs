@@ -2,7 +2,7 @@
 
 use super::state::SharedFlight;
 use crate::sim::{Outcome, Units};
-use crate::summary_rows::summary_rows;
+use crate::summary_rows::{outcome_text, summary_rows};
 use leptos::prelude::*;
 
 /// The summary of `flight`, with the outcome and a note when it is not the current inputs'.
@@ -44,7 +44,7 @@ pub fn SummaryPanel(
                 data-testid="outcome"
                 aria-live="polite"
             >
-                {move || outcome().map(|o| o.to_string())}
+                {move || outcome().map(|o| outcome_text(&o, units.get()))}
             </p>
             <p class="stale" data-testid="stale-note" hidden=move || stale.get().is_none()>
                 {move || {
