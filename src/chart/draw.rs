@@ -32,6 +32,8 @@ pub enum LineLook {
     Current,
     /// Pinned flight `index` (from 0).
     Pinned(usize),
+    /// What the original report's program computes for the same inputs.
+    Report,
 }
 
 /// One line of a chart: SI points (thinned: see [`super::thinned_points`]) and its look.
@@ -101,6 +103,8 @@ pub fn text_scale_for_width(css_width: f64) -> f64 {
 }
 
 const LINE_COLOR: RGBColor = RGBColor(29, 78, 216);
+/// The report's program: dark brown, long dashes with short gaps, unlike every pinned look.
+const REPORT_LOOK: (RGBColor, f64, f64) = (RGBColor(120, 53, 15), 18.0, 3.0);
 /// Pinned flights' colours and dash patterns (dash, gap; CSS px): the Okabe–Ito palette for
 /// colour-blind readers (Okabe & Ito 2008, "Color Universal Design"), vermillion, bluish
 /// green, reddish purple, orange and black, each with its own dashes so that a grey print
@@ -141,6 +145,7 @@ pub fn line_css(look: LineLook) -> (String, String) {
             let (color, on, off) = PINNED_LOOKS[index % MAX_PINNED];
             (color, format!("{on} {off}"))
         }
+        LineLook::Report => (REPORT_LOOK.0, format!("{} {}", REPORT_LOOK.1, REPORT_LOOK.2)),
     };
     (format!("#{:02x}{:02x}{:02x}", color.0, color.1, color.2), dash)
 }
@@ -198,8 +203,11 @@ pub fn draw_chart<DB: DrawingBackend>(
                 let stroke = LINE_COLOR.stroke_width(px(2.0) as u32);
                 chart.draw_series(LineSeries::new(points, stroke))?;
             }
-            LineLook::Pinned(index) => {
-                let (color, on, off) = PINNED_LOOKS[index % MAX_PINNED];
+            LineLook::Pinned(_) | LineLook::Report => {
+                let (color, on, off) = match line.look {
+                    LineLook::Pinned(index) => PINNED_LOOKS[index % MAX_PINNED],
+                    _ => REPORT_LOOK,
+                };
                 let stroke = color.stroke_width(px(2.0) as u32);
                 let (on, off) = (px(on) as u32, px(off) as u32);
                 chart.draw_series(DashedLineSeries::new(points, on, off, stroke))?;

@@ -5,16 +5,21 @@
 //! available); [`draw_chart`] draws them against time with the chart's title, axis labels,
 //! units, grid and a marker at every event ([`markers`]).
 
+mod analysis;
 mod describe;
 mod draw;
 mod markers;
 mod report;
 mod series;
 
+pub use analysis::{
+    draw_error_curves, draw_histogram, draw_sweep, ErrorCurves, HistogramData, SweepAxis,
+    SweepCurve,
+};
 pub use describe::{describe, table_rows, TableRow};
 pub use draw::{
     draw_chart, line_css, text_scale_for_width, ChartLine, ChartStyle, Drawn, LineLook, PlotFrame,
 };
 pub use markers::{label_places, markers, LabelPlace, Marker, MarkerKind};
 pub use report::{draw_report, report_height_css, ReportContent, ReportFlight};
-pub use series::{thinned_points, value_at, Quantity};
+pub use series::{thinned_pairs, thinned_points, value_at, Quantity};

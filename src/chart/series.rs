@@ -140,6 +140,38 @@ pub fn thinned_points(flight: &Flight, quantity: Quantity, max_points: usize) ->
     points
 }
 
+/// `points` (in time order) thinned as [`thinned_points`] thins a flight's samples: at most
+/// about `max_points`, each column's first, lowest, highest and last kept.
+pub fn thinned_pairs(points: &[(f64, f64)], max_points: usize) -> Vec<(f64, f64)> {
+    if points.len() <= max_points.max(4) {
+        return points.to_vec();
+    }
+    let columns = (max_points / 4).max(1);
+    let (t0, t1) = (points[0].0, points[points.len() - 1].0);
+    let width = (t1 - t0) / columns as f64;
+    let mut kept = Vec::with_capacity(4 * columns + 4);
+    let mut start = 0;
+    while start < points.len() {
+        let column = if width > 0.0 { ((points[start].0 - t0) / width).floor() } else { 0.0 };
+        let end_t = t0 + (column + 1.0) * width;
+        let end = start + points[start..].partition_point(|p| p.0 < end_t).max(1);
+        let slice = &points[start..end];
+        let low = (0..slice.len()).min_by(|&a, &b| slice[a].1.total_cmp(&slice[b].1)).unwrap_or(0);
+        let high = (0..slice.len()).max_by(|&a, &b| slice[a].1.total_cmp(&slice[b].1)).unwrap_or(0);
+        let mut picks = [0, low, high, slice.len() - 1];
+        picks.sort_unstable();
+        let mut previous = None;
+        for i in picks {
+            if previous != Some(i) {
+                kept.push(slice[i]);
+            }
+            previous = Some(i);
+        }
+        start = end;
+    }
+    kept
+}
+
 /// Indices of the samples a column keeps for one quantity, with the extremes' values.
 #[derive(Clone, Copy)]
 struct Column {
@@ -202,6 +234,20 @@ mod tests {
         let burnout = flight.summary.burnout.unwrap().t_s;
         let after = value_at(&flight, Quantity::Acceleration, burnout).unwrap();
         assert!(after < 0.0, "{after}");
+    }
+
+    #[test]
+    fn pairs_are_thinned_like_samples() {
+        let flight = simulate(&Inputs { dt_s: 0.001, ..Inputs::default() }).unwrap();
+        let pairs: Vec<(f64, f64)> = flight.samples.iter().map(|s| (s.t_s, s.altitude_m)).collect();
+        let thinned = thinned_pairs(&pairs, 2000);
+        assert!(thinned.len() <= 2004 && thinned.len() > 1000, "{}", thinned.len());
+        assert_eq!(thinned[0], pairs[0]);
+        assert_eq!(*thinned.last().unwrap(), *pairs.last().unwrap());
+        let peak = thinned.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+        assert_eq!(peak, pairs.iter().map(|p| p.1).fold(f64::MIN, f64::max));
+        assert!(thinned.windows(2).all(|w| w[0].0 <= w[1].0));
+        assert_eq!(thinned_pairs(&pairs[..3], 2000), pairs[..3]);
     }
 
     #[test]

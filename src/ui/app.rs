@@ -1,8 +1,10 @@
 //! The whole page: inputs on one side, summary and charts on the other.
 
+use super::accuracy_panel::AccuracyPanel;
 use super::advanced_panel::AdvancedPanel;
 use super::chart_canvas::ChartCanvas;
 use super::comparison::{ComparisonTable, PinButton, PinnedLegend};
+use super::dispersion_panel::DispersionPanel;
 use super::display_options::DisplayOptions;
 use super::events_table::EventsTable;
 use super::example_picker::ExamplePicker;
@@ -12,11 +14,13 @@ use super::integrator_select::IntegratorSelect;
 use super::key_figures::KeyFigures;
 use super::lift_advice::LiftAdvice;
 use super::persistence::{keep, restore};
+use super::report_panel::ReportPanel;
 use super::result_actions::ResultActions;
 use super::samples_table::SamplesTable;
 use super::share_controls::ShareControls;
 use super::state::AppState;
 use super::summary_panel::SummaryPanel;
+use super::sweep_panel::SweepPanel;
 use crate::chart::Quantity;
 use crate::controls::Field;
 use crate::sim::Scenario;
@@ -114,6 +118,10 @@ pub fn Page(
                         <EventsTable flight=shown units=Signal::from(state.units) />
                     </details>
                     <SamplesTable state=state />
+                    <SweepPanel state=state />
+                    <DispersionPanel state=state />
+                    <ReportPanel state=state />
+                    <AccuracyPanel state=state />
                 </div>
             </section>
         </main>

@@ -3,9 +3,10 @@
 
 use super::state::{PinnedFlight, SharedFlight};
 use crate::chart::{
-    draw_chart, text_scale_for_width, thinned_points, ChartLine, ChartStyle, LineLook, PlotFrame,
-    Quantity,
+    draw_chart, text_scale_for_width, thinned_pairs, thinned_points, ChartLine, ChartStyle,
+    LineLook, PlotFrame, Quantity,
 };
+use crate::sim::report_algorithm::{ReportRun, ReportSample};
 use crate::sim::Units;
 use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
@@ -34,6 +35,20 @@ pub struct Overlay<'a> {
     pub units: Units,
     /// Text size relative to normal.
     pub text_scale: f64,
+    /// What the report's program computes, to draw beside the flight.
+    pub report: Option<&'a ReportRun>,
+}
+
+/// The report's run as (time, value) points of `quantity`, if it has that quantity (its
+/// program computed altitude, velocity and acceleration only).
+fn report_points(run: &ReportRun, quantity: Quantity) -> Option<Vec<(f64, f64)>> {
+    let value: fn(&ReportSample) -> f64 = match quantity {
+        Quantity::Altitude => |s| s.altitude_m,
+        Quantity::Velocity => |s| s.velocity_m_s,
+        Quantity::Acceleration => |s| s.acceleration_m_s2,
+        Quantity::Mach | Quantity::DynamicPressure => return None,
+    };
+    Some(run.samples.iter().map(|s| (s.t_s, value(s))).collect())
 }
 
 /// Draws `quantity` of `flight` and of each pinned flight of `overlay` on `canvas`, sized to its CSS box `size` times the device
@@ -49,15 +64,8 @@ pub fn draw_on_canvas(
     overlay: Overlay,
 ) -> Result<PlotFrame, String> {
     let window = web_sys::window().ok_or("no window")?;
-    let pixel_ratio = window.device_pixel_ratio().clamp(1.0, 4.0);
-    let (css_width, css_height) = (size.width.max(200.0), size.height.max(150.0));
-    let (width, height) =
-        ((css_width * pixel_ratio).round() as u32, (css_height * pixel_ratio).round() as u32);
-    if canvas.width() != width || canvas.height() != height {
-        canvas.set_width(width);
-        canvas.set_height(height);
-    }
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D context")?;
+    let (backend, pixel_ratio) = sized_backend(canvas, size)?;
+    let (css_width, width) = (size.width.max(200.0), canvas.width());
     let text_scale = overlay.text_scale * text_scale_for_width(css_width);
     let style = ChartStyle { pixel_ratio, units: overlay.units, text_scale };
     let area = backend.into_drawing_area();
@@ -66,8 +74,15 @@ pub fn draw_on_canvas(
     let pinned: Vec<(usize, Vec<(f64, f64)>)> =
         flying.map(|(i, f)| (i, thinned_points(&f.flight, quantity, max_points))).collect();
     let current = thinned_points(&flight.flight, quantity, max_points);
+    let report = overlay
+        .report
+        .and_then(|run| report_points(run, quantity))
+        .map(|points| thinned_pairs(&points, max_points));
     let mut lines: Vec<ChartLine> =
         pinned.iter().map(|(i, points)| ChartLine { points, look: LineLook::Pinned(*i) }).collect();
+    if let Some(points) = &report {
+        lines.push(ChartLine { points, look: LineLook::Report });
+    }
     lines.push(ChartLine { points: &current, look: LineLook::Current });
     let drawn =
         draw_chart(&area, &flight.flight, &lines, quantity, &style).map_err(|e| e.to_string())?;
@@ -85,6 +100,34 @@ pub fn draw_on_canvas(
         bottom_px: css(frame.bottom_px),
         ..frame
     })
+}
+
+/// A plotters backend on `canvas`, its bitmap sized to its CSS box `size` (at least 200×150)
+/// times the device pixel ratio, and that ratio.
+pub fn sized_backend(
+    canvas: &HtmlCanvasElement,
+    size: CssSize,
+) -> Result<(CanvasBackend, f64), String> {
+    let window = web_sys::window().ok_or("no window")?;
+    let pixel_ratio = window.device_pixel_ratio().clamp(1.0, 4.0);
+    let (css_width, css_height) = (size.width.max(200.0), size.height.max(150.0));
+    let (width, height) =
+        ((css_width * pixel_ratio).round() as u32, (css_height * pixel_ratio).round() as u32);
+    if canvas.width() != width || canvas.height() != height {
+        canvas.set_width(width);
+        canvas.set_height(height);
+    }
+    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D context")?;
+    Ok((backend, pixel_ratio))
+}
+
+/// Counts a drawing of `canvas` in `data-render-count` and its time in `data-rendered-at`.
+pub fn mark_drawn(canvas: &HtmlCanvasElement) {
+    let count: u64 =
+        canvas.get_attribute("data-render-count").and_then(|text| text.parse().ok()).unwrap_or(0);
+    let now_ms = web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now());
+    let _ = canvas.set_attribute("data-render-count", &(count + 1).to_string());
+    let _ = canvas.set_attribute("data-rendered-at", &now_ms.to_string());
 }
 
 fn mark_rendered(canvas: &HtmlCanvasElement, window: &web_sys::Window, simulate_ms: f64) {

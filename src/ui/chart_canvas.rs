@@ -61,8 +61,10 @@ pub fn ChartCanvas(
             return;
         }
         let text_scale = if state.large_text.get() { LARGE_TEXT_SCALE } else { 1.0 };
+        let report = state.report_run.get();
         let drawn = state.pinned.with(|pinned| {
-            let overlay = Overlay { pinned, units: state.units.get(), text_scale };
+            let units = state.units.get();
+            let overlay = Overlay { pinned, units, text_scale, report: report.as_deref() };
             draw_on_canvas(&canvas, &flight, quantity, size, overlay)
         });
         match drawn {

@@ -9,7 +9,7 @@ use crate::sim::{Scenario, Summary, Units, MAX_PINNED};
 use leptos::prelude::*;
 
 /// A short line in the colour and dash pattern of `look`, as the charts draw it.
-fn swatch(look: LineLook) -> impl IntoView {
+pub fn swatch(look: LineLook) -> impl IntoView {
     let (color, dash) = line_css(look);
     view! {
         <svg class="swatch" width="36" height="12" viewBox="0 0 36 12" aria-hidden="true">

@@ -1,12 +1,14 @@
 //! The Leptos components (wasm32 only). Components hold signals and markup; logic lives in
 //! [`crate::sim`], [`crate::controls`], [`crate::edits`], [`crate::share`] and [`crate::chart`].
 
+mod accuracy_panel;
 mod advanced_panel;
 mod app;
 mod canvas;
 mod chart_canvas;
 mod choice_select;
 mod comparison;
+mod dispersion_panel;
 mod display_options;
 mod events_table;
 mod example_picker;
@@ -23,14 +25,18 @@ mod panic_banner;
 mod parachute_controls;
 mod persistence;
 mod readout;
+mod report_panel;
 mod resize;
 mod result_actions;
 mod samples_table;
 mod scenario_io;
+mod settled;
 mod share_controls;
 mod stages_editor;
 mod state;
 mod summary_panel;
+mod sweep_panel;
+mod tool_canvas;
 
 pub use app::{App, Page};
 pub use state::{AppState, PinnedFlight, SharedFlight};

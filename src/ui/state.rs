@@ -1,10 +1,12 @@
 //! The app's reactive state: the scenario in one signal (the one model of the inputs), the
 //! text of number boxes while they are being typed in, and the simulation derived from them.
 
+use crate::analysis::report::report_run;
 use crate::chart::Quantity;
 use crate::controls::field::with_low_speed_cd;
 use crate::controls::{owner, parse_number, shown_problem, ControlId, Field, NumberError};
 use crate::sim::drag::DragModel;
+use crate::sim::report_algorithm::ReportRun;
 use crate::sim::{simulate_scenario_keeping, Flight, Scenario, ScenarioError, Units, MAX_PINNED};
 use leptos::prelude::*;
 use std::collections::BTreeMap;
@@ -163,6 +165,10 @@ pub struct AppState {
     pub large_text: RwSignal<bool>,
     /// Whether the Mach number and dynamic pressure charts are open (the readout adds them).
     pub flow_open: RwSignal<bool>,
+    /// Whether the charts draw what the report's own program computes for these inputs.
+    pub show_report: RwSignal<bool>,
+    /// That run, while shown and the rocket is of the report's kind.
+    pub report_run: Memo<Option<Arc<ReportRun>>>,
 }
 
 impl AppState {
@@ -195,6 +201,13 @@ impl AppState {
                 }
             })
         });
+        let show_report = RwSignal::new(false);
+        let report_run = Memo::new(move |_| {
+            if !show_report.get() {
+                return None;
+            }
+            flight_inputs.with(|(flight, _)| report_run(flight)).map(Arc::new)
+        });
         AppState {
             scenario,
             drafts: RwSignal::new(BTreeMap::new()),
@@ -208,6 +221,8 @@ impl AppState {
             cursor: RwSignal::new(None),
             large_text: RwSignal::new(false),
             flow_open: RwSignal::new(false),
+            show_report,
+            report_run,
         }
     }
 

@@ -1,4 +1,5 @@
-// Browser benchmark: time from a slider `input` event to the three charts redrawn, on the
+// Browser benchmark: time from a slider `input` event to the three charts (and an open What
+// if…'s chart) redrawn, on the
 // release build in dist/, in headless Chromium. Run by scripts/bench.
 //
 // Each move sets the thrust slider to a new position and dispatches `input` (as a drag does);
@@ -28,17 +29,26 @@ async function pinFlights(count) {
   await page.getByTestId("thrust-number").blur();
 }
 
-console.log("| pinned flights | time step (s) | moves | median | p95 | max | core median | core p95 |");
+/** Opens or closes the What if… area (its sweep of 101 flights then follows every move). */
+async function sweepOpen(open) {
+  const details = page.getByTestId("sweep-tool");
+  if ((await details.evaluate((d) => d.open)) !== open) await details.locator("summary").click();
+}
+
+console.log("| what is open | time step (s) | moves | median | p95 | max | core median | core p95 |");
 console.log("|---|---|---|---|---|---|---|---|");
-// DTS=0.1 measures the default step only; PINS=0 without pinned flights only.
-for (const pins of (process.env.PINS ?? "0,5").split(",").map(Number))
+// DTS=0.1 measures the default step only; SETUPS=plain,pins5,sweep picks what is open.
+for (const setup of (process.env.SETUPS ?? "plain,pins5,sweep").split(","))
 for (const dt of (process.env.DTS ?? "0.1,0.001").split(",")) {
+  const pins = setup === "pins5" ? 5 : 0;
   await pinFlights(pins);
+  await sweepOpen(setup === "sweep");
   await page.getByTestId("time-step-number").fill(dt);
   await page.waitForTimeout(500);
   const { latencies, simulate } = await page.evaluate(async ([moves, selector]) => {
     const slider = document.querySelector('[data-testid="thrust-slider"]');
-    const canvases = [...document.querySelectorAll(selector)];
+    // Everything that redraws on a move: the three charts, and the sweep's chart when open.
+    const canvases = [...document.querySelectorAll(`${selector}, [data-testid=sweep-chart]`)];
     const counts = () => canvases.map((c) => Number(c.dataset.renderCount));
     const yieldToTasks = () => new Promise((r) => setTimeout(r, 0));
     const result = [];
@@ -66,7 +76,8 @@ for (const dt of (process.env.DTS ?? "0.1,0.001").split(",")) {
   simulate.sort((a, b) => a - b);
   const at = (q) => latencies[Math.min(latencies.length - 1, Math.floor(q * latencies.length))];
   const core = (q) => simulate[Math.min(simulate.length - 1, Math.floor(q * simulate.length))];
-  console.log(`| ${pins} | ${dt} | ${latencies.length} | ${at(0.5).toFixed(1)} ms | ${at(0.95).toFixed(1)} ms | ${latencies.at(-1).toFixed(1)} ms | ${core(0.5).toFixed(1)} ms | ${core(0.95).toFixed(1)} ms |`);
+  const shown = { plain: "charts only", pins5: "5 pinned flights", sweep: "What if… (101 flights)" }[setup];
+  console.log(`| ${shown} | ${dt} | ${latencies.length} | ${at(0.5).toFixed(1)} ms | ${at(0.95).toFixed(1)} ms | ${latencies.at(-1).toFixed(1)} ms | ${core(0.5).toFixed(1)} ms | ${core(0.95).toFixed(1)} ms |`);
 }
 await browser.close();
 server.close();

@@ -30,20 +30,22 @@ export async function classroom(browser, url, screenshots, consoleErrors) {
   await check("plain words: every number box has a visible label and its unit", async () => {
     await page.getByTestId("advanced").locator("summary").click();
     await page.getByTestId("parachute").check();
+    for (const id of ["sweep-tool", "dispersion-tool"]) await page.getByTestId(id).locator("summary").click();
     const boxes = await page.locator("input.number").evaluateAll((inputs) =>
       inputs.map((input) => {
-        const label = document.querySelector(`label[for="${input.id}"]`);
+        const label = (input.id && document.querySelector(`label[for="${input.id}"]`)) || input.closest("label");
         const unit = input.parentElement.querySelector(".unit");
-        return { id: input.id, label: label?.innerText.trim() ?? "", unit: unit?.innerText.trim() ?? null, visible: !!label && label.offsetWidth > 0 };
+        return { id: input.id || input.dataset.testid, label: label?.innerText.trim() ?? "", unit: unit?.innerText.trim() ?? null, visible: !!label && label.offsetWidth > 0 };
       }));
     // Pure numbers; the absolute tolerance is in m and m/s at once, which its label says.
-    const dimensionless = ["drag-coefficient-number", "parachute-cd", "relative-tolerance", "absolute-tolerance"];
+    const dimensionless = ["drag-coefficient-number", "parachute-cd", "relative-tolerance", "absolute-tolerance", "dispersion-flights", "dispersion-seed"];
     for (const box of boxes) {
       assert(box.visible && box.label.length > 0, `${box.id} has no visible label`);
       if (!dimensionless.includes(box.id)) assert(box.unit, `${box.id} shows no unit`);
     }
     assert(boxes.some((b) => b.id === "parachute-opening" && /delay|altitude/i.test(b.label)), JSON.stringify(boxes));
     await page.getByTestId("parachute").uncheck();
+    for (const id of ["sweep-tool", "dispersion-tool"]) await page.getByTestId(id).locator("summary").click();
     await page.getByTestId("advanced").locator("summary").click();
   });
 

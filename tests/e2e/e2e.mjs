@@ -12,6 +12,7 @@ import { state } from "./state.mjs";
 import { layout } from "./layout.mjs";
 import { compare } from "./compare.mjs";
 import { classroom } from "./classroom.mjs";
+import { tools } from "./tools.mjs";
 
 const root = resolve(new URL("../..", import.meta.url).pathname);
 const screenshots = resolve(root, "target/screenshots");
@@ -32,6 +33,7 @@ try {
   await layout(browser, page, server.url, screenshots, consoleErrors);
   await compare(browser, server.url, root, screenshots, consoleErrors);
   await classroom(browser, server.url, screenshots, consoleErrors);
+  await tools(browser, server.url, root, screenshots, consoleErrors);
   await check("no console errors", async () => {
     assert(consoleErrors.length === 0, consoleErrors.join("\n"));
   });

@@ -1,0 +1,352 @@
+//! Charts of the teaching tools: a figure against a swept input, a histogram of a dispersion,
+//! and the integrators' error against the time step on log–log axes. Generic over the backend.
+
+use super::draw::ChartStyle;
+use crate::sim::format_number;
+use crate::units::Dimension;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::ops::Range;
+
+const INK: RGBColor = RGBColor(15, 23, 42);
+const AXIS: RGBColor = RGBColor(71, 85, 105);
+const GRID: RGBColor = RGBColor(226, 232, 240);
+const FIRST: RGBColor = RGBColor(29, 78, 216);
+const SECOND: RGBColor = RGBColor(213, 94, 0);
+const MARK: RGBColor = RGBColor(21, 128, 61);
+const FONT: &str = "sans-serif";
+
+/// A curve of one figure against the swept input, SI both.
+#[derive(Clone, Copy, Debug)]
+pub struct SweepCurve<'a> {
+    /// (input, figure) points in input order.
+    pub points: &'a [(f64, f64)],
+    /// The figure's name ("Apogee").
+    pub label: &'a str,
+    /// The figure's dimension.
+    pub dimension: Dimension,
+}
+
+/// What a sweep chart shows besides its curves.
+#[derive(Clone, Copy, Debug)]
+pub struct SweepAxis<'a> {
+    /// The input's name ("Fuel mass").
+    pub label: &'a str,
+    /// The input's dimension.
+    pub dimension: Dimension,
+    /// The input's current value, SI: marked.
+    pub current: Option<f64>,
+    /// The value at which the first curve is highest, SI: marked.
+    pub best: Option<f64>,
+}
+
+/// `lo..hi` padded by 5 % (a unit span if empty).
+fn padded(lo: f64, hi: f64) -> Range<f64> {
+    if !(lo.is_finite() && hi.is_finite()) || hi <= lo {
+        let centre = if lo.is_finite() { lo } else { 0.0 };
+        return centre - 0.5..centre + 0.5;
+    }
+    let pad = 0.05 * (hi - lo);
+    lo - pad..hi + pad
+}
+
+fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)))
+}
+
+/// Draws each of `curves` against the swept input in a pane of its own (stacked, sharing the
+/// input axis), with the current value marked by a dashed line and the best value of the
+/// first curve by a dot.
+pub fn draw_sweep<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    curves: &[SweepCurve],
+    axis: &SweepAxis,
+    style: &ChartStyle,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    area.fill(&WHITE)?;
+    let panes = area.split_evenly((curves.len().max(1), 1));
+    let units = style.units;
+    let shown_x = |x: f64| axis.dimension.shown(x, units);
+    for (i, (curve, pane)) in curves.iter().zip(panes).enumerate() {
+        let shown = |p: &(f64, f64)| (shown_x(p.0), curve.dimension.shown(p.1, units));
+        let (x_lo, x_hi) = span(curve.points.iter().map(|p| shown(p).0));
+        let (y_lo, y_hi) = span(curve.points.iter().map(|p| shown(p).1));
+        let (x_range, y_range) = (padded(x_lo, x_hi), padded(y_lo.min(0.0), y_hi));
+        let color = if i == 0 { FIRST } else { SECOND };
+        let x_desc = heading(axis.label, axis.dimension, units);
+        let y_desc = heading(curve.label, curve.dimension, units);
+        let mut chart = cartesian(&pane, x_range.clone(), y_range.clone(), style)?;
+        mesh(&mut chart, &x_desc, &y_desc, style)?;
+        let stroke = color.stroke_width(px(style, 2.0) as u32);
+        chart.draw_series(LineSeries::new(curve.points.iter().map(shown), stroke))?;
+        if let Some(current) = axis.current {
+            let x = shown_x(current);
+            let dash = AXIS.stroke_width(px(style, 1.5) as u32);
+            let line = [(x, y_range.start), (x, y_range.end)];
+            chart.draw_series(DashedLineSeries::new(
+                line,
+                px(style, 6.0) as u32,
+                px(style, 4.0) as u32,
+                dash,
+            ))?;
+        }
+        if let (0, Some(best)) = (i, axis.best) {
+            if let Some(point) = curve.points.iter().find(|p| p.0 == best) {
+                let at = shown(point);
+                let dot = Circle::new(at, px(style, 5.0) as i32, MARK.filled());
+                chart.draw_series(std::iter::once(dot))?;
+            }
+        }
+    }
+    area.present()
+}
+
+/// A histogram's bins (lower edge, upper edge, count; SI edges) and what to mark.
+#[derive(Clone, Debug)]
+pub struct HistogramData<'a> {
+    /// The bins.
+    pub bins: &'a [(f64, f64, usize)],
+    /// The quantity's name ("Apogee").
+    pub label: &'a str,
+    /// Its dimension.
+    pub dimension: Dimension,
+    /// Values to mark with a dashed line and a label: mean, 5 %, 95 %, a target.
+    pub marks: Vec<(f64, &'a str)>,
+}
+
+/// Draws a histogram with its marks.
+pub fn draw_histogram<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    data: &HistogramData,
+    style: &ChartStyle,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    area.fill(&WHITE)?;
+    let units = style.units;
+    let shown = |v: f64| data.dimension.shown(v, units);
+    let (lo, hi) = span(
+        data.bins
+            .iter()
+            .flat_map(|b| [shown(b.0), shown(b.1)])
+            .chain(data.marks.iter().map(|m| shown(m.0))),
+    );
+    let most = data.bins.iter().map(|b| b.2).max().unwrap_or(1).max(1) as f64;
+    let mut chart = cartesian(area, padded(lo, hi), 0.0..most * 1.15, style)?;
+    mesh(&mut chart, &heading(data.label, data.dimension, units), "Flights", style)?;
+    chart.draw_series(data.bins.iter().map(|&(a, b, n)| {
+        Rectangle::new([(shown(a), 0.0), (shown(b), n as f64)], FIRST.mix(0.55).filled())
+    }))?;
+    let font = (FONT, px(style, 12.0 * style.text_scale)).into_font().color(&INK);
+    for (value, label) in &data.marks {
+        let x = shown(*value);
+        let stroke = INK.stroke_width(px(style, 1.5) as u32);
+        let line = [(x, 0.0), (x, most * 1.1)];
+        chart.draw_series(DashedLineSeries::new(
+            line,
+            px(style, 5.0) as u32,
+            px(style, 4.0) as u32,
+            stroke,
+        ))?;
+        chart.draw_series(std::iter::once(Text::new(
+            format!(" {label}"),
+            (x, most * 1.12),
+            font.clone(),
+        )))?;
+    }
+    area.present()
+}
+
+/// The integrators' error curves, (step s, error m) each, and the current setting.
+#[derive(Clone, Debug)]
+pub struct ErrorCurves<'a> {
+    /// Euler's points.
+    pub euler: &'a [(f64, f64)],
+    /// RK4's points.
+    pub rk4: &'a [(f64, f64)],
+    /// The scenario's own step and error, if it uses a fixed step.
+    pub current: Option<(f64, f64)>,
+}
+
+/// Draws the apogee's error against the time step on log–log axes, with a slope 1 and a slope
+/// 4 line beside the curves: the methods' orders, read as the slopes.
+pub fn draw_error_curves<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    curves: &ErrorCurves,
+    style: &ChartStyle,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    area.fill(&WHITE)?;
+    let units = style.units;
+    let shown = |e: f64| Dimension::Length.shown(e, units);
+    let all = curves.euler.iter().chain(curves.rk4).chain(curves.current.iter());
+    let (dt_lo, dt_hi) = span(all.clone().map(|p| p.0));
+    let (e_lo, e_hi) = span(all.map(|p| shown(p.1)).filter(|e| *e > 0.0));
+    let (dt_lo, dt_hi) = (dt_lo.max(1e-7) / 1.5, dt_hi.max(dt_lo) * 1.5);
+    let (e_lo, e_hi) = (e_lo.max(1e-300) / 3.0, e_hi.max(e_lo) * 3.0);
+    let margin = px(style, 8.0) as i32;
+    let mut chart = ChartBuilder::on(area)
+        .margin(margin)
+        .margin_right(px(style, 16.0) as i32)
+        .x_label_area_size(px(style, 36.0 * style.text_scale) as i32)
+        .y_label_area_size(px(style, 74.0 * style.text_scale) as i32)
+        .build_cartesian_2d((dt_lo..dt_hi).log_scale(), (e_lo..e_hi).log_scale())?;
+    let font = (FONT, px(style, 13.0 * style.text_scale)).into_font().color(&AXIS);
+    let y_desc = format!("Apogee error ({})", Dimension::Length.unit(units));
+    chart
+        .configure_mesh()
+        .light_line_style(GRID)
+        .bold_line_style(GRID.mix(0.9))
+        .axis_style(AXIS)
+        .x_desc("Time step (s)")
+        .y_desc(y_desc)
+        .label_style(font.clone())
+        .axis_desc_style(font.clone())
+        .x_label_formatter(&|v| format_number(*v))
+        .y_label_formatter(&|v| format_number(*v))
+        .draw()?;
+    let positive = |p: &&(f64, f64)| p.1 > 0.0;
+    for (points, color, name, order) in
+        [(curves.euler, SECOND, "Euler", 1.0), (curves.rk4, FIRST, "RK4", 4.0)]
+    {
+        let stroke = color.stroke_width(px(style, 2.0) as u32);
+        let line: Vec<(f64, f64)> =
+            points.iter().filter(positive).map(|p| (p.0, shown(p.1))).collect();
+        chart.draw_series(LineSeries::new(line.iter().copied(), stroke))?;
+        chart.draw_series(
+            line.iter().map(|&p| Circle::new(p, px(style, 3.0) as i32, color.filled())),
+        )?;
+        // A line of slope `order` through the curve's largest-step point, a third of a decade below.
+        if let Some(&(dt0, e0)) = line.first() {
+            let through = |dt: f64| e0 / 3.0 * (dt / dt0).powf(order);
+            let guide = [(dt0, through(dt0)), (dt0 / 10.0, through(dt0 / 10.0))];
+            let dash = color.mix(0.6).stroke_width(px(style, 1.5) as u32);
+            chart.draw_series(DashedLineSeries::new(
+                guide,
+                px(style, 5.0) as u32,
+                px(style, 4.0) as u32,
+                dash,
+            ))?;
+            let label =
+                Text::new(format!(" {name}: slope {order}"), guide[1], font.clone().color(&color));
+            chart.draw_series(std::iter::once(label))?;
+        }
+    }
+    if let Some((dt, e)) = curves.current.filter(|c| c.1 > 0.0) {
+        let dot = Circle::new(
+            (dt, shown(e)),
+            px(style, 6.0) as i32,
+            MARK.stroke_width(px(style, 2.5) as u32),
+        );
+        chart.draw_series(std::iter::once(dot))?;
+    }
+    area.present()
+}
+
+fn px(style: &ChartStyle, css: f64) -> f64 {
+    (css * style.pixel_ratio).round().max(1.0)
+}
+
+fn heading(label: &str, dimension: Dimension, units: crate::sim::Units) -> String {
+    match dimension.unit(units) {
+        "" => label.to_string(),
+        unit => format!("{label} ({unit})"),
+    }
+}
+
+type Cartesian<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+fn cartesian<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    x: Range<f64>,
+    y: Range<f64>,
+    style: &ChartStyle,
+) -> Result<Cartesian<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
+    ChartBuilder::on(area)
+        .margin(px(style, 8.0) as i32)
+        .margin_right(px(style, 16.0) as i32)
+        .x_label_area_size(px(style, 36.0 * style.text_scale) as i32)
+        .y_label_area_size(px(style, 74.0 * style.text_scale) as i32)
+        .build_cartesian_2d(x, y)
+}
+
+fn mesh<DB: DrawingBackend>(
+    chart: &mut Cartesian<DB>,
+    x_desc: &str,
+    y_desc: &str,
+    style: &ChartStyle,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let font = (FONT, px(style, 13.0 * style.text_scale)).into_font().color(&AXIS);
+    chart
+        .configure_mesh()
+        .light_line_style(GRID)
+        .bold_line_style(GRID.mix(0.9))
+        .axis_style(AXIS)
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style(font.clone())
+        .axis_desc_style(font)
+        .x_label_formatter(&|v| format_number(*v))
+        .y_label_formatter(&|v| format_number(*v))
+        .x_labels(6)
+        .y_labels(5)
+        .draw()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn svg(draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>)) -> String {
+        let mut text = String::new();
+        draw(&SVGBackend::with_string(&mut text, (640, 320)).into_drawing_area());
+        text
+    }
+
+    #[test]
+    fn a_sweep_chart_titles_both_panes_and_marks_the_current_value() {
+        let apogee: Vec<(f64, f64)> =
+            (0..11).map(|i| (100.0 * f64::from(i), 1000.0 * f64::from(i))).collect();
+        let speed: Vec<(f64, f64)> = apogee.iter().map(|p| (p.0, p.1 / 10.0)).collect();
+        let curves = [
+            SweepCurve { points: &apogee, label: "Apogee", dimension: Dimension::Length },
+            SweepCurve { points: &speed, label: "Max speed", dimension: Dimension::Speed },
+        ];
+        let axis = SweepAxis {
+            label: "Fuel mass",
+            dimension: Dimension::Mass,
+            current: Some(500.0),
+            best: Some(1000.0),
+        };
+        let text = svg(|area| draw_sweep(area, &curves, &axis, &ChartStyle::default()).unwrap());
+        for heading in ["Fuel mass (kg)", "Apogee (m)", "Max speed (m/s)"] {
+            assert!(text.contains(heading), "no {heading}");
+        }
+        assert!(text.contains("<circle"), "the best value is not marked");
+    }
+
+    #[test]
+    fn a_histogram_draws_a_bar_per_bin_and_its_marks() {
+        let bins = [(0.0, 1.0, 3), (1.0, 2.0, 7), (2.0, 3.0, 2)];
+        let data = HistogramData {
+            bins: &bins,
+            label: "Apogee",
+            dimension: Dimension::Length,
+            marks: vec![(1.4, "mean")],
+        };
+        let text = svg(|area| draw_histogram(area, &data, &ChartStyle::default()).unwrap());
+        assert!(text.matches("<rect").count() > bins.len(), "bars missing");
+        assert!(text.contains("mean") && text.contains("Apogee (m)"));
+    }
+
+    #[test]
+    fn an_error_chart_draws_both_methods_and_their_slopes() {
+        let euler = [(1.0, 100.0), (0.1, 10.0), (0.01, 1.0)];
+        let rk4 = [(1.0, 1.0), (0.1, 1e-4), (0.01, 1e-8)];
+        let curves = ErrorCurves { euler: &euler, rk4: &rk4, current: Some((0.1, 1e-4)) };
+        let text = svg(|area| draw_error_curves(area, &curves, &ChartStyle::default()).unwrap());
+        assert!(text.contains("Euler: slope 1") && text.contains("RK4: slope 4"));
+        assert!(text.contains("Time step (s)") && text.contains("Apogee error (m)"));
+    }
+}

@@ -1,0 +1,30 @@
+//! The scenario once it has stopped changing for a moment: what the costlier teaching tools
+//! follow, so that a slider drag is not slowed by them.
+
+use super::state::AppState;
+use crate::sim::Scenario;
+use leptos::prelude::*;
+use std::time::Duration;
+
+/// The scenario's flight inputs ([`Scenario::to_pin`]) `delay` after the last change, while
+/// `open`; `None` until then.
+pub fn settled_scenario(
+    state: AppState,
+    open: Signal<bool>,
+    delay: Duration,
+) -> ReadSignal<Option<Scenario>> {
+    let (settled, set_settled) = signal(None);
+    let pending = StoredValue::new(None::<TimeoutHandle>);
+    Effect::new(move |_| {
+        if !open.get() {
+            return;
+        }
+        let flight = state.scenario.with(Scenario::to_pin);
+        if let Some(handle) = pending.get_value() {
+            handle.clear();
+        }
+        let handle = set_timeout_with_handle(move || set_settled.set(Some(flight)), delay).ok();
+        pending.set_value(handle);
+    });
+    settled
+}

@@ -1,0 +1,200 @@
+//! "What if…": one input swept over a span, the apogee and a second figure of each flight
+//! against it, the current value marked and the best named. Recomputed live on every change
+//! while open, with Dormand–Prince at a loose tolerance (the time step sweep flies the
+//! scenario's own method), and how far that is from the full flight is said beside it.
+
+use super::state::AppState;
+use super::tool_canvas::ToolCanvas;
+use crate::analysis::sweep::{
+    check, sweep, Sweep, SweepAccuracy, SweepInput, SweepSpec, DEFAULT_POINTS, FAST_TOLERANCE,
+};
+use crate::chart::{draw_sweep, ChartStyle, SweepAxis, SweepCurve};
+use crate::compare::ComparedFigure;
+use crate::controls::{format_for_box, parse_number};
+use crate::sim::{format_number, format_significant, Scenario, Units};
+use leptos::prelude::*;
+use plotters::coord::Shift;
+use plotters::prelude::DrawingArea;
+use plotters_canvas::CanvasBackend;
+
+/// The second figures a sweep can show under the apogee.
+const SECOND_FIGURES: [ComparedFigure; 3] =
+    [ComparedFigure::MaxSpeed, ComparedFigure::FlightTime, ComparedFigure::ImpactSpeed];
+
+/// A sweep's result: its points and how close its way of flying is to the full flight.
+#[derive(Clone, Debug, PartialEq)]
+struct Swept {
+    sweep: Sweep,
+    check: Option<f64>,
+    current: Option<f64>,
+}
+
+fn run(scenario: &Scenario, input: SweepInput, range: Option<(f64, f64)>) -> Option<Swept> {
+    let current = input.value(scenario);
+    let (from, to) = range.or_else(|| current.map(|v| input.default_range(v)))?;
+    let spec = SweepSpec { input, from, to, points: DEFAULT_POINTS, accuracy: SweepAccuracy::Fast };
+    let swept = sweep(scenario, &spec);
+    Some(Swept { check: check(scenario, &spec, ComparedFigure::Apogee), sweep: swept, current })
+}
+
+/// "Apogee is highest at fuel mass 750 kg (64 235 m)".
+fn best_text(swept: &Swept, units: Units) -> String {
+    let input = swept.sweep.spec.input;
+    let dimension = input.control().dimension(&Scenario::default());
+    match swept.sweep.best(ComparedFigure::Apogee) {
+        Some((value, apogee)) => format!(
+            "Apogee is highest at {} {} ({}).",
+            input.control().label().to_ascii_lowercase(),
+            dimension.format(value, units),
+            ComparedFigure::Apogee.dimension().format(apogee, units)
+        ),
+        None => "No flight of the sweep flew.".to_string(),
+    }
+}
+
+/// "Each of the 101 points is flown by Dormand–Prince at tolerance 1e-6: within 0.000 02 % of
+/// the full flight at the current value."
+fn accuracy_text(swept: &Swept) -> String {
+    let points = swept.sweep.points.len();
+    let refused = swept.sweep.points.iter().filter(|p| p.result.is_err()).count();
+    let refused =
+        if refused > 0 { format!(" {refused} of them could not fly.") } else { String::new() };
+    if swept.sweep.spec.input.logarithmic() {
+        return format!("Each of the {points} points is flown with the rocket's own method and time step.{refused}");
+    }
+    let within = swept.check.map_or_else(String::new, |e| {
+        format!(
+            ": its apogee is within {} % of the full flight's at the current value",
+            format_significant(100.0 * e, 2)
+        )
+    });
+    format!(
+        "Each of the {points} points is flown by Dormand–Prince at tolerance {}{within}.{refused}",
+        format_number(FAST_TOLERANCE)
+    )
+}
+
+/// The folded area.
+#[component]
+pub fn SweepPanel(
+    /// The app state.
+    state: AppState,
+) -> impl IntoView {
+    let open = RwSignal::new(false);
+    let input = RwSignal::new(SweepInput::Field(crate::controls::Field::FuelMass));
+    let second = RwSignal::new(ComparedFigure::MaxSpeed);
+    let range = RwSignal::new(None::<(f64, f64)>);
+    let result = Memo::new(move |_| {
+        if !open.get() {
+            return None;
+        }
+        let (input, range) = (input.get(), range.get());
+        state.scenario.with(|s| run(&s.to_pin(), input, range))
+    });
+    let choices = move || {
+        state.scenario.with(|s| {
+            SweepInput::ALL
+                .into_iter()
+                .filter(|i| i.value(s).is_some())
+                .map(|i| view! { <option value=i.id()>{i.control().label()}</option> })
+                .collect_view()
+        })
+    };
+    let seconds = SECOND_FIGURES.map(|f| view! { <option value=f.label()>{f.label()}</option> });
+    let bound = move |which: usize| {
+        let units = state.units.get();
+        result.with(|r| {
+            r.as_ref().map(|r| {
+                let spec = &r.sweep.spec;
+                let dimension = spec.input.control().dimension(&Scenario::default());
+                format_for_box(dimension.shown(if which == 0 { spec.from } else { spec.to }, units))
+            })
+        })
+    };
+    let set_bound = move |which: usize, text: String| {
+        let Some(current) = result.get_untracked() else { return };
+        let spec = current.sweep.spec;
+        let units = state.units.get_untracked();
+        let dimension = spec.input.control().dimension(&Scenario::default());
+        if let Ok(value) = parse_number(&text, dimension.unit(units)) {
+            let si = dimension.to_si(value, units);
+            range.set(Some(if which == 0 { (si, spec.to) } else { (spec.from, si) }));
+        }
+    };
+    let unit = move || {
+        let units = state.units.get();
+        input.get().control().dimension(&Scenario::default()).unit(units)
+    };
+    let paint = move |area: &DrawingArea<CanvasBackend, Shift>, style: &ChartStyle| {
+        let Some(r) = result.get() else { return Ok(()) };
+        let figure = second.get();
+        let apogee = r.sweep.curve(ComparedFigure::Apogee);
+        let other = r.sweep.curve(figure);
+        let curves = [
+            SweepCurve {
+                points: &apogee,
+                label: "Apogee",
+                dimension: ComparedFigure::Apogee.dimension(),
+            },
+            SweepCurve { points: &other, label: figure.label(), dimension: figure.dimension() },
+        ];
+        let spec = r.sweep.spec;
+        let axis = SweepAxis {
+            label: &spec.input.control().label(),
+            dimension: spec.input.control().dimension(&Scenario::default()),
+            current: r.current,
+            best: r.sweep.best(ComparedFigure::Apogee).map(|b| b.0),
+        };
+        draw_sweep(area, &curves, &axis, style).map_err(|e| e.to_string())
+    };
+    let best = move || result.with(|r| r.as_ref().map(|r| best_text(r, state.units.get())));
+    let accuracy = move || result.with(|r| r.as_ref().map(accuracy_text));
+    let label = Signal::derive(move || {
+        format!(
+            "Apogee and {} against the swept input. {}",
+            second.get().label().to_ascii_lowercase(),
+            best().unwrap_or_default()
+        )
+    });
+    view! {
+        <details class="tool sweep-tool" data-testid="sweep-tool" on:toggle=move |ev| open.set(event_target::<web_sys::HtmlDetailsElement>(&ev).open())>
+            <summary>"What if\u{2026}"</summary>
+            <div class="tool-settings">
+                <label>"Vary "
+                    <select data-testid="sweep-input" prop:value=move || input.get().id()
+                        on:change=move |ev| {
+                            if let Some(chosen) = SweepInput::from_id(&event_target_value(&ev)) {
+                                range.set(None);
+                                input.set(chosen);
+                            }
+                        }>
+                        {choices}
+                    </select>
+                </label>
+                <label>" from "
+                    <input type="text" inputmode="decimal" class="number" data-testid="sweep-from" prop:value=move || bound(0).unwrap_or_default()
+                        on:change=move |ev| set_bound(0, event_target_value(&ev)) />
+                    <span class="unit">{unit}</span>
+                </label>
+                <label>" to "
+                    <input type="text" inputmode="decimal" class="number" data-testid="sweep-to" prop:value=move || bound(1).unwrap_or_default()
+                        on:change=move |ev| set_bound(1, event_target_value(&ev)) />
+                    <span class="unit">{unit}</span>
+                </label>
+                <label>" and show "
+                    <select data-testid="sweep-second" on:change=move |ev| {
+                        let chosen = event_target_value(&ev);
+                        if let Some(f) = SECOND_FIGURES.into_iter().find(|f| f.label() == chosen) { second.set(f); }
+                    }>
+                        {seconds}
+                    </select>
+                </label>
+            </div>
+            <p class="verdict" data-testid="sweep-best">{best}</p>
+            <Show when=move || open.get()>
+                <ToolCanvas state=state test_id="sweep-chart" label=label paint=paint />
+            </Show>
+            <p class="hint" data-testid="sweep-accuracy">{accuracy}</p>
+        </details>
+    }
+}

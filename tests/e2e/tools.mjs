@@ -1,0 +1,109 @@
+// The teaching tools (issue 10): each folded area opens, draws and follows a change of the
+// inputs; a 10 000-flight dispersion shows its progress and can be cancelled, and its numbers
+// are the command line's for the same seed; screenshots of each.
+import { execFileSync } from "node:child_process";
+import { resolve } from "node:path";
+import { waitForRenders } from "./harness.mjs";
+import { check, assert, text } from "./checks.mjs";
+
+const renders = (page, id) => page.getByTestId(id).getAttribute("data-render-count").then(Number);
+
+/** Opens the folded area `id` and brings it into view. */
+async function open(page, id) {
+  await page.getByTestId(id).locator("summary").click();
+  await page.getByTestId(id).scrollIntoViewIfNeeded();
+}
+
+/** Moves the thrust slider one position, as a drag does. */
+async function nudgeThrust(page) {
+  await page.evaluate(() => {
+    const slider = document.querySelector("[data-testid=thrust-slider]");
+    slider.value = String(Number(slider.value) + 1);
+    slider.dispatchEvent(new Event("input", { bubbles: true }));
+  });
+}
+
+export async function tools(browser, url, root, screenshots, consoleErrors) {
+  const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+  page.on("console", (msg) => msg.type() === "error" && consoleErrors.push(msg.text()));
+  page.on("pageerror", (error) => consoleErrors.push(String(error)));
+  await page.goto(url);
+  await waitForRenders(page, 1);
+
+  await check("tools: What if… draws a sweep, names the best value and follows a slider", async () => {
+    await open(page, "sweep-tool");
+    await page.waitForFunction(() => Number(document.querySelector("[data-testid=sweep-chart]")?.dataset.renderCount) >= 1);
+    const best = await text(page, "sweep-best");
+    assert(/^Apogee is highest at fuel mass [\d ]+ kg \([\d ]+ m\)\.$/.test(best), best);
+    assert((await text(page, "sweep-accuracy")).includes("101 points"), await text(page, "sweep-accuracy"));
+    const before = await renders(page, "sweep-chart");
+    await nudgeThrust(page);
+    await page.waitForFunction((n) => Number(document.querySelector("[data-testid=sweep-chart]").dataset.renderCount) > n, before);
+    assert((await text(page, "sweep-best")) !== best, "the best value did not follow the thrust");
+    await page.getByTestId("sweep-input").selectOption("thrust");
+    await page.waitForFunction(() => document.querySelector("[data-testid=sweep-best]").innerText.includes("at thrust"));
+    await page.screenshot({ path: `${screenshots}/tool-sweep.png`, fullPage: true });
+    await page.getByTestId("sweep-tool").locator("summary").click();
+  });
+
+  await check("tools: the report's own program is drawn beside the flight, its differences listed with numbers", async () => {
+    await page.getByTestId("reset").click();
+    await open(page, "report-tool");
+    const lines = async () => page.locator("[data-testid=chart-altitude]").getAttribute("data-lines");
+    const alone = await lines();
+    await page.getByTestId("show-report").check();
+    await page.waitForFunction((n) => document.querySelector("[data-testid=chart-altitude]").dataset.lines !== n, alone);
+    const said = await text(page, "report-differences");
+    assert(said.startsWith("Impact speed 30 972 m/s against 283 m/s"), said);
+    await page.screenshot({ path: `${screenshots}/tool-report.png`, fullPage: true });
+    await page.getByTestId("show-report").uncheck();
+    await page.getByTestId("report-tool").locator("summary").click();
+  });
+
+  await check("tools: Is the time step small enough? gives the error and a log–log chart of slopes 1 and 4", async () => {
+    await open(page, "accuracy-tool");
+    await page.waitForFunction(() => document.querySelector("[data-testid=accuracy-verdict]").innerText.includes("off by"));
+    const verdict = await text(page, "accuracy-verdict");
+    assert(/^Runge–Kutta 4 at a time step of 0\.1 s: apogee off by .+ m \(.+ %\) against a converged reference/.test(verdict), verdict);
+    const orders = await text(page, "accuracy-orders");
+    assert(/Euler 1(\.\d)?, RK4 (3\.\d|4(\.\d)?)/.test(orders), orders);
+    await page.waitForFunction(() => Number(document.querySelector("[data-testid=accuracy-chart]")?.dataset.renderCount) >= 1);
+    await page.getByTestId("integrator").selectOption("euler");
+    await page.waitForFunction(() => document.querySelector("[data-testid=accuracy-verdict]").innerText.startsWith("Euler"));
+    await page.screenshot({ path: `${screenshots}/tool-accuracy.png`, fullPage: true });
+    await page.getByTestId("integrator").selectOption("rk4");
+    await page.getByTestId("accuracy-tool").locator("summary").click();
+  });
+
+  await check("tools: a dispersion gives the command line's numbers for its seed; 10 000 flights show progress and cancel", async () => {
+    await open(page, "dispersion-tool");
+    await page.getByTestId("dispersion-target").fill("40000");
+    await page.getByTestId("dispersion-target").blur();
+    await page.getByTestId("dispersion-tolerance").fill("1000");
+    await page.getByTestId("dispersion-tolerance").blur();
+    await page.getByTestId("dispersion-run").click();
+    await page.waitForFunction(() => document.querySelector("[data-testid=dispersion-stats]").innerText.includes("flights a second"), null, { timeout: 60000 });
+    const shown = (await text(page, "dispersion-stats")).split("\n").slice(1).join("\n");
+    const report = resolve(root, "scenarios/report-example.json");
+    const cli = execFileSync(resolve(root, "target/debug/rocket-sim"), ["dispersion", "--flights", "1000", "--seed", "1", "--target", "40000", "--tolerance", "1000", report], { encoding: "utf8" });
+    const expected = cli.trim().split("\n").slice(1).join("\n");
+    assert(shown === expected, `page:\n${shown}\ncommand line:\n${expected}`);
+    await page.waitForFunction(() => Number(document.querySelector("[data-testid=dispersion-apogee]")?.dataset.renderCount) >= 1);
+    await page.screenshot({ path: `${screenshots}/tool-dispersion.png`, fullPage: true });
+    await page.getByTestId("dispersion-flights").fill("10000");
+    await page.getByTestId("dispersion-flights").blur();
+    await page.getByTestId("dispersion-run").click();
+    await page.waitForFunction(() => /^[\d ]+ of 10 000 flights$/.test(document.querySelector("[data-testid=dispersion-count]").innerText));
+    // The page stays responsive while it runs: a slider move redraws the charts.
+    const before = await renders(page, "chart-altitude");
+    await nudgeThrust(page);
+    await page.waitForFunction((n) => Number(document.querySelector("[data-testid=chart-altitude]").dataset.renderCount) > n, before, { timeout: 2000 });
+    await page.getByTestId("dispersion-cancel").click();
+    const stopped = Number(await page.getByTestId("dispersion-progress").getAttribute("value"));
+    await page.waitForTimeout(300);
+    const later = Number(await page.getByTestId("dispersion-progress").getAttribute("value"));
+    assert(stopped < 10000 && later === stopped, `progress ${stopped} then ${later} after Cancel`);
+    assert(await page.getByTestId("dispersion-run").isEnabled(), "Run is not offered again");
+  });
+  await page.close();
+}
