@@ -14,6 +14,8 @@ const KEPT_SAMPLES: usize = 16;
 /// Dormand–Prince's tolerances for a fast sweep, relative and absolute (m, m/s): about 1e-6
 /// relative on apogee and flight time, at a tenth of the cost of the default 1e-9.
 pub const FAST_TOLERANCE: f64 = 1e-6;
+/// The output interval of a fast sweep's flights, s: the largest the scenario allows.
+const FAST_OUTPUT_INTERVAL_S: f64 = 10.0;
 /// Points of a sweep when none is asked for: a smooth curve on a chart a few hundred pixels wide.
 pub const DEFAULT_POINTS: usize = 101;
 /// Most points of a sweep: bounds the work of one sweep by that of this many flights.
@@ -154,6 +156,9 @@ pub fn point_scenario(scenario: &Scenario, spec: &SweepSpec, value: f64) -> Scen
         point.integrator.method = Integrator::Dopri5;
         point.integrator.rtol = FAST_TOLERANCE;
         point.integrator.atol = FAST_TOLERANCE;
+        // Dormand–Prince's time step is only its output interval: a sweep needs no samples
+        // (the summary follows every step), and writing one every 0.1 s cost most of the time.
+        point.integrator.dt_s = FAST_OUTPUT_INTERVAL_S;
     }
     point
 }
@@ -193,10 +198,21 @@ impl Sweep {
 /// the relative difference of `figure` (`None` if either does not fly or lacks it). The page
 /// prints it beside the sweep: "points within 0.000 2 % of the full flight".
 pub fn check(scenario: &Scenario, spec: &SweepSpec, figure: ComparedFigure) -> Option<f64> {
+    let full = simulate_scenario_keeping(scenario, Some(KEPT_SAMPLES)).ok()?.summary;
+    check_against(scenario, spec, figure, &full)
+}
+
+/// As [`check`], against `full`, the summary of the scenario's own flight when the caller
+/// has it already (the page does: flying it again would double the cost of a fine step).
+pub fn check_against(
+    scenario: &Scenario,
+    spec: &SweepSpec,
+    figure: ComparedFigure,
+    full: &Summary,
+) -> Option<f64> {
     let value = spec.input.value(scenario)?;
     let swept = fly_point(scenario, spec, value).result.ok()?;
-    let full = simulate_scenario_keeping(scenario, Some(KEPT_SAMPLES)).ok()?.summary;
-    let (a, b) = (figure.of(&swept)?, figure.of(&full)?);
+    let (a, b) = (figure.of(&swept)?, figure.of(full)?);
     Some(if b == 0.0 { (a - b).abs() } else { ((a - b) / b).abs() })
 }
 

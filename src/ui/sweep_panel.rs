@@ -6,12 +6,13 @@
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
 use crate::analysis::sweep::{
-    check, sweep, Sweep, SweepAccuracy, SweepInput, SweepSpec, DEFAULT_POINTS, FAST_TOLERANCE,
+    check_against, sweep, Sweep, SweepAccuracy, SweepInput, SweepSpec, DEFAULT_POINTS,
+    FAST_TOLERANCE,
 };
 use crate::chart::{draw_sweep, ChartStyle, SweepAxis, SweepCurve};
 use crate::compare::ComparedFigure;
 use crate::controls::{format_for_box, parse_number};
-use crate::sim::{format_number, format_significant, Scenario, Units};
+use crate::sim::{format_number, format_significant, Scenario, Summary, Units};
 use leptos::prelude::*;
 use plotters::coord::Shift;
 use plotters::prelude::DrawingArea;
@@ -29,12 +30,18 @@ struct Swept {
     current: Option<f64>,
 }
 
-fn run(scenario: &Scenario, input: SweepInput, range: Option<(f64, f64)>) -> Option<Swept> {
+fn run(
+    scenario: &Scenario,
+    input: SweepInput,
+    range: Option<(f64, f64)>,
+    full: Option<&Summary>,
+) -> Option<Swept> {
     let current = input.value(scenario);
     let (from, to) = range.or_else(|| current.map(|v| input.default_range(v)))?;
     let spec = SweepSpec { input, from, to, points: DEFAULT_POINTS, accuracy: SweepAccuracy::Fast };
     let swept = sweep(scenario, &spec);
-    Some(Swept { check: check(scenario, &spec, ComparedFigure::Apogee), sweep: swept, current })
+    let check = full.and_then(|full| check_against(scenario, &spec, ComparedFigure::Apogee, full));
+    Some(Swept { check, sweep: swept, current })
 }
 
 /// "Apogee is highest at fuel mass 750 kg (64 235 m)".
@@ -89,7 +96,9 @@ pub fn SweepPanel(
             return None;
         }
         let (input, range) = (input.get(), range.get());
-        state.scenario.with(|s| run(&s.to_pin(), input, range))
+        // The current flight, when it is of these inputs: the sweep's accuracy is against it.
+        let full = state.simulation.with(|s| s.as_ref().ok().map(|f| f.flight.summary.clone()));
+        state.scenario.with(|s| run(&s.to_pin(), input, range, full.as_ref()))
     });
     let choices = move || {
         state.scenario.with(|s| {

@@ -42,7 +42,7 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
     assert((await text(page, "sweep-best")) !== best, "the best value did not follow the thrust");
     await page.getByTestId("sweep-input").selectOption("thrust");
     await page.waitForFunction(() => document.querySelector("[data-testid=sweep-best]").innerText.includes("at thrust"));
-    await page.screenshot({ path: `${screenshots}/tool-sweep.png`, fullPage: true });
+    await page.getByTestId("sweep-tool").screenshot({ path: `${screenshots}/tool-sweep.png` });
     await page.getByTestId("sweep-tool").locator("summary").click();
   });
 
@@ -55,7 +55,11 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
     await page.waitForFunction((n) => document.querySelector("[data-testid=chart-altitude]").dataset.lines !== n, alone);
     const said = await text(page, "report-differences");
     assert(said.startsWith("Impact speed 30 972 m/s against 283 m/s"), said);
+    // It follows the inputs: another thrust, other numbers.
+    await nudgeThrust(page);
+    await page.waitForFunction((s) => document.querySelector("[data-testid=report-differences]").innerText !== s, said);
     await page.screenshot({ path: `${screenshots}/tool-report.png`, fullPage: true });
+    await page.getByTestId("report-tool").screenshot({ path: `${screenshots}/tool-report-area.png` });
     await page.getByTestId("show-report").uncheck();
     await page.getByTestId("report-tool").locator("summary").click();
   });
@@ -70,12 +74,13 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
     await page.waitForFunction(() => Number(document.querySelector("[data-testid=accuracy-chart]")?.dataset.renderCount) >= 1);
     await page.getByTestId("integrator").selectOption("euler");
     await page.waitForFunction(() => document.querySelector("[data-testid=accuracy-verdict]").innerText.startsWith("Euler"));
-    await page.screenshot({ path: `${screenshots}/tool-accuracy.png`, fullPage: true });
+    await page.getByTestId("accuracy-tool").screenshot({ path: `${screenshots}/tool-accuracy.png` });
     await page.getByTestId("integrator").selectOption("rk4");
     await page.getByTestId("accuracy-tool").locator("summary").click();
   });
 
   await check("tools: a dispersion gives the command line's numbers for its seed; 10 000 flights show progress and cancel", async () => {
+    await page.getByTestId("reset").click();
     await open(page, "dispersion-tool");
     await page.getByTestId("dispersion-target").fill("40000");
     await page.getByTestId("dispersion-target").blur();
@@ -89,7 +94,7 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
     const expected = cli.trim().split("\n").slice(1).join("\n");
     assert(shown === expected, `page:\n${shown}\ncommand line:\n${expected}`);
     await page.waitForFunction(() => Number(document.querySelector("[data-testid=dispersion-apogee]")?.dataset.renderCount) >= 1);
-    await page.screenshot({ path: `${screenshots}/tool-dispersion.png`, fullPage: true });
+    await page.getByTestId("dispersion-tool").screenshot({ path: `${screenshots}/tool-dispersion.png` });
     await page.getByTestId("dispersion-flights").fill("10000");
     await page.getByTestId("dispersion-flights").blur();
     await page.getByTestId("dispersion-run").click();
