@@ -268,6 +268,7 @@ fn scenario(nasty: &'static [f64]) -> impl Strategy<Value = Scenario> {
             integrator,
             pinned: Vec::new(),
             units: Default::default(),
+            dispersion: None,
         },
     )
 }

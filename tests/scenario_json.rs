@@ -16,8 +16,8 @@ use rocket_sim::sim::motor::builtin_motor;
 use rocket_sim::sim::recovery::{Deployment, Parachute};
 use rocket_sim::sim::scenario::SCENARIO_VERSION;
 use rocket_sim::sim::{
-    simulate_scenario, Integrator, IntegratorSettings, Member, MotorSpec, Problem, Scenario, Stage,
-    Units,
+    simulate_scenario, DispersionOutcome, DispersionRecord, Integrator, IntegratorSettings, Member,
+    MotorSpec, Problem, Scenario, Spread, Stage, Units,
 };
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -119,12 +119,47 @@ fn scenario_with<S: Strategy<Value = f64> + Clone + 'static>(
                 integrator,
                 pinned: Vec::new(),
                 units: Units::Si,
+                dispersion: None,
             };
-            // Pinned flights are scenarios too: here, copies of this one.
+            // Pinned flights are scenarios too: here, copies of this one; and a dispersion
+            // with a result, its numbers the scenario's own.
             let units = if us { Units::UsCustomary } else { Units::Si };
-            Scenario { pinned: vec![flight.clone(); pins], units, ..flight }
+            let dispersion = (pins == 1).then(|| dispersion_record(area_m2));
+            Scenario { pinned: vec![flight.clone(); pins], units, dispersion, ..flight }
         },
     )
+}
+
+/// A dispersion record with a result, made of `x` (any double the scenario holds).
+fn dispersion_record(x: f64) -> DispersionRecord {
+    let spread = Spread {
+        count: 3,
+        mean: x,
+        std_dev: x / 3.0,
+        p5: x,
+        p95: 2.0 * x,
+        min: x,
+        max: 3.0 * x,
+        histogram: vec![1, 0, 2],
+    };
+    DispersionRecord {
+        thrust_pct: x,
+        burn_time_pct: 3.0,
+        mass_pct: 2.0,
+        cd_pct: 5.0,
+        chute_cd_pct: 10.0,
+        flights: 1000,
+        seed: u64::MAX,
+        target_apogee_m: 250.0,
+        tolerance_m: 10.0,
+        result: Some(DispersionOutcome {
+            refused: 1,
+            elapsed_s: 0.25,
+            apogee_m: spread.clone(),
+            flight_time_s: Some(spread),
+            share_within_target: Some(0.5),
+        }),
+    }
 }
 
 proptest! {

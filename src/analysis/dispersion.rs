@@ -8,8 +8,14 @@
 //! and `i` (PCG-64 MCG, O'Neill 2014, `rand_pcg`), so the same seed and count give the same
 //! numbers however the flights are split: in chunks in the page, across cores natively.
 
+use super::stats::{histogram, share_within, Stats};
 use crate::sim::drag::DragModel;
-use crate::sim::{simulate_scenario_keeping, MotorSpec, Scenario};
+use crate::sim::limits;
+use crate::sim::member::{DispersionMember, Member};
+use crate::sim::{
+    check, simulate_scenario_keeping, DispersionOutcome, DispersionRecord, MotorSpec, Scenario,
+    ScenarioError, Spread,
+};
 use rand::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
 use rand_pcg::Pcg64Mcg;
@@ -174,6 +180,93 @@ impl Collected {
     }
 }
 
+/// The spec of `record`, its numbers checked against their ranges (the error names the
+/// member, as every scenario error does).
+pub fn spec_of(record: &DispersionRecord) -> Result<DispersionSpec, ScenarioError> {
+    use DispersionMember as M;
+    let member = Member::Dispersion;
+    for (m, value) in [
+        (M::ThrustPct, record.thrust_pct),
+        (M::BurnTimePct, record.burn_time_pct),
+        (M::MassPct, record.mass_pct),
+        (M::CdPct, record.cd_pct),
+        (M::ChuteCdPct, record.chute_cd_pct),
+    ] {
+        check(member(m), value, limits::UNCERTAINTY)?;
+    }
+    check(member(M::Flights), f64::from(record.flights), limits::DISPERSION_FLIGHTS)?;
+    check(member(M::TargetApogee), record.target_apogee_m, limits::TARGET)?;
+    check(member(M::Tolerance), record.tolerance_m, limits::TARGET)?;
+    Ok(DispersionSpec {
+        uncertainties: Uncertainties {
+            thrust_pct: record.thrust_pct,
+            burn_time_pct: record.burn_time_pct,
+            mass_pct: record.mass_pct,
+            cd_pct: record.cd_pct,
+            chute_cd_pct: record.chute_cd_pct,
+        },
+        flights: record.flights as usize,
+        seed: record.seed,
+    })
+}
+
+/// The record of `spec` with a target (0: none) and a tolerance, not yet run.
+pub fn record_of(
+    spec: &DispersionSpec,
+    target_apogee_m: f64,
+    tolerance_m: f64,
+) -> DispersionRecord {
+    let u = &spec.uncertainties;
+    DispersionRecord {
+        thrust_pct: u.thrust_pct,
+        burn_time_pct: u.burn_time_pct,
+        mass_pct: u.mass_pct,
+        cd_pct: u.cd_pct,
+        chute_cd_pct: u.chute_cd_pct,
+        flights: spec.flights.min(u32::MAX as usize) as u32,
+        seed: spec.seed,
+        target_apogee_m,
+        tolerance_m,
+        result: None,
+    }
+}
+
+/// Bins of each histogram a result keeps.
+pub const HISTOGRAM_BINS: usize = 30;
+
+/// The spread of `values`, with its histogram (`None` for no values).
+fn spread(values: &[f64]) -> Option<Spread> {
+    let stats = Stats::of(values)?;
+    let counts = histogram(values, HISTOGRAM_BINS).into_iter().map(|b| b.2 as u32).collect();
+    Some(Spread {
+        count: stats.count as u32,
+        mean: stats.mean,
+        std_dev: stats.std_dev,
+        p5: stats.p5,
+        p95: stats.p95,
+        min: stats.min,
+        max: stats.max,
+        histogram: counts,
+    })
+}
+
+/// What `collected` gave, as a record keeps it (`None` if no flight flew).
+pub fn outcome_of(
+    collected: &Collected,
+    record: &DispersionRecord,
+    elapsed_s: f64,
+) -> Option<DispersionOutcome> {
+    let target = (record.target_apogee_m > 0.0).then_some(record.target_apogee_m);
+    Some(DispersionOutcome {
+        refused: collected.refused as u32,
+        elapsed_s,
+        apogee_m: spread(&collected.apogees_m)?,
+        flight_time_s: spread(&collected.flight_times_s),
+        share_within_target: target
+            .map(|t| share_within(&collected.apogees_m, t, record.tolerance_m)),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -191,6 +284,32 @@ mod tests {
         assert_ne!(whole, other);
         let apogees: Vec<f64> = whole.iter().map(|d| d.unwrap().apogee_m).collect();
         assert!(apogees.windows(2).any(|w| w[0] != w[1]), "the flights differ");
+    }
+
+    #[test]
+    fn a_record_is_checked_member_by_member_and_keeps_what_was_found() {
+        let spec = DispersionSpec { flights: 200, ..DispersionSpec::default() };
+        let record = record_of(&spec, 40_000.0, 2_000.0);
+        assert_eq!(spec_of(&record), Ok(spec));
+        let wild = DispersionRecord { cd_pct: 50.0, ..record.clone() };
+        let error = spec_of(&wild).unwrap_err();
+        assert_eq!(error.to_string(), "dispersion.cd_pct: must be between 0 and 30 %, not 50 %");
+        let none = DispersionRecord { flights: 0, ..record.clone() };
+        assert_eq!(
+            spec_of(&none).unwrap_err().member,
+            Member::Dispersion(DispersionMember::Flights)
+        );
+        let scenario = Scenario::default();
+        let mut collected = Collected::default();
+        collected.add(&fly(&scenario, &spec, 0..spec.flights));
+        let outcome = outcome_of(&collected, &record, 0.5).unwrap();
+        let stats = Stats::of(&collected.apogees_m).unwrap();
+        assert_eq!((outcome.apogee_m.mean, outcome.apogee_m.p95), (stats.mean, stats.p95));
+        assert_eq!(outcome.apogee_m.histogram.iter().sum::<u32>(), 200);
+        assert_eq!(
+            outcome.share_within_target,
+            Some(share_within(&collected.apogees_m, 40_000.0, 2_000.0))
+        );
     }
 
     #[test]

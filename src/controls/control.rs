@@ -254,7 +254,8 @@ pub fn member_owner(member: Member) -> Option<ControlId> {
         Member::Version
         | Member::Stage(0, StageMember::IgnitionDelay)
         | Member::Pinned
-        | Member::PinnedFlight(_) => return None,
+        | Member::PinnedFlight(_)
+        | Member::Dispersion(_) => return None,
         Member::Stages => ControlId::Stages,
         Member::Stage(0, StageMember::DryMass) => ControlId::Field(Field::InitialMass),
         Member::Stage(0, StageMember::Motor(MotorMember::Thrust)) => {

@@ -92,6 +92,13 @@ pub const TIME_STEP: Range = Range::closed(1e-6, 10.0, "s");
 /// where error control stops making sense in doubles) to 0.01 (looser and the adaptive steps
 /// miss the flight's shape).
 pub const TOLERANCE: Range = Range::closed(1e-14, 1e-2, "");
+/// A dispersion's uncertainty, one standard deviation: up to 30 % (cut at three, a draw is then
+/// at most 90 % off, and still positive).
+pub const UNCERTAINTY: Range = Range::closed(0.0, 30.0, "%");
+/// A dispersion's number of flights: up to a million (about a minute natively on two cores).
+pub const DISPERSION_FLIGHTS: Range = Range::closed(1.0, 1e6, "");
+/// A dispersion's target apogee and its tolerance: up to 10 000 km.
+pub const TARGET: Range = Range::closed(0.0, 1e7, "m");
 
 #[cfg(test)]
 mod tests {

@@ -26,6 +26,29 @@ pub enum Member {
     Pinned,
     /// Pinned flight `index` (from 0) as a whole.
     PinnedFlight(usize),
+    /// A member of `dispersion`.
+    Dispersion(DispersionMember),
+}
+
+/// A member of a dispersion's settings.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum DispersionMember {
+    /// `thrust_pct`.
+    ThrustPct,
+    /// `burn_time_pct`.
+    BurnTimePct,
+    /// `mass_pct`.
+    MassPct,
+    /// `cd_pct`.
+    CdPct,
+    /// `chute_cd_pct`.
+    ChuteCdPct,
+    /// `flights`.
+    Flights,
+    /// `target_apogee_m`.
+    TargetApogee,
+    /// `tolerance_m`.
+    Tolerance,
 }
 
 /// A member of one stage.
@@ -103,7 +126,23 @@ impl fmt::Display for Member {
             Member::Integrator(member) => write!(f, "integrator.{member}"),
             Member::Pinned => f.write_str("pinned"),
             Member::PinnedFlight(index) => write!(f, "pinned[{index}]"),
+            Member::Dispersion(member) => write!(f, "dispersion.{member}"),
         }
+    }
+}
+
+impl fmt::Display for DispersionMember {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            DispersionMember::ThrustPct => "thrust_pct",
+            DispersionMember::BurnTimePct => "burn_time_pct",
+            DispersionMember::MassPct => "mass_pct",
+            DispersionMember::CdPct => "cd_pct",
+            DispersionMember::ChuteCdPct => "chute_cd_pct",
+            DispersionMember::Flights => "flights",
+            DispersionMember::TargetApogee => "target_apogee_m",
+            DispersionMember::Tolerance => "tolerance_m",
+        })
     }
 }
 

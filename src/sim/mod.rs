@@ -39,6 +39,7 @@ mod validate;
 mod vehicle;
 
 pub use constants::{AIR_DENSITY_KG_M3, GRAVITY_M_S2, MAX_ADAPTIVE_ATTEMPTS, MAX_STEPS};
+pub(crate) use error::check;
 pub use error::{Carried, Problem, ScenarioError};
 pub use figures::MotorFigures;
 pub use flight::{Event, EventKind, Flight, Outcome, Sample};
@@ -48,6 +49,9 @@ pub use integrator::Integrator;
 pub use member::Member;
 pub use ode::{OdeState, System};
 pub use read::ReadError;
-pub use scenario::{IntegratorSettings, MotorSpec, Scenario, Stage, Units, MAX_PINNED};
+pub use scenario::{
+    DispersionOutcome, DispersionRecord, IntegratorSettings, MotorSpec, Scenario, Spread, Stage,
+    Units, MAX_PINNED,
+};
 pub use simulate::{simulate, simulate_scenario, simulate_scenario_keeping};
 pub use summary::{EventState, Summary};

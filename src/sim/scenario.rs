@@ -83,6 +83,81 @@ pub struct Scenario {
     /// The units the page shows (SI when omitted). Display only: every number above is SI.
     #[serde(default, skip_serializing_if = "Units::is_si")]
     pub units: Units,
+    /// A dispersion's settings and, once run, its result (none when omitted). It does not
+    /// change this scenario's flight; its numbers are checked when it is run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dispersion: Option<DispersionRecord>,
+}
+
+/// A dispersion of the scenario: its settings, and its result once run, kept with the scenario
+/// so that a saved file or a shared link shows the same dispersion.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DispersionRecord {
+    /// Thrust uncertainty, one standard deviation, percent.
+    pub thrust_pct: f64,
+    /// Burn time uncertainty, percent.
+    pub burn_time_pct: f64,
+    /// Dry mass uncertainty, percent.
+    pub mass_pct: f64,
+    /// Drag coefficient uncertainty, percent.
+    pub cd_pct: f64,
+    /// Parachute drag coefficient uncertainty, percent.
+    pub chute_cd_pct: f64,
+    /// How many flights.
+    pub flights: u32,
+    /// The seed.
+    pub seed: u64,
+    /// A target apogee, m (0: none).
+    #[serde(default)]
+    pub target_apogee_m: f64,
+    /// The tolerance around the target, m.
+    #[serde(default)]
+    pub tolerance_m: f64,
+    /// The result of these settings for this scenario, once run (dropped when the rocket
+    /// changes).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub result: Option<DispersionOutcome>,
+}
+
+/// What a dispersion gave.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DispersionOutcome {
+    /// Flights refused (a draw that made the scenario invalid).
+    pub refused: u32,
+    /// How long it took where it ran, s (for the page's "flights a second").
+    pub elapsed_s: f64,
+    /// The apogees, m.
+    pub apogee_m: Spread,
+    /// The flight times of the flights that landed, s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flight_time_s: Option<Spread>,
+    /// The share of the flights within the tolerance of the target apogee, if one was set.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub share_within_target: Option<f64>,
+}
+
+/// The spread of one quantity over a dispersion's flights.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spread {
+    /// How many values.
+    pub count: u32,
+    /// Their mean.
+    pub mean: f64,
+    /// Their sample standard deviation.
+    pub std_dev: f64,
+    /// The 5th percentile.
+    pub p5: f64,
+    /// The 95th percentile.
+    pub p95: f64,
+    /// The smallest value.
+    pub min: f64,
+    /// The largest value.
+    pub max: f64,
+    /// Counts in equal bins from `min` to `max`.
+    pub histogram: Vec<u32>,
 }
 
 /// One stage: its structure and its motor.
@@ -213,6 +288,7 @@ impl From<&Inputs> for Scenario {
             },
             pinned: Vec::new(),
             units: Units::Si,
+            dispersion: None,
         }
     }
 }
@@ -240,6 +316,7 @@ impl Scenario {
             integrator: self.integrator,
             pinned: Vec::new(),
             units: Units::Si,
+            dispersion: None,
         }
     }
 

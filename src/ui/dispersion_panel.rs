@@ -6,11 +6,11 @@
 
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
-use crate::analysis::dispersion::{fly, Collected, DispersionSpec, Uncertainties, MAX_FLIGHTS};
-use crate::analysis::stats::{histogram, share_within, Stats};
+use crate::analysis::dispersion::{fly, outcome_of, record_of, spec_of, Collected, DispersionSpec};
+use crate::analysis::stats::share_within;
 use crate::chart::{draw_histogram, ChartStyle, HistogramData};
 use crate::controls::{format_for_box, parse_number};
-use crate::sim::{format_number, Scenario, Units};
+use crate::sim::{format_number, DispersionRecord, Spread, Units};
 use crate::units::Dimension;
 use leptos::prelude::*;
 use plotters::coord::Shift;
@@ -22,17 +22,6 @@ use wasm_bindgen_futures::JsFuture;
 /// How long one slice of flights may run before the page gets the thread back, ms: well
 /// under a 60 Hz frame, so that a slider still moves while a long dispersion runs.
 const SLICE_MS: f64 = 10.0;
-/// Bins of each histogram.
-const BINS: usize = 30;
-
-/// A finished dispersion and what it was of.
-#[derive(Clone, Debug, PartialEq)]
-struct Finished {
-    scenario: Arc<Scenario>,
-    spec: DispersionSpec,
-    collected: Collected,
-    elapsed_ms: f64,
-}
 
 fn now_ms() -> f64 {
     web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now())
@@ -49,8 +38,8 @@ async fn next_task() {
 }
 
 /// "Apogee: mean 40 085 m, standard deviation 2 019 m, 5–95 %: 36 826 to 43 481 m".
-fn stats_line(what: &str, values: &[f64], dimension: Dimension, units: Units) -> String {
-    match Stats::of(values) {
+fn stats_line(what: &str, spread: Option<&Spread>, dimension: Dimension, units: Units) -> String {
+    match spread {
         Some(s) => format!(
             "{what}: mean {}, standard deviation {}, 5–95 %: {} to {}",
             dimension.format(s.mean, units),
@@ -62,38 +51,185 @@ fn stats_line(what: &str, values: &[f64], dimension: Dimension, units: Units) ->
     }
 }
 
-/// A number box for one setting, in `dimension`'s shown unit.
+/// The settings a scenario without any starts from: the defaults, no target, ±10 m.
+fn default_record() -> DispersionRecord {
+    record_of(&DispersionSpec::default(), 0.0, 10.0)
+}
+
+/// The scenario's dispersion record, or the defaults (tracks the scenario).
+fn record(state: AppState) -> DispersionRecord {
+    state.scenario.with(|s| s.dispersion.clone()).unwrap_or_else(default_record)
+}
+
+/// Changes the scenario's record by `edit`; its result goes unless `keep_result` may keep it.
+fn update_record(state: AppState, edit: impl FnOnce(&mut DispersionRecord)) {
+    state.scenario.update(|s| {
+        let mut record = s.dispersion.take().unwrap_or_else(default_record);
+        edit(&mut record);
+        s.dispersion = Some(record);
+    });
+}
+
+/// One setting of the record: how to read and write it, its label, unit and dimension.
+#[derive(Clone, Copy)]
+struct Setting {
+    label: &'static str,
+    test_id: &'static str,
+    dimension: Dimension,
+    /// A unit shown in place of the dimension's ("%", or none for counts).
+    unit: Option<&'static str>,
+    get: fn(&DispersionRecord) -> f64,
+    set: fn(&mut DispersionRecord, f64),
+}
+
+const SETTINGS: [Setting; 9] = [
+    Setting {
+        label: "Thrust ± ",
+        test_id: "dispersion-thrust",
+        dimension: Dimension::Dimensionless,
+        unit: Some("%"),
+        get: |r| r.thrust_pct,
+        set: |r, v| r.thrust_pct = v,
+    },
+    Setting {
+        label: "Burn time ± ",
+        test_id: "dispersion-burn-time",
+        dimension: Dimension::Dimensionless,
+        unit: Some("%"),
+        get: |r| r.burn_time_pct,
+        set: |r, v| r.burn_time_pct = v,
+    },
+    Setting {
+        label: "Dry mass ± ",
+        test_id: "dispersion-mass",
+        dimension: Dimension::Dimensionless,
+        unit: Some("%"),
+        get: |r| r.mass_pct,
+        set: |r, v| r.mass_pct = v,
+    },
+    Setting {
+        label: "Drag coefficient ± ",
+        test_id: "dispersion-cd",
+        dimension: Dimension::Dimensionless,
+        unit: Some("%"),
+        get: |r| r.cd_pct,
+        set: |r, v| r.cd_pct = v,
+    },
+    Setting {
+        label: "Parachute Cd ± ",
+        test_id: "dispersion-chute-cd",
+        dimension: Dimension::Dimensionless,
+        unit: Some("%"),
+        get: |r| r.chute_cd_pct,
+        set: |r, v| r.chute_cd_pct = v,
+    },
+    Setting {
+        label: "Flights ",
+        test_id: "dispersion-flights",
+        dimension: Dimension::Dimensionless,
+        unit: Some(""),
+        get: |r| f64::from(r.flights),
+        set: |r, v| r.flights = v.round().clamp(0.0, f64::from(u32::MAX)) as u32,
+    },
+    Setting {
+        label: "Seed ",
+        test_id: "dispersion-seed",
+        dimension: Dimension::Dimensionless,
+        unit: Some(""),
+        get: |r| r.seed as f64,
+        set: |r, v| r.seed = v.max(0.0) as u64,
+    },
+    Setting {
+        label: "Target apogee ",
+        test_id: "dispersion-target",
+        dimension: Dimension::Length,
+        unit: None,
+        get: |r| r.target_apogee_m,
+        set: |r, v| r.target_apogee_m = v,
+    },
+    Setting {
+        label: "± ",
+        test_id: "dispersion-tolerance",
+        dimension: Dimension::Length,
+        unit: None,
+        get: |r| r.tolerance_m,
+        set: |r, v| r.tolerance_m = v,
+    },
+];
+
+/// Whether a setting only changes how a result is read (the target), not the flights.
+fn only_reads_the_result(setting: &Setting) -> bool {
+    matches!(setting.test_id, "dispersion-target" | "dispersion-tolerance")
+}
+
+/// A number box for one setting, in the page's units.
 #[component]
 fn SettingBox(
     /// The app state.
     state: AppState,
-    /// The label.
-    label: &'static str,
-    /// Test id.
-    test_id: &'static str,
-    /// The value, SI.
-    value: RwSignal<f64>,
-    /// Its dimension.
-    dimension: Dimension,
-    /// A unit shown after the box in place of the dimension's ("%").
-    #[prop(optional)]
-    unit: Option<&'static str>,
+    /// The setting.
+    setting: Setting,
+    /// The last run's apogees, to read a new target from without flying again.
+    apogees: StoredValue<Option<(DispersionRecord, Vec<f64>)>>,
 ) -> impl IntoView {
-    let shown = move || format_for_box(dimension.shown(value.get(), state.units.get()));
-    let unit_text = move || unit.unwrap_or_else(|| dimension.unit(state.units.get()));
+    let shown = move || {
+        format_for_box(setting.dimension.shown((setting.get)(&record(state)), state.units.get()))
+    };
+    let unit_text =
+        move || setting.unit.unwrap_or_else(|| setting.dimension.unit(state.units.get()));
+    let on_change = move |ev: leptos::ev::Event| {
+        let units = state.units.get_untracked();
+        let unit = setting.unit.unwrap_or(setting.dimension.unit(units));
+        let Ok(typed) = parse_number(&event_target_value(&ev), unit) else { return };
+        let value = setting.dimension.to_si(typed, units);
+        update_record(state, |r| {
+            (setting.set)(r, value);
+            let rerun = r.result.is_some() && only_reads_the_result(&setting);
+            let kept = apogees.with_value(|a| {
+                a.as_ref().filter(|(of, _)| rerun && same_flights(of, r)).map(|(_, v)| v.clone())
+            });
+            match (kept, r.result.as_mut()) {
+                (Some(values), Some(result)) => {
+                    let target = (r.target_apogee_m > 0.0).then_some(r.target_apogee_m);
+                    result.share_within_target =
+                        target.map(|t| share_within(&values, t, r.tolerance_m));
+                }
+                _ => r.result = None,
+            }
+        });
+    };
     view! {
         <label class="inline-number">
-            {label}
-            <input type="text" inputmode="decimal" class="number" data-testid=test_id prop:value=shown
-                on:change=move |ev| {
-                    let units = state.units.get_untracked();
-                    if let Ok(v) = parse_number(&event_target_value(&ev), unit.unwrap_or(dimension.unit(units))) {
-                        value.set(dimension.to_si(v, units));
-                    }
-                } />
+            {setting.label}
+            <input type="text" inputmode="decimal" class="number" data-testid=setting.test_id prop:value=shown on:change=on_change />
             <span class="unit">{unit_text}</span>
         </label>
     }
+}
+
+/// Whether two records fly the same flights (all but target and tolerance equal).
+fn same_flights(a: &DispersionRecord, b: &DispersionRecord) -> bool {
+    let strip = |r: &DispersionRecord| DispersionRecord {
+        target_apogee_m: 0.0,
+        tolerance_m: 0.0,
+        result: None,
+        ..r.clone()
+    };
+    strip(a) == strip(b)
+}
+
+/// The bins of a kept histogram: (lower, upper, count) from its spread's min to max.
+fn bins_of(spread: &Spread) -> Vec<(f64, f64, usize)> {
+    let n = spread.histogram.len().max(1) as f64;
+    let width = (spread.max - spread.min) / n;
+    spread
+        .histogram
+        .iter()
+        .enumerate()
+        .map(|(i, &count)| {
+            (spread.min + i as f64 * width, spread.min + (i + 1) as f64 * width, count as usize)
+        })
+        .collect()
 }
 
 /// The folded area.
@@ -102,32 +238,21 @@ pub fn DispersionPanel(
     /// The app state.
     state: AppState,
 ) -> impl IntoView {
-    let u = Uncertainties::default();
-    let pct =
-        [u.thrust_pct, u.burn_time_pct, u.mass_pct, u.cd_pct, u.chute_cd_pct].map(RwSignal::new);
-    let flights = RwSignal::new(1000.0_f64);
-    let seed = RwSignal::new(1.0_f64);
-    let target = RwSignal::new(0.0_f64);
-    let tolerance = RwSignal::new(10.0_f64);
     let progress = RwSignal::new(0usize);
     let running = RwSignal::new(false);
     let run_id = StoredValue::new(0u64);
-    let finished = RwSignal::new(None::<Finished>);
-    let spec = move || DispersionSpec {
-        uncertainties: Uncertainties {
-            thrust_pct: pct[0].get_untracked(),
-            burn_time_pct: pct[1].get_untracked(),
-            mass_pct: pct[2].get_untracked(),
-            cd_pct: pct[3].get_untracked(),
-            chute_cd_pct: pct[4].get_untracked(),
-        },
-        flights: (flights.get_untracked().round() as usize).clamp(1, MAX_FLIGHTS),
-        seed: seed.get_untracked().max(0.0) as u64,
-    };
+    let problem = RwSignal::new(None::<String>);
+    let apogees = StoredValue::new(None::<(DispersionRecord, Vec<f64>)>);
     let start = move |_| {
+        let settings = record(state);
+        let spec = match spec_of(&settings) {
+            Ok(spec) => spec,
+            Err(error) => return problem.set(Some(format!("This dispersion's {error}"))),
+        };
+        problem.set(None);
         let id = run_id.get_value() + 1;
         run_id.set_value(id);
-        let (scenario, spec) = (Arc::new(state.scenario.get_untracked().to_pin()), spec());
+        let scenario = Arc::new(state.scenario.get_untracked().to_pin());
         running.set(true);
         progress.set(0);
         leptos::task::spawn_local(async move {
@@ -146,102 +271,90 @@ pub fn DispersionPanel(
                 progress.set(next);
                 next_task().await;
             }
-            if run_id.try_get_value() == Some(id) {
-                finished.set(Some(Finished {
-                    scenario,
-                    spec,
-                    collected,
-                    elapsed_ms: now_ms() - started,
-                }));
-                running.set(false);
+            if run_id.try_get_value() != Some(id) {
+                return;
             }
+            running.set(false);
+            let elapsed_s = (now_ms() - started) / 1000.0;
+            let outcome = outcome_of(&collected, &settings, elapsed_s);
+            apogees.set_value(Some((settings.clone(), collected.apogees_m)));
+            // Kept only if neither the rocket nor the settings changed while it ran.
+            state.scenario.update(|s| {
+                let same_rocket = s.to_pin() == *scenario;
+                if let Some(r) =
+                    s.dispersion.as_mut().filter(|r| same_rocket && same_flights(r, &settings))
+                {
+                    r.result = outcome;
+                }
+            });
         });
     };
     let cancel = move |_| {
         run_id.set_value(run_id.get_value() + 1);
         running.set(false);
     };
-    let stale = move || {
-        finished.with(|f| {
-            f.as_ref().is_some_and(|f| state.scenario.with(|s| s.to_pin() != *f.scenario))
-        })
-    };
+    let result = Memo::new(move |_| {
+        state.scenario.with(|s| s.dispersion.as_ref().and_then(|d| d.result.clone()))
+    });
     let summary = move || {
         let units = state.units.get();
-        finished.with(|f| {
-            let f = f.as_ref()?;
-            let c = &f.collected;
-            let rate = c.flights() as f64 / (f.elapsed_ms / 1000.0).max(1e-9);
-            let mut lines = vec![
-                format!(
-                    "{} flights (seed {}) in {} s, {} flights a second; {} refused.",
-                    format_number(c.flights() as f64),
-                    f.spec.seed,
-                    format_number(f.elapsed_ms / 1000.0),
-                    format_number(rate.round()),
-                    c.refused
-                ),
-                stats_line("Apogee", &c.apogees_m, Dimension::Length, units),
-                stats_line("Flight time", &c.flight_times_s, Dimension::Time, units),
-            ];
-            let (t, tol) = (target.get(), tolerance.get());
-            if t > 0.0 {
-                let share = share_within(&c.apogees_m, t, tol);
-                lines.push(format!(
-                    "Within {} of {}: {} % of the flights that flew.",
-                    Dimension::Length.format(tol, units),
-                    Dimension::Length.format(t, units),
-                    format_number(100.0 * share)
-                ));
-            }
-            Some(lines.into_iter().map(|l| view! { <li>{l}</li> }).collect_view())
-        })
+        let r = result.get()?;
+        let settings = record(state);
+        let flights = r.apogee_m.count + r.refused;
+        let rate = f64::from(flights) / r.elapsed_s.max(1e-9);
+        let mut lines = vec![
+            format!(
+                "{} flights (seed {}) in {} s, {} flights a second; {} refused.",
+                format_number(f64::from(flights)),
+                settings.seed,
+                format_number(r.elapsed_s),
+                format_number(rate.round()),
+                r.refused
+            ),
+            stats_line("Apogee", Some(&r.apogee_m), Dimension::Length, units),
+            stats_line("Flight time", r.flight_time_s.as_ref(), Dimension::Time, units),
+        ];
+        if let Some(share) = r.share_within_target {
+            lines.push(format!(
+                "Within {} of {}: {} % of the flights that flew.",
+                Dimension::Length.format(settings.tolerance_m, units),
+                Dimension::Length.format(settings.target_apogee_m, units),
+                format_number(100.0 * share)
+            ));
+        }
+        Some(lines.into_iter().map(|l| view! { <li>{l}</li> }).collect_view())
     };
     let histogram_of = move |apogee: bool| {
         move |area: &DrawingArea<CanvasBackend, Shift>, style: &ChartStyle| {
-            let Some(f) = finished.get() else { return Ok(()) };
-            let (values, label, dimension) = if apogee {
-                (&f.collected.apogees_m, "Apogee", Dimension::Length)
+            let Some(r) = result.get() else { return Ok(()) };
+            let settings = record(state);
+            let (spread, label, dimension) = if apogee {
+                (Some(&r.apogee_m), "Apogee", Dimension::Length)
             } else {
-                (&f.collected.flight_times_s, "Flight time", Dimension::Time)
+                (r.flight_time_s.as_ref(), "Flight time", Dimension::Time)
             };
-            let bins = histogram(values, BINS);
-            let mut marks = Vec::new();
-            if let Some(s) = Stats::of(values) {
-                marks.extend([(s.mean, "mean"), (s.p5, "5 %"), (s.p95, "95 %")]);
-            }
-            if apogee && target.get() > 0.0 {
-                marks.push((target.get(), "target"));
+            let Some(spread) = spread else { return Ok(()) };
+            let bins = bins_of(spread);
+            let mut marks = vec![(spread.mean, "mean"), (spread.p5, "5 %"), (spread.p95, "95 %")];
+            if apogee && settings.target_apogee_m > 0.0 {
+                marks.push((settings.target_apogee_m, "target"));
             }
             let data = HistogramData { bins: &bins, label, dimension, marks };
             draw_histogram(area, &data, style).map_err(|e| e.to_string())
         }
     };
-    let labels =
-        ["Thrust ± ", "Burn time ± ", "Dry mass ± ", "Drag coefficient ± ", "Parachute Cd ± "];
-    let ids = [
-        "dispersion-thrust",
-        "dispersion-burn-time",
-        "dispersion-mass",
-        "dispersion-cd",
-        "dispersion-chute-cd",
-    ];
-    let boxes = (0..5)
-        .map(|i| view! { <SettingBox state=state label=labels[i] test_id=ids[i] value=pct[i] dimension=Dimension::Dimensionless unit="%" /> })
-        .collect_view();
-    let total = move || (flights.get().round() as usize).clamp(1, MAX_FLIGHTS);
-    let has_result = move || finished.with(Option::is_some);
+    let boxes = SETTINGS
+        .map(|setting| view! { <SettingBox state=state setting=setting apogees=apogees /> });
+    let [thrust, burn, mass, cd, chute, flights, seed, target, tolerance] = boxes;
+    let total = move || record(state).flights.max(1) as usize;
+    let has_result = move || result.with(Option::is_some);
     view! {
         <details class="tool dispersion-tool" data-testid="dispersion-tool">
             <summary>"How sure is the apogee? (dispersion)"</summary>
-            <p class="hint">"Each uncertainty is one standard deviation, in percent, of a normal spread cut at three; thrust and burn time apply to constant-thrust motors."</p>
-            <div class="tool-settings">{boxes}</div>
-            <div class="tool-settings">
-                <SettingBox state=state label="Flights " test_id="dispersion-flights" value=flights dimension=Dimension::Dimensionless unit="" />
-                <SettingBox state=state label="Seed " test_id="dispersion-seed" value=seed dimension=Dimension::Dimensionless unit="" />
-                <SettingBox state=state label="Target apogee " test_id="dispersion-target" value=target dimension=Dimension::Length />
-                <SettingBox state=state label="± " test_id="dispersion-tolerance" value=tolerance dimension=Dimension::Length />
-            </div>
+            <p class="hint">"Each uncertainty is one standard deviation, in percent, of a normal spread cut at three; thrust and burn time apply to constant-thrust motors. The settings and the last result are kept with the rocket (saved, stored and shared); a change of the rocket clears the result."</p>
+            <div class="tool-settings">{thrust}{burn}{mass}{cd}{chute}</div>
+            <div class="tool-settings">{flights}{seed}{target}{tolerance}</div>
+            <p class="field-error" data-testid="dispersion-problem" hidden=move || problem.get().is_none()>{move || problem.get()}</p>
             <div class="progress-row">
                 <button type="button" class="small" data-testid="dispersion-run" disabled=move || running.get() on:click=start>
                     {move || format!("Run {} flights", format_number(total() as f64))}
@@ -252,7 +365,6 @@ pub fn DispersionPanel(
                     {move || if running.get() { format!("{} of {} flights", format_number(progress.get() as f64), format_number(total() as f64)) } else { String::new() }}
                 </span>
             </div>
-            <p class="stale" hidden=move || !stale()>"These results are of an earlier version of this rocket: run again."</p>
             <ul class="stats" data-testid="dispersion-stats">{summary}</ul>
             <Show when=has_result>
                 <div class="histograms">

@@ -7,7 +7,9 @@ use crate::controls::field::with_low_speed_cd;
 use crate::controls::{owner, parse_number, shown_problem, ControlId, Field, NumberError};
 use crate::sim::drag::DragModel;
 use crate::sim::report_algorithm::ReportRun;
-use crate::sim::{simulate_scenario_keeping, Flight, Scenario, ScenarioError, Units, MAX_PINNED};
+use crate::sim::{
+    simulate_scenario_keeping, DispersionRecord, Flight, Scenario, ScenarioError, Units, MAX_PINNED,
+};
 use leptos::prelude::*;
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -279,6 +281,10 @@ impl AppState {
         if self.scenario.with_untracked(|now| *now == next) {
             return;
         }
+        // A dispersion's result is of the rocket it was run on.
+        if let Some(dispersion) = next.dispersion.as_mut() {
+            dispersion.result = None;
+        }
         if control != ControlId::Field(Field::DragCoefficient) {
             if let Some(table) = table_of(&next) {
                 self.drag_shape.set_value(Some(table));
@@ -327,8 +333,11 @@ impl AppState {
     /// page's units and pinned flights: choosing another rocket to compare with the pinned
     /// ones must not lose them.
     pub fn replace_rocket(&self, rocket: Scenario) {
-        let (units, pinned) = self.scenario.with_untracked(|s| (s.units, s.pinned.clone()));
-        self.replace(Scenario { units, pinned, ..rocket.to_pin() });
+        let (units, pinned, dispersion) =
+            self.scenario.with_untracked(|s| (s.units, s.pinned.clone(), s.dispersion.clone()));
+        // The dispersion's settings stay; its result was of the rocket replaced.
+        let dispersion = dispersion.map(|d| DispersionRecord { result: None, ..d });
+        self.replace(Scenario { units, pinned, dispersion, ..rocket.to_pin() });
     }
 
     /// Replaces the whole scenario (a file, a link): typed text is dropped and the boxes show

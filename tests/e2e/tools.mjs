@@ -110,5 +110,32 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
     assert(stopped < 10000 && later === stopped, `progress ${stopped} then ${later} after Cancel`);
     assert(await page.getByTestId("dispersion-run").isEnabled(), "Run is not offered again");
   });
+
+  await check("tools: a dispersion's settings and result are kept with the rocket: a reload and a link show them; a change clears the result", async () => {
+    await page.getByTestId("reset").click();
+    await page.getByTestId("dispersion-flights").fill("300");
+    await page.getByTestId("dispersion-flights").blur();
+    await page.getByTestId("dispersion-run").click();
+    await page.waitForFunction(() => document.querySelector("[data-testid=dispersion-stats]").innerText.includes("300 flights"));
+    const shown = (await text(page, "dispersion-stats")).split("\n").slice(1).join("\n");
+    await page.waitForTimeout(500);
+    const link = page.url();
+    await page.reload();
+    await waitForRenders(page, 1);
+    await open(page, "dispersion-tool");
+    const after = (await text(page, "dispersion-stats")).split("\n").slice(1).join("\n");
+    assert(after === shown, `after a reload:\n${after}\nbefore:\n${shown}`);
+    const other = await browser.newContext({ viewport: { width: 1366, height: 768 } });
+    const fresh = await other.newPage();
+    await fresh.goto(link);
+    await waitForRenders(fresh, 1);
+    await open(fresh, "dispersion-tool");
+    const linked = (await text(fresh, "dispersion-stats")).split("\n").slice(1).join("\n");
+    assert(linked === shown, `from the link:\n${linked}`);
+    assert((await fresh.getByTestId("dispersion-flights").inputValue()) === "300", "settings not in the link");
+    await other.close();
+    await nudgeThrust(page);
+    await page.waitForFunction(() => document.querySelector("[data-testid=dispersion-stats]").innerText === "");
+  });
   await page.close();
 }
