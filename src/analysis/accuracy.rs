@@ -46,6 +46,8 @@ fn with_method(scenario: &Scenario, method: Integrator, dt_s: f64) -> Scenario {
     if method == Integrator::Dopri5 {
         flown.integrator.rtol = REFERENCE_TOLERANCE;
         flown.integrator.atol = REFERENCE_TOLERANCE;
+        // Only its apogee is used: no dense output every step (the largest interval allowed).
+        flown.integrator.dt_s = crate::sim::limits::TIME_STEP.max;
     }
     flown
 }
@@ -77,13 +79,27 @@ pub fn error_curve(
     steps_s: &[f64],
     reference_m: f64,
 ) -> Vec<(f64, Option<f64>)> {
-    steps_s
-        .iter()
-        .map(|&dt_s| {
-            let apogee = apogee_of(&with_method(scenario, method, dt_s)).ok();
-            (dt_s, apogee.map(|a| (a - reference_m).abs()))
-        })
-        .collect()
+    error_curve_until(scenario, method, steps_s, reference_m, || false)
+}
+
+/// As [`error_curve`], stopping once `out_of_time` says so (asked before each step; the
+/// largest steps, the cheapest, come first).
+pub fn error_curve_until(
+    scenario: &Scenario,
+    method: Integrator,
+    steps_s: &[f64],
+    reference_m: f64,
+    mut out_of_time: impl FnMut() -> bool,
+) -> Vec<(f64, Option<f64>)> {
+    let mut curve = Vec::with_capacity(steps_s.len());
+    for &dt_s in steps_s {
+        if out_of_time() {
+            break;
+        }
+        let apogee = apogee_of(&with_method(scenario, method, dt_s)).ok();
+        curve.push((dt_s, apogee.map(|a| (a - reference_m).abs())));
+    }
+    curve
 }
 
 /// The smallest error that [`observed_order`] fits, relative to the apogee: ten times the
@@ -132,6 +148,26 @@ mod tests {
         // Euler at 0.1 s on the report's example: metres off, not kilometres.
         assert!(error.error_m().abs() > 0.1 && error.error_m().abs() < 100.0, "{error:?}");
         assert_eq!(error.relative(), error.error_m() / error.reference_apogee_m);
+    }
+
+    #[test]
+    fn curve_points_are_direct_runs_and_a_curve_can_stop_early() {
+        let scenario = Scenario::default();
+        let reference = reference_apogee_m(&scenario).unwrap();
+        let curve = error_curve(&scenario, Integrator::Euler, &[0.5, 0.1], reference);
+        for (dt_s, error) in curve {
+            let mut direct = scenario.clone();
+            direct.integrator.method = Integrator::Euler;
+            direct.integrator.dt_s = dt_s;
+            let apogee = simulate_scenario(&direct).unwrap().summary.apogee_m;
+            assert_eq!(error, Some((apogee - reference).abs()), "at {dt_s} s");
+        }
+        let mut asked = 0;
+        let cut = error_curve_until(&scenario, Integrator::Rk4, &CURVE_STEPS_S, reference, || {
+            asked += 1;
+            asked > 2
+        });
+        assert_eq!(cut.len(), 2);
     }
 
     #[test]

@@ -64,7 +64,7 @@ pub fn differences(inputs: &Inputs, run: &ReportRun, model: &Summary, units: Uni
         ));
     }
     said.push(format!(
-        "Apogee {} against {}: Euler's method at {} s (error of the first order), and no drag reversal before the top.",
+        "Apogee {} against {}: the report takes its highest sample of Euler steps of {} s as the apogee and does not locate the burnout, where this model locates both within the step.",
         length(run.apogee_m()),
         length(model.apogee_m),
         format_number(inputs.dt_s)
@@ -76,8 +76,10 @@ pub fn differences(inputs: &Inputs, run: &ReportRun, model: &Summary, units: Uni
             format_number(ours)
         ));
     }
-    let overshoot = fuel_overshoot_kg(inputs);
-    if overshoot > 0.0 {
+    // Round-off leaves crumbs of fuel (1e-10 kg at dt 0.01 s); an overshoot is a real part of
+    // a step's burn.
+    let overshoot = -run.fuel_left_kg;
+    if overshoot > 1e-6 * inputs.burn_rate_kg_s * inputs.dt_s {
         said.push(format!(
             "Its last burn step burns {} more fuel than was left.",
             Dimension::Mass.format(overshoot, units)
@@ -87,23 +89,6 @@ pub fn differences(inputs: &Inputs, run: &ReportRun, model: &Summary, units: Uni
         said.push(format!("Its last sample lies {} below the ground.", length(-last.altitude_m)));
     }
     said
-}
-
-/// The fuel the report's loop burns beyond what there was, kg: it takes `burn_rate × dt`
-/// while any fuel is left, so the last step overshoots unless the steps divide the fuel.
-pub fn fuel_overshoot_kg(inputs: &Inputs) -> f64 {
-    let per_step = inputs.burn_rate_kg_s * inputs.dt_s;
-    if per_step <= 0.0 || inputs.fuel_mass_kg <= 0.0 {
-        return 0.0;
-    }
-    // As the loop does it: subtract until no fuel is left (bounded: the loop's own bound).
-    let mut fuel = inputs.fuel_mass_kg;
-    let mut steps = 0;
-    while fuel > 0.0 && steps < crate::sim::MAX_STEPS {
-        fuel -= per_step;
-        steps += 1;
-    }
-    (-fuel).max(0.0)
 }
 
 #[cfg(test)]
@@ -142,7 +127,27 @@ mod tests {
         let us1976 = Scenario { atmosphere: AtmosphereModel::Us1976, ..Scenario::default() };
         assert_eq!(report_run(&us1976), None);
         // 500 kg at 5 kg/s in steps of 0.3 s: 1.5 kg a step, 334 steps burn 501 kg.
-        let inputs = Inputs { dt_s: 0.3, ..Inputs::default() };
-        assert!((fuel_overshoot_kg(&inputs) - 1.0).abs() < 1e-9, "{}", fuel_overshoot_kg(&inputs));
+        let run = report_algorithm(&Inputs { dt_s: 0.3, ..Inputs::default() });
+        assert!((run.fuel_left_kg + 1.0).abs() < 1e-9, "{}", run.fuel_left_kg);
+        let scenario = Scenario {
+            integrator: crate::sim::IntegratorSettings { dt_s: 0.3, ..Default::default() },
+            ..Scenario::default()
+        };
+        let inputs = report_inputs(&scenario).unwrap();
+        let model = simulate_scenario(&scenario).unwrap().summary;
+        let said = differences(&inputs, &report_run(&scenario).unwrap(), &model, Units::Si);
+        assert!(said.iter().any(|s| s.contains("burns 1 kg more fuel")), "{said:?}");
+        // At 0.01 s the steps divide the fuel but for round-off: no overshoot is claimed.
+        let fine = Scenario {
+            integrator: crate::sim::IntegratorSettings { dt_s: 0.01, ..Default::default() },
+            ..Scenario::default()
+        };
+        let said = differences(
+            &report_inputs(&fine).unwrap(),
+            &report_run(&fine).unwrap(),
+            &simulate_scenario(&fine).unwrap().summary,
+            Units::Si,
+        );
+        assert!(!said.iter().any(|s| s.contains("more fuel")), "{said:?}");
     }
 }

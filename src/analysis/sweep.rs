@@ -77,13 +77,31 @@ impl SweepInput {
     }
 
     /// A sensible span around `value`: half to one and a half times it (a tenth to ten times
-    /// for the time step), or 0 to 1 for a value of 0 (a Cd of 0, no delay).
+    /// for the time step, within its limits), or 0 to 1 for a value of 0 (a Cd of 0, no
+    /// delay).
     pub fn default_range(self, value: f64) -> (f64, f64) {
+        let step = crate::sim::limits::TIME_STEP;
         match (self.logarithmic(), value) {
-            (true, v) => (v / 10.0, (v * 10.0).min(1.0)),
+            (true, v) => ((v / 10.0).max(step.min), (v * 10.0).min(step.max)),
             (false, v) if v > 0.0 => (0.5 * v, 1.5 * v),
             (false, _) => (0.0, 1.0),
         }
+    }
+
+    /// [`SweepInput::default_range`] of its value in `scenario`, kept to values the scenario
+    /// can fly: the fuel below the liftoff mass it is part of, the liftoff mass above what
+    /// the first stage carries.
+    pub fn default_range_in(self, scenario: &Scenario) -> Option<(f64, f64)> {
+        let (low, high) = self.default_range(self.value(scenario)?);
+        Some(match self {
+            SweepInput::Field(Field::FuelMass) => {
+                (low, high.min(0.95 * scenario.liftoff_mass_kg()))
+            }
+            SweepInput::Field(Field::InitialMass) => {
+                (low.max(1.05 * scenario.carried_by_first_stage_kg()), high)
+            }
+            _ => (low, high),
+        })
     }
 }
 
@@ -174,8 +192,45 @@ pub fn fly_point(scenario: &Scenario, spec: &SweepSpec, value: f64) -> SweepPoin
 
 /// Runs the sweep `spec` of `scenario`, one flight after another.
 pub fn sweep(scenario: &Scenario, spec: &SweepSpec) -> Sweep {
-    let points = spec.values().into_iter().map(|v| fly_point(scenario, spec, v)).collect();
-    Sweep { spec: *spec, points }
+    sweep_until(scenario, spec, || false)
+}
+
+/// The indices of `n` points, coarse first (the ends, the middle, the quarters, …), so that a
+/// sweep cut short still spans its whole range.
+fn coarse_first(n: usize) -> Vec<usize> {
+    let mut order = Vec::with_capacity(n);
+    let mut seen = vec![false; n];
+    let mut stride = n.next_power_of_two();
+    while stride >= 1 {
+        for i in (0..n).step_by(stride).chain(std::iter::once(n - 1)) {
+            if !seen[i] {
+                seen[i] = true;
+                order.push(i);
+            }
+        }
+        stride /= 2;
+    }
+    order
+}
+
+/// As [`sweep`], but stops flying once `out_of_time` says so (asked before each point): the
+/// page's bound on the work of one change. The points flown are coarse first and in value
+/// order in the result.
+pub fn sweep_until(
+    scenario: &Scenario,
+    spec: &SweepSpec,
+    mut out_of_time: impl FnMut() -> bool,
+) -> Sweep {
+    let values = spec.values();
+    let mut flown: Vec<(usize, SweepPoint)> = Vec::with_capacity(values.len());
+    for i in coarse_first(values.len()) {
+        if out_of_time() {
+            break;
+        }
+        flown.push((i, fly_point(scenario, spec, values[i])));
+    }
+    flown.sort_by_key(|(i, _)| *i);
+    Sweep { spec: *spec, points: flown.into_iter().map(|(_, p)| p).collect() }
 }
 
 impl Sweep {
@@ -199,6 +254,23 @@ impl Sweep {
 /// prints it beside the sweep: "points within 0.000 2 % of the full flight".
 pub fn check(scenario: &Scenario, spec: &SweepSpec, figure: ComparedFigure) -> Option<f64> {
     let full = simulate_scenario_keeping(scenario, Some(KEPT_SAMPLES)).ok()?.summary;
+    check_against(scenario, spec, figure, &full)
+}
+
+/// How far a sweep's way of flying is from the converged flight (Dormand–Prince at the
+/// accuracy panel's reference tolerance) at the current value: the sweep points' own error,
+/// not the scenario's method's.
+pub fn check_converged(
+    scenario: &Scenario,
+    spec: &SweepSpec,
+    figure: ComparedFigure,
+) -> Option<f64> {
+    let mut reference = scenario.to_pin();
+    reference.integrator.method = Integrator::Dopri5;
+    reference.integrator.rtol = crate::analysis::accuracy::REFERENCE_TOLERANCE;
+    reference.integrator.atol = crate::analysis::accuracy::REFERENCE_TOLERANCE;
+    reference.integrator.dt_s = FAST_OUTPUT_INTERVAL_S;
+    let full = simulate_scenario_keeping(&reference, Some(KEPT_SAMPLES)).ok()?.summary;
     check_against(scenario, spec, figure, &full)
 }
 
@@ -248,6 +320,29 @@ mod tests {
     }
 
     #[test]
+    fn a_sweep_cut_short_spans_its_range_and_spans_stay_flyable() {
+        let order = coarse_first(101);
+        assert_eq!(&order[..3], &[0, 100, 64]);
+        let mut sorted = order.clone();
+        sorted.sort_unstable();
+        assert_eq!(sorted, (0..101).collect::<Vec<_>>());
+        let scenario = Scenario::default();
+        let spec = thrust_sweep(SweepAccuracy::Fast);
+        let mut budget = 3;
+        let cut = sweep_until(&scenario, &spec, || {
+            budget -= 1;
+            budget < 0
+        });
+        let values: Vec<f64> = cut.points.iter().map(|p| p.value).collect();
+        assert_eq!(values, [10_000.0, 20_000.0, 30_000.0], "the ends and the middle first");
+        let fuel = SweepInput::Field(Field::FuelMass).default_range_in(&scenario).unwrap();
+        assert_eq!(fuel, (250.0, 750.0));
+        let step = SweepInput::Field(Field::TimeStep);
+        assert_eq!(step.default_range(2.0), (0.2, 10.0));
+        assert_eq!(step.default_range(0.000_005), (0.000_001, 0.000_05));
+    }
+
+    #[test]
     fn the_best_value_is_the_highest_point() {
         let scenario = Scenario::default();
         let spec = SweepSpec {
@@ -275,6 +370,8 @@ mod tests {
         let exact =
             check(&scenario, &thrust_sweep(SweepAccuracy::AsScenario), ComparedFigure::Apogee);
         assert_eq!(exact, Some(0.0));
+        let converged = check_converged(&scenario, &spec, ComparedFigure::Apogee).unwrap();
+        assert!(converged < 1e-5 && converged > 0.0, "{converged}");
     }
 
     #[test]

@@ -1,20 +1,22 @@
 //! Charts of the teaching tools: a figure against a swept input, a histogram of a dispersion,
 //! and the integrators' error against the time step on log–log axes. Generic over the backend.
 
-use super::draw::ChartStyle;
+use super::draw::{
+    ChartStyle, APOGEE_COLOR, AXIS_COLOR, FONT, GRID_COLOR, INK, LINE_COLOR, PINNED_LOOKS,
+};
 use crate::sim::format_number;
 use crate::units::Dimension;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::ops::Range;
 
-const INK: RGBColor = RGBColor(15, 23, 42);
-const AXIS: RGBColor = RGBColor(71, 85, 105);
-const GRID: RGBColor = RGBColor(226, 232, 240);
-const FIRST: RGBColor = RGBColor(29, 78, 216);
-const SECOND: RGBColor = RGBColor(213, 94, 0);
-const MARK: RGBColor = RGBColor(21, 128, 61);
-const FONT: &str = "sans-serif";
+// The flight charts' colours: the first curve as the current flight, the second as the first
+// pinned one, marks as the apogee.
+const AXIS: RGBColor = AXIS_COLOR;
+const GRID: RGBColor = GRID_COLOR;
+const FIRST: RGBColor = LINE_COLOR;
+const SECOND: RGBColor = PINNED_LOOKS[0].0;
+const MARK: RGBColor = APOGEE_COLOR;
 
 /// A curve of one figure against the swept input, SI both.
 #[derive(Clone, Copy, Debug)]
@@ -179,6 +181,14 @@ pub fn draw_error_curves<DB: DrawingBackend>(
     let all = curves.euler.iter().chain(curves.rk4).chain(curves.current.iter());
     let (dt_lo, dt_hi) = span(all.clone().map(|p| p.0));
     let (e_lo, e_hi) = span(all.map(|p| shown(p.1)).filter(|e| *e > 0.0));
+    // No positive error (a rocket that stays on the pad: every method agrees exactly) leaves
+    // no log axis to draw; plotters' log ticks would never end on an infinite range.
+    if !(e_lo.is_finite() && e_hi.is_finite() && dt_lo.is_finite() && dt_hi.is_finite()) {
+        let font = (FONT, px(style, 14.0 * style.text_scale)).into_font().color(&INK);
+        let message = "Every method and step gives the same apogee here: no error to draw.";
+        area.draw(&Text::new(message, (px(style, 12.0) as i32, px(style, 24.0) as i32), font))?;
+        return area.present();
+    }
     let (dt_lo, dt_hi) = (dt_lo.max(1e-7) / 1.5, dt_hi.max(dt_lo) * 1.5);
     let (e_lo, e_hi) = (e_lo.max(1e-300) / 3.0, e_hi.max(e_lo) * 3.0);
     let margin = px(style, 8.0) as i32;
@@ -338,6 +348,16 @@ mod tests {
         let text = svg(|area| draw_histogram(area, &data, &ChartStyle::default()).unwrap());
         assert!(text.matches("<rect").count() > bins.len(), "bars missing");
         assert!(text.contains("mean") && text.contains("Apogee (m)"));
+    }
+
+    #[test]
+    fn an_error_chart_without_errors_says_so_and_ends() {
+        let zero = [(1.0, 0.0), (0.1, 0.0)];
+        let curves = ErrorCurves { euler: &zero, rk4: &zero, current: Some((0.1, 0.0)) };
+        let text = svg(|area| draw_error_curves(area, &curves, &ChartStyle::default()).unwrap());
+        assert!(text.contains("no error to draw"));
+        let none = ErrorCurves { euler: &[], rk4: &[], current: None };
+        svg(|area| draw_error_curves(area, &none, &ChartStyle::default()).unwrap());
     }
 
     #[test]

@@ -102,14 +102,14 @@ pub fn text_scale_for_width(css_width: f64) -> f64 {
     (css_width / TEXT_GROWS_FROM_PX).clamp(1.0, MAX_WIDTH_TEXT_SCALE)
 }
 
-const LINE_COLOR: RGBColor = RGBColor(29, 78, 216);
+pub(super) const LINE_COLOR: RGBColor = RGBColor(29, 78, 216);
 /// The report's program: dark brown, long dashes with short gaps, unlike every pinned look.
 const REPORT_LOOK: (RGBColor, f64, f64) = (RGBColor(120, 53, 15), 18.0, 3.0);
 /// Pinned flights' colours and dash patterns (dash, gap; CSS px): the Okabe–Ito palette for
 /// colour-blind readers (Okabe & Ito 2008, "Color Universal Design"), vermillion, bluish
 /// green, reddish purple, orange and black, each with its own dashes so that a grey print
 /// tells them apart too.
-const PINNED_LOOKS: [(RGBColor, f64, f64); MAX_PINNED] = [
+pub(super) const PINNED_LOOKS: [(RGBColor, f64, f64); MAX_PINNED] = [
     (RGBColor(213, 94, 0), 12.0, 5.0),
     (RGBColor(0, 158, 115), 3.0, 4.0),
     (RGBColor(204, 121, 167), 20.0, 6.0),
@@ -117,7 +117,7 @@ const PINNED_LOOKS: [(RGBColor, f64, f64); MAX_PINNED] = [
     (RGBColor(60, 60, 60), 2.0, 9.0),
 ];
 const BURNOUT_COLOR: RGBColor = RGBColor(194, 65, 12);
-const APOGEE_COLOR: RGBColor = RGBColor(21, 128, 61);
+pub(super) const APOGEE_COLOR: RGBColor = RGBColor(21, 128, 61);
 const STAGING_COLOR: RGBColor = RGBColor(126, 34, 206);
 const RECOVERY_COLOR: RGBColor = RGBColor(15, 118, 110);
 const MAX_Q_COLOR: RGBColor = RGBColor(190, 18, 60);
@@ -132,9 +132,11 @@ const MARGIN_PX: f64 = 8.0;
 const MARGIN_RIGHT_PX: f64 = 16.0;
 const Y_LABEL_AREA_PX: f64 = 74.0;
 const X_LABEL_AREA_PX: f64 = 36.0;
-const GRID_COLOR: RGBColor = RGBColor(226, 232, 240);
-const AXIS_COLOR: RGBColor = RGBColor(71, 85, 105);
-const FONT: &str = "sans-serif";
+pub(super) const GRID_COLOR: RGBColor = RGBColor(226, 232, 240);
+pub(super) const AXIS_COLOR: RGBColor = RGBColor(71, 85, 105);
+pub(super) const FONT: &str = "sans-serif";
+/// Text that is not an axis's: titles, marks.
+pub(super) const INK: RGBColor = RGBColor(15, 23, 42);
 
 /// The colour and dash pattern of a line as CSS would write them ("#1d4ed8", "12 5"; empty
 /// for a solid line), for a legend drawn beside the chart.

@@ -2,7 +2,7 @@
 //! legend of the flights drawn, and the report's three charts under each other. Generic over
 //! the backend: a canvas for "Download PNG" in the page, SVG in tests.
 
-use super::draw::{draw_chart, line_css, ChartLine, ChartStyle, LineLook};
+use super::draw::{draw_chart, line_css, ChartLine, ChartStyle, LineLook, INK};
 use super::series::{thinned_points, Quantity};
 use crate::sim::Flight;
 use plotters::coord::Shift;
@@ -68,7 +68,7 @@ pub fn draw_report<DB: DrawingBackend>(
     area.fill(&WHITE)?;
     let (width, _) = area.dim_in_pixel();
     let column = |count: usize| (f64::from(width) - 2.0 * px(PADDING_PX)) / count as f64;
-    let ink = RGBColor(15, 23, 42);
+    let ink = INK;
     let title_font = ("sans-serif", text_px(20.0)).into_font().color(&ink);
     let at = |x: f64, y: f64| (x.round() as i32, y.round() as i32);
     let mut y = px(PADDING_PX);

@@ -37,8 +37,12 @@ pub struct ReportRun {
     /// Every sample the report's lists hold, in order.
     pub samples: Vec<ReportSample>,
     /// Whether the loop was stopped at [`MAX_STEPS`] before reaching the ground (the report's
-    /// loop would run on: with fuel and no burn rate it never ends).
+    /// loop would run on: with fuel and no burn rate it never ends), or at a state that is not
+    /// finite.
     pub stopped_early: bool,
+    /// The fuel left when the loop ended, kg: negative when its last burn step took more than
+    /// there was.
+    pub fuel_left_kg: f64,
 }
 
 impl ReportRun {
@@ -69,8 +73,8 @@ pub fn report_algorithm(inputs: &Inputs) -> ReportRun {
     let mut samples = Vec::new();
     while altitude >= 0.0 {
         let stepping = dt > 0.0;
-        if samples.len() >= MAX_STEPS || !stepping {
-            return ReportRun { samples, stopped_early: true };
+        if samples.len() >= MAX_STEPS || !stepping || !velocity.is_finite() {
+            return ReportRun { samples, stopped_early: true, fuel_left_kg: fuel_mass };
         }
         let weight = mass * REPORT_GRAVITY_M_S2;
         // `0.5 * Air_density * velocity ** 2 * cd * Cross_section_Area`, left to right; x ** 2
@@ -95,7 +99,7 @@ pub fn report_algorithm(inputs: &Inputs) -> ReportRun {
         });
         time += dt;
     }
-    ReportRun { samples, stopped_early: false }
+    ReportRun { samples, stopped_early: false, fuel_left_kg: fuel_mass }
 }
 
 #[cfg(test)]

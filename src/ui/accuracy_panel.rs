@@ -6,8 +6,7 @@ use super::settled::settled_scenario;
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
 use crate::analysis::accuracy::{
-    error_curve, observed_order, reference_apogee_m, step_error, StepError, CURVE_STEPS_S,
-    REFERENCE_TOLERANCE,
+    error_curve_until, observed_order, step_error, StepError, CURVE_STEPS_S, REFERENCE_TOLERANCE,
 };
 use crate::chart::{draw_error_curves, ChartStyle, ErrorCurves};
 use crate::sim::{format_number, format_significant, Integrator, Scenario, Units};
@@ -34,10 +33,24 @@ struct Accuracy {
     orders: (Option<f64>, Option<f64>),
 }
 
+/// Most time the curves may take, ms: a pause the reader notices but does not mind, once the
+/// inputs have settled (a costly rocket gets the largest, cheapest steps only).
+const CURVES_BUDGET_MS: f64 = 150.0;
+
+fn now_ms() -> f64 {
+    web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now())
+}
+
 fn measure(scenario: &Scenario) -> Result<Accuracy, String> {
     let error = step_error(scenario)?;
-    let reference = reference_apogee_m(scenario)?;
-    let curve = |method| error_curve(scenario, method, &CURVE_STEPS_S, reference);
+    if error.reference_apogee_m == 0.0 {
+        return Err("the rocket does not lift off: every method gives the same".into());
+    }
+    let reference = error.reference_apogee_m;
+    let deadline = now_ms() + CURVES_BUDGET_MS;
+    let curve = |method| {
+        error_curve_until(scenario, method, &CURVE_STEPS_S, reference, || now_ms() > deadline)
+    };
     let (euler, rk4) = (curve(Integrator::Euler), curve(Integrator::Rk4));
     let orders = (observed_order(&euler, reference), observed_order(&rk4, reference));
     let flown =

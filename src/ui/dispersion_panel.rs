@@ -10,7 +10,7 @@ use crate::analysis::dispersion::{fly, outcome_of, record_of, spec_of, Collected
 use crate::analysis::stats::share_within;
 use crate::chart::{draw_histogram, ChartStyle, HistogramData};
 use crate::controls::{format_for_box, parse_number};
-use crate::sim::{format_number, DispersionRecord, Spread, Units};
+use crate::sim::{format_number, DispersionRecord, MotorSpec, Scenario, Spread, Units};
 use crate::units::Dimension;
 use leptos::prelude::*;
 use plotters::coord::Shift;
@@ -55,6 +55,22 @@ fn stats_line(what: &str, spread: Option<&Spread>, dimension: Dimension, units: 
 fn default_record() -> DispersionRecord {
     record_of(&DispersionSpec::default(), 0.0, 10.0)
 }
+
+/// Whether no stage has a constant-thrust motor (tracks the scenario).
+fn no_constant_motor(state: AppState) -> bool {
+    state
+        .scenario
+        .with(|s| !s.stages.iter().any(|st| matches!(st.motor, MotorSpec::Constant { .. })))
+}
+
+/// As [`record`], untracked (for event handlers).
+fn record_untracked(state: AppState) -> DispersionRecord {
+    state.scenario.with_untracked(|s| s.dispersion.clone()).unwrap_or_else(default_record)
+}
+
+/// The last run's apogees and what they are of (the rocket and the settings), so that a new
+/// target is read from them without flying again.
+type LastRun = Option<(Scenario, DispersionRecord, Vec<f64>)>;
 
 /// The scenario's dispersion record, or the defaults (tracks the scenario).
 fn record(state: AppState) -> DispersionRecord {
@@ -137,7 +153,12 @@ const SETTINGS: [Setting; 9] = [
         dimension: Dimension::Dimensionless,
         unit: Some(""),
         get: |r| r.seed as f64,
-        set: |r, v| r.seed = v.max(0.0) as u64,
+        // A whole number the box can show exactly (below 2^53): others are refused.
+        set: |r, v| {
+            if v >= 0.0 && v.fract() == 0.0 && v < 9.007_199_254_740_992e15 {
+                r.seed = v as u64
+            }
+        },
     },
     Setting {
         label: "Target apogee ",
@@ -170,8 +191,15 @@ fn SettingBox(
     /// The setting.
     setting: Setting,
     /// The last run's apogees, to read a new target from without flying again.
-    apogees: StoredValue<Option<(DispersionRecord, Vec<f64>)>>,
+    apogees: StoredValue<LastRun>,
+    /// Whether a run is going on (the settings are then fixed).
+    running: RwSignal<bool>,
 ) -> impl IntoView {
+    // Thrust and burn time vary constant-thrust motors only: with none, their boxes do nothing.
+    let inert = move || {
+        matches!(setting.test_id, "dispersion-thrust" | "dispersion-burn-time")
+            && no_constant_motor(state)
+    };
     let shown = move || {
         format_for_box(setting.dimension.shown((setting.get)(&record(state)), state.units.get()))
     };
@@ -182,26 +210,32 @@ fn SettingBox(
         let unit = setting.unit.unwrap_or(setting.dimension.unit(units));
         let Ok(typed) = parse_number(&event_target_value(&ev), unit) else { return };
         let value = setting.dimension.to_si(typed, units);
+        let rocket = state.scenario.with_untracked(Scenario::to_pin);
         update_record(state, |r| {
             (setting.set)(r, value);
-            let rerun = r.result.is_some() && only_reads_the_result(&setting);
-            let kept = apogees.with_value(|a| {
-                a.as_ref().filter(|(of, _)| rerun && same_flights(of, r)).map(|(_, v)| v.clone())
+            if !only_reads_the_result(&setting) {
+                r.result = None;
+                return;
+            }
+            // A new target: read from the last run's apogees if they are of this rocket and
+            // these settings; else the share is unknown until the next run.
+            let values = apogees.with_value(|a| {
+                let same = |(of, settings, _): &&(Scenario, DispersionRecord, Vec<f64>)| {
+                    *of == rocket && same_flights(settings, r)
+                };
+                a.as_ref().filter(same).map(|a| a.2.clone())
             });
-            match (kept, r.result.as_mut()) {
-                (Some(values), Some(result)) => {
-                    let target = (r.target_apogee_m > 0.0).then_some(r.target_apogee_m);
-                    result.share_within_target =
-                        target.map(|t| share_within(&values, t, r.tolerance_m));
-                }
-                _ => r.result = None,
+            let target = (r.target_apogee_m > 0.0).then_some(r.target_apogee_m);
+            if let Some(result) = r.result.as_mut() {
+                result.share_within_target =
+                    values.and_then(|v| target.map(|t| share_within(&v, t, r.tolerance_m)));
             }
         });
     };
     view! {
         <label class="inline-number">
             {setting.label}
-            <input type="text" inputmode="decimal" class="number" data-testid=setting.test_id prop:value=shown on:change=on_change />
+            <input type="text" inputmode="decimal" class="number" data-testid=setting.test_id prop:value=shown on:change=on_change disabled=move || running.get() || inert() />
             <span class="unit">{unit_text}</span>
         </label>
     }
@@ -242,9 +276,9 @@ pub fn DispersionPanel(
     let running = RwSignal::new(false);
     let run_id = StoredValue::new(0u64);
     let problem = RwSignal::new(None::<String>);
-    let apogees = StoredValue::new(None::<(DispersionRecord, Vec<f64>)>);
+    let apogees = StoredValue::new(None::<(Scenario, DispersionRecord, Vec<f64>)>);
     let start = move |_| {
-        let settings = record(state);
+        let settings = record_untracked(state);
         let spec = match spec_of(&settings) {
             Ok(spec) => spec,
             Err(error) => return problem.set(Some(format!("This dispersion's {error}"))),
@@ -252,7 +286,11 @@ pub fn DispersionPanel(
         problem.set(None);
         let id = run_id.get_value() + 1;
         run_id.set_value(id);
-        let scenario = Arc::new(state.scenario.get_untracked().to_pin());
+        let scenario = Arc::new(state.scenario.with_untracked(Scenario::to_pin));
+        // The settings run are the scenario's from now on (the defaults, if it had none).
+        if state.scenario.with_untracked(|s| s.dispersion.is_none()) {
+            state.scenario.update(|s| s.dispersion = Some(settings.clone()));
+        }
         running.set(true);
         progress.set(0);
         leptos::task::spawn_local(async move {
@@ -277,7 +315,13 @@ pub fn DispersionPanel(
             running.set(false);
             let elapsed_s = (now_ms() - started) / 1000.0;
             let outcome = outcome_of(&collected, &settings, elapsed_s);
-            apogees.set_value(Some((settings.clone(), collected.apogees_m)));
+            if outcome.is_none() {
+                let flights = format_number(collected.flights() as f64);
+                problem.set(Some(format!(
+                    "All {flights} flights were refused: the drawn rockets do not fly."
+                )));
+            }
+            apogees.set_value(Some(((*scenario).clone(), settings.clone(), collected.apogees_m)));
             // Kept only if neither the rocket nor the settings changed while it ran.
             state.scenario.update(|s| {
                 let same_rocket = s.to_pin() == *scenario;
@@ -343,8 +387,9 @@ pub fn DispersionPanel(
             draw_histogram(area, &data, style).map_err(|e| e.to_string())
         }
     };
-    let boxes = SETTINGS
-        .map(|setting| view! { <SettingBox state=state setting=setting apogees=apogees /> });
+    let boxes = SETTINGS.map(|setting| {
+        view! { <SettingBox state=state setting=setting apogees=apogees running=running /> }
+    });
     let [thrust, burn, mass, cd, chute, flights, seed, target, tolerance] = boxes;
     let total = move || record(state).flights.max(1) as usize;
     let has_result = move || result.with(Option::is_some);
@@ -353,6 +398,9 @@ pub fn DispersionPanel(
             <summary>"How sure is the apogee? (dispersion)"</summary>
             <p class="hint">"Each uncertainty is one standard deviation, in percent, of a normal spread cut at three; thrust and burn time apply to constant-thrust motors. The settings and the last result are kept with the rocket (saved, stored and shared); a change of the rocket clears the result."</p>
             <div class="tool-settings">{thrust}{burn}{mass}{cd}{chute}</div>
+            <p class="hint" hidden=move || !no_constant_motor(state)>
+                "This rocket's motors are thrust curves: their thrust and burn time are not varied."
+            </p>
             <div class="tool-settings">{flights}{seed}{target}{tolerance}</div>
             <p class="field-error" data-testid="dispersion-problem" hidden=move || problem.get().is_none()>{move || problem.get()}</p>
             <div class="progress-row">

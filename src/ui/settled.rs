@@ -19,11 +19,17 @@ pub fn settled_scenario(
         if !open.get() {
             return;
         }
-        let flight = state.scenario.with(Scenario::to_pin);
+        let flight = state.flight_inputs.with(|(flight, _)| flight.clone());
         if let Some(handle) = pending.get_value() {
             handle.clear();
         }
-        let handle = set_timeout_with_handle(move || set_settled.set(Some(flight)), delay).ok();
+        // Set only when it changed: a notification that changes nothing re-runs nothing.
+        let settle = move || {
+            if settled.with_untracked(|old| old.as_ref() != Some(&flight)) {
+                set_settled.set(Some(flight));
+            }
+        };
+        let handle = set_timeout_with_handle(settle, delay).ok();
         pending.set_value(handle);
     });
     settled

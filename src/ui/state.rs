@@ -153,6 +153,10 @@ pub struct AppState {
     /// The last Cd–Mach table set other than by the drag coefficient: the drag coefficient
     /// scales it, so that its shape survives a Cd of 0 and repeated scaling does not drift.
     drag_shape: StoredValue<Option<DragModel>>,
+    /// What the flight depends on: the scenario without pinned flights, units and dispersion
+    /// ([`Scenario::to_pin`]), and whether its list of pinned flights is sound. Tools that fly
+    /// the rocket follow this, not the whole scenario.
+    pub flight_inputs: Memo<(Scenario, Result<(), ScenarioError>)>,
     /// The simulation of the scenario.
     pub simulation: Memo<Result<SharedFlight, ScenarioError>>,
     /// The flight on show: the current one, or the last valid one while the scenario is not.
@@ -205,7 +209,8 @@ impl AppState {
         });
         let show_report = RwSignal::new(false);
         let report_run = Memo::new(move |_| {
-            if !show_report.get() {
+            // Not of inputs the model refuses: the report's loop would run on nonsense.
+            if !show_report.get() || simulation.with(Result::is_err) {
                 return None;
             }
             flight_inputs.with(|(flight, _)| report_run(flight)).map(Arc::new)
@@ -216,6 +221,7 @@ impl AppState {
             last_changed: RwSignal::new(None),
             notice: RwSignal::new(None),
             drag_shape,
+            flight_inputs,
             simulation,
             shown,
             pinned,

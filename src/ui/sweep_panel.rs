@@ -6,8 +6,8 @@
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
 use crate::analysis::sweep::{
-    check_against, sweep, Sweep, SweepAccuracy, SweepInput, SweepSpec, DEFAULT_POINTS,
-    FAST_TOLERANCE,
+    check_against, check_converged, sweep_until, Sweep, SweepAccuracy, SweepInput, SweepSpec,
+    DEFAULT_POINTS, FAST_TOLERANCE,
 };
 use crate::chart::{draw_sweep, ChartStyle, SweepAxis, SweepCurve};
 use crate::compare::ComparedFigure;
@@ -17,6 +17,14 @@ use leptos::prelude::*;
 use plotters::coord::Shift;
 use plotters::prelude::DrawingArea;
 use plotters_canvas::CanvasBackend;
+
+/// Most time one change may spend on the sweep, ms: what a 60 Hz frame leaves after the
+/// flight and its charts. The report's rocket needs about a tenth of it (101 points).
+const SWEEP_BUDGET_MS: f64 = 12.0;
+
+fn now_ms() -> f64 {
+    web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now())
+}
 
 /// The second figures a sweep can show under the apogee.
 const SECOND_FIGURES: [ComparedFigure; 3] =
@@ -39,8 +47,15 @@ fn run(
     let current = input.value(scenario);
     let (from, to) = range.or_else(|| current.map(|v| input.default_range(v)))?;
     let spec = SweepSpec { input, from, to, points: DEFAULT_POINTS, accuracy: SweepAccuracy::Fast };
-    let swept = sweep(scenario, &spec);
-    let check = full.and_then(|full| check_against(scenario, &spec, ComparedFigure::Apogee, full));
+    // The page's bound on one change's work: a costly rocket gets fewer points, coarse first.
+    let deadline = now_ms() + SWEEP_BUDGET_MS;
+    let swept = sweep_until(scenario, &spec, || now_ms() > deadline);
+    // Against the converged flight when the sweep flies its own way (its points' own error);
+    // the time step sweep flies the rocket's method, so it is exact at the current value.
+    let check = match spec.input.logarithmic() {
+        true => full.and_then(|full| check_against(scenario, &spec, ComparedFigure::Apogee, full)),
+        false => check_converged(scenario, &spec, ComparedFigure::Apogee),
+    };
     Some(Swept { check, sweep: swept, current })
 }
 
@@ -64,14 +79,17 @@ fn best_text(swept: &Swept, units: Units) -> String {
 fn accuracy_text(swept: &Swept) -> String {
     let points = swept.sweep.points.len();
     let refused = swept.sweep.points.iter().filter(|p| p.result.is_err()).count();
-    let refused =
+    let mut refused =
         if refused > 0 { format!(" {refused} of them could not fly.") } else { String::new() };
+    if points < DEFAULT_POINTS {
+        refused.push_str(&format!(" {points} of {DEFAULT_POINTS} points: this rocket is too costly to fly them all on every change."));
+    }
     if swept.sweep.spec.input.logarithmic() {
         return format!("Each of the {points} points is flown with the rocket's own method and time step.{refused}");
     }
     let within = swept.check.map_or_else(String::new, |e| {
         format!(
-            ": its apogee is within {} % of the full flight's at the current value",
+            ": at the current value its apogee is within {} % of the converged flight's",
             format_significant(100.0 * e, 2)
         )
     });
@@ -91,6 +109,11 @@ pub fn SweepPanel(
     let input = RwSignal::new(SweepInput::Field(crate::controls::Field::FuelMass));
     let second = RwSignal::new(ComparedFigure::MaxSpeed);
     let range = RwSignal::new(None::<(f64, f64)>);
+    // The span is fixed when the area opens or an input is chosen, so that moving the swept
+    // input's own slider moves the marker along the curve rather than the window with it.
+    let fix_window = move |chosen: SweepInput| {
+        range.set(state.flight_inputs.with_untracked(|(s, _)| chosen.default_range_in(s)));
+    };
     let result = Memo::new(move |_| {
         if !open.get() {
             return None;
@@ -98,7 +121,7 @@ pub fn SweepPanel(
         let (input, range) = (input.get(), range.get());
         // The current flight, when it is of these inputs: the sweep's accuracy is against it.
         let full = state.simulation.with(|s| s.as_ref().ok().map(|f| f.flight.summary.clone()));
-        state.scenario.with(|s| run(&s.to_pin(), input, range, full.as_ref()))
+        state.flight_inputs.with(|(flight, _)| run(flight, input, range, full.as_ref()))
     });
     let choices = move || {
         state.scenario.with(|s| {
@@ -166,14 +189,18 @@ pub fn SweepPanel(
         )
     });
     view! {
-        <details class="tool sweep-tool" data-testid="sweep-tool" on:toggle=move |ev| open.set(event_target::<web_sys::HtmlDetailsElement>(&ev).open())>
+        <details class="tool sweep-tool" data-testid="sweep-tool" on:toggle=move |ev| {
+            let is_open = event_target::<web_sys::HtmlDetailsElement>(&ev).open();
+            if is_open { fix_window(input.get_untracked()); }
+            open.set(is_open);
+        }>
             <summary>"What if\u{2026}"</summary>
             <div class="tool-settings">
                 <label>"Vary "
                     <select data-testid="sweep-input" prop:value=move || input.get().id()
                         on:change=move |ev| {
                             if let Some(chosen) = SweepInput::from_id(&event_target_value(&ev)) {
-                                range.set(None);
+                                fix_window(chosen);
                                 input.set(chosen);
                             }
                         }>
@@ -200,10 +227,13 @@ pub fn SweepPanel(
                 </label>
             </div>
             <p class="verdict" data-testid="sweep-best">{best}</p>
-            <Show when=move || open.get()>
-                <ToolCanvas state=state test_id="sweep-chart" label=label paint=paint />
-            </Show>
-            <p class="hint" data-testid="sweep-accuracy">{accuracy}</p>
+            <figure class="tool-figure">
+                <figcaption class="hint" data-testid="sweep-accuracy">{accuracy}</figcaption>
+                <Show when=move || open.get()>
+                    <ToolCanvas state=state test_id="sweep-chart" label=label paint=paint />
+                </Show>
+            </figure>
+
         </details>
     }
 }

@@ -137,5 +137,19 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
     await nudgeThrust(page);
     await page.waitForFunction(() => document.querySelector("[data-testid=dispersion-stats]").innerText === "");
   });
+  await check("tools: a dispersion with untouched defaults runs and shows its result; a rocket that cannot lift off gets a sentence, not a chart", async () => {
+    const fresh = await browser.newContext({ viewport: { width: 1366, height: 768 } });
+    const other = await fresh.newPage();
+    other.on("pageerror", (error) => consoleErrors.push(String(error)));
+    await other.goto(url);
+    await waitForRenders(other, 1);
+    await open(other, "dispersion-tool");
+    await other.getByTestId("dispersion-run").click();
+    await other.waitForFunction(() => document.querySelector("[data-testid=dispersion-stats]").innerText.includes("1 000 flights"), null, { timeout: 60000 });
+    await other.getByTestId("examples").selectOption("too-heavy");
+    await open(other, "accuracy-tool");
+    await other.waitForFunction(() => document.querySelector("[data-testid=accuracy-verdict]").innerText.includes("does not lift off"), null, { timeout: 10000 });
+    await fresh.close();
+  });
   await page.close();
 }

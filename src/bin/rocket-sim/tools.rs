@@ -4,11 +4,11 @@
 use super::args::{is_std_stream, DispersionArgs, Output, SweepArgs};
 use super::input;
 use rayon::prelude::*;
-use rocket_sim::analysis::dispersion::{self, Collected, DispersionSpec, Uncertainties};
+use rocket_sim::analysis::dispersion::{self, Collected, DispersionSpec};
 use rocket_sim::analysis::stats::{share_within, Stats};
 use rocket_sim::analysis::sweep::{self, Sweep, SweepAccuracy, SweepInput, SweepSpec};
 use rocket_sim::compare::ComparedFigure;
-use rocket_sim::sim::{format_number, format_with_unit, Scenario};
+use rocket_sim::sim::{format_number, format_with_unit, DispersionRecord, Scenario};
 use serde_json::{json, Value};
 
 /// What a tool prints: text or JSON for stdout, and CSV for `--csv`.
@@ -177,20 +177,20 @@ fn unit_suffix(unit: &str) -> String {
 
 /// Runs `rocket-sim dispersion`, the flights spread over every core.
 pub fn run_dispersion(args: &DispersionArgs, scenario: &Scenario) -> Result<Report, String> {
-    let uncertainties = Uncertainties {
+    // The page's record of a dispersion, checked by the same code (member by member).
+    let record = DispersionRecord {
         thrust_pct: args.thrust_pct,
         burn_time_pct: args.burn_time_pct,
         mass_pct: args.mass_pct,
         cd_pct: args.cd_pct,
         chute_cd_pct: args.chute_cd_pct,
+        flights: args.flights.min(u64::from(u32::MAX)) as u32,
+        seed: args.seed,
+        target_apogee_m: args.target.unwrap_or(0.0),
+        tolerance_m: args.tolerance,
+        result: None,
     };
-    if [args.thrust_pct, args.burn_time_pct, args.mass_pct, args.cd_pct, args.chute_cd_pct]
-        .iter()
-        .any(|p| !(0.0..=30.0).contains(p))
-    {
-        return Err("uncertainties must be between 0 and 30 %".into());
-    }
-    let spec = DispersionSpec { uncertainties, flights: args.flights as usize, seed: args.seed };
+    let spec = dispersion::spec_of(&record).map_err(|e| e.to_string())?;
     let results: Vec<_> = (0..spec.flights)
         .into_par_iter()
         .map(|i| dispersion::fly_one(scenario, &spec, i))
