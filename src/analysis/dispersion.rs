@@ -12,6 +12,7 @@ use super::stats::{histogram, share_within, Stats};
 use crate::sim::drag::DragModel;
 use crate::sim::limits;
 use crate::sim::member::{DispersionMember, Member};
+use crate::sim::motor::{to_eng_text, ThrustCurve};
 use crate::sim::{
     check, simulate_scenario_keeping, DispersionOutcome, DispersionRecord, MotorSpec, Scenario,
     ScenarioError, Spread,
@@ -32,9 +33,9 @@ pub const MAX_FLIGHTS: usize = 1_000_000;
 /// One-standard-deviation uncertainties, percent of each value.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Uncertainties {
-    /// Thrust (constant-thrust motors).
+    /// Thrust (a thrust curve's every point alike).
     pub thrust_pct: f64,
-    /// Burn time, at the same fuel (constant-thrust motors).
+    /// Burn time, at the same fuel (a thrust curve stretched in time).
     pub burn_time_pct: f64,
     /// Every stage's dry mass.
     pub mass_pct: f64,
@@ -116,9 +117,17 @@ pub fn perturbed(scenario: &Scenario, spec: &DispersionSpec, index: u64) -> Scen
     let mut flight = scenario.to_pin();
     for stage in &mut flight.stages {
         stage.dry_mass_kg *= mass;
-        if let MotorSpec::Constant { thrust_n, burn_rate_kg_s, .. } = &mut stage.motor {
-            *thrust_n *= thrust;
-            *burn_rate_kg_s /= burn_time;
+        match &mut stage.motor {
+            MotorSpec::Constant { thrust_n, burn_rate_kg_s, .. } => {
+                *thrust_n *= thrust;
+                *burn_rate_kg_s /= burn_time;
+            }
+            curve if thrust != 1.0 || burn_time != 1.0 => {
+                if let Some(scaled) = scaled_curve_motor(curve, thrust, burn_time) {
+                    *curve = scaled;
+                }
+            }
+            _ => {}
         }
     }
     flight.drag = match &flight.drag {
@@ -131,6 +140,16 @@ pub fn perturbed(scenario: &Scenario, spec: &DispersionSpec, index: u64) -> Scen
         chute.cd *= chute_cd;
     }
     flight
+}
+
+/// A thrust-curve motor with its thrusts times `thrust` and its times times `burn_time` (the
+/// same propellant, burnt in proportion to the impulse as before), as an `.eng` motor.
+fn scaled_curve_motor(spec: &MotorSpec, thrust: f64, burn_time: f64) -> Option<MotorSpec> {
+    let mut motor = spec.curve_motor()?;
+    let points: Vec<(f64, f64)> =
+        motor.curve.points().iter().map(|&(t_s, f_n)| (t_s * burn_time, f_n * thrust)).collect();
+    motor.curve = ThrustCurve::new(&points).ok()?;
+    Some(MotorSpec::Eng { file_text: to_eng_text(&motor), motor: None })
 }
 
 /// Flies flights `indices` of the dispersion (a chunk of it, or all).
@@ -310,6 +329,38 @@ mod tests {
             outcome.share_within_target,
             Some(share_within(&collected.apogees_m, 40_000.0, 2_000.0))
         );
+    }
+
+    #[test]
+    fn a_thrust_curve_motor_is_dispersed_too() {
+        let c6 = crate::presets::preset("estes-c6-parachute").unwrap().scenario.clone();
+        let only = |thrust_pct, burn_time_pct| Uncertainties {
+            thrust_pct,
+            burn_time_pct,
+            mass_pct: 0.0,
+            cd_pct: 0.0,
+            chute_cd_pct: 0.0,
+        };
+        let own = crate::sim::simulate_scenario(&c6).unwrap().summary.apogee_m;
+        let still = DispersionSpec { uncertainties: only(0.0, 0.0), flights: 3, seed: 1 };
+        assert!(fly(&c6, &still, 0..3).iter().all(|d| d.unwrap().apogee_m == own));
+        let spec = DispersionSpec { uncertainties: only(5.0, 5.0), flights: 20, seed: 1 };
+        let apogees: Vec<f64> =
+            fly(&c6, &spec, 0..20).iter().map(|d| d.unwrap().apogee_m).collect();
+        let stats = Stats::of(&apogees).unwrap();
+        assert!(
+            stats.std_dev > 0.01 * own && (stats.mean / own - 1.0).abs() < 0.1,
+            "{stats:?} against {own}"
+        );
+        // The scaled curve: thrusts and times by the drawn factors, the same propellant.
+        let scaled = scaled_curve_motor(&MotorSpec::Builtin { name: "C6".into() }, 1.1, 0.9)
+            .unwrap()
+            .curve_motor()
+            .unwrap();
+        let original = MotorSpec::Builtin { name: "C6".into() }.curve_motor().unwrap();
+        assert_eq!(scaled.propellant_mass_kg, original.propellant_mass_kg);
+        let (a, b) = (scaled.curve.points()[3], original.curve.points()[3]);
+        assert!((a.0 - 0.9 * b.0).abs() < 1e-12 && (a.1 - 1.1 * b.1).abs() < 1e-9, "{a:?} {b:?}");
     }
 
     #[test]

@@ -50,6 +50,15 @@ impl MotorFigures {
 }
 
 impl MotorSpec {
+    /// The thrust-curve motor this names or holds (`None` for a constant motor or one that
+    /// does not resolve).
+    pub fn curve_motor(&self) -> Option<Motor> {
+        match resolve_motor(self).ok()? {
+            Propulsion::Curve(motor) => Some(*motor),
+            Propulsion::Constant { .. } => None,
+        }
+    }
+
     /// The motor's figures, or `None` if it does not resolve (an unknown built-in name, an
     /// `.eng` text that does not parse; validation says why).
     pub fn figures(&self) -> Option<MotorFigures> {

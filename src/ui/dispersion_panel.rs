@@ -10,7 +10,7 @@ use crate::analysis::dispersion::{fly, outcome_of, record_of, spec_of, Collected
 use crate::analysis::stats::share_within;
 use crate::chart::{draw_histogram, ChartStyle, HistogramData};
 use crate::controls::{format_for_box, parse_number};
-use crate::sim::{format_number, DispersionRecord, MotorSpec, Scenario, Spread, Units};
+use crate::sim::{format_number, DispersionRecord, Scenario, Spread, Units};
 use crate::units::Dimension;
 use leptos::prelude::*;
 use plotters::coord::Shift;
@@ -54,13 +54,6 @@ fn stats_line(what: &str, spread: Option<&Spread>, dimension: Dimension, units: 
 /// The settings a scenario without any starts from: the defaults, no target, ±10 m.
 fn default_record() -> DispersionRecord {
     record_of(&DispersionSpec::default(), 0.0, 10.0)
-}
-
-/// Whether no stage has a constant-thrust motor (tracks the scenario).
-fn no_constant_motor(state: AppState) -> bool {
-    state
-        .scenario
-        .with(|s| !s.stages.iter().any(|st| matches!(st.motor, MotorSpec::Constant { .. })))
 }
 
 /// As [`record`], untracked (for event handlers).
@@ -195,11 +188,6 @@ fn SettingBox(
     /// Whether a run is going on (the settings are then fixed).
     running: RwSignal<bool>,
 ) -> impl IntoView {
-    // Thrust and burn time vary constant-thrust motors only: with none, their boxes do nothing.
-    let inert = move || {
-        matches!(setting.test_id, "dispersion-thrust" | "dispersion-burn-time")
-            && no_constant_motor(state)
-    };
     let shown = move || {
         format_for_box(setting.dimension.shown((setting.get)(&record(state)), state.units.get()))
     };
@@ -235,7 +223,7 @@ fn SettingBox(
     view! {
         <label class="inline-number">
             {setting.label}
-            <input type="text" inputmode="decimal" class="number" data-testid=setting.test_id prop:value=shown on:change=on_change disabled=move || running.get() || inert() />
+            <input type="text" inputmode="decimal" class="number" data-testid=setting.test_id prop:value=shown on:change=on_change disabled=move || running.get() />
             <span class="unit">{unit_text}</span>
         </label>
     }
@@ -396,11 +384,8 @@ pub fn DispersionPanel(
     view! {
         <details class="tool dispersion-tool" data-testid="dispersion-tool">
             <summary>"How sure is the apogee? (dispersion)"</summary>
-            <p class="hint">"Each uncertainty is one standard deviation, in percent, of a normal spread cut at three; thrust and burn time apply to constant-thrust motors. The settings and the last result are kept with the rocket (saved, stored and shared); a change of the rocket clears the result."</p>
+            <p class="hint">"Each uncertainty is one standard deviation, in percent, of a normal spread cut at three; a thrust curve is scaled in thrust and stretched in time. The settings and the last result are kept with the rocket (saved, stored and shared); a change of the rocket clears the result."</p>
             <div class="tool-settings">{thrust}{burn}{mass}{cd}{chute}</div>
-            <p class="hint" hidden=move || !no_constant_motor(state)>
-                "This rocket's motors are thrust curves: their thrust and burn time are not varied."
-            </p>
             <div class="tool-settings">{flights}{seed}{target}{tolerance}</div>
             <p class="field-error" data-testid="dispersion-problem" hidden=move || problem.get().is_none()>{move || problem.get()}</p>
             <div class="progress-row">

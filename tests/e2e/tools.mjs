@@ -72,6 +72,9 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
     const orders = await text(page, "accuracy-orders");
     assert(/Euler 1(\.\d)?, RK4 (3\.\d|4(\.\d)?)/.test(orders), orders);
     await page.waitForFunction(() => Number(document.querySelector("[data-testid=accuracy-chart]")?.dataset.renderCount) >= 1);
+    // It follows a slider once the inputs settle.
+    await nudgeThrust(page);
+    await page.waitForFunction((v) => document.querySelector("[data-testid=accuracy-verdict]").innerText !== v, verdict);
     await page.getByTestId("integrator").selectOption("euler");
     await page.waitForFunction(() => document.querySelector("[data-testid=accuracy-verdict]").innerText.startsWith("Euler"));
     await page.getByTestId("accuracy-tool").screenshot({ path: `${screenshots}/tool-accuracy.png` });

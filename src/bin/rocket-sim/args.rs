@@ -107,10 +107,10 @@ pub struct DispersionArgs {
     /// The seed: the same seed and count give the same numbers.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Thrust uncertainty, one standard deviation in percent (constant-thrust motors).
+    /// Thrust uncertainty, one standard deviation in percent (a thrust curve: every point alike).
     #[arg(long, default_value_t = 3.0)]
     pub thrust_pct: f64,
-    /// Burn time uncertainty, percent (constant-thrust motors).
+    /// Burn time uncertainty, percent (a thrust curve: stretched in time).
     #[arg(long, default_value_t = 3.0)]
     pub burn_time_pct: f64,
     /// Dry mass uncertainty of every stage, percent.

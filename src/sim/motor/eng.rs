@@ -115,6 +115,26 @@ pub enum EngError {
     },
 }
 
+/// `motor` as the text of a RASP `.eng` file that [`parse_eng`] reads back as the same motor:
+/// its header, then every knot of its curve (the (0 s, 0 N) one included), each number in its
+/// shortest form that reads back exactly.
+pub fn to_eng_text(motor: &Motor) -> String {
+    let mut text = format!(
+        "{} {} {} {} {} {} {}\n",
+        motor.name,
+        motor.diameter_mm,
+        motor.length_mm,
+        motor.delays,
+        motor.propellant_mass_kg,
+        motor.total_mass_kg,
+        motor.manufacturer
+    );
+    for (t_s, f_n) in motor.curve.points() {
+        text.push_str(&format!("{t_s} {f_n}\n"));
+    }
+    text
+}
+
 /// Reads every motor in a RASP `.eng` text, in file order. Never panics on any input.
 pub fn parse_eng(text: &str) -> Result<Vec<Motor>, EngError> {
     let mut motors = Vec::new();

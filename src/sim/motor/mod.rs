@@ -17,7 +17,7 @@ mod eng_tests;
 mod fuzz_tests;
 
 pub use curve::{CurveError, ThrustCurve};
-pub use eng::{parse_eng, EngError, MAX_CURVE_POINTS};
+pub use eng::{parse_eng, to_eng_text, EngError, MAX_CURVE_POINTS};
 
 use std::sync::OnceLock;
 
@@ -118,6 +118,14 @@ pub fn builtin_motor(name: &str) -> Option<Motor> {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn every_builtin_motor_reads_back_from_its_eng_text() {
+        for motor in super::builtin_motors() {
+            let text = super::to_eng_text(motor);
+            assert_eq!(super::parse_eng(&text).unwrap(), std::slice::from_ref(motor), "{text}");
+        }
+    }
+
     use super::*;
 
     /// The points of an `.eng` file read with no help from the parser: every line of two
