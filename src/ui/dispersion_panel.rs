@@ -187,9 +187,12 @@ fn SettingBox(
     apogees: StoredValue<LastRun>,
     /// Whether a run is going on (the settings are then fixed).
     running: RwSignal<bool>,
+    /// The scenario's record (or the defaults), read once for every box.
+    settings: Memo<DispersionRecord>,
 ) -> impl IntoView {
     let shown = move || {
-        format_for_box(setting.dimension.shown((setting.get)(&record(state)), state.units.get()))
+        let value = settings.with(|r| (setting.get)(r));
+        format_for_box(setting.dimension.shown(value, state.units.get()))
     };
     let unit_text =
         move || setting.unit.unwrap_or_else(|| setting.dimension.unit(state.units.get()));
@@ -260,6 +263,9 @@ pub fn DispersionPanel(
     /// The app state.
     state: AppState,
 ) -> impl IntoView {
+    // A memo: every slider tick changes the scenario, and the record (compared, not copied
+    // for each box and figure) changes only when a setting does.
+    let settings = Memo::new(move |_| record(state));
     let progress = RwSignal::new(0usize);
     let running = RwSignal::new(false);
     let run_id = StoredValue::new(0u64);
@@ -331,7 +337,7 @@ pub fn DispersionPanel(
     let summary = move || {
         let units = state.units.get();
         let r = result.get()?;
-        let settings = record(state);
+        let settings = settings.get();
         let flights = r.apogee_m.count + r.refused;
         let rate = f64::from(flights) / r.elapsed_s.max(1e-9);
         let mut lines = vec![
@@ -359,7 +365,7 @@ pub fn DispersionPanel(
     let histogram_of = move |apogee: bool| {
         move |area: &DrawingArea<CanvasBackend, Shift>, style: &ChartStyle| {
             let Some(r) = result.get() else { return Ok(()) };
-            let settings = record(state);
+            let settings = settings.get();
             let (spread, label, dimension) = if apogee {
                 (Some(&r.apogee_m), "Apogee", Dimension::Length)
             } else {
@@ -376,10 +382,10 @@ pub fn DispersionPanel(
         }
     };
     let boxes = SETTINGS.map(|setting| {
-        view! { <SettingBox state=state setting=setting apogees=apogees running=running /> }
+        view! { <SettingBox state=state setting=setting apogees=apogees running=running settings=settings /> }
     });
     let [thrust, burn, mass, cd, chute, flights, seed, target, tolerance] = boxes;
-    let total = move || record(state).flights.max(1) as usize;
+    let total = move || settings.with(|r| r.flights.max(1) as usize);
     let has_result = move || result.with(Option::is_some);
     view! {
         <details class="tool dispersion-tool" data-testid="dispersion-tool">
