@@ -23,7 +23,7 @@ pub mod csv;
 pub mod edits;
 pub mod presets;
 pub mod share;
-pub mod sim;
+pub use rocket_sim_core as sim;
 pub mod summary_rows;
 pub mod units;
 

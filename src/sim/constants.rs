@@ -16,7 +16,7 @@ pub const AIR_DENSITY_KG_M3: f64 = 1.225;
 ///
 /// Bounds the work of one slider tick in the browser (about 1 000 000 RK4 steps take tens of
 /// milliseconds in wasm): a time step so small that the flight needs more is rejected with
-/// [`Problem::TooManySteps`](crate::sim::Problem::TooManySteps) instead of hanging the tab.
+/// [`Problem::TooManySteps`](crate::Problem::TooManySteps) instead of hanging the tab.
 /// The report's example at dt = 0.001 s needs about a quarter of it.
 pub const MAX_STEPS: usize = 1_000_000;
 

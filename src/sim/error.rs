@@ -235,6 +235,6 @@ fn builtin_names() -> String {
 }
 
 /// `value` checked against `range`, as an error about `member`.
-pub(crate) fn check(member: Member, value: f64, range: Range) -> Result<(), ScenarioError> {
+pub fn check(member: Member, value: f64, range: Range) -> Result<(), ScenarioError> {
     Problem::check(value, range).map_err(|problem| problem.at(member))
 }

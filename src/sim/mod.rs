@@ -39,7 +39,7 @@ mod validate;
 mod vehicle;
 
 pub use constants::{AIR_DENSITY_KG_M3, GRAVITY_M_S2, MAX_ADAPTIVE_ATTEMPTS, MAX_STEPS};
-pub(crate) use error::check;
+pub use error::check;
 pub use error::{Carried, Problem, ScenarioError};
 pub use figures::MotorFigures;
 pub use flight::{Event, EventKind, Flight, Outcome, Sample};

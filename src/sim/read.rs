@@ -171,7 +171,7 @@ fn first_underflow(text: &str) -> Option<ReadError> {
 
 #[cfg(test)]
 mod tests {
-    use crate::sim::Scenario;
+    use crate::Scenario;
 
     #[test]
     fn a_number_too_small_for_a_double_is_refused_with_its_place() {

@@ -152,7 +152,7 @@ impl Batch<'_> {
 
 #[cfg(test)]
 mod tests {
-    use crate::sim::{simulate_scenario, simulate_scenario_keeping, EventKind, Scenario};
+    use crate::{simulate_scenario, simulate_scenario_keeping, EventKind, Scenario};
 
     fn fine_report_scenario() -> Scenario {
         let mut scenario = Scenario::default();

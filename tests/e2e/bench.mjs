@@ -10,9 +10,54 @@ import { resolve } from "node:path";
 import { serve, launch, waitForRenders, REPORT_CHARTS } from "./harness.mjs";
 
 const MOVES = Number(process.env.MOVES ?? 150);
+const LOADS = Number(process.env.LOADS ?? 10);
 const root = resolve(new URL("../..", import.meta.url).pathname);
-const server = await serve(resolve(root, "dist"));
+// DIST=dir measures another build (an A/B of two builds in one run).
+const server = await serve(resolve(root, process.env.DIST ?? "dist"));
 const browser = await launch();
+
+/**
+ * Loads the page `LOADS` times, each in a fresh browser context (an empty cache: a first
+ * visit), and prints the time from navigation start to the last drawing call of the three
+ * charts' first drawing (the canvases' `data-rendered-at` at their first `data-render-count`,
+ * caught by a MutationObserver installed before the page's scripts run).
+ */
+async function firstChart() {
+  const allDrawn = [];
+  const firstDrawn = [];
+  for (let i = 0; i < LOADS; i++) {
+    const context = await browser.newContext({ viewport: { width: 1366, height: 768 } });
+    const page = await context.newPage();
+    await page.addInitScript(() => {
+      window.__firstDrawn = {};
+      new MutationObserver((records) => {
+        for (const { target } of records) {
+          const id = target.dataset.testid;
+          if (id?.startsWith("chart-") && !(id in window.__firstDrawn)) {
+            window.__firstDrawn[id] = Number(target.dataset.renderedAt);
+          }
+        }
+      }).observe(document, { subtree: true, attributes: true, attributeFilter: ["data-render-count"] });
+    });
+    await page.goto(server.url);
+    await waitForRenders(page, 1);
+    const times = await page.evaluate(() =>
+      ["altitude", "velocity", "acceleration"].map((id) => window.__firstDrawn[`chart-${id}`]),
+    );
+    allDrawn.push(Math.max(...times));
+    firstDrawn.push(Math.min(...times));
+    await context.close();
+  }
+  const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+  const range = (xs) => `${Math.min(...xs).toFixed(0)}–${Math.max(...xs).toFixed(0)} ms`;
+  console.log("| first chart (fresh context, loopback) | loads | median | range |");
+  console.log("|---|---|---|---|");
+  console.log(`| three charts drawn | ${LOADS} | ${median(allDrawn).toFixed(0)} ms | ${range(allDrawn)} |`);
+  console.log(`| first of them drawn | ${LOADS} | ${median(firstDrawn).toFixed(0)} ms | ${range(firstDrawn)} |`);
+  console.log();
+}
+if (LOADS > 0) await firstChart();
+
 const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
 await page.goto(server.url);
 await waitForRenders(page, 1);

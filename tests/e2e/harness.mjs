@@ -11,14 +11,25 @@ const TYPES = {
   ".wasm": "application/wasm",
   ".css": "text/css; charset=utf-8",
   ".json": "application/json",
+  ".webmanifest": "application/manifest+json",
+  ".svg": "image/svg+xml",
 };
 
-/** Serves `dir` on 127.0.0.1 at a free port, as any static file server would. */
+/**
+ * Serves `dir` on 127.0.0.1 at a free port, as any static file server would. The returned
+ * server can be taken offline (every request then fails, as on a dropped network) and can
+ * switch to serving another directory at the same address (a new build deployed).
+ */
 export async function serve(dir) {
+  const state = { dir, offline: false };
   const server = createServer(async (req, res) => {
+    if (state.offline) {
+      req.socket.destroy();
+      return;
+    }
     const path = normalize(decodeURIComponent(new URL(req.url, "http://x").pathname));
-    const file = join(dir, path.endsWith("/") ? join(path, "index.html") : path);
-    if (!file.startsWith(dir)) {
+    const file = join(state.dir, path.endsWith("/") ? join(path, "index.html") : path);
+    if (!file.startsWith(state.dir)) {
       res.writeHead(403).end();
       return;
     }
@@ -31,7 +42,19 @@ export async function serve(dir) {
     }
   });
   await new Promise((resolve) => server.listen(0, "127.0.0.1", resolve));
-  return { url: `http://127.0.0.1:${server.address().port}/`, close: () => server.close() };
+  return {
+    url: `http://127.0.0.1:${server.address().port}/`,
+    close: () => server.close(),
+    /** Every request fails (`true`) or is served again (`false`). */
+    setOffline(offline) {
+      state.offline = offline;
+      if (offline) server.closeAllConnections();
+    },
+    /** Serves `other` from now on. */
+    setDir(other) {
+      state.dir = other;
+    },
+  };
 }
 
 /** Headless Chromium with the flags this closed network needs. */

@@ -1,9 +1,9 @@
 //! What happens at each event, and the recording of samples and events.
 
 use super::{Run, Scheduled, Watched};
-use crate::sim::dynamics::MotorPhase;
-use crate::sim::flight::{Event, EventKind, Outcome, Sample};
-use crate::sim::recovery::Deployment;
+use crate::dynamics::MotorPhase;
+use crate::flight::{Event, EventKind, Outcome, Sample};
+use crate::recovery::Deployment;
 
 impl Run {
     /// Handles a state event at the current state; returns the outcome if the flight is over.

@@ -7,15 +7,15 @@
 //! small function of its own.
 
 use super::{any_crossing, step_unstable, Cursor, Plan, Run};
-use crate::sim::constants::MAX_STEPS;
-use crate::sim::dynamics::{Equations, Model, Phase};
-use crate::sim::integrator::{euler_step, rk4_step, Integrator};
-use crate::sim::laws::Laws;
-use crate::sim::ode::OdeState;
-use crate::sim::peaks::Peaks;
-use crate::sim::recorder::Recorder;
-use crate::sim::state::{Rate, State};
-use crate::sim::stepper::fixed_step_end_s;
+use crate::constants::MAX_STEPS;
+use crate::dynamics::{Equations, Model, Phase};
+use crate::integrator::{euler_step, rk4_step, Integrator};
+use crate::laws::Laws;
+use crate::ode::OdeState;
+use crate::peaks::Peaks;
+use crate::recorder::Recorder;
+use crate::state::{Rate, State};
+use crate::stepper::fixed_step_end_s;
 
 impl Run {
     /// Takes fixed steps, recording each, for as long as nothing happens in them. It stops

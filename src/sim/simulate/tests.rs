@@ -1,8 +1,8 @@
 //! The quiet loop against stepping one by one: the same flights, bit for bit.
 
 use super::{fly, lands_where_it_is, Stepping, Watched};
-use crate::sim::drag::DragModel;
-use crate::sim::{Integrator, Outcome, Scenario};
+use crate::drag::DragModel;
+use crate::{Integrator, Outcome, Scenario};
 
 fn example(text: &str) -> Scenario {
     Scenario::from_json(text).expect("example scenario parses")
