@@ -13,6 +13,7 @@ import { layout } from "./layout.mjs";
 import { compare } from "./compare.mjs";
 import { classroom } from "./classroom.mjs";
 import { tools } from "./tools.mjs";
+import { offline } from "./offline.mjs";
 
 const root = resolve(new URL("../..", import.meta.url).pathname);
 const screenshots = resolve(root, "target/screenshots");
@@ -34,6 +35,7 @@ try {
   await compare(browser, server.url, root, screenshots, consoleErrors);
   await classroom(browser, server.url, screenshots, consoleErrors);
   await tools(browser, server.url, root, screenshots, consoleErrors);
+  await offline(browser, server, root, screenshots, consoleErrors);
   await check("no console errors", async () => {
     assert(consoleErrors.length === 0, consoleErrors.join("\n"));
   });

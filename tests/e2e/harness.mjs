@@ -57,21 +57,32 @@ export async function serve(dir) {
   };
 }
 
+/** The flags this closed network needs. */
+const CHROMIUM_OPTIONS = {
+  executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
+  headless: true,
+  args: [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+  ],
+};
+
 /** Headless Chromium with the flags this closed network needs. */
 export async function launch() {
-  return chromium.launch({
-    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
-    headless: true,
-    args: [
-      "--no-sandbox",
-      "--disable-gpu",
-      "--disable-quic",
-      "--no-first-run",
-      "--disable-background-networking",
-      "--disable-component-update",
-      "--disable-sync",
-    ],
-  });
+  return chromium.launch(CHROMIUM_OPTIONS);
+}
+
+/**
+ * A browser context with a profile in `userDataDir`, as a person's browser has: unlike the
+ * contexts of `launch()`, which are incognito ones, it can install web apps.
+ */
+export async function launchWithProfile(userDataDir, options = {}) {
+  return chromium.launchPersistentContext(userDataDir, { ...CHROMIUM_OPTIONS, ...options });
 }
 
 /** CSS selector of the report's three charts (altitude, velocity, acceleration). */
