@@ -1,9 +1,11 @@
 //! Core benchmarks, run by `scripts/bench`:
 //! 1. time per simulation of the report's example at dt = 0.1, 0.01, 0.001 s (every sample
-//!    kept, as the CLI does), beside the report's own Python algorithm;
+//!    kept, as the CLI does), beside the report's own Python algorithm, and the CLI's CSV of
+//!    every sample written to memory;
 //! 2. Dormand–Prince against RK4 at equal accuracy: apogee and impact-speed errors against a
 //!    tight reference, and the time each takes.
-use rocket_sim::sim::{simulate_scenario, Flight, Integrator, Scenario};
+use rocket_sim::sim::{simulate_scenario, Flight, Integrator, Scenario, Units};
+use std::io::Write;
 use std::time::{Duration, Instant};
 
 /// Runs a case repeatedly for at least this long, after one warm-up run.
@@ -20,15 +22,32 @@ fn scenario(method: Integrator, dt_s: f64, tolerance: f64) -> Scenario {
 /// The median time of one simulation, and the flight.
 fn time(scenario: &Scenario) -> (Duration, Flight) {
     let flight = simulate_scenario(scenario).expect("valid scenario");
+    let median = median_of(|| {
+        std::hint::black_box(simulate_scenario(scenario).expect("valid scenario"));
+    });
+    (median, flight)
+}
+
+/// The median time of `run`, repeated for at least [`MIN_TOTAL`] after a warm-up.
+fn median_of(mut run: impl FnMut()) -> Duration {
+    run();
     let mut times = Vec::new();
     let started = Instant::now();
     while started.elapsed() < MIN_TOTAL || times.len() < 5 {
         let t0 = Instant::now();
-        std::hint::black_box(simulate_scenario(scenario).expect("valid scenario"));
+        run();
         times.push(t0.elapsed());
     }
     times.sort();
-    (times[times.len() / 2], flight)
+    times[times.len() / 2]
+}
+
+/// Appends `key=value` to the file named by `BENCH_SUMMARY`, if any (`scripts/bench`'s
+/// summary table).
+fn note(key: &str, value: Duration) {
+    let Some(path) = std::env::var_os("BENCH_SUMMARY") else { return };
+    let mut file = std::fs::OpenOptions::new().append(true).create(true).open(path).unwrap();
+    writeln!(file, "{key}={}", value.as_secs_f64() * 1e3).unwrap();
 }
 
 fn ms(duration: Duration) -> String {
@@ -42,9 +61,30 @@ fn main() {
         for dt_s in [0.1, 0.01, 0.001] {
             let (median, flight) = time(&scenario(method, dt_s, 1e-9));
             println!("| {} | {dt_s} | {} | {} |", method.label(), flight.samples.len(), ms(median));
+            note(&format!("native_{}_ms_{dt_s}", method.id()), median);
         }
     }
+    csv_of_every_sample();
     equal_accuracy();
+}
+
+/// The CLI's `--csv`: the fine-stepped flight's every sample as CSV text, in memory.
+fn csv_of_every_sample() {
+    let flight = simulate_scenario(&scenario(Integrator::Rk4, 0.001, 1e-9)).expect("valid");
+    let mut bytes = 0;
+    let median = median_of(|| {
+        let mut out = Vec::with_capacity(48 << 20);
+        rocket_sim::csv::write(&mut out, &flight, Units::Si).expect("finite flight");
+        bytes = out.len();
+    });
+    println!();
+    println!(
+        "| CSV of every sample (RK4, dt 0.001 s, {} rows) | size | median |",
+        flight.samples.len()
+    );
+    println!("|---|---|---|");
+    println!("| written to memory | {:.1} MB | {} |", bytes as f64 / 1e6, ms(median));
+    note("native_csv_ms_0.001", median);
 }
 
 fn equal_accuracy() {

@@ -7,6 +7,7 @@ timed beside the Rust core on the same machine.
     python3 scripts/report_algorithm.py --samples 0.01 # every sample of the example, as
                                                        # t,altitude,velocity,acceleration (repr)
 """
+import os
 import sys
 import time
 
@@ -62,6 +63,15 @@ def bench():
         times.sort()
         median = times[len(times) // 2]
         print(f"| {dt} | {len(t)} | {median * 1e3:.1f} ms | {len(times)} | {max(h):.0f} | {abs(v[-1]):.0f} |")
+        note(f"python_ms_{dt}", median * 1e3)
+
+
+def note(key, value):
+    """Appends `key=value` to the file named by BENCH_SUMMARY, if any (scripts/bench's table)."""
+    path = os.environ.get("BENCH_SUMMARY")
+    if path:
+        with open(path, "a") as summary:
+            summary.write(f"{key}={value}\n")
 
 
 def samples(dt):

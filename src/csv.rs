@@ -60,46 +60,113 @@ pub fn write(out: &mut impl Write, flight: &Flight, units: Units) -> io::Result<
     // The header: every column with its unit, then the events.
     writeln!(out, "{},event", column_names(units).join(","))?;
     let mut events = flight.events.iter().peekable();
+    // Each row is formed in one buffer and written at once: number by number through
+    // `write!`, the text formatting took fifteen times as long as the flight (issue 11).
+    let mut row = Vec::with_capacity(256);
+    let mut digits = zmij::Buffer::new();
     for sample in &flight.samples {
-        write_numbers(out, sample, units)?;
+        row.clear();
+        push_numbers(&mut row, &mut digits, sample, units);
         // Each event is a copy of the sample recorded when it was logged, and both lists are in
         // time order: so the next events equal to this sample are its events.
         let mut separator = ",";
         while let Some(event) = events.next_if(|e| e.at == *sample) {
-            write!(out, "{separator}{}", kind_id(event.kind))?;
+            row.extend_from_slice(separator.as_bytes());
+            row.extend_from_slice(kind_id(event.kind).as_bytes());
             separator = " ";
         }
         if separator == "," {
-            out.write_all(b",")?;
+            row.push(b',');
         }
-        out.write_all(b"\n")?;
+        row.push(b'\n');
+        out.write_all(&row)?;
     }
     out.flush()
 }
 
-fn write_numbers(out: &mut impl Write, s: &Sample, units: Units) -> io::Result<()> {
+fn push_numbers(row: &mut Vec<u8>, digits: &mut zmij::Buffer, s: &Sample, units: Units) {
     for (i, (value, dimension)) in s.values().iter().zip(COLUMN_DIMENSIONS).enumerate() {
         if i > 0 {
-            out.write_all(b",")?;
+            row.push(b',');
         }
-        write_number(out, dimension.shown(*value, units))?;
+        push_number(row, digits, dimension.shown(*value, units));
     }
-    Ok(())
 }
 
-/// `value` in its shortest exact form: plain between 1e-5 and 1e16, with an exponent outside.
-fn write_number(out: &mut impl Write, value: f64) -> io::Result<()> {
-    if value == 0.0 || (1e-5..1e16).contains(&value.abs()) {
-        write!(out, "{value}")
-    } else {
-        write!(out, "{value:e}")
+/// `value` (finite) in its shortest exact form: plain between 1e-5 and 1e16, with an exponent
+/// outside; the same text as `format!("{value}")` and `format!("{value:e}")`.
+fn push_number(row: &mut Vec<u8>, digits: &mut zmij::Buffer, value: f64) {
+    let plain = value == 0.0 || (1e-5..1e16).contains(&value.abs());
+    if !plain || may_be_halfway(value) {
+        // Rare in a flight; the standard library's formatting is fast enough for these.
+        let text = if plain { format!("{value}") } else { format!("{value:e}") };
+        row.extend_from_slice(text.as_bytes());
+        return;
     }
+    // zmij finds the same shortest digits that read back (by the Schubfach method) and writes
+    // plain notation in this range, with ".0" on whole numbers, which Rust's `{}` leaves off.
+    let text = digits.format_finite(value);
+    row.extend_from_slice(text.strip_suffix(".0").unwrap_or(text).as_bytes());
+}
+
+/// Whether `value` (normal, not 0) may lie exactly halfway between its two nearest shortest
+/// decimals: there zmij rounds the last digit to even and the standard library up
+/// (2 204 455 245 086 954.25 is "…954.2" in one and "…954.3" in the other). Halfway needs an exact
+/// decimal expansion one digit longer than the shortest, so at most 18 significant digits.
+/// With b = ⌊log₂|v|⌋, d = ⌊log₁₀|v|⌋ and tz trailing zero bits in the 53-bit significand,
+/// the exact expansion has 53 + d − b − tz significant digits (whole numbers below 2^53 are
+/// their own shortest form, never halfway); this tests that count against 19 with d taken
+/// from below, so that it errs towards the standard library.
+fn may_be_halfway(value: f64) -> bool {
+    const SIGNIFICAND_BITS: u32 = 52;
+    if value.fract() == 0.0 && value.abs() < 2f64.powi(53) {
+        return false;
+    }
+    let bits = value.to_bits();
+    let b = ((bits >> SIGNIFICAND_BITS) & 0x7ff) as i32 - 1023;
+    let significand = (bits & ((1 << SIGNIFICAND_BITS) - 1)) | (1 << SIGNIFICAND_BITS);
+    let tz = significand.trailing_zeros() as i32;
+    // ⌊b·log₁₀2⌋ by 1233/4096 ≈ log₁₀2 (exact for |b| < 1000; the shift rounds down), less one.
+    let d_low = ((b * 1233) >> 12) - 1;
+    53 + d_low - b - tz <= 19
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::sim::{simulate, Inputs};
+
+    /// The text of `value` as the standard library writes it (the CSV's format before issue 11).
+    fn std_text(value: f64) -> String {
+        if value == 0.0 || (1e-5..1e16).contains(&value.abs()) {
+            format!("{value}")
+        } else {
+            format!("{value:e}")
+        }
+    }
+
+    #[test]
+    fn numbers_are_written_as_the_standard_library_writes_them() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(11);
+        let mut values = vec![0.0, -0.0, 1.0, 100.0, 1e-5, 9.999_999_999_999_999e-6, 1e16];
+        values.extend([1e16_f64.next_down(), 1e15, 5e-324, f64::MAX, f64::MIN_POSITIVE, 0.1]);
+        // Random bit patterns cover every exponent; random decimals the flights' range.
+        values.extend((0..100_000).map(|_| f64::from_bits(rng.random::<u64>())));
+        values.extend((0..100_000).map(|_| rng.random_range(-1e6..1e6_f64)));
+        // Few significant bits at every magnitude: where exact decimals are short enough to
+        // lie halfway between two shortest ones (2204455245086954.25).
+        for exponent in 1000..1077_u64 {
+            for trailing_zeros in 0..52 {
+                let significand = rng.random::<u64>() & ((1 << 52) - (1 << trailing_zeros));
+                values.push(f64::from_bits((exponent << 52) | significand));
+            }
+        }
+        values.push(2_204_455_245_086_954.0 + 0.25); // exactly …954.25
+        for value in values.into_iter().filter(|v| v.is_finite()) {
+            assert_eq!(written(value), std_text(value), "{value:e}");
+        }
+    }
 
     #[test]
     fn the_header_names_every_column_with_its_unit() {
@@ -145,9 +212,9 @@ mod tests {
     }
 
     fn written(value: f64) -> String {
-        let mut out = Vec::new();
-        write_number(&mut out, value).unwrap();
-        String::from_utf8(out).unwrap()
+        let mut row = Vec::new();
+        push_number(&mut row, &mut zmij::Buffer::new(), value);
+        String::from_utf8(row).unwrap()
     }
 
     #[test]

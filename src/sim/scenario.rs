@@ -327,12 +327,16 @@ impl Scenario {
     }
 
     /// Reads a scenario from JSON text (refusing numbers too small for a double, which
-    /// serde_json would read as 0).
+    /// serde_json would read as 0). Inline, as `to_json`: so that serde's code for the
+    /// scenario is generated in the crate that reads and writes files, which the web build
+    /// compiles for size, not in this one, which it compiles for speed (issue 11).
+    #[inline]
     pub fn from_json(text: &str) -> Result<Scenario, ReadError> {
         super::read::from_json(text)
     }
 
     /// The scenario as pretty-printed JSON.
+    #[inline]
     pub fn to_json(&self) -> String {
         // Serialising plain data with string keys cannot fail.
         serde_json::to_string_pretty(self).unwrap_or_default()

@@ -5,6 +5,7 @@
 use super::settled::settled_scenario;
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
+use super::unfolded::Unfolded;
 use crate::analysis::accuracy::{
     error_curve_until, observed_order, step_error, StepError, CURVE_STEPS_S, REFERENCE_TOLERANCE,
 };
@@ -110,14 +111,20 @@ pub fn AccuracyPanel(
     };
     let label =
         Signal::derive(move || format!("Apogee error against time step, log–log. {}", orders()));
-    view! {
-        <details class="tool accuracy-tool" data-testid="accuracy-tool" on:toggle=move |ev| open.set(event_target::<web_sys::HtmlDetailsElement>(&ev).open())>
-            <summary>"Is the time step small enough?"</summary>
+    let unfolded = Unfolded::new();
+    let content = move || {
+        view! {
             <p class="verdict" data-testid="accuracy-verdict" aria-live="polite">{text}</p>
             <Show when=move || open.get()>
                 <ToolCanvas state=state test_id="accuracy-chart" label=label paint=paint />
             </Show>
             <p class="hint" data-testid="accuracy-orders">{orders}</p>
+        }
+    };
+    view! {
+        <details class="tool accuracy-tool" data-testid="accuracy-tool" on:toggle=move |ev| open.set(unfolded.toggled(&ev, content))>
+            <summary>"Is the time step small enough?"</summary>
+
         </details>
     }
 }

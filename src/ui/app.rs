@@ -21,6 +21,7 @@ use super::share_controls::ShareControls;
 use super::state::AppState;
 use super::summary_panel::SummaryPanel;
 use super::sweep_panel::SweepPanel;
+use super::unfolded::Unfolded;
 use crate::chart::Quantity;
 use crate::controls::Field;
 use crate::sim::Scenario;
@@ -49,9 +50,23 @@ pub fn Page(
     let charts = Quantity::REPORT.map(|quantity| {
         view! { <ChartCanvas state=state quantity=quantity flight=shown /> }
     });
-    let flow_charts = [Quantity::Mach, Quantity::DynamicPressure].map(|quantity| {
-        view! { <ChartCanvas state=state quantity=quantity flight=shown /> }
-    });
+    let flow_charts = move || {
+        [Quantity::Mach, Quantity::DynamicPressure].map(|quantity| {
+            view! { <ChartCanvas state=state quantity=quantity flight=shown /> }
+        })
+    };
+    let (advanced, more_results) = (Unfolded::new(), Unfolded::new());
+    let more_content = move || {
+        view! {
+            <div class="charts">{flow_charts}</div>
+            <EventsTable flight=shown units=Signal::from(state.units) />
+        }
+    };
+    let advanced_content = move || {
+        view! {
+            <AdvancedPanel state=state />
+        }
+    };
     let general = Memo::new(move |_| state.general_error());
     // Printed only; a memo, so that a slider tick rewrites nothing when the line is the same.
     let models = Memo::new(move |_| {
@@ -77,9 +92,9 @@ pub fn Page(
                 <AboutModel />
                 {controls}
                 <IntegratorSelect state=state />
-                <details class="advanced" data-testid="advanced">
+                <details class="advanced" data-testid="advanced" on:toggle=move |ev| { advanced.toggled(&ev, advanced_content); }>
                     <summary>"Advanced models: atmosphere, gravity, drag, motor, stages, parachute, files"</summary>
-                    <AdvancedPanel state=state />
+
                 </details>
                 <div class="actions">
                     <button type="button" class="reset" data-testid="reset" on:click=move |_| state.replace_rocket(Scenario::default())>
@@ -111,11 +126,10 @@ pub fn Page(
                     <details
                         class="more-results"
                         data-testid="more-results"
-                        on:toggle=move |ev| state.flow_open.set(event_target::<web_sys::HtmlDetailsElement>(&ev).open())
+                        on:toggle=move |ev| state.flow_open.set(more_results.toggled(&ev, more_content))
                     >
                         <summary>"Mach number, dynamic pressure and the list of events"</summary>
-                        <div class="charts">{flow_charts}</div>
-                        <EventsTable flight=shown units=Signal::from(state.units) />
+
                     </details>
                     <SamplesTable state=state />
                     <SweepPanel state=state />

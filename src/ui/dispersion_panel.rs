@@ -6,6 +6,7 @@
 
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
+use super::unfolded::Unfolded;
 use crate::analysis::dispersion::{fly, outcome_of, record_of, spec_of, Collected, DispersionSpec};
 use crate::analysis::stats::share_within;
 use crate::chart::{draw_histogram, ChartStyle, HistogramData};
@@ -381,18 +382,18 @@ pub fn DispersionPanel(
             draw_histogram(area, &data, style).map_err(|e| e.to_string())
         }
     };
-    let boxes = SETTINGS.map(|setting| {
+    let setting_box = move |index: usize| {
+        let setting = SETTINGS[index];
         view! { <SettingBox state=state setting=setting apogees=apogees running=running settings=settings /> }
-    });
-    let [thrust, burn, mass, cd, chute, flights, seed, target, tolerance] = boxes;
+    };
     let total = move || settings.with(|r| r.flights.max(1) as usize);
     let has_result = move || result.with(Option::is_some);
-    view! {
-        <details class="tool dispersion-tool" data-testid="dispersion-tool">
-            <summary>"How sure is the apogee? (dispersion)"</summary>
+    let unfolded = Unfolded::new();
+    let content = move || {
+        view! {
             <p class="hint">"Each uncertainty is one standard deviation, in percent, of a normal spread cut at three; a thrust curve is scaled in thrust and stretched in time. The settings and the last result are kept with the rocket (saved, stored and shared); a change of the rocket clears the result."</p>
-            <div class="tool-settings">{thrust}{burn}{mass}{cd}{chute}</div>
-            <div class="tool-settings">{flights}{seed}{target}{tolerance}</div>
+            <div class="tool-settings">{(0..5).map(setting_box).collect_view()}</div>
+            <div class="tool-settings">{(5..9).map(setting_box).collect_view()}</div>
             <p class="field-error" data-testid="dispersion-problem" hidden=move || problem.get().is_none()>{move || problem.get()}</p>
             <div class="progress-row">
                 <button type="button" class="small" data-testid="dispersion-run" disabled=move || running.get() on:click=start>
@@ -411,6 +412,12 @@ pub fn DispersionPanel(
                     <ToolCanvas state=state test_id="dispersion-flight-time" label="Histogram of the flight times" paint=histogram_of(false) />
                 </div>
             </Show>
+        }
+    };
+    view! {
+        <details class="tool dispersion-tool" data-testid="dispersion-tool" on:toggle=move |ev| { unfolded.toggled(&ev, content); }>
+            <summary>"How sure is the apogee? (dispersion)"</summary>
+
         </details>
     }
 }

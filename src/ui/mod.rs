@@ -37,6 +37,7 @@ mod state;
 mod summary_panel;
 mod sweep_panel;
 mod tool_canvas;
+mod unfolded;
 
 pub use app::{App, Page};
 pub use state::{AppState, PinnedFlight, SharedFlight};

@@ -35,7 +35,6 @@ pub fn ParachuteControls(
         }
         .to_string()
     });
-    let options = DeployMode::ALL.map(|m| view! { <option value=m.id()>{m.label()}</option> });
     view! {
         <fieldset class="control parachute">
             <legend>
@@ -51,7 +50,7 @@ pub fn ParachuteControls(
                     <label class="inline-number">
                         "Opens "
                         <select data-testid="parachute-deploy" on:change=set_mode prop:value=move || mode.get()>
-                            {options.clone()}
+                            {DeployMode::ALL.map(|m| view! { <option value=m.id()>{m.label()}</option> })}
                         </select>
                     </label>
                     <LabeledNumber state=state control=ControlId::ChuteDeploy label="" changing_label=deploy_label />

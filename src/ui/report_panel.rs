@@ -3,6 +3,7 @@
 
 use super::comparison::swatch;
 use super::state::AppState;
+use super::unfolded::Unfolded;
 use crate::analysis::report::{differences, report_inputs, NOT_THE_REPORTS_KIND};
 use crate::chart::LineLook;
 use leptos::prelude::*;
@@ -24,9 +25,9 @@ pub fn ReportPanel(
     let items = move || {
         said().unwrap_or_default().into_iter().map(|line| view! { <li>{line}</li> }).collect_view()
     };
-    view! {
-        <details class="tool report-tool" data-testid="report-tool">
-            <summary>"The original student program beside this model"</summary>
+    let unfolded = Unfolded::new();
+    let content = move || {
+        view! {
             <p class="hint">"The Python of the report this simulator grew from (see About this model), transcribed with its defects: Euler steps, drag that always pulls down, no launch pad, the last burn step overshooting the fuel, the clock one step behind."</p>
             <label class="check">
                 <input type="checkbox" data-testid="show-report" prop:checked=move || state.show_report.get() disabled=move || !applies.get()
@@ -36,6 +37,12 @@ pub fn ReportPanel(
             </label>
             <p class="hint" hidden=move || applies.get()>{NOT_THE_REPORTS_KIND}</p>
             <ul class="differences" data-testid="report-differences">{items}</ul>
+        }
+    };
+    view! {
+        <details class="tool report-tool" data-testid="report-tool" on:toggle=move |ev| { unfolded.toggled(&ev, content); }>
+            <summary>"The original student program beside this model"</summary>
+
         </details>
     }
 }

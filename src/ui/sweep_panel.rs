@@ -5,6 +5,7 @@
 
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
+use super::unfolded::Unfolded;
 use crate::analysis::sweep::{
     check_against, check_converged, sweep_until, Sweep, SweepAccuracy, SweepInput, SweepSpec,
     DEFAULT_POINTS, FAST_TOLERANCE,
@@ -132,7 +133,8 @@ pub fn SweepPanel(
                 .collect_view()
         })
     };
-    let seconds = SECOND_FIGURES.map(|f| view! { <option value=f.label()>{f.label()}</option> });
+    let seconds =
+        move || SECOND_FIGURES.map(|f| view! { <option value=f.label()>{f.label()}</option> });
     let bound = move |which: usize| {
         let units = state.units.get();
         result.with(|r| {
@@ -188,13 +190,9 @@ pub fn SweepPanel(
             best().unwrap_or_default()
         )
     });
-    view! {
-        <details class="tool sweep-tool" data-testid="sweep-tool" on:toggle=move |ev| {
-            let is_open = event_target::<web_sys::HtmlDetailsElement>(&ev).open();
-            if is_open { fix_window(input.get_untracked()); }
-            open.set(is_open);
-        }>
-            <summary>"What if\u{2026}"</summary>
+    let unfolded = Unfolded::new();
+    let content = move || {
+        view! {
             <div class="tool-settings">
                 <label>"Vary "
                     <select data-testid="sweep-input" prop:value=move || input.get().id()
@@ -233,6 +231,15 @@ pub fn SweepPanel(
                     <ToolCanvas state=state test_id="sweep-chart" label=label paint=paint />
                 </Show>
             </figure>
+        }
+    };
+    view! {
+        <details class="tool sweep-tool" data-testid="sweep-tool" on:toggle=move |ev| {
+            let is_open = unfolded.toggled(&ev, content);
+            if is_open { fix_window(input.get_untracked()); }
+            open.set(is_open);
+        }>
+            <summary>"What if\u{2026}"</summary>
 
         </details>
     }

@@ -6,12 +6,17 @@
 // the time is from just before the dispatch to the latest `data-rendered-at` of the three
 // canvases (performance.now() after each chart's last drawing call). The charts draw in the
 // reactive effects that the event schedules, before the browser's next frame.
+import { appendFileSync } from "node:fs";
 import { resolve } from "node:path";
 import { serve, launch, waitForRenders, REPORT_CHARTS } from "./harness.mjs";
 
 const MOVES = Number(process.env.MOVES ?? 150);
 const LOADS = Number(process.env.LOADS ?? 10);
 const root = resolve(new URL("../..", import.meta.url).pathname);
+/** Appends `key=value` to the file named by BENCH_SUMMARY, if any (scripts/bench's table). */
+const note = (key, value) => {
+  if (process.env.BENCH_SUMMARY) appendFileSync(process.env.BENCH_SUMMARY, `${key}=${value}\n`);
+};
 // DIST=dir measures another build (an A/B of two builds in one run).
 const server = await serve(resolve(root, process.env.DIST ?? "dist"));
 const browser = await launch();
@@ -55,6 +60,8 @@ async function firstChart() {
   console.log(`| three charts drawn | ${LOADS} | ${median(allDrawn).toFixed(0)} ms | ${range(allDrawn)} |`);
   console.log(`| first of them drawn | ${LOADS} | ${median(firstDrawn).toFixed(0)} ms | ${range(firstDrawn)} |`);
   console.log();
+  note("first_chart_ms", median(allDrawn));
+  note("first_chart_loads", LOADS);
 }
 if (LOADS > 0) await firstChart();
 
@@ -122,6 +129,12 @@ for (const dt of (process.env.DTS ?? "0.1,0.001").split(",")) {
   const at = (q) => latencies[Math.min(latencies.length - 1, Math.floor(q * latencies.length))];
   const core = (q) => simulate[Math.min(simulate.length - 1, Math.floor(q * simulate.length))];
   const shown = { plain: "charts only", pins5: "5 pinned flights", sweep: "What if… (101 flights)" }[setup];
+  const key = `redraw_${setup}_${dt}`;
+  note(`${key}_median_ms`, at(0.5));
+  note(`${key}_p95_ms`, at(0.95));
+  note(`${key}_max_ms`, latencies.at(-1));
+  note(`${key}_moves`, latencies.length);
+  note(`page_core_${setup}_${dt}_median_ms`, core(0.5));
   console.log(`| ${shown} | ${dt} | ${latencies.length} | ${at(0.5).toFixed(1)} ms | ${at(0.95).toFixed(1)} ms | ${latencies.at(-1).toFixed(1)} ms | ${core(0.5).toFixed(1)} ms | ${core(0.95).toFixed(1)} ms |`);
 }
 await browser.close();

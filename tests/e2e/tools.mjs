@@ -30,6 +30,25 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
   await page.goto(url);
   await waitForRenders(page, 1);
 
+  await check("folded areas are built when first opened, and kept when closed", async () => {
+    const built = () =>
+      page.evaluate(() =>
+        ["sweep-input", "accuracy-verdict", "dispersion-run", "report-differences", "events", "parachute"].filter(
+          (id) => document.querySelector(`[data-testid=${id}]`),
+        ),
+      );
+    const atStart = await built();
+    assert(atStart.length === 0, `built before being opened: ${atStart}`);
+    await open(page, "dispersion-tool");
+    await page.getByTestId("dispersion-run").waitFor();
+    await page.getByTestId("dispersion-tool").locator("summary").click();
+    assert((await built()).join() === "dispersion-run", `after one opening and closing: ${await built()}`);
+    assert(!(await page.getByTestId("dispersion-run").isVisible()), "closed again, its content is hidden");
+    await page.getByTestId("dispersion-tool").locator("summary").click();
+    assert((await page.locator("[data-testid=dispersion-run]").count()) === 1, "opened twice, built once");
+    await page.getByTestId("dispersion-tool").locator("summary").click();
+  });
+
   await check("tools: What if… draws a sweep, names the best value and follows a slider", async () => {
     await open(page, "sweep-tool");
     await page.waitForFunction(() => Number(document.querySelector("[data-testid=sweep-chart]")?.dataset.renderCount) >= 1);
