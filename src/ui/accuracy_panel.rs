@@ -2,6 +2,7 @@
 //! reference, and the error of Euler and RK4 against the step on log–log axes. Computed only
 //! while open, and only once the inputs have stopped changing for a moment.
 
+use super::canvas_backend::Canvas2dBackend;
 use super::settled::settled_scenario;
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
@@ -15,7 +16,6 @@ use crate::units::Dimension;
 use leptos::prelude::*;
 use plotters::coord::Shift;
 use plotters::prelude::DrawingArea;
-use plotters_canvas::CanvasBackend;
 use std::time::Duration;
 
 /// What the panel shows for one scenario.
@@ -103,7 +103,7 @@ pub fn AccuracyPanel(
         _ => String::new(),
     }
     };
-    let paint = move |area: &DrawingArea<CanvasBackend, Shift>, style: &ChartStyle| {
+    let paint = move |area: &DrawingArea<Canvas2dBackend, Shift>, style: &ChartStyle| {
         let Some(Ok(a)) = result.get() else { return Ok(()) };
         let current = (a.method != Integrator::Dopri5).then(|| (a.dt_s, a.error.error_m().abs()));
         let curves = ErrorCurves { euler: &a.euler, rk4: &a.rk4, current };

@@ -1,6 +1,7 @@
 //! Drawing a chart on a `<canvas>`: HiDPI sizing, the plotters canvas backend, and the
 //! attributes that tests and benchmarks read.
 
+use super::canvas_backend::Canvas2dBackend;
 use super::state::{PinnedFlight, SharedFlight};
 use crate::chart::{
     draw_chart, text_scale_for_width, thinned_pairs, thinned_points, ChartLine, ChartStyle,
@@ -9,7 +10,6 @@ use crate::chart::{
 use crate::sim::report_algorithm::{ReportRun, ReportSample};
 use crate::sim::Units;
 use plotters::prelude::IntoDrawingArea;
-use plotters_canvas::CanvasBackend;
 use web_sys::HtmlCanvasElement;
 
 /// Points per device pixel of a chart's width: one min–max column (first, lowest, highest
@@ -107,7 +107,7 @@ pub fn draw_on_canvas(
 pub fn sized_backend(
     canvas: &HtmlCanvasElement,
     size: CssSize,
-) -> Result<(CanvasBackend, f64), String> {
+) -> Result<(Canvas2dBackend, f64), String> {
     let window = web_sys::window().ok_or("no window")?;
     let pixel_ratio = window.device_pixel_ratio().clamp(1.0, 4.0);
     let (css_width, css_height) = (size.width.max(200.0), size.height.max(150.0));
@@ -117,7 +117,7 @@ pub fn sized_backend(
         canvas.set_width(width);
         canvas.set_height(height);
     }
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D context")?;
+    let backend = Canvas2dBackend::new(canvas.clone()).ok_or("no 2D context")?;
     Ok((backend, pixel_ratio))
 }
 

@@ -4,6 +4,7 @@
 //! histograms of apogee and flight time, their mean, spread and 5–95 % range, and the share
 //! of flights within a tolerance of a target apogee.
 
+use super::canvas_backend::Canvas2dBackend;
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
 use super::unfolded::Unfolded;
@@ -16,7 +17,6 @@ use crate::units::Dimension;
 use leptos::prelude::*;
 use plotters::coord::Shift;
 use plotters::prelude::DrawingArea;
-use plotters_canvas::CanvasBackend;
 use std::sync::Arc;
 use wasm_bindgen_futures::JsFuture;
 
@@ -364,7 +364,7 @@ pub fn DispersionPanel(
         Some(lines.into_iter().map(|l| view! { <li>{l}</li> }).collect_view())
     };
     let histogram_of = move |apogee: bool| {
-        move |area: &DrawingArea<CanvasBackend, Shift>, style: &ChartStyle| {
+        move |area: &DrawingArea<Canvas2dBackend, Shift>, style: &ChartStyle| {
             let Some(r) = result.get() else { return Ok(()) };
             let settings = settings.get();
             let (spread, label, dimension) = if apogee {

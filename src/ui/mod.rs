@@ -5,6 +5,7 @@ mod accuracy_panel;
 mod advanced_panel;
 mod app;
 mod canvas;
+mod canvas_backend;
 mod chart_canvas;
 mod choice_select;
 mod comparison;
@@ -40,6 +41,7 @@ mod tool_canvas;
 mod unfolded;
 
 pub use app::{App, Page};
+pub use canvas_backend::Canvas2dBackend;
 pub use state::{AppState, PinnedFlight, SharedFlight};
 
 /// Starts the app in the page: installs the panic banner, removes the loading notice and

@@ -1,6 +1,7 @@
 //! Taking the results away: the flight's CSV (the command line's, from the same code), one
 //! picture of the summary, legend and charts, and the page printed.
 
+use super::canvas_backend::Canvas2dBackend;
 use super::chart_canvas::LARGE_TEXT_SCALE;
 use super::files;
 use super::state::AppState;
@@ -12,7 +13,6 @@ use crate::sim::simulate_scenario;
 use crate::summary_rows::summary_rows;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea;
-use plotters_canvas::CanvasBackend;
 use wasm_bindgen::JsCast;
 
 /// Width of the downloaded picture, CSS px (times the device's pixel ratio): a page of a lab
@@ -68,7 +68,7 @@ fn picture(state: AppState) -> Result<String, String> {
         .map_err(|_| "no canvas")?;
     canvas.set_width((PICTURE_WIDTH_CSS * pixel_ratio).round() as u32);
     canvas.set_height((report_height_css(&content) * pixel_ratio).round() as u32);
-    let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or("no 2D context")?;
+    let backend = Canvas2dBackend::new(canvas.clone()).ok_or("no 2D context")?;
     draw_report(&backend.into_drawing_area(), &content, &style).map_err(|e| e.to_string())?;
     canvas
         .to_data_url_with_type("image/png")

@@ -3,6 +3,7 @@
 //! while open, with Dormand–Prince at a loose tolerance (the time step sweep flies the
 //! scenario's own method), and how far that is from the full flight is said beside it.
 
+use super::canvas_backend::Canvas2dBackend;
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
 use super::unfolded::Unfolded;
@@ -17,7 +18,6 @@ use crate::sim::{format_number, format_significant, Scenario, Summary, Units};
 use leptos::prelude::*;
 use plotters::coord::Shift;
 use plotters::prelude::DrawingArea;
-use plotters_canvas::CanvasBackend;
 
 /// Most time one change may spend on the sweep, ms: what a 60 Hz frame leaves after the
 /// flight and its charts. The report's rocket needs about a tenth of it (101 points).
@@ -159,7 +159,7 @@ pub fn SweepPanel(
         let units = state.units.get();
         input.get().control().dimension(&Scenario::default()).unit(units)
     };
-    let paint = move |area: &DrawingArea<CanvasBackend, Shift>, style: &ChartStyle| {
+    let paint = move |area: &DrawingArea<Canvas2dBackend, Shift>, style: &ChartStyle| {
         let Some(r) = result.get() else { return Ok(()) };
         let figure = second.get();
         let apogee = r.sweep.curve(ComparedFigure::Apogee);

@@ -2,6 +2,7 @@
 //! its painter reads changes (the painter runs inside an effect, so it tracks its signals).
 
 use super::canvas::{mark_drawn, sized_backend};
+use super::canvas_backend::Canvas2dBackend;
 use super::chart_canvas::LARGE_TEXT_SCALE;
 use super::resize::observe_size;
 use super::state::AppState;
@@ -10,7 +11,6 @@ use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, IntoDrawingArea};
-use plotters_canvas::CanvasBackend;
 
 /// A canvas painted by `paint`, described by `label` to screen readers.
 #[component]
@@ -26,7 +26,7 @@ pub fn ToolCanvas<F>(
     paint: F,
 ) -> impl IntoView
 where
-    F: Fn(&DrawingArea<CanvasBackend, Shift>, &ChartStyle) -> Result<(), String>
+    F: Fn(&DrawingArea<Canvas2dBackend, Shift>, &ChartStyle) -> Result<(), String>
         + Send
         + Sync
         + 'static,

@@ -60,7 +60,7 @@ async function firstChart() {
   console.log(`| three charts drawn | ${LOADS} | ${median(allDrawn).toFixed(0)} ms | ${range(allDrawn)} |`);
   console.log(`| first of them drawn | ${LOADS} | ${median(firstDrawn).toFixed(0)} ms | ${range(firstDrawn)} |`);
   console.log();
-  note("first_chart_ms", median(allDrawn));
+  note("first_chart_ms", median(allDrawn).toFixed(0));
   note("first_chart_loads", LOADS);
 }
 if (LOADS > 0) await firstChart();
