@@ -78,6 +78,15 @@ impl Canvas2dBackend {
         }
     }
 
+    /// The fill colour for a filled shape, else the line style for its outline.
+    fn set_paint(&mut self, style: &impl BackendStyle, fill: bool) {
+        if fill {
+            self.set_fill(style.color());
+        } else {
+            self.set_line_style(style);
+        }
+    }
+
     fn set_text_style(&mut self, style: &impl BackendTextStyle) {
         let anchor = style.anchor();
         let baseline = match anchor.v_pos {
@@ -193,11 +202,10 @@ impl DrawingBackend for Canvas2dBackend {
         let (x, y) = (f64::from(upper_left.0), f64::from(upper_left.1));
         let (width, height) =
             (f64::from(bottom_right.0 - upper_left.0), f64::from(bottom_right.1 - upper_left.1));
+        self.set_paint(style, fill);
         if fill {
-            self.set_fill(style.color());
             self.context.fill_rect(x, y, width, height);
         } else {
-            self.set_line_style(style);
             self.context.stroke_rect(x, y, width, height);
         }
         Ok(())
@@ -245,11 +253,7 @@ impl DrawingBackend for Canvas2dBackend {
         if style.color().alpha == 0.0 {
             return Ok(());
         }
-        if fill {
-            self.set_fill(style.color());
-        } else {
-            self.set_line_style(style);
-        }
+        self.set_paint(style, fill);
         self.context.begin_path();
         let (x, y, r) = (f64::from(center.0), f64::from(center.1), f64::from(radius));
         self.context.arc(x, y, r, 0.0, std::f64::consts::TAU).map_err(canvas_error)?;
