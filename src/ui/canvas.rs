@@ -1,4 +1,4 @@
-//! Drawing a chart on a `<canvas>`: HiDPI sizing, the plotters canvas backend, and the
+//! Drawing a chart on a `<canvas>`: HiDPI sizing, the plotters backend on it, and the
 //! attributes that tests and benchmarks read.
 
 use super::canvas_backend::Canvas2dBackend;
@@ -52,8 +52,8 @@ fn report_points(run: &ReportRun, quantity: Quantity) -> Option<Vec<(f64, f64)>>
 }
 
 /// Draws `quantity` of `flight` and of each pinned flight of `overlay` on `canvas`, sized to its CSS box `size` times the device
-/// pixel ratio so that lines and text stay sharp (plotters-canvas draws in canvas pixels and
-/// does not scale by itself), with the line thinned to the canvas's width. Afterwards `data-render-count` is incremented, `data-rendered-at` holds
+/// pixel ratio so that lines and text stay sharp (the backend draws in canvas pixels and does
+/// not scale by itself), with the line thinned to the canvas's width. Afterwards `data-render-count` is incremented, `data-rendered-at` holds
 /// `performance.now()` and `data-simulate-ms` the core's time for this flight, for the browser
 /// tests and the input-to-redraw benchmark.
 pub fn draw_on_canvas(
