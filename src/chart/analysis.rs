@@ -132,36 +132,71 @@ pub fn draw_histogram<DB: DrawingBackend>(
             .chain(data.marks.iter().map(|m| shown(m.0))),
     );
     let most = data.bins.iter().map(|b| b.2).max().unwrap_or(1).max(1) as f64;
-    let mut chart = cartesian(area, padded(lo, hi), 0.0..most * 1.15, style)?;
+    let x_range = padded(lo, hi);
+    let font = (FONT, px(style, 12.0 * style.text_scale)).into_font().color(&INK);
+    let texts: Vec<String> = data.marks.iter().map(|(_, label)| format!(" {label}")).collect();
+    // The label rows depend on the x axis alone, and the plot's height on neither axis (the
+    // label areas have fixed sizes): a first chart over the bars' counts gives both.
+    let bars = cartesian(area, x_range.clone(), 0.0..most, style)?;
+    let mut spans_px = Vec::with_capacity(texts.len());
+    for ((value, _), text) in data.marks.iter().zip(&texts) {
+        let left_px = bars.backend_coord(&(shown(*value), 0.0)).0;
+        let (width_px, _) = area.estimate_text_size(text, &font)?;
+        spans_px.push((left_px, left_px + width_px as i32));
+    }
+    let rows = label_rows(&spans_px);
+    let plot_height_px =
+        f64::from((bars.backend_coord(&(lo, 0.0)).1 - bars.backend_coord(&(lo, most)).1).max(1));
+    let headroom = LabelHeadroom {
+        most,
+        row_count: rows.iter().max().map_or(1, |last| last + 1),
+        line_share: px(style, 14.0 * style.text_scale) / plot_height_px,
+    };
+    let mut chart = cartesian(area, x_range, 0.0..headroom.top(), style)?;
     mesh(&mut chart, &heading(data.label, data.dimension, units), "Flights", style)?;
     chart.draw_series(data.bins.iter().map(|&(a, b, n)| {
         Rectangle::new([(shown(a), 0.0), (shown(b), n as f64)], FIRST.mix(0.55).filled())
     }))?;
-    let font = (FONT, px(style, 12.0 * style.text_scale)).into_font().color(&INK);
-    let texts: Vec<String> = data.marks.iter().map(|(_, label)| format!(" {label}")).collect();
-    let mut spans_px = Vec::with_capacity(texts.len());
-    for ((value, _), text) in data.marks.iter().zip(&texts) {
-        let left_px = chart.backend_coord(&(shown(*value), 0.0)).0;
-        let (width_px, _) = area.estimate_text_size(text, &font)?;
-        spans_px.push((left_px, left_px + width_px as i32));
-    }
-    // One row of labels a line lower than the last, in the chart's units.
-    let plot_height_px = chart.backend_coord(&(lo, 0.0)).1 - chart.backend_coord(&(lo, most)).1;
-    let line_height = most * px(style, 14.0 * style.text_scale) / f64::from(plot_height_px.max(1));
-    for (((value, _), text), row) in data.marks.iter().zip(&texts).zip(label_rows(&spans_px)) {
+    for (((value, _), text), row) in data.marks.iter().zip(&texts).zip(rows) {
         let x = shown(*value);
+        let y = headroom.row_y(row);
         let stroke = INK.stroke_width(px(style, 1.5) as u32);
-        let line = [(x, 0.0), (x, most * 1.1)];
         chart.draw_series(DashedLineSeries::new(
-            line,
+            [(x, 0.0), (x, y)],
             px(style, 5.0) as u32,
             px(style, 4.0) as u32,
             stroke,
         ))?;
-        let y = most * 1.12 - row as f64 * line_height;
         chart.draw_series(std::iter::once(Text::new(text.clone(), (x, y), font.clone())))?;
     }
     area.present()
+}
+
+/// The room above a histogram's tallest bar for its rows of mark labels, in flights (the y
+/// axis' unit).
+struct LabelHeadroom {
+    /// The tallest bar.
+    most: f64,
+    /// How many rows of labels there are.
+    row_count: usize,
+    /// A row's height as a share of the plot's height.
+    line_share: f64,
+}
+
+impl LabelHeadroom {
+    /// The top of the y axis: 15 % above the tallest bar for one row, and a line's height
+    /// more for each further row, so that the lowest row stays clear of the bars however
+    /// many stack (at most half the plot is given to them).
+    fn top(&self) -> f64 {
+        let further_rows = self.row_count.saturating_sub(1) as f64;
+        self.most * 1.15 / (1.0 - further_rows * self.line_share).max(0.5)
+    }
+
+    /// The top of row `row`'s labels (row 0 the highest), a line's height apart.
+    fn row_y(&self, row: usize) -> f64 {
+        let top = self.top();
+        top - 0.03 * self.most - row as f64 * self.line_share * top
+    }
 }
 
 /// The row of each label, given the pixel spans `(left, right)` the labels would take on one
@@ -402,6 +437,38 @@ mod tests {
         };
         assert!(y_of("target") > y_of("mean"), "target's label is not below the mean's");
         assert_eq!(y_of("5 %"), y_of("mean"), "labels far apart share a row");
+    }
+
+    /// The top (`y`) of each element `tag` whose opening tag contains `marker`, in the SVG.
+    fn tops(text: &str, tag: &str, marker: &str) -> Vec<f64> {
+        text.split(&format!("<{tag} "))
+            .skip(1)
+            .filter(|element| element[..element.find('>').unwrap()].contains(marker))
+            .map(|element| {
+                let y = &element[element.find(" y=\"").unwrap() + 4..];
+                y[..y.find('"').unwrap()].parse().unwrap()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn stacked_labels_stay_above_the_tallest_bar() {
+        let bins = [(0.0, 1.0, 3), (1.0, 2.0, 7), (2.0, 3.0, 2)];
+        // Four marks a hair apart over the tallest bar: four rows of labels.
+        let marks = vec![(1.40, "mean"), (1.41, "5 %"), (1.42, "95 %"), (1.43, "target")];
+        let data =
+            HistogramData { bins: &bins, label: "Apogee", dimension: Dimension::Length, marks };
+        let style = ChartStyle::default();
+        let text = svg(|area| draw_histogram(area, &data, &style).unwrap());
+        let bar_top = tops(&text, "rect", "opacity=\"0.55\"").into_iter().fold(f64::MAX, f64::min);
+        let labels = tops(&text, "text", "fill=\"#0F172A\"");
+        assert_eq!(labels.len(), 4, "{labels:?}");
+        let line_px = px(&style, 12.0 * style.text_scale);
+        for pair in labels.windows(2) {
+            assert!(pair[1] >= pair[0] + line_px, "rows overlap: {labels:?}");
+        }
+        let lowest = labels.iter().fold(f64::MIN, |a, &b| a.max(b));
+        assert!(lowest + line_px < bar_top, "label at {lowest} over the bar at {bar_top}");
     }
 
     #[test]
