@@ -5,18 +5,20 @@
 // Why: a move at the default step passes about 200 texts (colours, alignments, a chart's tick
 // labels, the summary's numbers), nearly all a few ASCII bytes. wasm-bindgen 0.2.130 decodes
 // each with TextDecoder on a fresh Uint8Array view of the memory; for such texts the call and
-// the view cost more than the text, and their garbage showed in the redraw's p95 (six runs of
-// 200 moves each way, interleaved, on the development machine; the README's performance
+// the view cost more than the text, and their garbage showed in the redraw's p95 (nine rounds
+// of 200 moves each way, interleaved, on the development machine; the README's performance
 // section has the numbers). Reading the bytes one by one gives the same string (an ASCII
 // byte is the UTF-8 code unit it encodes), and any other byte hands the text to the decoder.
 //
-// The glue is replaced only where it is exactly the function below, so that a new wasm-bindgen
-// whose glue differs fails the build here (update FROM, or drop this hook) rather than ship
-// unpatched or half-patched. The fast path is checked against TextDecoder first, every build.
+// The glue is replaced only where it is exactly the function below, so that a wasm-bindgen
+// whose function differs fails the build here (update FROM, or drop this hook) rather than
+// ship unpatched or half-patched. The fast path is checked against TextDecoder first, every
+// build.
 //
-// The file keeps Trunk's name: the name's hash is of wasm-bindgen's output, which is the same
-// for the same input, and the patched glue behaves the same as the one it replaces.
-import { readFileSync, readdirSync, writeFileSync } from "node:fs";
+// The patched file gets a name of its own: Trunk's hash in the name is of cargo's wasm, not of
+// the glue, so a change here alone would otherwise ship other bytes under a name a browser or
+// proxy may have cached, whose integrity check would then fail and stop the page.
+import { readFileSync, readdirSync, unlinkSync, writeFileSync } from "node:fs";
 import { createHash } from "node:crypto";
 import { join } from "node:path";
 
@@ -44,7 +46,9 @@ const TO = `function getStringFromWasm0(ptr, len) {
     return decodeText(memory.subarray(ptr, ptr + len));
 }`;
 
-/** Checks `TO` against TextDecoder on every single byte and on texts of up to 40 bytes. */
+/** Checks `TO` against TextDecoder: every byte alone, texts up to 40 characters (ASCII and
+ * not), invalid UTF-8, each at two offsets in a memory filled with an ASCII and a non-ASCII
+ * byte, so that reading a byte too many or too few changes the result. */
 function selfTest() {
   const decoder = new TextDecoder("utf-8", { ignoreBOM: true });
   const memory = new Uint8Array(256);
@@ -53,31 +57,33 @@ function selfTest() {
     "decodeText",
     `${TO}\nreturn getStringFromWasm0;`,
   )(() => memory, (bytes) => decoder.decode(bytes));
-  const samples = ["", "0", "rgba(71,85,105,1)", "normal 13px sans-serif", " Burnout", "m/s²", "–", "≈ 40 km", "a€b", "\u0000x"];
-  for (let byte = 0; byte < 256; byte++) samples.push(String.fromCharCode(byte));
-  let seed = 12345;
-  const random = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
-  for (let i = 0; i < 2000; i++) {
-    const length = Math.floor(random() * 40);
-    const ascii = random() < 0.8;
-    samples.push(Array.from({ length }, () => String.fromCharCode(ascii ? Math.floor(random() * 128) : 32 + Math.floor(random() * 0x2fff))).join(""));
-  }
   const encoder = new TextEncoder();
-  for (const text of samples) {
-    const bytes = encoder.encode(text);
-    for (const at of [0, 7]) {
-      memory.fill(0xff);
-      memory.set(bytes, at);
-      const fast = getStringFromWasm0(at, bytes.length);
-      const decoded = decoder.decode(memory.subarray(at, at + bytes.length));
-      if (fast !== decoded) throw new Error(`short-strings: ${JSON.stringify(fast)} != ${JSON.stringify(decoded)}`);
+  const texts = ["", "0", "rgba(71,85,105,1)", "normal 13px sans-serif", " Burnout", "m/s²", "–", "≈ 40 km", "a€b", "\u0000x"];
+  const samples = texts.map((text) => encoder.encode(text));
+  for (let byte = 0; byte < 256; byte++) samples.push(Uint8Array.of(byte));
+  samples.push(Uint8Array.of(0x41, 0xc3), Uint8Array.of(0xef, 0xbb, 0xbf, 0x41));
+  let seed = 12345;
+  const random = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
+  for (let i = 0; i < 2000; i++) {
+    const length = Math.floor(random() * 41);
+    const ascii = random() < 0.8;
+    const code = () => (ascii ? Math.floor(random() * 128) : 32 + Math.floor(random() * 0x2fff));
+    samples.push(encoder.encode(Array.from({ length }, () => String.fromCharCode(code())).join("")));
+  }
+  for (const bytes of samples) {
+    for (const fill of [0x41, 0xff]) {
+      for (const at of [0, 7]) {
+        memory.fill(fill);
+        memory.set(bytes, at);
+        const fast = getStringFromWasm0(at, bytes.length);
+        const decoded = decoder.decode(memory.subarray(at, at + bytes.length));
+        if (fast !== decoded) throw new Error(`short-strings: ${JSON.stringify(fast)} != ${JSON.stringify(decoded)}`);
+      }
     }
   }
-  // Invalid UTF-8 goes to the decoder too, so it is replaced as before.
-  memory.set([0x41, 0xc3], 0);
-  if (getStringFromWasm0(0, 2) !== decoder.decode(memory.subarray(0, 2))) throw new Error("short-strings: invalid UTF-8");
 }
 
+/** The integrity attribute's value for `bytes`: their SHA-384, base64. */
 function integrity(bytes) {
   return `sha384-${createHash("sha384").update(bytes).digest("base64")}`;
 }
@@ -88,21 +94,26 @@ if (!staging) throw new Error("short-strings: run by Trunk (TRUNK_STAGING_DIR is
 const glue = readdirSync(staging).filter((name) => name.endsWith(".js") && name !== "sw.js");
 if (glue.length !== 1) throw new Error(`short-strings: expected one glue file in ${staging}, found ${glue.join(", ") || "none"}`);
 const path = join(staging, glue[0]);
-const before = readFileSync(path, "utf8");
+const original = readFileSync(path);
+const before = original.toString("utf8");
 const count = before.split(FROM).length - 1;
 if (count !== 1) {
   throw new Error(`short-strings: ${glue[0]} has ${count} copies of wasm-bindgen 0.2.130's getStringFromWasm0; update FROM in scripts/short-strings.mjs for this wasm-bindgen`);
 }
-const after = before.replace(FROM, TO);
-writeFileSync(path, after);
+const patched = Buffer.from(before.split(FROM).join(TO));
+// Trunk's name with its hash (16 hex digits or fewer) replaced by the patched file's.
+const digest = createHash("sha256").update(patched).digest("hex").slice(0, 16);
+const name = glue[0].replace(/-[0-9a-f]{1,16}\.js$/, `-${digest}.js`);
+if (name === glue[0]) throw new Error(`short-strings: ${glue[0]} has no hash in its name to replace`);
 const indexPath = join(staging, "index.html");
 const index = readFileSync(indexPath, "utf8");
-const old = integrity(Buffer.from(before));
-if (index.includes(old)) {
-  writeFileSync(indexPath, index.split(old).join(integrity(Buffer.from(after))));
-} else if (index.includes("integrity=")) {
+const oldIntegrity = integrity(original);
+if (index.includes("integrity=") && !index.includes(oldIntegrity)) {
   // Trunk gives every file an integrity attribute or none: one that is not the glue's digest
   // would make the page refuse the patched file.
   throw new Error(`short-strings: index.html has no integrity attribute with ${glue[0]}'s sha384`);
 }
-console.log(`short-strings: ${glue[0]} reads short ASCII texts byte by byte`);
+writeFileSync(join(staging, name), patched);
+unlinkSync(path);
+writeFileSync(indexPath, index.split(oldIntegrity).join(integrity(patched)).split(glue[0]).join(name));
+console.log(`short-strings: ${name} (from ${glue[0]}) reads short ASCII texts byte by byte`);

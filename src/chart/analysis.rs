@@ -148,11 +148,13 @@ pub fn draw_histogram<DB: DrawingBackend>(
     let plot_height_px =
         f64::from((bars.backend_coord(&(lo, 0.0)).1 - bars.backend_coord(&(lo, most)).1).max(1));
     let headroom = LabelHeadroom {
-        most,
+        most_flights: most,
         row_count: rows.iter().max().map_or(1, |last| last + 1),
-        line_share: px(style, 14.0 * style.text_scale) / plot_height_px,
+        plot_height_px,
+        line_px: px(style, 14.0 * style.text_scale),
+        pad_px: px(style, 6.0),
     };
-    let mut chart = cartesian(area, x_range, 0.0..headroom.top(), style)?;
+    let mut chart = cartesian(area, x_range, 0.0..headroom.top_flights(), style)?;
     mesh(&mut chart, &heading(data.label, data.dimension, units), "Flights", style)?;
     chart.draw_series(data.bins.iter().map(|&(a, b, n)| {
         Rectangle::new([(shown(a), 0.0), (shown(b), n as f64)], FIRST.mix(0.55).filled())
@@ -172,30 +174,44 @@ pub fn draw_histogram<DB: DrawingBackend>(
     area.present()
 }
 
-/// The room above a histogram's tallest bar for its rows of mark labels, in flights (the y
-/// axis' unit).
+/// The most of a histogram's plot its rows of mark labels take: four rows (all marks at one
+/// value, as when every uncertainty is 0) in large text on the page's smallest histogram take
+/// 69 % of it (92 of 133 px); on anything smaller the rows reach into the bars rather than
+/// leave the bars no room.
+const MAX_LABEL_SHARE: f64 = 0.75;
+
+/// The room above a histogram's tallest bar for its rows of mark labels, kept in pixels so
+/// that the rows clear the bars at any chart height and text size.
 struct LabelHeadroom {
     /// The tallest bar.
-    most: f64,
+    most_flights: f64,
     /// How many rows of labels there are.
     row_count: usize,
-    /// A row's height as a share of the plot's height.
-    line_share: f64,
+    /// The plot's height, px.
+    plot_height_px: f64,
+    /// A row's height, px.
+    line_px: f64,
+    /// The space above the first row and below the last, px.
+    pad_px: f64,
 }
 
 impl LabelHeadroom {
-    /// The top of the y axis: 15 % above the tallest bar for one row, and a line's height
-    /// more for each further row, so that the lowest row stays clear of the bars however
-    /// many stack (at most half the plot is given to them).
-    fn top(&self) -> f64 {
-        let further_rows = self.row_count.saturating_sub(1) as f64;
-        self.most * 1.15 / (1.0 - further_rows * self.line_share).max(0.5)
+    /// The share of the plot above the tallest bar: the rows and their padding, but at most
+    /// [`MAX_LABEL_SHARE`] of it.
+    fn share(&self) -> f64 {
+        let rows_px = 2.0 * self.pad_px + self.row_count as f64 * self.line_px;
+        (rows_px / self.plot_height_px).min(MAX_LABEL_SHARE)
     }
 
-    /// The top of row `row`'s labels (row 0 the highest), a line's height apart.
+    /// The top of the y axis, flights: the tallest bar ends where the labels' room begins.
+    fn top_flights(&self) -> f64 {
+        self.most_flights / (1.0 - self.share())
+    }
+
+    /// The top of row `row`'s labels (row 0 the highest), flights.
     fn row_y(&self, row: usize) -> f64 {
-        let top = self.top();
-        top - 0.03 * self.most - row as f64 * self.line_share * top
+        let below_top_px = self.pad_px + row as f64 * self.line_px;
+        (self.top_flights() * (1.0 - below_top_px / self.plot_height_px)).max(0.0)
     }
 }
 
@@ -458,17 +474,28 @@ mod tests {
         let marks = vec![(1.40, "mean"), (1.41, "5 %"), (1.42, "95 %"), (1.43, "target")];
         let data =
             HistogramData { bins: &bins, label: "Apogee", dimension: Dimension::Length, marks };
-        let style = ChartStyle::default();
-        let text = svg(|area| draw_histogram(area, &data, &style).unwrap());
-        let bar_top = tops(&text, "rect", "opacity=\"0.55\"").into_iter().fold(f64::MAX, f64::min);
-        let labels = tops(&text, "text", "fill=\"#0F172A\"");
-        assert_eq!(labels.len(), 4, "{labels:?}");
-        let line_px = px(&style, 12.0 * style.text_scale);
-        for pair in labels.windows(2) {
-            assert!(pair[1] >= pair[0] + line_px, "rows overlap: {labels:?}");
+        // The dispersion chart's smallest height on the page, in normal and large text too.
+        for (height_px, text_scale) in [(320, 1.0), (200, 1.0), (200, 1.4)] {
+            let style = ChartStyle { text_scale, ..ChartStyle::default() };
+            let mut text = String::new();
+            let backend = SVGBackend::with_string(&mut text, (640, height_px));
+            draw_histogram(&backend.into_drawing_area(), &data, &style).unwrap();
+            let case = format!("{height_px} px high, text × {text_scale}");
+            let bars = tops(&text, "rect", "opacity=\"0.55\"");
+            assert_eq!(bars.len(), 3, "{case}: bars {bars:?}");
+            let bar_top = bars.iter().fold(f64::MAX, |a, &b| a.min(b));
+            let labels = tops(&text, "text", "fill=\"#0F172A\"");
+            assert_eq!(labels.len(), 4, "{case}: {labels:?}");
+            let line_px = px(&style, 12.0 * style.text_scale);
+            for pair in labels.windows(2) {
+                assert!(pair[1] >= pair[0] + line_px, "{case}: rows overlap: {labels:?}");
+            }
+            let lowest = labels.iter().fold(f64::MIN, |a, &b| a.max(b));
+            assert!(
+                lowest + line_px < bar_top,
+                "{case}: label at {lowest} over the bar at {bar_top}"
+            );
         }
-        let lowest = labels.iter().fold(f64::MIN, |a, &b| a.max(b));
-        assert!(lowest + line_px < bar_top, "label at {lowest} over the bar at {bar_top}");
     }
 
     #[test]
