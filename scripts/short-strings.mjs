@@ -96,11 +96,11 @@ if (glue.length !== 1) throw new Error(`short-strings: expected one glue file in
 const path = join(staging, glue[0]);
 const original = readFileSync(path);
 const before = original.toString("utf8");
-const count = before.split(FROM).length - 1;
-if (count !== 1) {
-  throw new Error(`short-strings: ${glue[0]} has ${count} copies of wasm-bindgen 0.2.130's getStringFromWasm0; update FROM in scripts/short-strings.mjs for this wasm-bindgen`);
+const parts = before.split(FROM);
+if (parts.length !== 2) {
+  throw new Error(`short-strings: ${glue[0]} has ${parts.length - 1} copies of wasm-bindgen 0.2.130's getStringFromWasm0; update FROM in scripts/short-strings.mjs for this wasm-bindgen`);
 }
-const patched = Buffer.from(before.split(FROM).join(TO));
+const patched = Buffer.from(parts.join(TO));
 // Trunk's name with its hash (16 hex digits or fewer) replaced by the patched file's.
 const digest = createHash("sha256").update(patched).digest("hex").slice(0, 16);
 const name = glue[0].replace(/-[0-9a-f]{1,16}\.js$/, `-${digest}.js`);

@@ -388,9 +388,19 @@ mod tests {
     use super::*;
 
     fn svg(draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>)) -> String {
+        svg_of_size((640, 320), draw)
+    }
+
+    fn svg_of_size(size: (u32, u32), draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>)) -> String {
         let mut text = String::new();
-        draw(&SVGBackend::with_string(&mut text, (640, 320)).into_drawing_area());
+        draw(&SVGBackend::with_string(&mut text, size).into_drawing_area());
         text
+    }
+
+    /// The value of the `y` attribute in an SVG element's text.
+    fn y_attribute(element: &str) -> f64 {
+        let y = &element[element.find(" y=\"").unwrap() + 4..];
+        y[..y.find('"').unwrap()].parse().unwrap()
     }
 
     #[test]
@@ -447,9 +457,7 @@ mod tests {
         let text = svg(|area| draw_histogram(area, &data, &ChartStyle::default()).unwrap());
         let y_of = |label: &str| {
             let at = text.find(&format!(">\n {label}\n<")).unwrap_or_else(|| panic!("no {label}"));
-            let tag = &text[text[..at].rfind("<text").unwrap()..at];
-            let y = &tag[tag.find(" y=\"").unwrap() + 4..];
-            y[..y.find('"').unwrap()].parse::<f64>().unwrap()
+            y_attribute(&text[text[..at].rfind("<text").unwrap()..at])
         };
         assert!(y_of("target") > y_of("mean"), "target's label is not below the mean's");
         assert_eq!(y_of("5 %"), y_of("mean"), "labels far apart share a row");
@@ -459,11 +467,9 @@ mod tests {
     fn tops(text: &str, tag: &str, marker: &str) -> Vec<f64> {
         text.split(&format!("<{tag} "))
             .skip(1)
-            .filter(|element| element[..element.find('>').unwrap()].contains(marker))
-            .map(|element| {
-                let y = &element[element.find(" y=\"").unwrap() + 4..];
-                y[..y.find('"').unwrap()].parse().unwrap()
-            })
+            .map(|element| &element[..element.find('>').unwrap()])
+            .filter(|opening| opening.contains(marker))
+            .map(y_attribute)
             .collect()
     }
 
@@ -477,9 +483,9 @@ mod tests {
         // The dispersion chart's smallest height on the page, in normal and large text too.
         for (height_px, text_scale) in [(320, 1.0), (200, 1.0), (200, 1.4)] {
             let style = ChartStyle { text_scale, ..ChartStyle::default() };
-            let mut text = String::new();
-            let backend = SVGBackend::with_string(&mut text, (640, height_px));
-            draw_histogram(&backend.into_drawing_area(), &data, &style).unwrap();
+            let text = svg_of_size((640, height_px), |area| {
+                draw_histogram(area, &data, &style).unwrap();
+            });
             let case = format!("{height_px} px high, text × {text_scale}");
             let bars = tops(&text, "rect", "opacity=\"0.55\"");
             assert_eq!(bars.len(), 3, "{case}: bars {bars:?}");
