@@ -560,21 +560,24 @@ fn eng_rocket(file_text: String) -> Scenario {
 #[test]
 fn bounded_work_a_huge_thrust_curve_is_refused_at_once() {
     // 300 000 points took 50 s to fly: the scan for the next knot started from the first.
+    // Refused before flying, it takes about 0.3 s in a debug build, and took 1.05 s while the
+    // other tests and a second build shared the two cores: the wall-time budget still tells
+    // the two apart by a factor of ten.
     let started = Instant::now();
     let error = simulate_scenario(&eng_rocket(long_curve(300_000))).unwrap_err();
     let elapsed = started.elapsed();
     assert_eq!(error.member, Member::Stage(0, StageMember::Motor(MotorMember::FileText)));
     assert!(error.to_string().contains("more than 10 000 time-thrust points"), "{error}");
-    assert!(elapsed < Duration::from_secs(1), "took {elapsed:?}");
+    assert!(elapsed < BUDGET_WALL_TIME, "took {elapsed:?}");
 }
 
 #[test]
-fn bounded_work_the_longest_accepted_thrust_curve_flies_in_a_second() {
+fn bounded_work_the_longest_accepted_thrust_curve_flies_within_the_budget() {
     let started = Instant::now();
     let flight = simulate_scenario(&eng_rocket(long_curve(MAX_CURVE_POINTS))).expect("flies");
     let elapsed = started.elapsed();
     assert_eq!(flight.outcome, Outcome::Landed);
-    assert!(elapsed < Duration::from_secs(1), "took {elapsed:?} (a debug build)");
+    assert!(elapsed < BUDGET_WALL_TIME, "took {elapsed:?} (a debug build)");
 }
 
 /// issue 12, item 4: the adaptive method's output stopped at 1 000 001 samples and the flight

@@ -34,7 +34,9 @@ impl Stats {
         let squares: f64 = values.iter().map(|v| (v - mean) * (v - mean)).sum();
         let std_dev = if values.len() > 1 { (squares / (n - 1.0)).sqrt() } else { 0.0 };
         let mut sorted = values.to_vec();
-        sorted.sort_by(f64::total_cmp);
+        // Values equal in the total order have the same bits, so an unstable sort gives the
+        // same sequence (and the page then needs only one sorting algorithm's code).
+        sorted.sort_unstable_by(f64::total_cmp);
         Some(Stats {
             count: values.len(),
             mean,

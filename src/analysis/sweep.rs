@@ -229,7 +229,9 @@ pub fn sweep_until(
         }
         flown.push((i, fly_point(scenario, spec, values[i])));
     }
-    flown.sort_by_key(|(i, _)| *i);
+    // The indices are distinct, so an unstable sort gives the same order (and the page then
+    // needs only one sorting algorithm's code).
+    flown.sort_unstable_by_key(|(i, _)| *i);
     Sweep { spec: *spec, points: flown.into_iter().map(|(_, p)| p).collect() }
 }
 

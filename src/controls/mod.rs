@@ -4,11 +4,13 @@
 //! to the DOM.
 
 pub mod control;
+pub mod drafts;
 pub mod field;
 pub mod number;
 pub mod slider;
 
 pub use control::{member_owner, owner, shown_problem, ControlId};
+pub use drafts::Drafts;
 pub use field::{same_value, Field, Reading};
 pub use number::{format_for_box, parse_number, NumberError};
 pub use slider::Slider;

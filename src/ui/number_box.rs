@@ -37,7 +37,7 @@ pub fn NumberBox(
         let current = value.get();
         let shown =
             || current.map(|v| format_for_box(dimension().shown(v, units))).unwrap_or_default();
-        match state.drafts.with(|d| d.get(&control).cloned()) {
+        match state.drafts.with(|d| d.get(control).map(str::to_string)) {
             Some(text) => match (parse_number(&text, unit.get()), current) {
                 (Ok(typed), Some(now)) if !same_value(dimension().to_si(typed, units), now) => {
                     shown()
@@ -53,9 +53,7 @@ pub fn NumberBox(
     let on_input = move |ev: leptos::ev::Event| {
         let text = event_target_value(&ev);
         let parsed = parse_number(&text, unit_now());
-        state.drafts.update(|d| {
-            d.insert(control, text);
-        });
+        state.drafts.update(|d| d.insert(control, text));
         let units = state.scenario.with_untracked(|s| s.units);
         // The number the box shows for the current value, as typed back: in US units it is
         // rounded (20 000 N shows as 4 496.18 lbf), and writing it would move the value.

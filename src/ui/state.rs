@@ -4,14 +4,13 @@
 use crate::analysis::report::report_run;
 use crate::chart::Quantity;
 use crate::controls::field::with_low_speed_cd;
-use crate::controls::{owner, parse_number, shown_problem, ControlId, Field, NumberError};
+use crate::controls::{owner, parse_number, shown_problem, ControlId, Drafts, Field, NumberError};
 use crate::sim::drag::DragModel;
 use crate::sim::report_algorithm::ReportRun;
 use crate::sim::{
     simulate_scenario_keeping, DispersionRecord, Flight, Scenario, ScenarioError, Units, MAX_PINNED,
 };
 use leptos::prelude::*;
-use std::collections::BTreeMap;
 use std::sync::Arc;
 
 /// A simulated flight shared between the summary and the charts without copying. Two values
@@ -143,7 +142,7 @@ pub struct AppState {
     /// Every input: what the page shows, stores and shares.
     pub scenario: RwSignal<Scenario>,
     /// The text of number boxes being typed in, by control (as typed, parsed or not).
-    pub drafts: RwSignal<BTreeMap<ControlId, String>>,
+    pub drafts: RwSignal<Drafts>,
     /// The control the user changed last: an error about a relation between two inputs is
     /// shown there.
     pub last_changed: RwSignal<Option<ControlId>>,
@@ -217,7 +216,7 @@ impl AppState {
         });
         AppState {
             scenario,
-            drafts: RwSignal::new(BTreeMap::new()),
+            drafts: RwSignal::new(Drafts::new()),
             last_changed: RwSignal::new(None),
             notice: RwSignal::new(None),
             drag_shape,
@@ -269,7 +268,7 @@ impl AppState {
     /// Shows the page in `units` (typed text is dropped: it was in the other units).
     pub fn set_units(&self, units: Units) {
         if self.scenario.with_untracked(|s| s.units) != units {
-            self.drafts.set(BTreeMap::new());
+            self.drafts.set(Drafts::new());
             self.scenario.update(|s| s.units = units);
         }
     }
@@ -303,10 +302,8 @@ impl AppState {
     /// Drops `control`'s typed text, if it has some (only then are the boxes told: a slider
     /// tick must not make every box rewrite its text).
     pub fn forget_draft(&self, control: ControlId) {
-        if self.drafts.with_untracked(|d| d.contains_key(&control)) {
-            self.drafts.update(|d| {
-                d.remove(&control);
-            });
+        if self.drafts.with_untracked(|d| d.contains(control)) {
+            self.drafts.update(|d| d.remove(control));
         }
     }
 
@@ -330,8 +327,8 @@ impl AppState {
         let stale = |c: &ControlId| {
             c.read(next).is_none() || (control == ControlId::Stages && c.stage_index().is_some())
         };
-        if self.drafts.with_untracked(|d| d.keys().any(stale)) {
-            self.drafts.update(|d| d.retain(|c, _| !stale(c)));
+        if self.drafts.with_untracked(|d| d.any(stale)) {
+            self.drafts.update(|d| d.retain(|c| !stale(&c)));
         }
     }
 
@@ -349,7 +346,7 @@ impl AppState {
     /// Replaces the whole scenario (a file, a link): typed text is dropped and the boxes show
     /// the new values.
     pub fn replace(&self, scenario: Scenario) {
-        self.drafts.set(BTreeMap::new());
+        self.drafts.set(Drafts::new());
         self.last_changed.set(None);
         self.drag_shape.set_value(table_of(&scenario));
         self.scenario.set(scenario);
@@ -374,7 +371,7 @@ impl AppState {
         // The unit changes only with the parachute's opening mode, which clears no draft: not
         // tracked, so that a slider tick does not re-parse every box's text.
         let unit = self.scenario.with_untracked(|s| control.unit(s));
-        self.drafts.with(|d| d.get(&control).map(|text| parse_number(text, unit)))
+        self.drafts.with(|d| d.get(control).map(|text| parse_number(text, unit)))
     }
 
     /// The scenario's error if `control` owns it (tracks the state).
@@ -403,10 +400,7 @@ impl AppState {
     pub fn stale_reason(&self) -> Option<String> {
         let unit_of = |control: ControlId| self.scenario.with_untracked(|s| control.unit(s));
         let unparsed = self.drafts.with(|drafts| {
-            drafts
-                .iter()
-                .find(|(control, text)| parse_number(text, unit_of(**control)).is_err())
-                .map(|(control, _)| *control)
+            drafts.first_where(|control, text| parse_number(text, unit_of(control)).is_err())
         });
         if let Some(control) = unparsed {
             return Some(control.label());
