@@ -5,7 +5,8 @@ export ROOT
 # npm's wasm-opt (binaryen 132) must come before any system one (Debian's 108 breaks the wasm),
 # and the Node.js that scripts/setup installs from npm, when the machine's is older than
 # playwright-core needs (Debian 12's is 18), before the machine's.
-NODE_DIR="$ROOT/.tools/node/node_modules/node-linux-$(uname -m | sed 's/x86_64/x64/; s/aarch64/arm64/')/bin"
+NODE_PACKAGE="node-linux-$(uname -m | sed 's/x86_64/x64/; s/aarch64/arm64/')"
+NODE_DIR="$ROOT/.tools/node/node_modules/$NODE_PACKAGE/bin"
 export PATH="$ROOT/node_modules/.bin:$NODE_DIR:${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 # Trunk must not try to reach the internet (only package registries are reachable here).
 export TRUNK_SKIP_VERSION_CHECK=true
