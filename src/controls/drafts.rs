@@ -2,8 +2,8 @@
 //! control, kept while the box's text differs from what the value would show.
 //!
 //! A handful at most are ever held (one per box being edited or refused), so a vector searched
-//! from the start does what a map would; the page's bundle then needs no B-tree's code (2.5 KB
-//! gzipped, measured by `scripts/size-profile`).
+//! from the start does what a map would, and the page's bundle then needs no B-tree's code
+//! (with its stable sorts made unstable, 5.3 KB of gzipped wasm in Trunk's build).
 
 use super::control::ControlId;
 
@@ -48,8 +48,8 @@ impl Drafts {
     }
 
     /// Whether `test` holds for the control of some draft.
-    pub fn any(&self, test: impl FnMut(&ControlId) -> bool) -> bool {
-        self.entries.iter().map(|(c, _)| c).any(test)
+    pub fn any(&self, mut test: impl FnMut(ControlId) -> bool) -> bool {
+        self.entries.iter().any(|(c, _)| test(*c))
     }
 
     /// The first control, in the controls' order, whose draft `test` picks: the same control
@@ -92,6 +92,6 @@ mod tests {
         assert_eq!(typed_dt_first.first_where(|_, _| true), Some(first));
         assert_eq!(typed_thrust_first.first_where(|_, _| true), Some(first));
         assert_eq!(typed_dt_first.first_where(|_, text| text == "a"), Some(DT));
-        assert!(typed_dt_first.any(|c| *c == THRUST) && !typed_dt_first.any(|_| false));
+        assert!(typed_dt_first.any(|c| c == THRUST) && !typed_dt_first.any(|_| false));
     }
 }

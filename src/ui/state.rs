@@ -324,11 +324,11 @@ impl AppState {
     /// motor, a parachute turned off) and, when stages change, of every stage's boxes, whose
     /// indices may now be another stage's.
     fn drop_stale_drafts(&self, control: ControlId, next: &Scenario) {
-        let stale = |c: &ControlId| {
+        let stale = |c: ControlId| {
             c.read(next).is_none() || (control == ControlId::Stages && c.stage_index().is_some())
         };
         if self.drafts.with_untracked(|d| d.any(stale)) {
-            self.drafts.update(|d| d.retain(|c| !stale(&c)));
+            self.drafts.update(|d| d.retain(|c| !stale(c)));
         }
     }
 
