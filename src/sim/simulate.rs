@@ -693,6 +693,42 @@ fn any_crossing(
     false
 }
 
+/// How a run of quiet steps tests its plan's watched events: in line for the sets watched in
+/// the air ([`airborne_crossing`]), else by the loop over the list ([`any_crossing`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Watch {
+    /// Through [`any_crossing`] (on the pad: the liftoff's function needs the forces).
+    General,
+    /// Apogee and landing, and the parachute's altitude if `deployment`.
+    Airborne { deployment: bool },
+}
+
+impl Watch {
+    /// How to test `plan`'s watched events.
+    fn of(plan: &Plan) -> Watch {
+        match plan.watched {
+            [Watched::Apogee, Watched::Landing] => Watch::Airborne { deployment: false },
+            [Watched::Apogee, Watched::Landing, Watched::Deployment] => {
+                Watch::Airborne { deployment: true }
+            }
+            _ => Watch::General,
+        }
+    }
+}
+
+/// [`any_crossing`] for the events watched in the air, without the loop over the plan's list
+/// and the choice of each event's function (a fifth of a quiet Euler step's instructions, by
+/// callgrind): the same functions and the same tests, so the same answer (tested).
+#[inline(always)]
+fn airborne_crossing(plan: &Plan, deployment: bool, y0: &State, y1: &State) -> bool {
+    let (h0_m, h1_m) = (y0.altitude_m, y1.altitude_m);
+    let landing = changes_sign(h0_m, h1_m) || lands_where_it_is(Watched::Landing, h0_m, h1_m);
+    let apogee = changes_sign(y0.velocity_m_s, y1.velocity_m_s);
+    let deploy_m = plan.deploy_altitude_m;
+    let deploys = deployment && changes_sign(h0_m - deploy_m, h1_m - deploy_m);
+    landing | apogee | deploys
+}
+
 mod handlers;
 mod quiet;
 #[cfg(test)]

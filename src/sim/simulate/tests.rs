@@ -1,7 +1,12 @@
 //! The quiet loop against stepping one by one: the same flights, bit for bit.
 
-use super::{fly, lands_where_it_is, Stepping, Watched};
+use super::{
+    airborne_crossing, any_crossing, fly, lands_where_it_is, Plan, Stepping, Watch, Watched,
+};
 use crate::drag::DragModel;
+use crate::dynamics::Model;
+use crate::state::State;
+use crate::vehicle::Vehicle;
 use crate::{Integrator, Outcome, Scenario};
 
 fn example(text: &str) -> Scenario {
@@ -75,4 +80,49 @@ fn a_step_from_at_or_just_below_the_pad_and_going_down_lands_where_it_is() {
     }
     assert!(!lands_where_it_is(Watched::Landing, 1.0, -1.0), "a crossing, located as such");
     assert!(!lands_where_it_is(Watched::Apogee, 0.0, -1.0));
+}
+
+#[test]
+fn the_in_line_test_of_the_events_in_the_air_answers_as_the_loop_over_them() {
+    let scenario = Scenario::default();
+    let vehicle = Vehicle::resolve(&scenario).expect("the example resolves");
+    let model = Model { vehicle, atmosphere: scenario.atmosphere, gravity: scenario.gravity };
+    let phase = model.burning(0, 0.0, false, false);
+    // Each side of zero and of the parachute's altitude, by a little and by rounding errors.
+    let values = [-1.0, -1e-300, -0.0, 0.0, 1e-300, 1.0, 99.999, 100.0, 100.001, 5e3];
+    let sets: [(&'static [Watched], bool); 2] = [
+        (&[Watched::Apogee, Watched::Landing], false),
+        (&[Watched::Apogee, Watched::Landing, Watched::Deployment], true),
+    ];
+    let mut crossings = 0;
+    for (watched, deployment) in sets {
+        for deploy_altitude_m in [100.0, f64::NEG_INFINITY] {
+            let plan = Plan { stop_s: f64::INFINITY, scheduled: None, watched, deploy_altitude_m };
+            assert_eq!(Watch::of(&plan), Watch::Airborne { deployment });
+            // Every (altitude, velocity) state, as the step's start and as its end.
+            let pairs: Vec<(f64, f64)> =
+                values.iter().flat_map(|&h0| values.map(move |v0| (h0, v0))).collect();
+            for &(h0, v0) in &pairs {
+                for &(h1, v1) in &pairs {
+                    let y0 = State { altitude_m: h0, velocity_m_s: v0 };
+                    let y1 = State { altitude_m: h1, velocity_m_s: v1 };
+                    let in_line = airborne_crossing(&plan, deployment, &y0, &y1);
+                    let by_loop = any_crossing(&model, &phase, &plan, (0.0, &y0), (0.1, &y1));
+                    assert_eq!(
+                        in_line, by_loop,
+                        "{watched:?}, {deploy_altitude_m} m: {y0:?} → {y1:?}"
+                    );
+                    crossings += usize::from(in_line);
+                }
+            }
+        }
+    }
+    assert!(crossings > 0 && crossings < 4 * values.len().pow(4), "both answers occur");
+    let held = Plan {
+        stop_s: f64::INFINITY,
+        scheduled: None,
+        watched: &[Watched::Liftoff],
+        deploy_altitude_m: f64::NEG_INFINITY,
+    };
+    assert_eq!(Watch::of(&held), Watch::General);
 }
