@@ -114,6 +114,14 @@ enum Watched {
     Landing,
 }
 
+/// The state events watched on the pad.
+const HELD: &[Watched] = &[Watched::Liftoff];
+/// The state events watched in the air (and [`DESCENDING_TO_DEPLOY`] after the apogee when
+/// the parachute opens at an altitude).
+const AIRBORNE: &[Watched] = &[Watched::Apogee, Watched::Landing];
+/// The state events watched on the way down to the parachute's opening altitude.
+const DESCENDING_TO_DEPLOY: &[Watched] = &[Watched::Apogee, Watched::Landing, Watched::Deployment];
+
 /// A state event found inside a step.
 struct Crossing {
     kind: Watched,
@@ -555,10 +563,6 @@ impl Run {
     }
 
     fn watched_events(&self) -> &'static [Watched] {
-        const HELD: &[Watched] = &[Watched::Liftoff];
-        const AIRBORNE: &[Watched] = &[Watched::Apogee, Watched::Landing];
-        const DESCENDING_TO_DEPLOY: &[Watched] =
-            &[Watched::Apogee, Watched::Landing, Watched::Deployment];
         if self.phase.held {
             HELD
         } else if matches!(self.deployment(), Some(Deployment::Altitude { .. }))
@@ -706,19 +710,20 @@ enum Watch {
 impl Watch {
     /// How to test `plan`'s watched events.
     fn of(plan: &Plan) -> Watch {
-        match plan.watched {
-            [Watched::Apogee, Watched::Landing] => Watch::Airborne { deployment: false },
-            [Watched::Apogee, Watched::Landing, Watched::Deployment] => {
-                Watch::Airborne { deployment: true }
-            }
-            _ => Watch::General,
+        if plan.watched == AIRBORNE {
+            Watch::Airborne { deployment: false }
+        } else if plan.watched == DESCENDING_TO_DEPLOY {
+            Watch::Airborne { deployment: true }
+        } else {
+            Watch::General
         }
     }
 }
 
 /// [`any_crossing`] for the events watched in the air, without the loop over the plan's list
-/// and the choice of each event's function (a fifth of a quiet Euler step's instructions, by
-/// callgrind): the same functions and the same tests, so the same answer (tested).
+/// and the choice of each event's function (without them, a fine-stepped flight takes 12 %
+/// fewer instructions with Euler and 6 % fewer with RK4, by callgrind): the same functions
+/// and the same tests, so the same answer (tested).
 #[inline(always)]
 fn airborne_crossing(plan: &Plan, deployment: bool, y0: &State, y1: &State) -> bool {
     let (h0_m, h1_m) = (y0.altitude_m, y1.altitude_m);
@@ -726,6 +731,7 @@ fn airborne_crossing(plan: &Plan, deployment: bool, y0: &State, y1: &State) -> b
     let apogee = changes_sign(y0.velocity_m_s, y1.velocity_m_s);
     let deploy_m = plan.deploy_altitude_m;
     let deploys = deployment && changes_sign(h0_m - deploy_m, h1_m - deploy_m);
+    // `|`, not `||`: each is a comparison or two, cheaper than a branch between them.
     landing | apogee | deploys
 }
 

@@ -2,6 +2,7 @@
 
 use super::{
     airborne_crossing, any_crossing, fly, lands_where_it_is, Plan, Stepping, Watch, Watched,
+    AIRBORNE, DESCENDING_TO_DEPLOY, HELD,
 };
 use crate::drag::DragModel;
 use crate::dynamics::Model;
@@ -88,40 +89,51 @@ fn the_in_line_test_of_the_events_in_the_air_answers_as_the_loop_over_them() {
     let vehicle = Vehicle::resolve(&scenario).expect("the example resolves");
     let model = Model { vehicle, atmosphere: scenario.atmosphere, gravity: scenario.gravity };
     let phase = model.burning(0, 0.0, false, false);
-    // Each side of zero and of the parachute's altitude, by a little and by rounding errors.
-    let values = [-1.0, -1e-300, -0.0, 0.0, 1e-300, 1.0, 99.999, 100.0, 100.001, 5e3];
-    let sets: [(&'static [Watched], bool); 2] = [
-        (&[Watched::Apogee, Watched::Landing], false),
-        (&[Watched::Apogee, Watched::Landing, Watched::Deployment], true),
+    // Each side of zero and of the parachute's altitude (100 m), by a little and by one ulp,
+    // and the non-finite values a thrown step may reach before its finiteness is tested.
+    let (below_m, above_m) =
+        (f64::from_bits(100f64.to_bits() - 1), f64::from_bits(100f64.to_bits() + 1));
+    let values = [
+        f64::NEG_INFINITY,
+        -1.0,
+        -1e-300,
+        -0.0,
+        0.0,
+        1e-300,
+        1.0,
+        99.999,
+        below_m,
+        100.0,
+        above_m,
+        100.001,
+        5e3,
+        f64::INFINITY,
+        f64::NAN,
     ];
-    let mut crossings = 0;
-    for (watched, deployment) in sets {
+    // Every (altitude, velocity) state, as a step's start and as its end.
+    let states: Vec<State> = values
+        .iter()
+        .flat_map(|&h| values.map(move |v| State { altitude_m: h, velocity_m_s: v }))
+        .collect();
+    let (mut crossings, mut tested) = (0, 0);
+    for (watched, deployment) in [(AIRBORNE, false), (DESCENDING_TO_DEPLOY, true)] {
         for deploy_altitude_m in [100.0, f64::NEG_INFINITY] {
             let plan = Plan { stop_s: f64::INFINITY, scheduled: None, watched, deploy_altitude_m };
             assert_eq!(Watch::of(&plan), Watch::Airborne { deployment });
-            // Every (altitude, velocity) state, as the step's start and as its end.
-            let pairs: Vec<(f64, f64)> =
-                values.iter().flat_map(|&h0| values.map(move |v0| (h0, v0))).collect();
-            for &(h0, v0) in &pairs {
-                for &(h1, v1) in &pairs {
-                    let y0 = State { altitude_m: h0, velocity_m_s: v0 };
-                    let y1 = State { altitude_m: h1, velocity_m_s: v1 };
-                    let in_line = airborne_crossing(&plan, deployment, &y0, &y1);
-                    let by_loop = any_crossing(&model, &phase, &plan, (0.0, &y0), (0.1, &y1));
-                    assert_eq!(
-                        in_line, by_loop,
-                        "{watched:?}, {deploy_altitude_m} m: {y0:?} → {y1:?}"
-                    );
-                    crossings += usize::from(in_line);
-                }
+            for (y0, y1) in states.iter().flat_map(|y0| states.iter().map(move |y1| (y0, y1))) {
+                let in_line = airborne_crossing(&plan, deployment, y0, y1);
+                let by_loop = any_crossing(&model, &phase, &plan, (0.0, y0), (0.1, y1));
+                assert_eq!(in_line, by_loop, "{watched:?}, {deploy_altitude_m} m: {y0:?} → {y1:?}");
+                crossings += usize::from(in_line);
+                tested += 1;
             }
         }
     }
-    assert!(crossings > 0 && crossings < 4 * values.len().pow(4), "both answers occur");
+    assert!(crossings > 0 && crossings < tested, "both answers occur");
     let held = Plan {
         stop_s: f64::INFINITY,
         scheduled: None,
-        watched: &[Watched::Liftoff],
+        watched: HELD,
         deploy_altitude_m: f64::NEG_INFINITY,
     };
     assert_eq!(Watch::of(&held), Watch::General);
