@@ -97,6 +97,8 @@ struct Plan {
     scheduled: Option<Scheduled>,
     /// The state events to look for.
     watched: &'static [Watched],
+    /// How a quiet step tests them ([`any_crossing`]).
+    watch: Watch,
     /// Altitude at which the parachute opens on the way down (−∞ if not by altitude), m.
     deploy_altitude_m: f64,
 }
@@ -562,15 +564,16 @@ impl Run {
         earliest
     }
 
-    fn watched_events(&self) -> &'static [Watched] {
+    /// The state events to look for, and how a quiet step tests them.
+    fn watched_events(&self) -> (&'static [Watched], Watch) {
         if self.phase.held {
-            HELD
+            (HELD, Watch::General)
         } else if matches!(self.deployment(), Some(Deployment::Altitude { .. }))
             && self.log.apogee_s.is_some()
         {
-            DESCENDING_TO_DEPLOY
+            (DESCENDING_TO_DEPLOY, Watch::Airborne { deployment: true })
         } else {
-            AIRBORNE
+            (AIRBORNE, Watch::Airborne { deployment: false })
         }
     }
 
@@ -584,7 +587,8 @@ impl Run {
             Some(Deployment::Altitude { altitude_m }) => altitude_m,
             _ => f64::NEG_INFINITY,
         };
-        let plan = Plan { stop_s, scheduled, watched: self.watched_events(), deploy_altitude_m };
+        let (watched, watch) = self.watched_events();
+        let plan = Plan { stop_s, scheduled, watched, watch, deploy_altitude_m };
         self.plan = Some(plan);
         // A new plan follows an event: the fixed steps' times start again from it.
         self.at.grid = Grid::starting_at(self.settings.step, self.at.t_s);
@@ -678,6 +682,7 @@ fn lands_where_it_is(kind: Watched, g_start: f64, g_end: f64) -> bool {
 }
 
 /// Whether something happens in a step with these ends: a watched event function crosses.
+/// In the air, by [`airborne_crossing`]; on the pad, by the loop over the plan's list.
 #[inline(always)]
 fn any_crossing(
     model: &Model,
@@ -686,6 +691,9 @@ fn any_crossing(
     (t0_s, y0): (f64, &State),
     (t1_s, y1): (f64, &State),
 ) -> bool {
+    if let Watch::Airborne { deployment } = plan.watch {
+        return airborne_crossing(plan, deployment, y0, y1);
+    }
     // A loop, not `Iterator::any`: that was left a call, with its arguments in memory.
     for &kind in plan.watched {
         let g_start = event_function(model, phase, plan, kind, t0_s, y0);
@@ -697,27 +705,14 @@ fn any_crossing(
     false
 }
 
-/// How a run of quiet steps tests its plan's watched events: in line for the sets watched in
-/// the air ([`airborne_crossing`]), else by the loop over the list ([`any_crossing`]).
+/// How [`any_crossing`] tests a plan's watched events: in line for the sets watched in the
+/// air ([`airborne_crossing`]), else by the loop over the list.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Watch {
-    /// Through [`any_crossing`] (on the pad: the liftoff's function needs the forces).
+    /// By the loop (on the pad: the liftoff's function needs the forces).
     General,
     /// Apogee and landing, and the parachute's altitude if `deployment`.
     Airborne { deployment: bool },
-}
-
-impl Watch {
-    /// How to test `plan`'s watched events.
-    fn of(plan: &Plan) -> Watch {
-        if plan.watched == AIRBORNE {
-            Watch::Airborne { deployment: false }
-        } else if plan.watched == DESCENDING_TO_DEPLOY {
-            Watch::Airborne { deployment: true }
-        } else {
-            Watch::General
-        }
-    }
 }
 
 /// [`any_crossing`] for the events watched in the air, without the loop over the plan's list

@@ -6,7 +6,7 @@
 //! bare loop of the same arithmetic (measured in Node's V8); here it lives in locals of a
 //! small function of its own.
 
-use super::{airborne_crossing, any_crossing, step_unstable, Cursor, Plan, Run, Watch};
+use super::{any_crossing, step_unstable, Cursor, Plan, Run};
 use crate::constants::MAX_STEPS;
 use crate::dynamics::{Equations, Model, Phase};
 use crate::integrator::{euler_step, rk4_step, Integrator};
@@ -72,7 +72,6 @@ impl QuietRun<'_> {
         let (mut t0_s, mut y0, mut rate0, mut taken) = (at.t_s, at.state, at.rate, at.steps);
         let mut grid = at.grid;
         let stability_limit = self.stability_limit;
-        let watch = Watch::of(plan);
         let mut batch = self.recorder.batch();
         // By value, as the batch's figures: so that the loop can keep them in registers.
         let mut peaks = *self.peaks;
@@ -85,10 +84,7 @@ impl QuietRun<'_> {
             // Tested before the state's finiteness, not after it: both are pure comparisons,
             // so the answer is the same, and without a branch between them a fine-stepped
             // Euler flight takes 4 % fewer instructions (callgrind).
-            let crosses = match watch {
-                Watch::Airborne { deployment } => airborne_crossing(plan, deployment, &y0, &y1),
-                Watch::General => any_crossing(model, phase, plan, (t0_s, &y0), (t1_s, &y1)),
-            };
+            let crosses = any_crossing(model, phase, plan, (t0_s, &y0), (t1_s, &y1));
             if !y1.is_finite() || crosses {
                 break;
             }

@@ -1,11 +1,12 @@
 //! The quiet loop against stepping one by one: the same flights, bit for bit.
 
 use super::{
-    airborne_crossing, any_crossing, fly, lands_where_it_is, Plan, Stepping, Watch, Watched,
-    AIRBORNE, DESCENDING_TO_DEPLOY, HELD,
+    any_crossing, fly, lands_where_it_is, Plan, Stepping, Watch, Watched, AIRBORNE,
+    DESCENDING_TO_DEPLOY,
 };
 use crate::drag::DragModel;
 use crate::dynamics::Model;
+use crate::recovery::Deployment;
 use crate::state::State;
 use crate::vehicle::Vehicle;
 use crate::{Integrator, Outcome, Scenario};
@@ -33,6 +34,15 @@ fn scenarios() -> Vec<Scenario> {
     held.drag = DragModel::Constant { cd: 0.0 };
     held.stages[0].dry_mass_kg = 3000.0;
     all.push(held);
+    // The parachute opening at an altitude on the way down: its own set of watched events.
+    for dt_s in [0.05, 0.001] {
+        let mut by_altitude = example(include_str!("../../../scenarios/estes-c6-parachute.json"));
+        if let Some(chute) = by_altitude.parachute.as_mut() {
+            chute.deploy = Deployment::Altitude { altitude_m: 150.0 };
+        }
+        (by_altitude.integrator.method, by_altitude.integrator.dt_s) = (Integrator::Rk4, dt_s);
+        all.push(by_altitude);
+    }
     for text in [
         include_str!("../../../scenarios/estes-c6-parachute.json"),
         include_str!("../../../scenarios/two-stage.json"),
@@ -50,7 +60,7 @@ fn scenarios() -> Vec<Scenario> {
 
 #[test]
 fn quiet_runs_give_the_same_flight_as_one_step_at_a_time() {
-    let (mut held_then_flew, mut stayed) = (false, false);
+    let (mut held_then_flew, mut stayed, mut opened_at_altitude) = (false, false, false);
     for (i, scenario) in scenarios().iter().enumerate() {
         for keep in [None, Some(500)] {
             let quiet = fly(scenario, keep, Stepping::QuietRuns);
@@ -58,10 +68,14 @@ fn quiet_runs_give_the_same_flight_as_one_step_at_a_time() {
             assert_eq!(quiet, reference, "scenario {i}, keeping {keep:?}");
             let flight = quiet.expect("every scenario here flies or stays");
             held_then_flew |= flight.summary.liftoff_time_s.is_some_and(|t_s| t_s > 1.0);
+            opened_at_altitude |=
+                matches!(scenario.parachute.map(|c| c.deploy), Some(Deployment::Altitude { .. }))
+                    && flight.summary.deployment_speed_m_s.is_some();
             stayed |= matches!(flight.outcome, Outcome::NoLiftoff { .. });
         }
     }
     assert!(held_then_flew && stayed, "the set must include both pad phases");
+    assert!(opened_at_altitude, "the set must include a parachute opened at an altitude");
 }
 
 #[test]
@@ -118,11 +132,13 @@ fn the_in_line_test_of_the_events_in_the_air_answers_as_the_loop_over_them() {
     let (mut crossings, mut tested) = (0, 0);
     for (watched, deployment) in [(AIRBORNE, false), (DESCENDING_TO_DEPLOY, true)] {
         for deploy_altitude_m in [100.0, f64::NEG_INFINITY] {
-            let plan = Plan { stop_s: f64::INFINITY, scheduled: None, watched, deploy_altitude_m };
-            assert_eq!(Watch::of(&plan), Watch::Airborne { deployment });
+            let watch = Watch::Airborne { deployment };
+            let in_air =
+                Plan { stop_s: f64::INFINITY, scheduled: None, watched, watch, deploy_altitude_m };
+            let listed = Plan { watch: Watch::General, ..in_air };
             for (y0, y1) in states.iter().flat_map(|y0| states.iter().map(move |y1| (y0, y1))) {
-                let in_line = airborne_crossing(&plan, deployment, y0, y1);
-                let by_loop = any_crossing(&model, &phase, &plan, (0.0, y0), (0.1, y1));
+                let in_line = any_crossing(&model, &phase, &in_air, (0.0, y0), (0.1, y1));
+                let by_loop = any_crossing(&model, &phase, &listed, (0.0, y0), (0.1, y1));
                 assert_eq!(in_line, by_loop, "{watched:?}, {deploy_altitude_m} m: {y0:?} → {y1:?}");
                 crossings += usize::from(in_line);
                 tested += 1;
@@ -130,11 +146,4 @@ fn the_in_line_test_of_the_events_in_the_air_answers_as_the_loop_over_them() {
         }
     }
     assert!(crossings > 0 && crossings < tested, "both answers occur");
-    let held = Plan {
-        stop_s: f64::INFINITY,
-        scheduled: None,
-        watched: HELD,
-        deploy_altitude_m: f64::NEG_INFINITY,
-    };
-    assert_eq!(Watch::of(&held), Watch::General);
 }
