@@ -716,8 +716,8 @@ enum Watch {
 }
 
 /// [`any_crossing`] for the events watched in the air, without the loop over the plan's list
-/// and the choice of each event's function (without them, a fine-stepped flight takes 12 %
-/// fewer instructions with Euler and 6 % fewer with RK4, by callgrind): the same functions
+/// and the choice of each event's function (without them, a fine-stepped flight takes 10 %
+/// fewer instructions with Euler and 5 % fewer with RK4, by callgrind): the same functions
 /// and the same tests, so the same answer (tested).
 #[inline(always)]
 fn airborne_crossing(plan: &Plan, deployment: bool, y0: &State, y1: &State) -> bool {
