@@ -6,8 +6,8 @@
 // labels, the summary's numbers), nearly all a few ASCII bytes. wasm-bindgen 0.2.130 decodes
 // each with TextDecoder on a fresh Uint8Array view of the memory; for such texts the call and
 // the view cost more than the text, and their garbage showed in the redraw's p95 (nine rounds
-// of 200 moves each way, interleaved, on the development machine; the README's performance
-// section has the numbers). Reading the bytes one by one gives the same string (an ASCII
+// of 200 moves each way, interleaved, on the development machine; docs/performance.md has
+// the numbers). Reading the bytes one by one gives the same string (an ASCII
 // byte is the UTF-8 code unit it encodes), and any other byte hands the text to the decoder.
 //
 // The glue is replaced only where it is exactly the function below, so that a wasm-bindgen

@@ -61,7 +61,7 @@ pub fn write(out: &mut impl Write, flight: &Flight, units: Units) -> io::Result<
     writeln!(out, "{},event", column_names(units).join(","))?;
     let mut events = flight.events.iter().peekable();
     // Each row is formed in one buffer and written at once: number by number through
-    // `write!`, the text formatting took fifteen times as long as the flight (issue 11).
+    // `write!`, the text formatting would take many times as long as the flight.
     let mut row = Vec::with_capacity(256);
     let mut digits = zmij::Buffer::new();
     for sample in &flight.samples {
@@ -136,7 +136,7 @@ mod tests {
     use super::*;
     use crate::sim::{simulate, Inputs};
 
-    /// The text of `value` as the standard library writes it (the CSV's format before issue 11).
+    /// The text of `value` as the standard library writes it (the CSV's format, which the fast writer must match).
     fn std_text(value: f64) -> String {
         if value == 0.0 || (1e-5..1e16).contains(&value.abs()) {
             format!("{value}")

@@ -3,6 +3,8 @@
 //! spread that the thrust's distribution gives by quadrature, within its own confidence bounds.
 #![cfg(not(target_arch = "wasm32"))]
 
+/// The core's closed-form oracles and scenarios, shared with its own tests.
+#[path = "../src/sim/tests/common/mod.rs"]
 mod common;
 
 use common::vacuum_burn;

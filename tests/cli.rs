@@ -171,7 +171,7 @@ fn csv_to_stdout_has_units_one_row_per_sample_and_events() {
     assert!(rows.last().is_some_and(|row| row.starts_with("291.7") && row.ends_with(",landing")));
 }
 
-/// Issue 8, item 5: times are computed, not accumulated. At dt = 0.1 s every time from ignition
+/// Times are computed, not accumulated. At dt = 0.1 s every time from ignition
 /// to the apogee (burnout falls on 100 s) is a one-decimal number as written, 0.3 and not
 /// 0.30000000000000004; after the apogee, t = t_apogee + n·dt exactly.
 #[test]

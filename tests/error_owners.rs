@@ -3,6 +3,8 @@
 //! [`Problem`] the core returns, and every number control written out of its range.
 #![cfg(not(target_arch = "wasm32"))]
 
+/// The core's closed-form oracles and scenarios, shared with its own tests.
+#[path = "../src/sim/tests/common/mod.rs"]
 mod common;
 
 use common::full_scenario;
@@ -43,8 +45,8 @@ fn variant(problem: &Problem) -> &'static str {
 }
 
 /// Every variant but `Diverged`: a guard behind the stability check (`Unstable`), which
-/// refuses every unstable step found here first (issue 8: the same stiff rocket diverged
-/// before that check).
+/// refuses every unstable step found here first (without that check the same stiff
+/// rocket would diverge).
 const VARIANTS: usize = 18;
 
 /// One case: what is broken, the control changed last, and the control that must show it.

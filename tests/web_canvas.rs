@@ -1,4 +1,4 @@
-//! The page's canvas backend against plotters-canvas, which it replaced (issue 11): the same
+//! The page's canvas backend against plotters-canvas, which it replaced: the same
 //! drawing on both gives the same pixels. Run in headless Chrome by scripts/check.
 #![cfg(target_arch = "wasm32")]
 

@@ -104,8 +104,8 @@ pub struct Air {
 /// continuation). Not for physics (the exosphere begins at about 500 km), but for speed: the
 /// density of the layer formula falls towards `f64::MIN_POSITIVE`, and the drag force formed
 /// from it falls into subnormal numbers, whose arithmetic is about a hundred times slower. A
-/// million RK4 steps climbing out of the atmosphere took 1.2 s instead of 0.1 s (issue 8's
-/// work budget), with drag forces below 1e-300 N that change nothing.
+/// flight climbing out of the atmosphere at the work budget's million steps would spend most
+/// of its time on drag forces below 1e-300 N that change nothing.
 pub const VACUUM_DENSITY_KG_M3: f64 = 1e-200;
 
 /// `density_kg_m3`, or 0 below [`VACUUM_DENSITY_KG_M3`] (NaN in, NaN out).
@@ -186,7 +186,7 @@ impl AtmosphereModel {
 #[inline]
 fn constant_air() -> Air {
     Air {
-        density_kg_m3: super::AIR_DENSITY_KG_M3,
+        density_kg_m3: crate::AIR_DENSITY_KG_M3,
         ..Air::from_temperature_pressure(SEA_LEVEL_TEMPERATURE_K, SEA_LEVEL_PRESSURE_PA)
     }
 }

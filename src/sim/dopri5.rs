@@ -11,7 +11,7 @@
 //! §II.4 eqs. (4.11)–(4.13), starting step §II.4 p. 169, dense output (Shampine 1986) §II.6
 //! and their `dopri5` Fortran code (coefficients `d1..d7`, `contd5`).
 
-use super::ode::{OdeState, System};
+use crate::ode::{OdeState, System};
 use thiserror::Error;
 
 /// Stage times as fractions of the step, c₁..c₇.

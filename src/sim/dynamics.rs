@@ -5,14 +5,14 @@
 //! of Aerodynamics*, 5th ed., §1.5; NASA Glenn, "Rocket Thrust Equation" and "Drag
 //! Equation"). Phases change only at located events, never inside these equations.
 
-use super::atmosphere::{Air, AtmosphereModel};
-use super::drag::{self, DragModel};
-use super::flight::Sample;
-use super::gravity::GravityModel;
-use super::laws::{AnyLaws, DragLaw, Laws, MotorLaw, ReportLaws};
-use super::ode::System;
-use super::state::{Rate, State};
-use super::vehicle::{Propulsion, Vehicle};
+use crate::atmosphere::{Air, AtmosphereModel};
+use crate::drag::{self, DragModel};
+use crate::flight::Sample;
+use crate::gravity::GravityModel;
+use crate::laws::{AnyLaws, DragLaw, Laws, MotorLaw, ReportLaws};
+use crate::ode::System;
+use crate::state::{Rate, State};
+use crate::vehicle::{Propulsion, Vehicle};
 
 /// The active stage's motor.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -60,17 +60,34 @@ pub(crate) struct Model {
 }
 
 impl Model {
-    /// The phase at ignition of stage `stage` at `t_s`, with the parachute as given.
-    pub fn burning(&self, stage: usize, t_s: f64, held: bool, chute_open: bool) -> Phase {
-        let carried_mass_kg = self.vehicle.stack_mass_kg(stage, 0.0);
-        let mut phase = Phase {
-            held,
+    /// The phase at t = 0: the first stage lit, held by the pad, the parachute stowed.
+    pub fn on_the_pad(&self) -> Phase {
+        self.lit(Phase {
+            held: true,
+            stage: 0,
+            motor: MotorPhase::Burning { ignited_s: 0.0 },
+            chute_open: false,
+            carried_mass_kg: self.vehicle.stack_mass_kg(0, 0.0),
+            fixed_drag_area_m2: None,
+        })
+    }
+
+    /// The phase after `previous`'s stage is dropped and the next one lit at `t_s`, in the air,
+    /// with the parachute as it was.
+    pub fn next_stage_lit(&self, previous: &Phase, t_s: f64) -> Phase {
+        let stage = previous.stage + 1;
+        self.lit(Phase {
+            held: false,
             stage,
             motor: MotorPhase::Burning { ignited_s: t_s },
-            chute_open,
-            carried_mass_kg,
+            carried_mass_kg: self.vehicle.stack_mass_kg(stage, 0.0),
             fixed_drag_area_m2: None,
-        };
+            ..*previous
+        })
+    }
+
+    /// `phase` with what it caches computed.
+    fn lit(&self, mut phase: Phase) -> Phase {
         self.refresh(&mut phase);
         phase
     }

@@ -3,12 +3,13 @@
 //! fix it. Every message is written once, here; the command line prints
 //! `member: problem`, the page shows the problem beside the control that owns the member.
 
-use super::constants::{MAX_ADAPTIVE_ATTEMPTS, MAX_STEPS};
-use super::format::{format_duration, format_number};
-use super::limits::Range;
-use super::member::Member;
-use super::motor::{builtin_motors, EngError};
-use super::scenario::{MAX_PINNED, MAX_STAGES, SCENARIO_VERSION};
+use crate::constants::{MAX_ADAPTIVE_ATTEMPTS, MAX_STEPS};
+use crate::dopri5::StepError;
+use crate::format::{format_duration, format_number};
+use crate::limits::Range;
+use crate::member::Member;
+use crate::motor::{builtin_motors, EngError};
+use crate::scenario::{MAX_PINNED, MAX_STAGES, SCENARIO_VERSION};
 use std::fmt;
 use thiserror::Error;
 
@@ -72,7 +73,7 @@ pub enum Problem {
     #[error(
         "leaves {} kg for the rocket's structure: its liftoff mass, {} kg, must be at least {} kg more than the {} kg of {carried} it includes",
         format_number(*dry_mass_kg), format_number(dry_mass_kg + carried_kg),
-        format_number(super::limits::DRY_MASS.min), format_number(*carried_kg)
+        format_number(crate::limits::DRY_MASS.min), format_number(*carried_kg)
     )]
     CarriesTooMuch {
         /// The dry mass left, kg.
@@ -130,7 +131,7 @@ pub enum Problem {
     #[error("a Cd\u{2013}Mach table needs at least one (Mach, Cd) point")]
     EmptyTable,
     /// A Cd–Mach table with more points than any real one.
-    #[error("must hold at most {} (Mach, Cd) points, not {}", format_number(super::limits::MAX_TABLE_POINTS as f64), format_number(*found as f64))]
+    #[error("must hold at most {} (Mach, Cd) points, not {}", format_number(crate::limits::MAX_TABLE_POINTS as f64), format_number(*found as f64))]
     TooManyPoints {
         /// Points given.
         found: usize,
@@ -184,8 +185,32 @@ pub enum Problem {
         /// Simulated time at which integration failed, s.
         at_s: f64,
         /// What went wrong.
-        reason: String,
+        reason: Divergence,
     },
+}
+
+/// Why an integration could not go on: what [`Problem::Diverged`] says went wrong.
+#[derive(Clone, Copy, Debug, PartialEq, Error)]
+pub enum Divergence {
+    /// The adaptive method could not take a step.
+    #[error(transparent)]
+    Step(#[from] StepError),
+    /// A state value became infinite or not a number.
+    #[error("a value became infinite")]
+    NotFinite,
+    /// Only an unstable integration reaches the ground moving up.
+    #[error("it reached the ground moving upward")]
+    LandedMovingUp,
+    /// From above the pad, a flight turns over at an apogee before it comes down.
+    #[error("it came down without turning over at an apogee")]
+    NoApogee,
+    /// Without thrust, a second apogee means the velocity oscillates from step to step.
+    #[error("the velocity oscillates from step to step")]
+    Oscillates,
+    /// Every state was finite, yet a figure formed from one is not (v² overflowing where v
+    /// does not).
+    #[error("a figure of its summary is not finite")]
+    SummaryNotFinite,
 }
 
 impl Problem {
@@ -218,7 +243,7 @@ impl Problem {
 
 /// Which of a Cd–Mach point's two numbers is wrong, with its value and what is accepted.
 fn point_problem(mach: f64, cd: f64) -> String {
-    use super::limits::{DRAG_COEFFICIENT, MACH};
+    use crate::limits::{DRAG_COEFFICIENT, MACH};
     if MACH.contains(mach) {
         format!(
             "its Cd must be {DRAG_COEFFICIENT}, not {} (at Mach {})",

@@ -1,9 +1,9 @@
 //! What a motor and a rocket amount to before flying: the figures people read off a motor's
 //! data sheet (propellant, average and peak thrust, burn time) and the rocket's liftoff mass.
 
-use super::motor::Motor;
-use super::scenario::{MotorSpec, Scenario};
-use super::vehicle::{resolve_motor, Propulsion};
+use crate::motor::Motor;
+use crate::scenario::{MotorSpec, Scenario};
+use crate::vehicle::{resolve_motor, Propulsion};
 
 /// A motor's figures.
 #[derive(Clone, Debug, PartialEq)]
@@ -45,7 +45,7 @@ impl MotorFigures {
     /// The heaviest rocket (liftoff mass, kg) whose weight at standard gravity the motor's
     /// peak thrust exceeds: a rule of thumb for what it can lift at all.
     pub fn lifts_at_most_kg(&self) -> f64 {
-        self.peak_thrust_n / super::constants::GRAVITY_M_S2
+        self.peak_thrust_n / crate::constants::GRAVITY_M_S2
     }
 }
 

@@ -1,7 +1,7 @@
 //! The result of one simulation: time series, events and outcome.
 
-use super::format::format_number;
-use super::summary::Summary;
+use crate::format::format_number;
+use crate::summary::Summary;
 use std::fmt;
 
 /// The rocket's state and forces at one instant.

@@ -1,7 +1,7 @@
 //! Gravity models: the report's constant g, or g falling with the inverse square of the
 //! distance from the Earth's centre.
 
-use super::constants::GRAVITY_M_S2;
+use crate::constants::GRAVITY_M_S2;
 use serde::{Deserialize, Serialize};
 
 /// Mean Earth radius R₁ = 6 371 008.8 m (IUGG mean radius; Moritz, "Geodetic Reference System

@@ -1,8 +1,8 @@
 //! The seven quantities the report asked its user for, plus the integrator: a shorthand for
-//! writing the report's single-stage scenario ([`Scenario::from`](super::Scenario)). The
+//! writing the report's single-stage scenario ([`Scenario::from`](crate::Scenario)). The
 //! scenario is the one model of the inputs; these are neither stored nor validated apart.
 
-use super::integrator::Integrator;
+use crate::integrator::Integrator;
 
 /// The report's inputs, SI units.
 ///

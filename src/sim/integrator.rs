@@ -3,9 +3,9 @@
 //! Sources: explicit Euler and the classical fourth-order Runge–Kutta method as in
 //! Hairer, Nørsett & Wanner, *Solving Ordinary Differential Equations I*, 2nd ed. (1993),
 //! §II.1, eq. (1.8) (RK4 tableau, Table 1.2); the adaptive Dormand–Prince 5(4) method is in
-//! [`super::dopri5`].
+//! [`crate::dopri5`].
 
-use super::ode::{OdeState, System};
+use crate::ode::{OdeState, System};
 use serde::{Deserialize, Serialize};
 
 /// The integration method.
@@ -77,7 +77,7 @@ impl Integrator {
 
     /// Advances `y` at time `t_s` by one fixed step `dt_s`, given `rate = f(t_s, y)` (which
     /// callers already hold, so it is not evaluated twice). Dormand–Prince takes its
-    /// fifth-order step without error control here (see [`super::dopri5::step`] for that).
+    /// fifth-order step without error control here (see [`crate::dopri5::step`] for that).
     #[inline(always)]
     pub fn step<S, F>(self, f: &F, t_s: f64, y: &S, dt_s: f64, rate: &S::Rate) -> S
     where
@@ -87,7 +87,7 @@ impl Integrator {
         match self {
             Integrator::Euler => euler_step(f, t_s, y, dt_s, rate),
             Integrator::Rk4 => rk4_step(f, t_s, y, dt_s, rate),
-            Integrator::Dopri5 => super::dopri5::fixed_step(f, t_s, y, dt_s, rate),
+            Integrator::Dopri5 => crate::dopri5::fixed_step(f, t_s, y, dt_s, rate),
         }
     }
 }

@@ -8,16 +8,14 @@
 //! and calls, even untaken, cost it about a tenth of its time. Both give the same numbers
 //! to the last bit (tested in `simulate::tests`), and both are built of the same formulas
 //! (`fuel_left_kg`, `drag_area_m2`, the constant air and gravity): only the choosing is written
-//! twice. Measured natively (`examples/bench_core`, report example, RK4, two interleaved runs on
-//! the 2-core development machine, 2026-12-16): dt 0.001 s 8.71 and 8.00 ms per flight with
-//! these laws against 9.78 and 10.76 ms without; dt 0.01 s 0.72 and 0.76 against 0.84 and
-//! 0.86 ms. They pay for their copy.
+//! twice. They pay for their copy: a fine-stepped flight natively is faster with them
+//! (`docs/performance.md`).
 
-use super::atmosphere::{Air, AtmosphereModel};
-use super::drag::{drag_area_m2, DragModel};
-use super::gravity::GravityModel;
-use super::motor::Motor;
-use super::vehicle::fuel_left_kg;
+use crate::atmosphere::{Air, AtmosphereModel};
+use crate::drag::{drag_area_m2, DragModel};
+use crate::gravity::GravityModel;
+use crate::motor::Motor;
+use crate::vehicle::fuel_left_kg;
 
 /// The ingredients of the forces in one phase.
 pub(crate) trait Laws: Copy {

@@ -1,7 +1,7 @@
 //! The values each member of a scenario accepts: wide enough for real rockets from a 10 g
 //! model to a Saturn V, narrow enough that every force, mass and time the simulation forms
 //! stays a finite, meaningful double. Checked once, in
-//! [`Scenario::validate`](super::Scenario::validate), member by member before any relation
+//! [`Scenario::validate`](crate::Scenario::validate), member by member before any relation
 //! between members, so that an error names the member whose value is out of range.
 //!
 //! Reference figures for the upper ends: Saturn V at liftoff 2 950 t, first-stage thrust
@@ -9,7 +9,7 @@
 //! SA-503*, MSFC-MAN-503, 1968, §1 and §2). Lower ends: an Estes C6 motor burns 10.8 g of
 //! propellant at about 6 g/s (the built-in `Estes_C6.eng`).
 
-use super::format::{format_number, format_with_unit};
+use crate::format::{format_number, format_with_unit};
 use std::fmt;
 
 /// A closed (or, at its lower end, open) interval of accepted values, with their unit.

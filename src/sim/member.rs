@@ -1,4 +1,4 @@
-//! Typed paths to the members of a [`Scenario`](super::Scenario): an error says which value it
+//! Typed paths to the members of a [`Scenario`](crate::Scenario): an error says which value it
 //! is about as data (`Member::Stage(1, StageMember::DryMass)`), never as text to be matched.
 //! [`Member`]'s `Display` is the JSON path of the member (`stages[1].dry_mass_kg`), as the
 //! command line prints it and `docs/scenario-format.md` names it.

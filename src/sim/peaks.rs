@@ -1,7 +1,7 @@
 //! The largest values the summary reports (speed, acceleration, deceleration, Mach number,
 //! dynamic pressure), found over every integration step and located inside the step where
-//! they occur, not read off the kept samples (issue 8: read off samples 0.1 s apart, an Estes
-//! C6's peak acceleration came out 9 % low, at a time snapped to the output grid).
+//! they occur, not read off the kept samples (read off samples 0.1 s apart, an Estes C6's
+//! peak acceleration would come out 9 % low, at a time snapped to the output grid).
 //!
 //! Between two events each quantity is a smooth function of time. Of the points where the
 //! integrator's solution is known (every step's end, and the phase's first point at the event
@@ -12,9 +12,9 @@
 //! output for Dormand–Prince). At an event the value is the one-sided value of the phase:
 //! the acceleration just before burnout, not after.
 
-use super::events::locate_maximum;
-use super::flight::Sample;
-use super::state::State;
+use crate::events::locate_maximum;
+use crate::flight::Sample;
+use crate::state::State;
 
 /// How many quantities are followed: see [`values`].
 const COUNT: usize = 5;
@@ -41,14 +41,19 @@ pub(crate) struct Span {
     pub t1_s: f64,
 }
 
-/// The largest point of each quantity in the current phase, with the steps on either side of
-/// it: by quantity, in arrays, so that a step compares and keeps all five without a branch
-/// each. Which spans are known changes only when a quantity starts or stops rising, and is
-/// then updated out of line ([`Phase::mark`]): copying the span into each rising quantity's
-/// record at every step, and testing each record's flags, was a quarter of a fine-stepped
-/// RK4 flight natively (20.1 ms with it, 15.3 ms without following the peaks at all).
+/// The largest point so far of each quantity in the phase being flown, with the steps on
+/// either side of it: what [`Peaks::settle`] searches when the phase ends. Invariant, for each
+/// quantity i: `value[i]` is its largest value at the phase's points so far, first reached at
+/// `t_s[i]`; the step that ended at that point is `last` while bit i of `rising` is set and
+/// `before[i]` otherwise, and the step that began at it is `after[i]`, `None` until taken.
+///
+/// The step before a point is copied into `before[i]` only once the quantity stops rising
+/// ([`PhaseMaxima::mark`]): while it rises, its newest point is the end of the last step, so
+/// that step is `last` itself, and a step in which every quantity goes on as before copies
+/// nothing. By quantity, in arrays, so that a step compares and keeps all five without a
+/// branch each.
 #[derive(Clone, Copy, Debug)]
-struct Phase {
+struct PhaseMaxima {
     /// Each quantity's largest value at the phase's points so far.
     value: [f64; COUNT],
     /// When it was reached, s.
@@ -66,11 +71,11 @@ struct Phase {
     last: Span,
 }
 
-/// Every quantity's bit in [`Phase::rising`] and [`Phase::waiting`].
+/// Every quantity's bit in [`PhaseMaxima::rising`] and [`PhaseMaxima::waiting`].
 const ALL: u8 = (1 << COUNT) - 1;
 
-impl Phase {
-    const NONE: Phase = Phase {
+impl PhaseMaxima {
+    const NONE: PhaseMaxima = PhaseMaxima {
         value: [f64::NEG_INFINITY; COUNT],
         t_s: [0.0; COUNT],
         rising: 0,
@@ -153,20 +158,21 @@ impl Located {
 /// Follows the quantities step by step and locates their maxima phase by phase.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Peaks {
-    phase: Phase,
+    phase: PhaseMaxima,
     located: Located,
 }
 
 impl Default for Peaks {
     fn default() -> Self {
-        Peaks { phase: Phase::NONE, located: Located::default() }
+        Peaks { phase: PhaseMaxima::NONE, located: Located::default() }
     }
 }
 
 impl Peaks {
     /// Starts a phase at its first point, `sample` (the state just after the event).
     pub fn begin_phase(&mut self, sample: &Sample) {
-        self.phase = Phase { value: values(sample), t_s: [sample.t_s; COUNT], ..Phase::NONE };
+        self.phase =
+            PhaseMaxima { value: values(sample), t_s: [sample.t_s; COUNT], ..PhaseMaxima::NONE };
     }
 
     /// Takes in the step of the current phase from `(t0_s, y0)` to `end`'s time.
@@ -219,7 +225,7 @@ impl Peaks {
                 *best = peak;
             }
         }
-        self.phase = Phase::NONE;
+        self.phase = PhaseMaxima::NONE;
     }
 
     /// The located maxima of the phases settled so far.

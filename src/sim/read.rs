@@ -2,7 +2,7 @@
 //! too small for a double (`1e-400`) is read by serde_json as 0, silently; a scenario file
 //! that says `1e-400` means something else than 0, so it is refused, with its place.
 
-use super::format::format_number;
+use crate::format::format_number;
 use std::fmt;
 
 /// Why a text is not a scenario.

@@ -1,7 +1,7 @@
 //! Recording the time series: every step, or evenly thinned to a bounded number of samples
 //! for the browser (the figures of merit are followed over every step by `peaks.rs`).
 
-use super::flight::Sample;
+use crate::flight::Sample;
 
 /// Keeps the samples of one simulation.
 pub(crate) struct Recorder {

@@ -2,7 +2,7 @@
 //!
 //! Its drag adds Cd_p · π (d/2)² to the rocket's Cd · A once deployed (Knacke, *Parachute
 //! Recovery Systems Design Manual*, NWC TP 6575, 1991, §5: drag area of a canopy). The canopy
-//! opens at once (no inflation time): a simplification, stated in the README.
+//! opens at once (no inflation time): a simplification, stated in docs/architecture.md.
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;

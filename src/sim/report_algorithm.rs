@@ -10,8 +10,8 @@
 //! The arithmetic is the Python's operation for operation, so that the samples agree with it
 //! to the last bits (a test runs the Python and compares).
 
-use super::constants::MAX_STEPS;
-use super::inputs::Inputs;
+use crate::constants::MAX_STEPS;
+use crate::inputs::Inputs;
 
 /// The report's gravitational acceleration, m/s² (its `Gravitational_acceleration`).
 const REPORT_GRAVITY_M_S2: f64 = 9.81;
@@ -110,7 +110,7 @@ mod tests {
     fn the_reports_example_shows_its_defects() {
         let run = report_algorithm(&Inputs::default());
         assert!(!run.stopped_early);
-        // The report's printed figures (README: apogee about 40 063 m, impact about 31 km/s).
+        // The report's printed figures (the report: apogee about 40 063 m, impact about 31 km/s).
         assert!((run.apogee_m() - 40_063.0).abs() < 1.0, "{}", run.apogee_m());
         assert!(run.impact_speed_m_s().unwrap() > 30_000.0);
         let last = run.samples.last().unwrap();

@@ -4,15 +4,15 @@
 //! `drag`, `atmosphere`, `gravity`, `parachute`, `integrator`. Omitted optional members take
 //! the report's model (constant drag, air and gravity; no parachute; RK4 at 0.1 s).
 
-use super::atmosphere::AtmosphereModel;
-use super::drag::DragModel;
-use super::error::ScenarioError;
-use super::gravity::GravityModel;
-use super::inputs::Inputs;
-use super::integrator::Integrator;
-use super::read::ReadError;
-use super::recovery::Parachute;
-use super::vehicle::Vehicle;
+use crate::atmosphere::AtmosphereModel;
+use crate::drag::DragModel;
+use crate::error::ScenarioError;
+use crate::gravity::GravityModel;
+use crate::inputs::Inputs;
+use crate::integrator::Integrator;
+use crate::read::ReadError;
+use crate::recovery::Parachute;
+use crate::vehicle::Vehicle;
 use serde::{Deserialize, Serialize};
 
 /// The scenario format version this program reads and writes.
@@ -228,7 +228,7 @@ fn default_dt_s() -> f64 {
 }
 
 /// Dormand–Prince's relative tolerance when a scenario gives none: apogee and flight time to
-/// about 1e-9 relative, at about the cost of RK4 at its default step (README, performance).
+/// about 1e-9 relative, at about the cost of RK4 at its default step (docs/performance.md).
 pub const DEFAULT_RTOL: f64 = 1e-9;
 
 /// Dormand–Prince's absolute tolerance (m and m/s) when a scenario gives none.
@@ -323,16 +323,16 @@ impl Scenario {
     /// Checks the list of pinned flights only (how many, none with its own): what the page
     /// checks when it simulates [`Scenario::to_pin`] of this scenario.
     pub fn check_pinned(&self) -> Result<(), ScenarioError> {
-        super::validate::check_pinned(&self.pinned)
+        crate::validate::check_pinned(&self.pinned)
     }
 
     /// Reads a scenario from JSON text (refusing numbers too small for a double, which
     /// serde_json would read as 0). Inline, as `to_json`: so that serde's code for the
     /// scenario is generated in the crate that reads and writes files, which the web build
-    /// compiles for size, not in this one, which it compiles for speed (issue 11).
+    /// compiles for size, not in this one, which it compiles for speed.
     #[inline]
     pub fn from_json(text: &str) -> Result<Scenario, ReadError> {
-        super::read::from_json(text)
+        crate::read::from_json(text)
     }
 
     /// The scenario as pretty-printed JSON.

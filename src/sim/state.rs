@@ -3,8 +3,8 @@
 //! The mass is not integrated: within a phase it is a closed-form function of time (see
 //! `vehicle.rs`), so no integrator can drive it below the dry mass.
 
-use super::dopri5::{scaled_rms_norm, ErrorNorm, Tolerance};
-use super::ode::OdeState;
+use crate::dopri5::{scaled_rms_norm, ErrorNorm, Tolerance};
+use crate::ode::OdeState;
 
 /// The state of a vertically flying rocket at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -1,11 +1,11 @@
 //! One integration step at a time, fixed or adaptive, never past a given stop time, with the
 //! state anywhere inside the step for locating events.
 
-use super::dopri5::{self, AcceptedStep, StepControl, Tolerance};
-use super::integrator::Integrator;
-use super::ode::System;
-use super::scenario::IntegratorSettings;
-use super::state::{Rate, State};
+use crate::dopri5::{self, AcceptedStep, StepControl, StepError, Tolerance};
+use crate::integrator::Integrator;
+use crate::ode::System;
+use crate::scenario::IntegratorSettings;
+use crate::state::{Rate, State};
 
 /// A step from `t0_s` to `t1_s`.
 pub(crate) struct Step {
@@ -73,7 +73,7 @@ impl Stepper {
         y: &State,
         rate: &Rate,
         (next_s, t_stop_s): (f64, f64),
-    ) -> Result<usize, String>
+    ) -> Result<usize, StepError>
     where
         F: System<State>,
     {
@@ -88,8 +88,7 @@ impl Stepper {
         let h_try_s = self
             .next_s
             .unwrap_or_else(|| dopri5::initial_step_s(f, t_s, y, rate, t_stop_s, control));
-        let accepted =
-            dopri5::step(f, t_s, y, rate, h_try_s, t_stop_s, control).map_err(|e| e.to_string())?;
+        let accepted = dopri5::step(f, t_s, y, rate, h_try_s, t_stop_s, control)?;
         self.next_s = Some(accepted.next_step_s);
         (last.t1_s, last.y1) = (accepted.t1_s, accepted.y1);
         last.dense = Some(accepted);
@@ -151,8 +150,8 @@ impl StepSize {
     }
 }
 
-/// The times of a run of fixed steps from an event, computed rather than accumulated (issue 8,
-/// item 5): t_n = t₀ + n·dt, and where dt = m/10^d and t₀ are both on the decimal grid,
+/// The times of a run of fixed steps from an event, computed rather than accumulated:
+/// t_n = t₀ + n·dt, and where dt = m/10^d and t₀ are both on the decimal grid,
 /// t_n = (t₀·10^d + n·m) / 10^d with one rounding, so that t = 0.3 is 0.3 and not
 /// 0.30000000000000004 (the sum of three 0.1s).
 #[derive(Clone, Copy, Debug)]

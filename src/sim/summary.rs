@@ -1,8 +1,8 @@
 //! The figures of merit of a flight: its events' states and the maxima located over every
 //! integration step (`peaks.rs`). Each maximum is over the whole flight and at least 0.
 
-use super::flight::{Event, EventKind, Sample};
-use super::peaks::Located;
+use crate::flight::{Event, EventKind, Sample};
+use crate::peaks::Located;
 
 /// Time, altitude and velocity at one event.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

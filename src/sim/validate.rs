@@ -1,16 +1,16 @@
 //! The first pass of validation: every number of a scenario against its member's range
-//! ([`super::limits`]), in the order of the file, before motors are resolved and before any
+//! ([`crate::limits`]), in the order of the file, before motors are resolved and before any
 //! relation between members is checked, so that an error names the member whose own value is
 //! out of range.
 
-use super::drag::DragModel;
-use super::error::{check, Problem, ScenarioError};
-use super::limits;
-use super::member::{
+use crate::drag::DragModel;
+use crate::error::{check, Problem, ScenarioError};
+use crate::limits;
+use crate::member::{
     DragMember, IntegratorMember, Member, MotorMember, ParachuteMember, StageMember,
 };
-use super::recovery::{Deployment, Parachute};
-use super::scenario::{
+use crate::recovery::{Deployment, Parachute};
+use crate::scenario::{
     IntegratorSettings, MotorSpec, Scenario, Stage, MAX_PINNED, MAX_STAGES, SCENARIO_VERSION,
 };
 

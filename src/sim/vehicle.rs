@@ -4,14 +4,14 @@
 //! or propellant burnt in proportion to the impulse delivered — the RASP convention,
 //! physics.md §4), so the mass never drifts below the dry mass whatever the integrator.
 
-use super::drag::DragModel;
-use super::error::{check, Carried, Problem, ScenarioError};
-use super::limits;
-use super::member::{Member, MotorMember, StageMember};
-use super::motor::{builtin_motor, parse_eng, Motor};
-use super::recovery::Parachute;
-use super::scenario::{MotorSpec, Scenario, Stage};
-use super::validate::check_ranges;
+use crate::drag::DragModel;
+use crate::error::{check, Carried, Problem, ScenarioError};
+use crate::limits;
+use crate::member::{Member, MotorMember, StageMember};
+use crate::motor::{builtin_motor, parse_eng, Motor};
+use crate::recovery::Parachute;
+use crate::scenario::{MotorSpec, Scenario, Stage};
+use crate::validate::check_ranges;
 
 /// A stage's propulsion.
 #[derive(Clone, Debug)]
@@ -79,8 +79,8 @@ impl Propulsion {
 
 /// Fuel left `burning_s` seconds after the ignition of a constant motor, kg: the one place the
 /// report's linear burn is written. Never below 0: at burnout, `burning_s` is formed as the
-/// burnout time less the ignition time, which can round past `fuel / rate` (issue 12 saw
-/// −5e-7 kg, and an acceleration of −3e11 m/s²).
+/// burnout time less the ignition time, which can round past `fuel / rate` (a negative
+/// mass of −5e-7 kg, with an acceleration of −3e11 m/s², has been seen).
 #[inline(always)]
 pub(crate) fn fuel_left_kg(fuel_kg: f64, burn_rate_kg_s: f64, burning_s: f64) -> f64 {
     let left_kg = fuel_kg - burn_rate_kg_s * burning_s;

@@ -2,10 +2,10 @@
 //!
 //! plotters-canvas 0.3.1 (which this replaces) formats a colour as text and hands it to the
 //! context before every line, rectangle and label, and the font, alignment and baseline before
-//! every label: about 960 strings decoded from wasm per slider move for the three charts (counted
-//! in the page), most of them the same grid colour again. Here each style is kept and set again
-//! only when it differs, which leaves the drawing calls, and so the pixels, as they were (issue
-//! 11). The drawing itself follows plotters-canvas (MIT licence): the same calls in the same
+//! every label: hundreds of strings decoded from wasm per slider move for the three charts, most
+//! of them the same grid colour again. Here each style is kept and set again only when it
+//! differs, which leaves the drawing calls, and so the pixels, as they were
+//! (`tests/web_canvas.rs` compares both backends pixel for pixel). The drawing itself follows plotters-canvas (MIT licence): the same calls in the same
 //! order, lines on whole pixels moved by half a pixel so that they are sharp.
 
 use plotters_backend::text_anchor::{HPos, VPos};

@@ -127,7 +127,7 @@ pub fn keep(state: AppState) {
     // Only the address at start: what was stored stays until the user changes something
     // (a damaged link must not overwrite this browser's rocket with the report's example).
     // After the first frame's charts (a task queued from the frame's callbacks runs after its
-    // drawing): forming the link cost the first chart about 8 ms (issue 11).
+    // drawing): forming the link would otherwise delay the first chart.
     request_animation_frame(move || {
         set_timeout(move || state.scenario.with_untracked(write_address), Duration::ZERO)
     });

@@ -1,7 +1,7 @@
 //! Folded areas whose content is built the first time they are opened.
 //!
 //! A closed `<details>` shows nothing, yet its content, built with the page, costs the page's
-//! start (issue 11: the first chart waited for every folded area's markup and code) and, for
+//! start (the first chart would wait for every folded area's markup and code) and, for
 //! content that follows the rocket, work on every slider tick. Built on the first opening
 //! instead, and kept from then on (its settings, results and running work stay when it is
 //! closed again).

@@ -123,11 +123,10 @@ export async function advanced(page) {
     // The flights that use the whole step budget, each model at its dearest (tests/scenarios);
     // the page leaves a refused flight's core time on <html data-simulate-ms>.
     const directory = resolve(new URL("../..", import.meta.url).pathname, "tests/scenarios");
-    // The second is meant at the machine speed of issue 11's budgets, where the report's
-    // example at dt = 0.001 s took 7.0-10.1 ms in the page (README, Performance). This shared
-    // machine has spells up to four times slower, in which the US 1976 case took 0.94-1.14 s,
-    // the time of 46-59 such flights: so the limit is the second or a hundred of them,
-    // measured here and now, whichever is longer. It still fails for a budget that no longer
+    // The second is meant at the machine speed of the performance budgets
+    // (docs/performance.md). Shared machines have spells several times slower, so the limit
+    // is the second or a hundred fine-stepped report flights, measured here and now, whichever
+    // is longer. It still fails for a budget that no longer
     // bounds the work, or lets through well over a hundred fine-stepped flights' worth.
     const reference = await referenceFlightMs(page);
     const limitMs = Math.max(1000, 100 * reference);

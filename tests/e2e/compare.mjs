@@ -1,4 +1,4 @@
-// Comparing flights, reading the charts and taking the results away (issue 9): pin and change,
+// Comparing flights, reading the charts and taking the results away: pin and change,
 // both flights drawn and tabled, the readout on hover and by keyboard, the CSV download equal
 // to the command line's, the PNG download's size, the units switch, a shared link with pins.
 import { execFileSync } from "node:child_process";

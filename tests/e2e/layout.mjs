@@ -25,7 +25,7 @@ export async function layout(browser, page, url, screenshots, consoleErrors) {
         assert(bottoms.every((b) => b <= height), `${width}×${height}: charts end at ${bottoms} px`);
       }
       if (name === "projector") {
-        // The issue measured 11 px labels at 1920 px wide: wide charts draw larger text.
+        // Wide charts draw larger text: 11 px labels are too small on a projector.
         const label = Number(await page.getByTestId("chart-altitude").getAttribute("data-label-px"));
         assert(label >= 16, `labels of ${label} px on a projector`);
       }

@@ -1,4 +1,4 @@
-// Offline after the first visit (issue 11): the service worker (static/sw.js, written into
+// Offline after the first visit: the service worker (static/sw.js, written into
 // dist/ with the build's files by scripts/service-worker) caches the build on the first visit;
 // with the network gone a reload draws the charts; a new build deployed is announced and taken
 // on request; the manifest makes the page installable.

@@ -1,4 +1,4 @@
-// The teaching tools (issue 10): each folded area opens, draws and follows a change of the
+// The teaching tools: each folded area opens, draws and follows a change of the
 // inputs; a 10 000-flight dispersion shows its progress and can be cancelled, and its numbers
 // are the command line's for the same seed; screenshots of each.
 import { execFileSync } from "node:child_process";

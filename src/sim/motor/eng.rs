@@ -90,7 +90,7 @@ pub enum EngError {
         found: String,
     },
     /// A curve with more points than any real motor's file has.
-    #[error("line {line}: motor \"{name}\" has more than {} time-thrust points; the thrust curves of real motors have fewer than 1 000", super::super::format::format_number(MAX_CURVE_POINTS as f64))]
+    #[error("line {line}: motor \"{name}\" has more than {} time-thrust points; the thrust curves of real motors have fewer than 1 000", crate::format::format_number(MAX_CURVE_POINTS as f64))]
     TooManyPoints {
         /// Line number of the first point over the limit, from 1.
         line: usize,

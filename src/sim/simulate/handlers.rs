@@ -57,8 +57,7 @@ impl Run {
             Scheduled::Ignition => {
                 self.record();
                 self.log(EventKind::Separation);
-                let next = self.phase.stage + 1;
-                self.phase = self.model.burning(next, self.at.t_s, false, self.phase.chute_open);
+                self.phase = self.model.next_stage_lit(&self.phase, self.at.t_s);
                 self.log(EventKind::Ignition);
                 self.restart_phase();
                 self.record();

@@ -2,12 +2,12 @@
 //!
 //! Most of a fine-stepped flight is such steps (291 758 of them for the report's example at
 //! dt = 0.001 s). Taken one by one through [`Run::advance`], inlined into the whole driver,
-//! their state lived in memory and the flight took about three times as long in wasm as a
-//! bare loop of the same arithmetic (measured in Node's V8); here it lives in locals of a
-//! small function of its own.
+//! their state would live in memory and the flight would take several times as long in wasm as a
+//! bare loop of the same arithmetic; here it lives in locals of a small function of its own.
 
-use super::{any_crossing, step_unstable, Cursor, Plan, Run};
-use crate::constants::MAX_STEPS;
+use super::budget::fixed_steps_left;
+use super::checks::step_unstable;
+use super::{Cursor, Plan, Run};
 use crate::dynamics::{Equations, Model, Phase};
 use crate::integrator::{euler_step, rk4_step, Integrator};
 use crate::laws::Laws;
@@ -20,7 +20,7 @@ use crate::stepper::fixed_step_end_s;
 impl Run {
     /// Takes fixed steps, recording each, for as long as nothing happens in them. It stops
     /// before a step that would end at a scheduled event, cross a watched state event or
-    /// reach a non-finite state, and at the step budget: [`Run::advance`] then takes that step
+    /// reach a non-finite state, and at the work budget: [`Run::advance`] then takes that step
     /// again (the same arithmetic, so the same result) and handles it.
     pub(super) fn take_quiet_steps(&mut self, plan: &Plan) {
         let Run { model, phase, settings, at, log, .. } = self;
@@ -75,16 +75,17 @@ impl QuietRun<'_> {
         let mut batch = self.recorder.batch();
         // By value, as the batch's figures: so that the loop can keep them in registers.
         let mut peaks = *self.peaks;
-        while taken < MAX_STEPS && batch.offered() < MAX_STEPS {
+        // Each step offers one sample: the budget left is a number of steps.
+        let last = taken + fixed_steps_left(taken, batch.offered());
+        while taken < last {
             let t1_s = fixed_step_end_s(grid.next_s(), t0_s, dt_s, plan.stop_s);
             if t1_s == plan.stop_s {
                 break;
             }
             let y1 = method(f, t0_s, &y0, t1_s - t0_s, &rate0);
             // Tested before the state's finiteness, not after it: both are pure comparisons,
-            // so the answer is the same, and without a branch between them a fine-stepped
-            // Euler flight takes 4 % fewer instructions (callgrind).
-            let crosses = any_crossing(model, phase, plan, (t0_s, &y0), (t1_s, &y1));
+            // so the answer is the same, and no branch is needed between them.
+            let crosses = plan.watch.crossed(model, phase, (t0_s, &y0), (t1_s, &y1));
             if !y1.is_finite() || crosses {
                 break;
             }

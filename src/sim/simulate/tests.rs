@@ -1,11 +1,9 @@
 //! The quiet loop against stepping one by one: the same flights, bit for bit.
 
-use super::{
-    any_crossing, fly, lands_where_it_is, Plan, Stepping, Watch, Watched, AIRBORNE,
-    DESCENDING_TO_DEPLOY,
-};
+use super::watch::{changes_sign, lands_where_it_is, Watch, Watched};
+use super::{fly, Stepping};
 use crate::drag::DragModel;
-use crate::dynamics::Model;
+use crate::dynamics::{Model, Phase};
 use crate::recovery::Deployment;
 use crate::state::State;
 use crate::vehicle::Vehicle;
@@ -98,11 +96,11 @@ fn a_step_from_at_or_just_below_the_pad_and_going_down_lands_where_it_is() {
 }
 
 #[test]
-fn the_in_line_test_of_the_events_in_the_air_answers_as_the_loop_over_them() {
+fn each_watch_crossed_answers_as_its_events_functions_do() {
     let scenario = Scenario::default();
     let vehicle = Vehicle::resolve(&scenario).expect("the example resolves");
     let model = Model { vehicle, atmosphere: scenario.atmosphere, gravity: scenario.gravity };
-    let phase = model.burning(0, 0.0, false, false);
+    let airborne = Phase { held: false, ..model.on_the_pad() };
     // Each side of zero and of the parachute's altitude (100 m), by a little and by one ulp,
     // and the non-finite values a thrown step may reach before its finiteness is tested.
     let (below_m, above_m) =
@@ -129,18 +127,31 @@ fn the_in_line_test_of_the_events_in_the_air_answers_as_the_loop_over_them() {
         .iter()
         .flat_map(|&h| values.map(move |v| State { altitude_m: h, velocity_m_s: v }))
         .collect();
+    // On the pad the liftoff's function is the weight excess, which changes sign in time:
+    // the report's rocket made heavy enough to be held until 30 s into its burn.
+    let mut heavy = scenario.clone();
+    heavy.stages[0].dry_mass_kg = 1600.0;
+    let vehicle = Vehicle::resolve(&heavy).expect("the heavy rocket resolves");
+    let held_model = Model { vehicle, atmosphere: heavy.atmosphere, gravity: heavy.gravity };
+    let held = held_model.on_the_pad();
+    let watches = [
+        (Watch::Airborne, &model, airborne, vec![0.0]),
+        (Watch::ToDeploy { altitude_m: 100.0 }, &model, airborne, vec![0.0]),
+        (Watch::OnThePad, &held_model, held, vec![0.0, 10.0, 20.0, 30.0, 40.0, 60.0, 99.9]),
+    ];
     let (mut crossings, mut tested) = (0, 0);
-    for (watched, deployment) in [(AIRBORNE, false), (DESCENDING_TO_DEPLOY, true)] {
-        for deploy_altitude_m in [100.0, f64::NEG_INFINITY] {
-            let watch = Watch::Airborne { deployment };
-            let in_air =
-                Plan { stop_s: f64::INFINITY, scheduled: None, watched, watch, deploy_altitude_m };
-            let listed = Plan { watch: Watch::General, ..in_air };
-            for (y0, y1) in states.iter().flat_map(|y0| states.iter().map(move |y1| (y0, y1))) {
-                let in_line = any_crossing(&model, &phase, &in_air, (0.0, y0), (0.1, y1));
-                let by_loop = any_crossing(&model, &phase, &listed, (0.0, y0), (0.1, y1));
-                assert_eq!(in_line, by_loop, "{watched:?}, {deploy_altitude_m} m: {y0:?} → {y1:?}");
-                crossings += usize::from(in_line);
+    for (watch, model, phase, times_s) in watches {
+        for (y0, y1) in states.iter().flat_map(|y0| states.iter().map(move |y1| (y0, y1))) {
+            for pair in times_s.windows(2).chain([[0.0, 0.1].as_slice()]) {
+                let (t0_s, t1_s) = (pair[0], pair[1]);
+                let crossed = watch.crossed(model, &phase, (t0_s, y0), (t1_s, y1));
+                let by_functions = watch.events().iter().any(|&kind| {
+                    let g_start = watch.function(kind, model, &phase, t0_s, y0);
+                    let g_end = watch.function(kind, model, &phase, t1_s, y1);
+                    changes_sign(g_start, g_end) || lands_where_it_is(kind, g_start, g_end)
+                });
+                assert_eq!(crossed, by_functions, "{watch:?} {t0_s}..{t1_s} s: {y0:?} → {y1:?}");
+                crossings += usize::from(crossed);
                 tested += 1;
             }
         }

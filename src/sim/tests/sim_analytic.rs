@@ -7,8 +7,11 @@
 
 mod common;
 
+use common::scenarios::{at, constant_motor, fly, settings, single, stage, vacuum_rocket_scenario};
 use common::*;
-use rocket_sim::sim::{EventKind, Inputs, Integrator, GRAVITY_M_S2};
+use rocket_sim_core::{
+    EventKind, Inputs, Integrator, IntegratorSettings, AIR_DENSITY_KG_M3, GRAVITY_M_S2,
+};
 
 /// A value physics.md quotes with three decimals is known to half a unit of the last one.
 const QUOTED_3_DECIMALS: Tol = Tol::Abs(5e-4);
@@ -197,24 +200,32 @@ fn analytic_vacuum_burnout_located_when_dt_does_not_divide_burn() {
 #[test]
 fn analytic_drag_coast_from_burnout_state() {
     // After burnout the mass is the dry mass: the coast is physics.md's "quadratic-drag coast
-    // from upward speed v0", started from the burnout state the simulator itself reached.
-    let inputs = small_drag_rocket(0.01);
-    let flight = landed(&inputs);
-    let (m, k) = (inputs.dry_mass_kg(), drag_factor_kg_m(&inputs));
-    let burnout = event_at(&flight, EventKind::Burnout);
-    let apogee = event_at(&flight, EventKind::Apogee);
-    let v0 = burnout.velocity_m_s;
-    assert!((90.0..110.0).contains(&v0), "v0 = {v0} m/s should be near physics.md's 100 m/s");
+    // from upward speed v0", started from the burnout state the simulator itself reached, for
+    // each method at the step (or tolerance) that meets its bound.
+    let methods = [
+        (Integrator::Euler, 1e-4, EULER_DRAG_DT_1E4),
+        (Integrator::Rk4, 0.01, RK4_DRAG_FINE),
+        (Integrator::Dopri5, 0.01, DOPRI5_DEFAULT_TOLERANCE),
+    ];
+    for (integrator, dt_s, tol) in methods {
+        let inputs = Inputs { integrator, ..small_drag_rocket(dt_s) };
+        let flight = landed(&inputs);
+        let (m, k) = (inputs.dry_mass_kg(), drag_factor_kg_m(&inputs));
+        let burnout = event_at(&flight, EventKind::Burnout);
+        let apogee = event_at(&flight, EventKind::Apogee);
+        let v0 = burnout.velocity_m_s;
+        assert!((90.0..110.0).contains(&v0), "v0 = {v0} m/s should be near physics.md's 100 m/s");
 
-    let rise_m = coast_height_m(m, k, v0);
-    let rise_s = coast_time_s(m, k, v0);
-    assert_close(apogee.altitude_m - burnout.altitude_m, rise_m, RK4_DRAG_FINE, "h_max");
-    assert_close(apogee.t_s - burnout.t_s, rise_s, RK4_DRAG_FINE, "t_apex");
-    for sample in flight.samples.iter().filter(|s| s.t_s > burnout.t_s && s.t_s < apogee.t_s) {
-        let v = coast_velocity_m_s(m, k, v0, sample.t_s - burnout.t_s);
-        let what = format!("coast velocity at t = {} s", sample.t_s);
-        let tol = Tol::Abs(RK4_DRAG_FINE.bound(v0));
-        assert_close(sample.velocity_m_s, v, tol, &what);
+        let what = format!("{integrator:?}");
+        let rise_m = coast_height_m(m, k, v0);
+        let rise_s = coast_time_s(m, k, v0);
+        assert_close(apogee.altitude_m - burnout.altitude_m, rise_m, tol, &format!("{what} h_max"));
+        assert_close(apogee.t_s - burnout.t_s, rise_s, tol, &format!("{what} t_apex"));
+        for sample in flight.samples.iter().filter(|s| s.t_s > burnout.t_s && s.t_s < apogee.t_s) {
+            let v = coast_velocity_m_s(m, k, v0, sample.t_s - burnout.t_s);
+            let at = format!("{what} coast velocity at t = {} s", sample.t_s);
+            assert_close(sample.velocity_m_s, v, Tol::Abs(tol.bound(v0)), &at);
+        }
     }
 }
 
@@ -340,4 +351,86 @@ fn analytic_dopri5_meets_its_tolerance() {
     assert_close(landing.t_s - apogee.t_s, fall_s, tol, "Dopri5 fall time");
     let impact = fall_speed_after_drop_m_s(m, k, apogee.altitude_m);
     assert_close(-landing.velocity_m_s, impact, tol, "Dopri5 impact speed");
+}
+
+// Closed forms through `simulate_scenario`, every method.
+
+/// The vacuum burn is a quadrature of T/m(t) and the coast a parabola: RK4 (Simpson's rule on
+/// the burn, exact on the parabola) at dt = 0.01 s leaves ~1e-12 relative; events end steps.
+const RK4_VACUUM: Tol = Tol::Rel(1e-9);
+
+/// Dormand–Prince at rtol = atol = 1e-10 on the same flight: the local error is held to
+/// ~1e-10 of the state, accumulated over a few dozen steps.
+const DOPRI5_VACUUM: Tol = Tol::Rel(1e-8);
+
+/// Explicit Euler is first order: physics.md quotes 1597.5 / 1621.75 m at dt = 0.1 / 0.01 s
+/// (errors 27 / 2.7 m, i.e. ~270 m per second of step). At dt = 1e-4 s that is ~0.027 m,
+/// 1.7e-5 relative; 5e-5 leaves room for the constant, not for a missed event (~1 %).
+const EULER_VACUUM_DT_1E4: Tol = Tol::Rel(5e-5);
+
+/// Euler at dt = 1e-4 s on a drag coast of time scale v_t / g ≈ 5.8 s: first order, error ~ dt g / v_t ≈ 2e-5.
+const EULER_DRAG_DT_1E4: Tol = Tol::Rel(2e-4);
+
+/// A scheduled event (burnout, staging, timed deployment) ends a step exactly; only the
+/// rounding of a sum of a few times separates it from the exact value.
+const SCHEDULED_TIME_S: f64 = 1e-12;
+
+/// The three methods at the settings each needs to meet its tolerance here.
+fn every_method() -> [(IntegratorSettings, Tol); 3] {
+    [
+        (settings(Integrator::Euler, 1e-4), EULER_VACUUM_DT_1E4),
+        (settings(Integrator::Rk4, 0.01), RK4_VACUUM),
+        (settings(Integrator::Dopri5, 0.01), DOPRI5_VACUUM),
+    ]
+}
+
+#[test]
+fn analytic_vacuum_apogee_every_integrator() {
+    let (v_bo, h_bo) = vacuum_burn_from_rest(1.0, 30.0, 0.1, 5.0);
+    let apogee_m = h_bo + v_bo * v_bo / (2.0 * GRAVITY_M_S2);
+    let apogee_s = 5.0 + v_bo / GRAVITY_M_S2;
+    assert_close(apogee_m, 1624.471, Tol::Abs(5e-4), "closed form vs physics.md");
+    for (integrator, tol) in every_method() {
+        let flight = fly(&vacuum_rocket_scenario(integrator));
+        let what = format!("{:?}", integrator.method);
+        let apogee = at(&flight, EventKind::Apogee);
+        assert_close(flight.summary.apogee_m, apogee_m, tol, &format!("{what} apogee"));
+        assert_close(apogee.t_s, apogee_s, tol, &format!("{what} apogee time"));
+        assert_eq!(at(&flight, EventKind::Burnout).t_s, 5.0, "{what}: burnout = fuel / rate");
+    }
+}
+
+#[test]
+fn analytic_constant_thrust_constant_mass_with_drag() {
+    // physics.md §2: 1 kg, Cd 0.5, 0.01 m², T = 30 N for 3 s at constant mass → v_bo 51.376 m/s,
+    // apogee 181.627 m. A fuel load of 1e-12 kg burnt in 3 s keeps the mass constant to 1e-12.
+    let k_kg_m = 0.5 * AIR_DENSITY_KG_M3 * 0.5 * 0.01;
+    let (mass_kg, thrust_n, burn_s) = (1.0, 30.0, 3.0);
+    let excess_n = thrust_n - mass_kg * GRAVITY_M_S2;
+    let q = (excess_n / k_kg_m).sqrt();
+    let v_bo = q * (k_kg_m * q * burn_s / mass_kg).tanh();
+    let h_bo = mass_kg / (2.0 * k_kg_m) * (excess_n / (excess_n - k_kg_m * v_bo * v_bo)).ln();
+    let apogee_m = h_bo + coast_height_m(mass_kg, k_kg_m, v_bo);
+    assert_close(v_bo, 51.376, Tol::Abs(5e-4), "closed form v_bo vs physics.md");
+    assert_close(apogee_m, 181.627, Tol::Abs(5e-4), "closed form apogee vs physics.md");
+    let motor = constant_motor(thrust_n, 1e-12, 1e-12 / burn_s);
+    let methods = [
+        (settings(Integrator::Euler, 1e-4), EULER_DRAG_DT_1E4),
+        (settings(Integrator::Rk4, 0.01), RK4_DRAG_FINE),
+        (settings(Integrator::Dopri5, 0.01), RK4_DRAG_FINE),
+    ];
+    for (integrator, tol) in methods {
+        let flight = fly(&single(stage(mass_kg, motor.clone()), 0.5, 0.01, integrator));
+        let what = format!("{:?}", integrator.method);
+        let burnout = at(&flight, EventKind::Burnout);
+        assert_close(
+            burnout.t_s,
+            burn_s,
+            Tol::Abs(SCHEDULED_TIME_S),
+            &format!("{what} burnout time"),
+        );
+        assert_close(burnout.velocity_m_s, v_bo, tol, &format!("{what} v_bo"));
+        assert_close(burnout.altitude_m, h_bo, tol, &format!("{what} h_bo"));
+        assert_close(flight.summary.apogee_m, apogee_m, tol, &format!("{what} apogee"));
+    }
 }

@@ -7,8 +7,10 @@
 // Each test crate includes this module and uses only part of it.
 #![allow(dead_code)]
 
-use rocket_sim::sim::recovery::{Deployment, Parachute};
-use rocket_sim::sim::{
+pub mod scenarios;
+
+use rocket_sim_core::recovery::{Deployment, Parachute};
+use rocket_sim_core::{
     simulate, EventKind, Flight, Inputs, Integrator, MotorSpec, Outcome, Sample, Scenario, Stage,
     AIR_DENSITY_KG_M3, GRAVITY_M_S2,
 };
@@ -103,14 +105,18 @@ pub fn terminal_speed_m_s(mass_kg: f64, k_kg_m: f64) -> f64 {
 }
 
 /// Vacuum powered flight from rest on the pad: (velocity m/s, altitude m) at `t_s` into the burn,
-/// v = v_e ln(m0/m) − g t and h = v_e [t + (m/ṁ) ln(m/m0)] − g t²/2.
-pub fn vacuum_burn(inputs: &Inputs, t_s: f64) -> (f64, f64) {
-    let (m0, mdot) = (inputs.initial_mass_kg, inputs.burn_rate_kg_s);
-    let v_e = inputs.thrust_n / mdot;
-    let m = m0 - mdot * t_s;
-    let v = v_e * (m0 / m).ln() - GRAVITY_M_S2 * t_s;
-    let h = v_e * (t_s + m / mdot * (m / m0).ln()) - 0.5 * GRAVITY_M_S2 * t_s * t_s;
+/// v = v_e ln(m0/m) − g t and h = v_e [t + (m/ṁ) ln(m/m0)] − g t²/2, with v_e = T/ṁ and
+/// m = m0 − ṁ t.
+pub fn vacuum_burn_from_rest(m0_kg: f64, thrust_n: f64, mdot_kg_s: f64, t_s: f64) -> (f64, f64) {
+    let (v_e, m) = (thrust_n / mdot_kg_s, m0_kg - mdot_kg_s * t_s);
+    let v = v_e * (m0_kg / m).ln() - GRAVITY_M_S2 * t_s;
+    let h = v_e * (t_s + m / mdot_kg_s * (m / m0_kg).ln()) - 0.5 * GRAVITY_M_S2 * t_s * t_s;
     (v, h)
+}
+
+/// [`vacuum_burn_from_rest`] for the report's inputs.
+pub fn vacuum_burn(inputs: &Inputs, t_s: f64) -> (f64, f64) {
+    vacuum_burn_from_rest(inputs.initial_mass_kg, inputs.thrust_n, inputs.burn_rate_kg_s, t_s)
 }
 
 /// Height gained coasting up with quadratic drag from `v0_m_s`: (m/2k) ln(1 + k v0²/(m g)).

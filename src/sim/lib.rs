@@ -40,7 +40,7 @@ mod vehicle;
 
 pub use constants::{AIR_DENSITY_KG_M3, GRAVITY_M_S2, MAX_ADAPTIVE_ATTEMPTS, MAX_STEPS};
 pub use error::check;
-pub use error::{Carried, Problem, ScenarioError};
+pub use error::{Carried, Divergence, Problem, ScenarioError};
 pub use figures::MotorFigures;
 pub use flight::{Event, EventKind, Flight, Outcome, Sample};
 pub use format::{format_duration, format_number, format_significant, format_with_unit};

@@ -8,14 +8,14 @@
 use proptest::prelude::*;
 use proptest::test_runner::Config;
 use proptest::test_runner::RngSeed;
-use rocket_sim::sim::atmosphere::AtmosphereModel;
-use rocket_sim::sim::drag::DragModel;
-use rocket_sim::sim::gravity::GravityModel;
-use rocket_sim::sim::member::StageMember;
-use rocket_sim::sim::motor::builtin_motor;
-use rocket_sim::sim::recovery::{Deployment, Parachute};
-use rocket_sim::sim::scenario::SCENARIO_VERSION;
-use rocket_sim::sim::{
+use rocket_sim_core::atmosphere::AtmosphereModel;
+use rocket_sim_core::drag::DragModel;
+use rocket_sim_core::gravity::GravityModel;
+use rocket_sim_core::member::StageMember;
+use rocket_sim_core::motor::builtin_motor;
+use rocket_sim_core::recovery::{Deployment, Parachute};
+use rocket_sim_core::scenario::SCENARIO_VERSION;
+use rocket_sim_core::{
     simulate_scenario, DispersionOutcome, DispersionRecord, Integrator, IntegratorSettings, Member,
     MotorSpec, Problem, Scenario, Spread, Stage, Units,
 };

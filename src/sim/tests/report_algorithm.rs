@@ -2,17 +2,17 @@
 //! its loop verbatim): every sample of the report's example at dt = 0.1, 0.01 and 0.001 s.
 #![cfg(not(target_arch = "wasm32"))]
 
-use rocket_sim::sim::report_algorithm::report_algorithm;
-use rocket_sim::sim::Inputs;
+use rocket_sim_core::report_algorithm::report_algorithm;
+use rocket_sim_core::Inputs;
 use std::process::Command;
 
 /// How closely each number must agree: the same operations in the same order on IEEE doubles
 /// give the same bits, and CPython's `x ** 2` is C's correctly rounded pow(x, 2.0), which is
-/// x * x; 1e-12 relative (the bound) leaves room for nothing more.
+/// x * x; 1e-12 relative leaves room for nothing more.
 const SAME: f64 = 1e-12;
 
 fn python_samples(dt_s: f64) -> Vec<[f64; 4]> {
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/report_algorithm.py");
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scripts/report_algorithm.py");
     let output = Command::new("python3")
         .args([script, "--samples", &dt_s.to_string()])
         .output()

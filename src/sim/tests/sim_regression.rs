@@ -9,7 +9,7 @@
 mod common;
 
 use common::*;
-use rocket_sim::sim::{
+use rocket_sim_core::{
     format_number, simulate, EventKind, Inputs, Integrator, Outcome, Sample, GRAVITY_M_S2,
 };
 
@@ -344,16 +344,18 @@ fn defect_time_lag_fixed() {
     }
 }
 
-/// issue 12, item 1: with the sustainer lit 4 s after the booster burns out, the two-stage
+/// With the sustainer lit 4 s after the booster burns out, the two-stage
 /// example turns over twice; the summary's apogee is the higher one, at its own time.
 #[test]
 fn regress_two_apogees_the_summary_gives_the_highest_at_its_time() {
-    let text =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/two-stage.json"))
-            .expect("example file");
-    let mut scenario = rocket_sim::sim::Scenario::from_json(&text).expect("parses");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/two-stage.json"
+    ))
+    .expect("example file");
+    let mut scenario = rocket_sim_core::Scenario::from_json(&text).expect("parses");
     scenario.stages[1].ignition_delay_s = 4.0;
-    let flight = rocket_sim::sim::simulate_scenario(&scenario).expect("flies");
+    let flight = rocket_sim_core::simulate_scenario(&scenario).expect("flies");
     let apogees: Vec<_> = flight.events.iter().filter(|e| e.kind == EventKind::Apogee).collect();
     assert_eq!(apogees.len(), 2, "{apogees:?}");
     let highest =

@@ -1,19 +1,19 @@
 //! The summary's maxima (speed, acceleration, deceleration, Mach, dynamic pressure) and their
 //! times, against closed forms and converged references, at several output spacings and for
-//! all three methods (issue 8, item 1: they were read off the kept samples, 9 % low for an
-//! Estes C6 with Dormand–Prince at 0.1 s spacing).
+//! all three methods (read off the kept samples, they would be 9 % low for an Estes C6 with
+//! Dormand–Prince at 0.1 s spacing).
 
 mod common;
 
 use common::{assert_close, small_vacuum_rocket, terminal_speed_m_s, vacuum_burn, Tol};
-use rocket_sim::sim::atmosphere::AtmosphereModel;
-use rocket_sim::sim::drag::DragModel;
-use rocket_sim::sim::{
+use rocket_sim_core::atmosphere::AtmosphereModel;
+use rocket_sim_core::drag::DragModel;
+use rocket_sim_core::{
     simulate_scenario, Flight, Integrator, MotorSpec, Scenario, Stage, Summary, AIR_DENSITY_KG_M3,
     GRAVITY_M_S2,
 };
 
-/// The issue's case: an Estes C6 (built in) under a 35 g, 24.8 mm rocket, Cd 0.5, constant
+/// An Estes C6 (built in) under a 35 g, 24.8 mm rocket, Cd 0.5, constant
 /// air, no parachute. Its peak thrust, 14.09 N at 0.21 s, falls between output samples.
 fn c6_rocket(method: Integrator, dt_s: f64) -> Scenario {
     let stage = Stage {
@@ -66,14 +66,14 @@ fn assert_maxima(summary: &Summary, reference: &Summary, value_tol: f64, time_to
     }
 }
 
-/// The issue's target: Dormand–Prince at any output spacing within 1e-6 of the converged
+/// The target: Dormand–Prince at any output spacing within 1e-6 of the converged
 /// reference (its default tolerance, rtol 1e-8, is what limits it), and RK4 at dt 0.01 s.
 /// Times: a maximum is flat, so its time is the least certain figure; 1 ms is 1 % of the
 /// smallest output spacing tried, where the sample-read times were up to 50 ms off.
 #[test]
 fn c6_maxima_are_located_whatever_the_output_spacing() {
     let expected = reference(c6_rocket(Integrator::Dopri5, 0.1));
-    // The issue's converged figures (its independent reference): 237.95 m/s², 117.77 m/s.
+    // Converged figures from an independent reference: 237.95 m/s², 117.77 m/s.
     assert_close(expected.max_acceleration_m_s2, 237.95, Tol::Abs(0.005), "max acceleration");
     assert_close(expected.max_speed_m_s, 117.77, Tol::Abs(0.005), "max speed");
     for spacing_s in [0.5, 0.1, 0.01] {

@@ -4,24 +4,16 @@
 //! `--json` prints them as JSON, `--csv FILE` writes the time series. The scenario format is
 //! documented in `docs/scenario-format.md`. Errors go to stderr: exit status 1 for a scenario,
 //! file or simulation problem, 2 for a usage error; nothing panics on any input.
-//!
-//! A crate root finds its modules beside it, so each is named by `#[path]` in `rocket-sim/`.
 
 #[cfg(not(target_arch = "wasm32"))]
-#[path = "rocket-sim/args.rs"]
 mod args;
 #[cfg(not(target_arch = "wasm32"))]
-#[cfg(not(target_arch = "wasm32"))]
-#[path = "rocket-sim/input.rs"]
 mod input;
 #[cfg(not(target_arch = "wasm32"))]
-#[path = "rocket-sim/json.rs"]
 mod json;
 #[cfg(not(target_arch = "wasm32"))]
-#[path = "rocket-sim/text.rs"]
 mod text;
 #[cfg(not(target_arch = "wasm32"))]
-#[path = "rocket-sim/tools.rs"]
 mod tools;
 
 #[cfg(target_arch = "wasm32")]

@@ -11,13 +11,14 @@
 use proptest::prelude::*;
 use proptest::test_runner::Config;
 use proptest::test_runner::RngSeed;
-use rocket_sim::sim::atmosphere::AtmosphereModel;
-use rocket_sim::sim::drag::DragModel;
-use rocket_sim::sim::gravity::GravityModel;
-use rocket_sim::sim::recovery::{Deployment, Parachute};
-use rocket_sim::sim::{
-    simulate_scenario, EventKind, Flight, Integrator, IntegratorSettings, MotorSpec, Outcome,
-    Problem, Sample, Scenario, ScenarioError, Stage, MAX_STEPS,
+use rocket_sim_core::atmosphere::AtmosphereModel;
+use rocket_sim_core::drag::DragModel;
+use rocket_sim_core::gravity::GravityModel;
+use rocket_sim_core::member::{MotorMember, StageMember};
+use rocket_sim_core::recovery::{Deployment, Parachute};
+use rocket_sim_core::{
+    simulate_scenario, EventKind, Flight, Integrator, IntegratorSettings, Member, MotorSpec,
+    Outcome, Problem, Sample, Scenario, ScenarioError, Stage, MAX_STEPS,
 };
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::OnceLock;
@@ -90,8 +91,8 @@ const NASTY: &[f64] = &[
     -1e300,
 ];
 
-/// The invalid values and zeros of [`NASTY`], without the valid extremes (see the ignored
-/// `flights_are_finite_and_above_the_pad_for_any_input` for what those still break).
+/// The invalid values and zeros of [`NASTY`], without the valid extremes (which
+/// `flights_are_finite_and_above_the_pad_for_any_input` adds).
 const INVALID_OR_ZERO: &[f64] =
     &[f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -1.0, -1e-300, 0.0, -0.0, -1e300];
 
@@ -382,8 +383,8 @@ proptest! {
 proptest! {
     #![proptest_config(config(1500))]
 
-    /// The full property with valid extremes too. Fails in about one run in three: see the
-    /// ignored `extreme_*` tests below for the causes.
+    /// The full property with valid extremes too; the `extreme_*` tests below keep the cases
+    /// it has found.
     #[test]
     fn flights_are_finite_and_above_the_pad_for_any_input(scenario in scenario(NASTY)) {
         if let Ok(flight) = run(&scenario)? {
@@ -422,7 +423,9 @@ fn extreme_fuel_masses_that_overflow_their_sum_are_an_error() {
     let motor = MotorSpec::Constant { thrust_n: 1e3, fuel_mass_kg: f64::MAX, burn_rate_kg_s: 1.0 };
     let upper = Stage { dry_mass_kg: 1.0, motor, ignition_delay_s: 1.0 };
     scenario.stages.extend([upper.clone(), upper]);
-    assert_err_or_sound(&scenario);
+    let error = simulate_scenario(&scenario).expect_err("fuel of f64::MAX is out of range");
+    let fuel = Member::Stage(1, StageMember::Motor(MotorMember::FuelMass));
+    assert_eq!(error.member, fuel, "{error}");
 }
 
 /// Dormand–Prince with rtol = 10 or 1e300 once flew the report rocket 133 m below the pad.
@@ -512,12 +515,12 @@ proptest! {
 /// A summary's maximum, its time, and the same quantity of a sample.
 type Maximum = (f64, f64, fn(&Sample) -> f64);
 
-/// Issue 8's invariants on every accepted flight, beyond [`check_flight`]: every summary
+/// The summary's invariants on every accepted flight, beyond [`check_flight`]: every summary
 /// figure finite and every maximum at least the largest sample's (they are located between
 /// steps), at a time within the flight; a flight that rose and landed has an apogee
 /// and any later one follows a burn since the one before; the highest apogee is above every
 /// sample (`check_apogee`).
-fn check_issue_8_invariants(
+fn check_summary_invariants(
     flight: &Flight,
     settings: &IntegratorSettings,
 ) -> Result<(), TestCaseError> {
@@ -574,12 +577,12 @@ fn check_issue_8_invariants(
     Ok(())
 }
 
-/// How many of the issue-8 property's scenarios flew (checked at the end of the run).
+/// How many of the summary property's scenarios flew (checked at the end of the run).
 static ACCEPTED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
-/// Scenarios for the issue-8 property: the valid ones, and one in four with an invalid or zero
+/// Scenarios for the summary property: the valid ones, and one in four with an invalid or zero
 /// member somewhere (refused, or flown and checked).
-fn issue_8_scenario() -> impl Strategy<Value = Scenario> {
+fn summary_scenario() -> impl Strategy<Value = Scenario> {
     let coarse = |mut scenario: Scenario| {
         // Steps of 10 ms and more, so that 20 000 flights fit in CI's time in a debug build.
         if scenario.integrator.dt_s < 0.01 {
@@ -590,16 +593,16 @@ fn issue_8_scenario() -> impl Strategy<Value = Scenario> {
     prop_oneof![3 => valid_scenario(), 1 => scenario(INVALID_OR_ZERO).prop_map(coarse)]
 }
 
-/// Issue 8, "done when": at least 20 000 random scenarios (fixed seed), with the invariants
-/// of [`check_issue_8_invariants`] on every accepted flight.
+/// At least 20 000 random scenarios (fixed seed), with the invariants of
+/// [`check_summary_invariants`] on every accepted flight.
 #[test]
 fn twenty_thousand_scenarios_keep_every_invariant() {
     const CASES: u32 = 20_000;
     let mut runner = proptest::test_runner::TestRunner::new(config(CASES));
-    let result = runner.run(&issue_8_scenario(), |scenario| {
+    let result = runner.run(&summary_scenario(), |scenario| {
         if let Ok(flight) = run(&scenario)? {
             ACCEPTED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            check_issue_8_invariants(&flight, &scenario.integrator)?;
+            check_summary_invariants(&flight, &scenario.integrator)?;
         }
         Ok(())
     });

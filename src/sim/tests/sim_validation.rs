@@ -4,14 +4,14 @@
 mod common;
 
 use common::full_scenario;
-use rocket_sim::sim::drag::DragModel;
-use rocket_sim::sim::limits::{self, Range};
-use rocket_sim::sim::member::{
+use rocket_sim_core::drag::DragModel;
+use rocket_sim_core::limits::{self, Range};
+use rocket_sim_core::member::{
     DragMember, IntegratorMember, MotorMember, ParachuteMember, StageMember,
 };
-use rocket_sim::sim::motor::MAX_CURVE_POINTS;
-use rocket_sim::sim::recovery::Deployment;
-use rocket_sim::sim::{
+use rocket_sim_core::motor::MAX_CURVE_POINTS;
+use rocket_sim_core::recovery::Deployment;
+use rocket_sim_core::{
     simulate, simulate_scenario, Carried, EventKind, Flight, Inputs, Integrator, Member, MotorSpec,
     Outcome, Problem, Sample, Scenario, ScenarioError, GRAVITY_M_S2, MAX_STEPS,
 };
@@ -145,7 +145,7 @@ fn every_number_member_refuses_values_out_of_its_range_naming_itself() {
 
 #[test]
 fn ranges_are_checked_before_relations_between_members() {
-    // Issue: thrust 1e300 was blamed on the time step, fuel 1e300 on the step budget.
+    // Thrust 1e300 must not be blamed on the time step, nor fuel 1e300 on the step budget.
     let mut scenario = full_scenario();
     set_motor(&mut scenario, 0, MotorMember::FuelMass, 1e300);
     let error = refused(&scenario, "fuel 1e300");
@@ -580,12 +580,12 @@ fn bounded_work_the_longest_accepted_thrust_curve_flies_within_the_budget() {
     assert!(elapsed < BUDGET_WALL_TIME, "took {elapsed:?} (a debug build)");
 }
 
-/// issue 12, item 4: the adaptive method's output stopped at 1 000 001 samples and the flight
-/// came back with a gap before landing, when one long step of the descent both filled the
-/// limit and reached the ground. Over the limit is a refusal, never a silent cut.
+/// One long step of the descent that both fills the adaptive method's output limit
+/// (1 000 001 samples) and reaches the ground must not return a flight with a gap before
+/// landing: over the limit is a refusal, never a silent cut.
 #[test]
 fn rejects_an_output_spacing_that_needs_more_samples_than_the_limit() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/transonic-h242.json");
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/transonic-h242.json");
     let text = std::fs::read_to_string(path).expect("example file");
     let mut scenario = Scenario::from_json(&text).expect("parses");
     // Samples are the output every dt plus a fixed number more (step ends, events), whatever
@@ -653,7 +653,7 @@ fn refuses_an_unstable_step_and_names_one_that_flies() {
         MotorSpec::Constant { thrust_n: 209.968991837094, fuel_mass_kg: 1.0, burn_rate_kg_s: 1.0 };
     scenario.area_m2 = 0.6374286472781228;
     scenario.drag = DragModel::Constant { cd: 0.9880667226395963 };
-    scenario.atmosphere = rocket_sim::sim::atmosphere::AtmosphereModel::Us1976;
+    scenario.atmosphere = rocket_sim_core::atmosphere::AtmosphereModel::Us1976;
     for method in [Integrator::Rk4, Integrator::Euler] {
         scenario.integrator.method = method;
         scenario.integrator.dt_s = 1.0;
@@ -678,9 +678,9 @@ fn refuses_an_unstable_step_and_names_one_that_flies() {
     }
 }
 
-/// Issue 8's stiffest rocket, within the ranges: 0.1 g with 3 N of thrust and 1 m² of area at
-/// dt = 1 s. Reported as a flight to 3.4e27 m before; now drag's microsecond time constant
-/// is named.
+/// The stiffest rocket within the ranges: 0.1 g with 3 N of thrust and 1 m² of area at
+/// dt = 1 s. Without the stability check it would be reported as a flight to 3.4e27 m; the
+/// refusal names drag's microsecond time constant.
 #[test]
 fn refuses_a_step_a_million_times_too_large() {
     let mut scenario = Scenario::default();
@@ -688,12 +688,12 @@ fn refuses_a_step_a_million_times_too_large() {
     scenario.stages[0].motor =
         MotorSpec::Constant { thrust_n: 3.0, fuel_mass_kg: 1e-5, burn_rate_kg_s: 1e-5 };
     scenario.area_m2 = 1.0;
-    scenario.atmosphere = rocket_sim::sim::atmosphere::AtmosphereModel::Us1976;
+    scenario.atmosphere = rocket_sim_core::atmosphere::AtmosphereModel::Us1976;
     scenario.integrator.dt_s = 1.0;
     let error = simulate_scenario(&scenario).unwrap_err();
     let Problem::Unstable { drag_time_s, .. } = error.problem else { panic!("{error}") };
     assert!(drag_time_s < 1e-4, "{error}");
-    // The message docs/scenario-format.md and the README quote.
+    // The message docs/scenario-format.md and docs/architecture.md quote.
     assert_eq!(
         error.to_string(),
         "integrator.dt_s: the time step 1 s is too large for this rocket: at t = 1 s drag \
@@ -701,9 +701,8 @@ fn refuses_a_step_a_million_times_too_large() {
     );
 }
 
-/// issue 12, item 3: a late ignition's fuel rounded below 0 (burn rate 6.3e7 kg/s, dry mass
-/// 1.4e-7 kg: mass −5e-7 kg, acceleration −3e11 m/s²). Both values are now outside their
-/// ranges, named; within them, the fuel left never goes below 0 (unit test in vehicle.rs) and
+/// A late ignition's fuel can round below 0 (burn rate 6.3e7 kg/s, dry mass 1.4e-7 kg: mass
+/// −5e-7 kg, acceleration −3e11 m/s²). Both values are outside their ranges, named; within them, the fuel left never goes below 0 (unit test in vehicle.rs) and
 /// no sample's mass is below the dry mass (the property test).
 #[test]
 fn regress_the_negative_mass_scenario_is_refused_by_its_members_ranges() {

@@ -10,7 +10,7 @@
 mod common;
 
 use common::*;
-use rocket_sim::sim::{simulate, EventKind, Inputs, Integrator, GRAVITY_M_S2};
+use rocket_sim_core::{simulate, EventKind, Inputs, Integrator, GRAVITY_M_S2};
 
 /// Accepted observed order: the method's order ± 10 % (Euler 0.9–1.1, RK4 3.6–4.4). Measured:
 /// Euler 0.98–1.02, RK4 3.99–4.08 on every quantity below.

@@ -1,0 +1,103 @@
+//! The state events watched between two events: which they are, their event functions, and
+//! the quiet loop's test of whether any of them happens in a step.
+
+use crate::dynamics::{Model, Phase};
+use crate::state::State;
+
+/// A state event: one whose time is found where its event function changes sign.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum Watched {
+    /// Thrust reaches the weight on the pad.
+    Liftoff,
+    /// The velocity turns from up to down.
+    Apogee,
+    /// Down to the parachute's opening altitude.
+    Deployment,
+    /// Down to the pad's height.
+    Landing,
+}
+
+/// The state events watched until the next event, with what their functions need.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum Watch {
+    /// Held on the pad: liftoff.
+    OnThePad,
+    /// In the air: apogee and landing.
+    Airborne,
+    /// In the air after an apogee, the parachute to open on the way down at `altitude_m`:
+    /// apogee, landing and the deployment.
+    ToDeploy {
+        /// The opening altitude above the pad, m.
+        altitude_m: f64,
+    },
+}
+
+impl Watch {
+    /// The events watched, in the order a crossing in the same step is looked for.
+    pub fn events(self) -> &'static [Watched] {
+        match self {
+            Watch::OnThePad => &[Watched::Liftoff],
+            Watch::Airborne => &[Watched::Apogee, Watched::Landing],
+            Watch::ToDeploy { .. } => &[Watched::Apogee, Watched::Landing, Watched::Deployment],
+        }
+    }
+
+    /// The value of `kind`'s event function at `(t_s, state)` in `phase`: positive before the
+    /// event, zero or negative from it on (+∞ for an event not watched here).
+    #[inline(always)]
+    pub fn function(self, kind: Watched, model: &Model, phase: &Phase, t_s: f64, y: &State) -> f64 {
+        match (kind, self) {
+            (Watched::Liftoff, _) => model.weight_excess_n(phase, t_s),
+            (Watched::Apogee, _) => y.velocity_m_s,
+            (Watched::Deployment, Watch::ToDeploy { altitude_m }) => y.altitude_m - altitude_m,
+            (Watched::Deployment, _) => f64::INFINITY,
+            (Watched::Landing, _) => y.altitude_m,
+        }
+    }
+
+    /// Whether any watched event happens in the step from `(t0_s, y0)` to `(t1_s, y1)`: one of
+    /// [`Watch::events`] whose [`Watch::function`] [`changes_sign`] or [`lands_where_it_is`].
+    /// Written out per set rather than as a loop over the list, since the quiet loop asks it at
+    /// every step: the same functions and tests, so the same answer (tested).
+    #[inline(always)]
+    pub fn crossed(
+        self,
+        model: &Model,
+        phase: &Phase,
+        (t0_s, y0): (f64, &State),
+        (t1_s, y1): (f64, &State),
+    ) -> bool {
+        let airborne = || {
+            let (h0_m, h1_m) = (y0.altitude_m, y1.altitude_m);
+            let landing =
+                changes_sign(h0_m, h1_m) || lands_where_it_is(Watched::Landing, h0_m, h1_m);
+            // `|`, not `||`: each is a comparison or two, cheaper than a branch between them.
+            landing | changes_sign(y0.velocity_m_s, y1.velocity_m_s)
+        };
+        match self {
+            Watch::OnThePad => {
+                changes_sign(model.weight_excess_n(phase, t0_s), model.weight_excess_n(phase, t1_s))
+            }
+            Watch::Airborne => airborne(),
+            Watch::ToDeploy { altitude_m } => {
+                let deploys = changes_sign(y0.altitude_m - altitude_m, y1.altitude_m - altitude_m);
+                airborne() | deploys
+            }
+        }
+    }
+}
+
+/// Whether an event function with these values at a step's ends crosses zero in the step.
+#[inline(always)]
+pub(super) fn changes_sign(g_start: f64, g_end: f64) -> bool {
+    g_start > 0.0 && g_end <= 0.0
+}
+
+/// Airborne at pad height, or a rounding error below it, and going down (e.g. lifted off just
+/// as the fuel ran out, or an apogee located at h = −4.9e-24 m): it lands where it is, at the
+/// step's start. Ground contact must not depend on the sign of a rounding error (or the
+/// landing would never fire and the rocket would sink into the ground).
+#[inline(always)]
+pub(super) fn lands_where_it_is(kind: Watched, g_start: f64, g_end: f64) -> bool {
+    kind == Watched::Landing && g_start <= 0.0 && g_end < g_start
+}
