@@ -1,6 +1,8 @@
 //! The time series as CSV: one row per sample, units in the header, events named on the row
-//! of the sample at which they were logged. The command line's `--csv` and the page's
-//! "Download CSV" both write it with this code.
+//! of the sample at which they were logged. Times increase from row to row except at an event
+//! that changes what a sample shows (a burnout under thrust, a staging, a parachute opening),
+//! which has a row before it and a different one after it at the same time. The command line's
+//! `--csv` and the page's "Download CSV" both write it with this code.
 
 use crate::sim::{EventKind, Flight, Sample, Units};
 use crate::units::Dimension;

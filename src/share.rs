@@ -66,28 +66,100 @@ pub fn from_stored(text: &str) -> Result<Scenario, ShareError> {
     Ok(scenario)
 }
 
-/// Members at their defaults, as compact JSON writes them, that reading fills in again: left
-/// out of links. Removing them from the text is safe because a JSON string cannot hold them
-/// (a `"` inside a string is always written `\"`), so each can only be the member itself.
-const DEFAULT_MEMBERS: [&str; 6] = [
-    r#","ignition_delay_s":0.0"#,
-    r#","drag":{"kind":"constant","cd":0.2}"#,
-    r#","atmosphere":"constant""#,
-    r#","gravity":"constant""#,
-    r#","rtol":1e-9,"atol":1e-9"#,
-    r#","integrator":{"method":"rk4","dt_s":0.1}"#,
+/// Members left out of links when their value, as compact JSON writes it, is the default
+/// that reading fills in again: (member name, value). Compared on whole values, member by
+/// member ([`without_defaults`]), never on a stretch of text, so that `0.05` is never taken
+/// for `0.0`.
+const DEFAULT_MEMBERS: [(&str, &str); 7] = [
+    ("ignition_delay_s", "0.0"),
+    ("drag", r#"{"kind":"constant","cd":0.2}"#),
+    ("atmosphere", r#""constant""#),
+    ("gravity", r#""constant""#),
+    ("rtol", "1e-9"),
+    ("atol", "1e-9"),
+    ("integrator", r#"{"method":"rk4","dt_s":0.1}"#),
 ];
 
 /// The scenario's compact JSON without the members that are at their defaults: a shorter link.
 /// Formed from the saved file's JSON with its layout taken out, so that the bundle holds one
-/// JSON writer for scenarios (a second, compact one cost 3 KB gzipped; through a
-/// `serde_json::Value` the compaction took 12 KB).
+/// JSON writer for scenarios (a second, compact one, or a pass through a `serde_json::Value`,
+/// costs kilobytes of the bundle).
 fn compact_json(scenario: &Scenario) -> String {
-    let mut json = without_layout(&scenario.to_json());
-    for member in DEFAULT_MEMBERS {
-        json = json.replace(member, "");
+    let json = without_layout(&scenario.to_json());
+    let mut compact = String::with_capacity(json.len());
+    match without_defaults(&json, 0, &mut compact) {
+        Some(end) if end == json.len() => compact,
+        // Not reached for the JSON serde_json writes; the whole text is a correct link too.
+        _ => json,
     }
-    json
+}
+
+/// Writes the JSON value that starts at byte `at` of the compact `json` to `out`, leaving out
+/// of every object the members of [`DEFAULT_MEMBERS`] whose value (itself written so first)
+/// is the default. Returns where the value ends, or `None` if `json` is not JSON.
+fn without_defaults(json: &str, at: usize, out: &mut String) -> Option<usize> {
+    let bytes = json.as_bytes();
+    match *bytes.get(at)? {
+        b'{' => {
+            out.push('{');
+            let (mut at, mut first) = (at + 1, true);
+            while *bytes.get(at)? != b'}' {
+                let key_end = string_end(bytes, at)?;
+                let key = json.get(at + 1..key_end - 1)?;
+                let mut value = String::new();
+                let end = without_defaults(json, key_end + 1, &mut value)?;
+                if !DEFAULT_MEMBERS.contains(&(key, value.as_str())) {
+                    out.push_str(if first { "" } else { "," });
+                    out.push_str(json.get(at..=key_end)?);
+                    out.push_str(&value);
+                    first = false;
+                }
+                at = if bytes.get(end) == Some(&b',') { end + 1 } else { end };
+            }
+            out.push('}');
+            Some(at + 1)
+        }
+        b'[' => {
+            out.push('[');
+            let mut at = at + 1;
+            while *bytes.get(at)? != b']' {
+                at = without_defaults(json, at, out)?;
+                if bytes.get(at) == Some(&b',') {
+                    out.push(',');
+                    at += 1;
+                }
+            }
+            out.push(']');
+            Some(at + 1)
+        }
+        b'"' => {
+            let end = string_end(bytes, at)?;
+            out.push_str(json.get(at..end)?);
+            Some(end)
+        }
+        _ => {
+            let end = bytes[at..]
+                .iter()
+                .position(|b| matches!(b, b',' | b'}' | b']'))
+                .map_or(bytes.len(), |n| at + n);
+            out.push_str(json.get(at..end)?);
+            Some(end)
+        }
+    }
+}
+
+/// The byte offset just after the JSON string whose `"` is at `start`, if it ends.
+fn string_end(bytes: &[u8], start: usize) -> Option<usize> {
+    let mut escaped = false;
+    for (offset, &c) in bytes.get(start + 1..)?.iter().enumerate() {
+        match (escaped, c) {
+            (true, _) => escaped = false,
+            (false, b'\\') => escaped = true,
+            (false, b'"') => return Some(start + offset + 2),
+            _ => {}
+        }
+    }
+    None
 }
 
 /// `json` without the spaces and line breaks between its tokens (those inside strings kept).
@@ -149,18 +221,30 @@ mod tests {
 
     #[test]
     fn defaults_left_out_of_links_are_the_scenarios_defaults() {
-        // Each, in turn, is how compact JSON writes the default (once those before are gone).
-        let mut json = without_layout(&Scenario::default().to_json());
-        assert_eq!(json, serde_json::to_string(&Scenario::default()).unwrap());
-        for member in DEFAULT_MEMBERS {
-            assert!(json.contains(member), "{member} is not how the default is written: {json}");
-            json = json.replace(member, "");
-        }
+        // Each is how compact JSON writes the default member, so each is left out.
+        let json = serde_json::to_string(&Scenario::default()).unwrap();
+        assert_eq!(without_layout(&Scenario::default().to_json()), json);
         let compact = compact_json(&Scenario::default());
+        for (name, _) in DEFAULT_MEMBERS {
+            assert!(!compact.contains(&format!("\"{name}\"")), "{name} is left in: {compact}");
+        }
         assert_eq!(Scenario::from_json(&compact).unwrap(), Scenario::default(), "{compact}");
-        // Text that looks like a member inside a name stays: its quotes are escaped.
+        // Text that looks like a member inside a name stays: it is a string, not a member.
         let named = Scenario { name: r#","gravity":"constant""#.into(), ..Scenario::default() };
         assert_eq!(Scenario::from_json(&compact_json(&named)).unwrap(), named);
+    }
+
+    #[test]
+    fn a_value_that_starts_like_a_default_is_kept() {
+        // An upper stage lit 0.05 s after the one below: "0.0" is where its text starts.
+        let mut scenario = Scenario::default();
+        let upper = Stage { ignition_delay_s: 0.05, ..scenario.stages[0].clone() };
+        scenario.stages.push(upper);
+        let fragment = to_fragment(&scenario);
+        assert_eq!(from_fragment(&fragment), Ok(scenario.clone()));
+        let compact = compact_json(&scenario);
+        assert!(compact.contains(r#""ignition_delay_s":0.05"#), "{compact}");
+        assert!(!compact.contains(r#""ignition_delay_s":0.0,"#), "{compact}");
     }
 
     #[test]

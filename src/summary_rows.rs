@@ -3,7 +3,10 @@
 //! with the command line. The page's summary and the downloaded image use the same rows.
 
 use crate::sim::drag::DragModel;
-use crate::sim::{format_number, MotorSpec, Outcome, Scenario, Summary, Units};
+use crate::sim::{
+    distinct_figures, format_number, format_significant, no_liftoff_when, MotorSpec, Outcome,
+    Scenario, Summary, Units,
+};
 use crate::units::Dimension;
 
 /// One row of the summary.
@@ -129,11 +132,15 @@ fn stage_label(stage: usize) -> &'static str {
 /// its weight 1 102 lbf, even with all its fuel burnt".
 pub fn outcome_text(outcome: &Outcome, units: Units) -> String {
     match outcome {
-        Outcome::NoLiftoff { thrust_n, weight_n } => format!(
-            "Does not lift off: thrust {} is less than its weight {}, even with all its fuel burnt",
-            Dimension::Force.format(*thrust_n, units),
-            Dimension::Force.format(*weight_n, units)
-        ),
+        Outcome::NoLiftoff { thrust_n, weight_n, at_s } => {
+            let force = Dimension::Force;
+            let [thrust, weight] = distinct_figures([*thrust_n, *weight_n], |si, digits| {
+                let shown = format_significant(force.shown(si, units), digits);
+                format!("{shown} {}", force.unit(units))
+            });
+            let when = no_liftoff_when(*at_s);
+            format!("Does not lift off: thrust {thrust} is less than its weight {weight}{when}")
+        }
         other => other.to_string(),
     }
 }
@@ -194,7 +201,7 @@ mod tests {
 
     #[test]
     fn the_outcome_is_in_the_pages_units_and_as_the_core_says_it_in_si() {
-        let outcome = Outcome::NoLiftoff { thrust_n: 4_000.0, weight_n: 4_905.0 };
+        let outcome = Outcome::NoLiftoff { thrust_n: 4_000.0, weight_n: 4_905.0, at_s: None };
         assert_eq!(outcome_text(&outcome, Units::Si), outcome.to_string());
         let us = outcome_text(&outcome, Units::UsCustomary);
         assert!(us.contains("thrust 899.2 lbf") && us.contains("weight 1 103 lbf"), "{us}");

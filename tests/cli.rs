@@ -387,7 +387,7 @@ fn a_sweep_point_is_the_single_flight_at_that_value() {
     let text = stdout(&run(&["sweep", "--input", "thrust", "--points", "3", &report]));
     assert!(text.starts_with("Apogee is highest at thrust 30 000 N"), "{text}");
     let unknown = run(&["sweep", "--input", "colour", &report]);
-    assert_eq!(unknown.status.code(), Some(1));
+    assert_eq!(unknown.status.code(), Some(2), "a usage error");
     assert!(stderr(&unknown).contains("time-step"), "names the inputs: {}", stderr(&unknown));
 }
 
@@ -422,4 +422,87 @@ fn a_dispersion_is_reproducible_for_a_seed_and_writes_every_flight() {
     let csv = stdout(&run(&["dispersion", "--flights", "50", "--csv", "-", &report]));
     assert_eq!(csv.lines().count(), 51);
     assert!(csv.starts_with("flight,apogee_m,flight_time_s\n"));
+}
+
+/// A tool asked to vary what the rocket does not have, or given a number that is not one, is
+/// a usage error with its reason: never a run of identical or NaN rows that exits 0.
+#[test]
+fn tools_that_would_succeed_at_nothing_are_usage_errors() {
+    let curve = example("estes-c6-parachute.json");
+    let report = example("report-example.json");
+    let cases: [(&[&str], &str); 7] = [
+        (&["sweep", "--input", "thrust", &curve], "has no thrust to vary"),
+        (&["sweep", "--input", "thrust", "--from", "1", "--to", "2", &curve], "a thrust curve"),
+        (&["sweep", "--input", "parachute-diameter", &report], "it has no parachute"),
+        (&["sweep", "--input", "stage-2-ignition-delay", &report], "no second stage"),
+        (&["sweep", "--input", "thrust", "--from", "nan", &report], "finite number, not nan"),
+        (&["sweep", "--input", "thrust", "--to", "1e400", &report], "finite number, not 1e400"),
+        (&["dispersion", "--target", "inf", &report], "finite number, not inf"),
+    ];
+    for (args, reason) in cases {
+        let output = run(args);
+        assert_eq!(output.status.code(), Some(2), "{args:?}: {}", stderr(&output));
+        assert!(stderr(&output).contains(reason), "{args:?}: {}", stderr(&output));
+        assert!(stdout(&output).is_empty(), "{args:?}: {}", stdout(&output));
+    }
+}
+
+/// A tool given a scenario that cannot fly refuses it as a plain run does, naming the member.
+#[test]
+fn tools_refuse_an_invalid_scenario_as_a_plain_run_does() {
+    let bad = edited_example("\"dry_mass_kg\": 500.0", "\"dry_mass_kg\": -5.0");
+    let path = scratch_file("invalid-for-tools.json", bad.as_bytes());
+    let path = path.to_str().expect("a UTF-8 path");
+    let plain = run(&[path]);
+    assert_eq!(plain.status.code(), Some(1));
+    for args in
+        [vec!["dispersion", "--flights", "5", path], vec!["sweep", "--input", "thrust", path]]
+    {
+        let output = run(&args);
+        assert_eq!(output.status.code(), Some(1), "{args:?}: {}", stdout(&output));
+        assert_eq!(stderr(&output), stderr(&plain), "{args:?}");
+        assert!(stderr(&output).contains("stages[0].dry_mass_kg"), "{}", stderr(&output));
+    }
+}
+
+/// `--csv` writes into what is not a regular file (a named pipe here; a device alike) and
+/// through a symbolic link, never replacing either by a regular file.
+#[cfg(unix)]
+#[test]
+fn csv_writes_into_devices_pipes_and_links_without_replacing_them() {
+    use std::os::unix::fs::FileTypeExt;
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli-csv-targets");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("scratch directory");
+    // A named pipe: the tool waits for a reader to open it. One that replaced it by a file
+    // would end at once, so it is given a while to end before the pipe is read.
+    let pipe = dir.join("pipe.csv");
+    let made = Command::new("mkfifo").arg(&pipe).status().expect("mkfifo runs");
+    assert!(made.success());
+    let mut tool = Command::new(env!("CARGO_BIN_EXE_rocket-sim"))
+        .args(["--csv", pipe.to_str().unwrap(), &example("report-example.json")])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .expect("the binary runs");
+    let started = std::time::Instant::now();
+    while tool.try_wait().expect("the tool's status").is_none()
+        && started.elapsed() < std::time::Duration::from_secs(2)
+    {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    assert!(std::fs::metadata(&pipe).unwrap().file_type().is_fifo(), "the pipe was replaced");
+    let through_pipe = std::fs::read_to_string(&pipe).expect("the pipe reads");
+    assert!(tool.wait().expect("the tool ends").success());
+    assert!(through_pipe.starts_with("t_s,altitude_m"), "{}", &through_pipe[..40]);
+    // A symbolic link: its target gets the CSV, the link stays.
+    let target = dir.join("target.csv");
+    std::fs::write(&target, "old").unwrap();
+    let link = dir.join("link.csv");
+    std::os::unix::fs::symlink(&target, &link).expect("a symbolic link");
+    let output = run(&["--csv", link.to_str().unwrap(), &example("report-example.json")]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink(), "link replaced");
+    assert!(std::fs::read_to_string(&target).unwrap().starts_with("t_s,"), "target not written");
+    // (Not tried on a device such as /dev/null: a regression would replace the machine's.)
 }

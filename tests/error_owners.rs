@@ -25,7 +25,7 @@ fn variant(problem: &Problem) -> &'static str {
         Problem::OutOfRange { .. } => "OutOfRange",
         Problem::NoBurnRate => "NoBurnRate",
         Problem::CarriesTooMuch { .. } => "CarriesTooMuch",
-        Problem::FirstStageDelay => "FirstStageDelay",
+        Problem::FirstStageDelay { .. } => "FirstStageDelay",
         Problem::StageCount { .. } => "StageCount",
         Problem::UnsupportedVersion { .. } => "UnsupportedVersion",
         Problem::UnknownMotor { .. } => "UnknownMotor",

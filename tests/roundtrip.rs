@@ -143,3 +143,52 @@ fn every_example_rocket_flies_as_its_description_says() {
         assert_eq!(landed, expected == "landed", "{}: {}", preset.id, flight.outcome);
     }
 }
+
+/// The core's random scenarios, shared with its property tests.
+#[path = "../src/sim/tests/common/mod.rs"]
+mod common;
+
+mod links_of_random_scenarios {
+    use super::common::strategies::{scenario, valid_scenario, NASTY};
+    use proptest::prelude::*;
+    use proptest::test_runner::{Config, RngSeed};
+    use rocket_sim::share::{from_fragment, to_fragment};
+    use rocket_sim::sim::Scenario;
+
+    fn config(cases: u32) -> Config {
+        // A fixed seed keeps CI reproducible; set PROPTEST_RNG_SEED to explore other cases.
+        let explore = std::env::var_os("PROPTEST_RNG_SEED").is_some();
+        let rng_seed =
+            if explore { Config::default().rng_seed } else { RngSeed::Fixed(0x0c0f_fee5) };
+        Config { cases, failure_persistence: None, rng_seed, ..Config::default() }
+    }
+
+    /// Link → scenario → link gives back the same scenario and the same link.
+    fn round_trips(scenario: &Scenario) -> Result<(), TestCaseError> {
+        let fragment = to_fragment(scenario);
+        let read = from_fragment(&fragment);
+        prop_assert_eq!(read.as_ref(), Ok(scenario), "{}", fragment);
+        prop_assert_eq!(to_fragment(&read.unwrap()), fragment);
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(config(3000))]
+
+        /// Every scenario the core accepts, in a link, reads back as itself.
+        #[test]
+        fn every_accepted_scenario_round_trips_through_a_link(scenario in scenario(NASTY)) {
+            if scenario.validate().is_ok() {
+                round_trips(&scenario)?;
+            }
+        }
+
+        /// The same for plausible scenarios, every one valid (upper stages lit 0.01 to 5 s
+        /// after the one below, tolerances of every size).
+        #[test]
+        fn every_valid_scenario_round_trips_through_a_link(scenario in valid_scenario()) {
+            prop_assert!(scenario.validate().is_ok(), "{:?}", scenario.validate());
+            round_trips(&scenario)?;
+        }
+    }
+}

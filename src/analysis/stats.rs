@@ -73,13 +73,16 @@ pub fn share_within(values: &[f64], target: f64, tolerance: f64) -> f64 {
 }
 
 /// `values` counted in `bins` equal bins from their smallest to their largest: (lower edge,
-/// upper edge, count) each.
+/// upper edge, count) each. Values all equal (one flight, or a spread of zero) span nothing:
+/// the bins are then of zero width at the value, still `bins` of them, and the middle one holds
+/// every value, so that a histogram always has as many counts as it says.
 pub fn histogram(values: &[f64], bins: usize) -> Vec<(f64, f64, usize)> {
     let Some(stats) = Stats::of(values) else { return Vec::new() };
     let bins = bins.max(1);
     let width = (stats.max - stats.min) / bins as f64;
     if width <= 0.0 {
-        return vec![(stats.min, stats.max, values.len())];
+        let count = |i: usize| if i == bins / 2 { values.len() } else { 0 };
+        return (0..bins).map(|i| (stats.min, stats.min, count(i))).collect();
     }
     let mut counts = vec![0; bins];
     for v in values {
@@ -114,6 +117,10 @@ mod tests {
         assert_eq!(bins.len(), 10);
         assert_eq!(bins.iter().map(|b| b.2).sum::<usize>(), 100);
         assert!(bins.iter().all(|b| b.2 == 10), "{bins:?}");
-        assert_eq!(histogram(&[1.0, 1.0], 5), vec![(1.0, 1.0, 2)]);
+        let equal = histogram(&[1.0, 1.0], 5);
+        assert_eq!(equal.len(), 5, "{equal:?}");
+        assert_eq!(equal.iter().map(|b| b.2).collect::<Vec<_>>(), [0, 0, 2, 0, 0]);
+        assert!(equal.iter().all(|b| (b.0, b.1) == (1.0, 1.0)), "{equal:?}");
+        assert_eq!(histogram(&[7.0], 30).len(), 30);
     }
 }

@@ -154,10 +154,14 @@ pub fn draw_histogram<DB: DrawingBackend>(
         line_px: px(style, 14.0 * style.text_scale),
         pad_px: px(style, 6.0),
     };
+    // Bins of zero width (every value equal) are drawn as wide as one of 30 across the axis.
+    let least_width = (x_range.end - x_range.start) / 30.0;
     let mut chart = cartesian(area, x_range, 0.0..headroom.top_flights(), style)?;
     mesh(&mut chart, &heading(data.label, data.dimension, units), "Flights", style)?;
     chart.draw_series(data.bins.iter().map(|&(a, b, n)| {
-        Rectangle::new([(shown(a), 0.0), (shown(b), n as f64)], FIRST.mix(0.55).filled())
+        let (a, b) = (shown(a), shown(b));
+        let (a, b) = if b > a { (a, b) } else { (a - least_width / 2.0, a + least_width / 2.0) };
+        Rectangle::new([(a, 0.0), (b, n as f64)], FIRST.mix(0.55).filled())
     }))?;
     for (((value, _), text), row) in data.marks.iter().zip(&texts).zip(rows) {
         let x = shown(*value);
@@ -437,6 +441,25 @@ mod tests {
         let text = svg(|area| draw_histogram(area, &data, &ChartStyle::default()).unwrap());
         assert!(text.matches("<rect").count() > bins.len(), "bars missing");
         assert!(text.contains("mean") && text.contains("Apogee (m)"));
+    }
+
+    /// Every value equal (one flight): 30 bins of zero width at the value, drawn as a bar.
+    #[test]
+    fn a_histogram_of_equal_values_draws_its_bar() {
+        let bins = crate::analysis::stats::histogram(&[412.0], 30);
+        let data = HistogramData {
+            bins: &bins,
+            label: "Apogee",
+            dimension: Dimension::Length,
+            marks: vec![],
+        };
+        let text = svg(|area| draw_histogram(area, &data, &ChartStyle::default()).unwrap());
+        let bars: Vec<f64> = text
+            .split("<rect")
+            .filter(|r| r.contains("opacity=\"0.55\""))
+            .filter_map(|r| r.split("width=\"").nth(1)?.split('"').next()?.parse().ok())
+            .collect();
+        assert!(bars.iter().any(|&width_px| width_px >= 5.0), "no visible bar: {bars:?}");
     }
 
     #[test]

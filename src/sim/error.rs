@@ -84,8 +84,11 @@ pub enum Problem {
         carried: Carried,
     },
     /// The first stage ignites at t = 0.
-    #[error("must be 0: the first stage ignites at t = 0")]
-    FirstStageDelay,
+    #[error("must be 0 s, not {} s: the first stage ignites at t = 0", format_number(*delay_s))]
+    FirstStageDelay {
+        /// The delay given, s.
+        delay_s: f64,
+    },
     /// Too few or too many stages.
     #[error("must hold 1 to {MAX_STAGES} stages, not {found}")]
     StageCount {

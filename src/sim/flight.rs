@@ -1,6 +1,6 @@
 //! The result of one simulation: time series, events and outcome.
 
-use crate::format::format_number;
+use crate::format::{format_number, format_significant};
 use crate::summary::Summary;
 use std::fmt;
 
@@ -110,10 +110,13 @@ pub enum Outcome {
     Landed,
     /// Thrust never exceeded weight while the first stage burnt.
     NoLiftoff {
-        /// Engine thrust (the peak of a thrust curve), N.
+        /// Thrust where it came closest to the weight (the constant thrust, or a thrust
+        /// curve's value at one of its points), N.
         thrust_n: f64,
-        /// Weight at burnout (the least it gets while the engine burns), N.
+        /// Weight at that instant, N.
         weight_n: f64,
+        /// That instant, s: `None` at burnout, with all the fuel burnt.
+        at_s: Option<f64>,
     },
     /// There was no fuel, so no thrust.
     NoFuel,
@@ -123,15 +126,42 @@ impl fmt::Display for Outcome {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Outcome::Landed => write!(f, "Flew and landed"),
-            Outcome::NoLiftoff { thrust_n, weight_n } => write!(
-                f,
-                "Does not lift off: thrust {} N is less than its weight {} N, even with all its fuel burnt",
-                format_number(*thrust_n),
-                format_number(*weight_n)
-            ),
+            Outcome::NoLiftoff { thrust_n, weight_n, at_s } => {
+                let [thrust, weight] = distinct_figures([*thrust_n, *weight_n], |value, digits| {
+                    format!("{} N", format_significant(value, digits))
+                });
+                let when = no_liftoff_when(*at_s);
+                write!(
+                    f,
+                    "Does not lift off: thrust {thrust} is less than its weight {weight}{when}"
+                )
+            }
             Outcome::NoFuel => write!(f, "Does not lift off: there is no fuel to burn"),
         }
     }
+}
+
+/// How [`Outcome::NoLiftoff`] ends, after its figures: when they were taken.
+pub fn no_liftoff_when(at_s: Option<f64>) -> String {
+    match at_s {
+        None => ", even with all its fuel burnt".to_string(),
+        Some(t_s) => format!(" at t = {} s, where its thrust comes closest", format_number(t_s)),
+    }
+}
+
+/// `values` written by `format(value, significant digits)` with as few digits as tell them
+/// apart (at least 4): two different figures never read the same.
+pub fn distinct_figures<const N: usize>(
+    values: [f64; N],
+    format: impl Fn(f64, u32) -> String,
+) -> [String; N] {
+    let written = |digits: u32| values.map(|value| format(value, digits));
+    let distinct = |texts: &[String; N]| {
+        texts.iter().enumerate().all(|(i, a)| {
+            texts.iter().zip(values).skip(i + 1).all(|(b, v)| a != b || values[i] == v)
+        })
+    };
+    (4..=17).map(written).find(distinct).unwrap_or_else(|| written(17))
 }
 
 /// One simulated flight.
@@ -151,5 +181,18 @@ impl Flight {
     /// The first event of `kind`, if it happened.
     pub fn event(&self, kind: EventKind) -> Option<&Event> {
         self.events.iter().find(|event| event.kind == kind)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn close_figures_get_the_digits_that_tell_them_apart() {
+        let format = |value: f64, digits| format_significant(value, digits);
+        assert_eq!(distinct_figures([14.0912, 14.0949], format), ["14.091", "14.095"]);
+        assert_eq!(distinct_figures([4000.0, 4905.0], format), ["4 000", "4 905"]);
+        assert_eq!(distinct_figures([2.0, 2.0], format), ["2", "2"], "equal values read equal");
     }
 }

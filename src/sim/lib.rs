@@ -42,7 +42,7 @@ pub use constants::{AIR_DENSITY_KG_M3, GRAVITY_M_S2, MAX_ADAPTIVE_ATTEMPTS, MAX_
 pub use error::check;
 pub use error::{Carried, Divergence, Problem, ScenarioError};
 pub use figures::MotorFigures;
-pub use flight::{Event, EventKind, Flight, Outcome, Sample};
+pub use flight::{distinct_figures, no_liftoff_when, Event, EventKind, Flight, Outcome, Sample};
 pub use format::{format_duration, format_number, format_significant, format_with_unit};
 pub use inputs::Inputs;
 pub use integrator::Integrator;

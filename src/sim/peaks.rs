@@ -160,11 +160,16 @@ impl Located {
 pub(crate) struct Peaks {
     phase: PhaseMaxima,
     located: Located,
+    /// The largest of each quantity over the samples recorded other than at step ends (the
+    /// adaptive method's output samples, an event's samples): a reported maximum is never
+    /// below a value the flight's own samples show, even where the search inside the steps
+    /// around the largest step end misses a larger value inside another step.
+    sampled: Located,
 }
 
 impl Default for Peaks {
     fn default() -> Self {
-        Peaks { phase: PhaseMaxima::NONE, located: Located::default() }
+        Peaks { phase: PhaseMaxima::NONE, located: Located::default(), sampled: Located::default() }
     }
 }
 
@@ -228,9 +233,26 @@ impl Peaks {
         self.phase = PhaseMaxima::NONE;
     }
 
-    /// The located maxima of the phases settled so far.
-    pub fn located(&self) -> &Located {
-        &self.located
+    /// Takes in a sample recorded other than at a step end.
+    pub fn sample(&mut self, sample: &Sample) {
+        for (best, value) in self.sampled.peaks_mut().into_iter().zip(values(sample)) {
+            if value > best.value {
+                *best = Peak { value, t_s: sample.t_s };
+            }
+        }
+    }
+
+    /// The maxima of the phases settled so far: each the located one, or a recorded sample's
+    /// where that is larger.
+    pub fn located(&self) -> Located {
+        let mut located = self.located;
+        let mut sampled = self.sampled;
+        for (best, sample) in located.peaks_mut().into_iter().zip(sampled.peaks_mut()) {
+            if sample.value > best.value {
+                *best = *sample;
+            }
+        }
+        located
     }
 }
 

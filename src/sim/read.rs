@@ -1,6 +1,9 @@
-//! Reading a scenario's JSON text: serde_json's errors, and one it does not give. A number
+//! Reading a scenario's JSON text: serde_json's errors, and two it does not give. A number
 //! too small for a double (`1e-400`) is read by serde_json as 0, silently; a scenario file
-//! that says `1e-400` means something else than 0, so it is refused, with its place.
+//! that says `1e-400` means something else than 0, so it is refused, with its place. And
+//! serde reads a struct from a list of its members' values in order (`"motor": ["constant",
+//! 20000, 500, 5]`): a scenario's members are always named, so a list where an object belongs
+//! is refused too.
 
 use crate::format::format_number;
 use std::fmt;
@@ -28,20 +31,33 @@ pub enum ReadError {
         /// The number as written.
         text: String,
     },
+    /// A list (`[…]`) where an object with named members belongs.
+    List {
+        /// Line of the `[`, from 1.
+        line: usize,
+        /// Its column, from 1.
+        column: usize,
+        /// The member whose value it is (`None` for the whole text).
+        member: Option<String>,
+    },
 }
 
 impl ReadError {
     /// Line of the problem, from 1 (0 where there is no one place).
     pub fn line(&self) -> usize {
         match self {
-            ReadError::Json { line, .. } | ReadError::TooSmall { line, .. } => *line,
+            ReadError::Json { line, .. }
+            | ReadError::TooSmall { line, .. }
+            | ReadError::List { line, .. } => *line,
         }
     }
 
     /// Column of the problem, from 1.
     pub fn column(&self) -> usize {
         match self {
-            ReadError::Json { column, .. } | ReadError::TooSmall { column, .. } => *column,
+            ReadError::Json { column, .. }
+            | ReadError::TooSmall { column, .. }
+            | ReadError::List { column, .. } => *column,
         }
     }
 
@@ -68,8 +84,17 @@ impl fmt::Display for ReadError {
             }
             ReadError::TooSmall { line, column, text } => write!(
                 f,
-                "{text} is too small for a number of this program (it would be read as 0): write 0, or a number of at least {} at line {line} column {column}",
+                "{} is too small for a number of this program (it would be read as 0): write 0, or a number of at least {} at line {line} column {column}",
+                shortened(text),
                 format_number(f64::MIN_POSITIVE)
+            ),
+            ReadError::List { line, column, member: Some(member) } => write!(
+                f,
+                "`{member}` must be an object with named members ({{\"name\": value, …}}), not a list at line {line} column {column}"
+            ),
+            ReadError::List { line, column, member: None } => write!(
+                f,
+                "a scenario is an object with named members ({{\"version\": 1, …}}), not a list at line {line} column {column}"
             ),
         }
     }
@@ -77,13 +102,126 @@ impl fmt::Display for ReadError {
 
 impl std::error::Error for ReadError {}
 
-/// The scenario type's reader, with the check serde_json does not make.
+/// The longest number a message quotes in full, characters.
+const QUOTED_NUMBER_CHARS: usize = 24;
+
+/// `number` as a message quotes it: whole if short, else its start and end around an ellipsis
+/// with its length (a file may hold a number of a hundred thousand digits).
+fn shortened(number: &str) -> String {
+    let length = number.chars().count();
+    if length <= QUOTED_NUMBER_CHARS {
+        return number.to_string();
+    }
+    let start: String = number.chars().take(12).collect();
+    let end: String = number.chars().skip(length - 8).collect();
+    format!("{start}…{end} (a number of {} characters)", format_number(length as f64))
+}
+
+/// The scenario type's reader, with the checks serde_json does not make.
 pub(crate) fn from_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, ReadError> {
     let value = serde_json::from_str(text).map_err(|error| located(text, error))?;
-    match first_underflow(text) {
+    match first_unread_problem(text) {
         Some(error) => Err(error),
         None => Ok(value),
     }
+}
+
+/// The members whose values are lists: a scenario's stages and pinned scenarios, a histogram's
+/// counts, a Cd–Mach table's points (each point a list of two numbers).
+const LIST_MEMBERS: [&str; 4] = ["stages", "pinned", "histogram", "points"];
+
+/// What a scan of the text is inside: an object (with the last key read in it) or a list (with
+/// the member whose value it is).
+enum Container<'a> {
+    Object { key: Option<&'a str> },
+    List { member: Option<&'a str> },
+}
+
+/// Whether a list may open here, inside `within` (the innermost container): only as a member
+/// of [`LIST_MEMBERS`], or as a point of a Cd–Mach table's list.
+fn list_allowed(within: Option<&Container>) -> bool {
+    match within {
+        Some(Container::Object { key: Some(key) }) => LIST_MEMBERS.contains(key),
+        Some(Container::List { member: Some(member) }) => *member == "points",
+        _ => false,
+    }
+}
+
+/// The first problem serde_json does not report in the (JSON) `text`: a number that has a
+/// digit other than 0 but reads as 0, or a list where an object belongs.
+fn first_unread_problem(text: &str) -> Option<ReadError> {
+    let (mut line, mut line_start) = (1, 0);
+    let mut within: Vec<Container> = Vec::new();
+    let bytes = text.as_bytes();
+    let place = |i: usize, line_start: usize| text[line_start..i].chars().count() + 1;
+    let mut i = 0;
+    while i < bytes.len() {
+        let c = bytes[i];
+        match c {
+            b'"' => {
+                let end = string_end(bytes, i);
+                if let Some(Container::Object { key }) = within.last_mut() {
+                    let after = text[end..].trim_start();
+                    if after.starts_with(':') {
+                        *key = text.get(i + 1..end - 1);
+                    }
+                }
+                i = end;
+                continue;
+            }
+            b'{' => within.push(Container::Object { key: None }),
+            b'[' => {
+                let member = match within.last() {
+                    Some(Container::Object { key }) => *key,
+                    Some(Container::List { member }) => *member,
+                    None => None,
+                };
+                if !list_allowed(within.last()) {
+                    let (member, column) = (member.map(str::to_string), place(i, line_start));
+                    return Some(ReadError::List { line, column, member });
+                }
+                within.push(Container::List { member });
+            }
+            b'}' | b']' => {
+                within.pop();
+            }
+            b'-' | b'0'..=b'9' => {
+                let end = bytes[i..]
+                    .iter()
+                    .position(|b| {
+                        !(b.is_ascii_digit() || matches!(b, b'-' | b'+' | b'.' | b'e' | b'E'))
+                    })
+                    .map_or(bytes.len(), |n| i + n);
+                let literal = &text[i..end];
+                let mantissa = literal.split(['e', 'E']).next().unwrap_or("");
+                let nonzero = mantissa.bytes().any(|b| matches!(b, b'1'..=b'9'));
+                if nonzero && literal.parse::<f64>() == Ok(0.0) {
+                    let column = place(i, line_start);
+                    return Some(ReadError::TooSmall { line, column, text: literal.to_string() });
+                }
+                i = end;
+                continue;
+            }
+            b'\n' => (line, line_start) = (line + 1, i + 1),
+            _ => {}
+        }
+        i += 1;
+    }
+    None
+}
+
+/// The byte offset just after the string that starts with the `"` at `start`.
+fn string_end(bytes: &[u8], start: usize) -> usize {
+    let mut escaped = false;
+    for (offset, &c) in bytes[start + 1..].iter().enumerate() {
+        match (escaped, c) {
+            (true, _) => escaped = false,
+            (false, b'\\') => escaped = true,
+            (false, b'"') => return start + offset + 2,
+            _ => {}
+        }
+    }
+    bytes.len()
 }
 
 /// serde_json's `error` with its place, moved for an unknown member to the member's key: the
@@ -127,48 +265,6 @@ fn place_of(text: &str, at: usize) -> (usize, usize) {
     (line, before[line_start..].chars().count() + 1)
 }
 
-/// The first number in `text` (outside strings) that has a digit other than 0 but reads as 0.
-fn first_underflow(text: &str) -> Option<ReadError> {
-    let (mut line, mut line_start) = (1, 0);
-    let (mut in_string, mut escaped) = (false, false);
-    let bytes = text.as_bytes();
-    let mut i = 0;
-    while i < bytes.len() {
-        let c = bytes[i];
-        if in_string {
-            (in_string, escaped) = match (escaped, c) {
-                (true, _) => (true, false),
-                (false, b'\\') => (true, true),
-                (false, b'"') => (false, false),
-                _ => (true, false),
-            };
-        } else if c == b'"' {
-            in_string = true;
-        } else if c == b'-' || c.is_ascii_digit() {
-            let end = bytes[i..]
-                .iter()
-                .position(|b| {
-                    !(b.is_ascii_digit() || matches!(b, b'-' | b'+' | b'.' | b'e' | b'E'))
-                })
-                .map_or(bytes.len(), |n| i + n);
-            let literal = &text[i..end];
-            let mantissa = literal.split(['e', 'E']).next().unwrap_or("");
-            let nonzero = mantissa.bytes().any(|b| matches!(b, b'1'..=b'9'));
-            if nonzero && literal.parse::<f64>() == Ok(0.0) {
-                let column = text[line_start..i].chars().count() + 1;
-                return Some(ReadError::TooSmall { line, column, text: literal.to_string() });
-            }
-            i = end;
-            continue;
-        }
-        if c == b'\n' {
-            (line, line_start) = (line + 1, i + 1);
-        }
-        i += 1;
-    }
-    None
-}
-
 #[cfg(test)]
 mod tests {
     use crate::Scenario;
@@ -197,6 +293,51 @@ mod tests {
         let error = Scenario::from_json(&top).unwrap_err();
         let line = top.lines().position(|l| l.contains("area_m3")).unwrap() + 1;
         assert_eq!(error.line(), line, "{error}");
+    }
+
+    #[test]
+    fn a_long_number_too_small_is_quoted_short() {
+        let tiny = format!("0.{}1", "0".repeat(100_000));
+        let file = Scenario::default()
+            .to_json()
+            .replace("\"area_m2\": 0.5", &format!("\"area_m2\": {tiny}"));
+        let message = Scenario::from_json(&file).unwrap_err().to_string();
+        assert!(
+            message
+                .starts_with("0.0000000000…00000001 (a number of 100 003 characters) is too small"),
+            "{message}"
+        );
+        assert!(message.chars().count() < 250, "{message}");
+    }
+
+    #[test]
+    fn a_list_where_an_object_belongs_is_refused_naming_its_member() {
+        let file = Scenario::default().to_json();
+        let start = file.find("\"motor\": {").unwrap() + "\"motor\": ".len();
+        let end = start + file[start..].find('}').unwrap() + 1;
+        let listed = format!("{}[\"constant\", 20000, 500, 5]{}", &file[..start], &file[end..]);
+        let error = Scenario::from_json(&listed).unwrap_err();
+        let line = listed.lines().position(|l| l.contains("[\"constant\"")).unwrap() + 1;
+        assert_eq!(error.line(), line, "{error}");
+        assert!(
+            error.to_string().starts_with("`motor` must be an object with named members"),
+            "{error}"
+        );
+        let whole = Scenario::from_json("[1,\"\",\"\",[],0.5]").unwrap_err();
+        assert!(whole.to_string().starts_with("a scenario is an object"), "{whole}");
+        assert_eq!((whole.line(), whole.column()), (1, 1));
+    }
+
+    #[test]
+    fn lists_where_lists_belong_pass() {
+        let drag = crate::drag::DragModel::MachTable { points: vec![(0.0, 0.3), (1.0, 0.5)] };
+        let scenario = Scenario { drag, pinned: vec![Scenario::default()], ..Scenario::default() };
+        let read =
+            Scenario::from_json(&scenario.to_json()).expect("lists of stages, points, pinned");
+        assert_eq!(read, scenario);
+        // A name may hold brackets: they are text.
+        let named = Scenario { name: "[not a list] {nor an object}".into(), ..Scenario::default() };
+        assert_eq!(Scenario::from_json(&named.to_json()).unwrap(), named);
     }
 
     #[test]

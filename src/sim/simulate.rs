@@ -64,7 +64,7 @@ fn fly(
     let mut run = Run::new(model, &scenario.integrator, max_samples);
     run.settings.quiet_runs = stepping == Stepping::QuietRuns && !run.settings.method.is_adaptive();
     let outcome = run.fly()?;
-    let mut summary = Summary::new(run.log.peaks.located(), &run.log.events);
+    let mut summary = Summary::new(&run.log.peaks.located(), &run.log.events);
     summary.descent_rate_m_s = run.descent_rate_m_s();
     if !summary.is_finite() {
         return Err(run.diverged(Divergence::SummaryNotFinite));
@@ -136,7 +136,7 @@ impl Output {
         f: &F,
         step: &Step,
         until_s: f64,
-        recorder: &mut Recorder,
+        (recorder, peaks): (&mut Recorder, &mut Peaks),
     ) where
         F: System<State>,
     {
@@ -148,7 +148,9 @@ impl Output {
                 self.cut = true;
                 return;
             }
-            recorder.record(model.sample(phase, self.next_s, &step.state_at(f, self.next_s)));
+            let sample = model.sample(phase, self.next_s, &step.state_at(f, self.next_s));
+            peaks.sample(&sample);
+            recorder.record(sample);
             self.next_s += self.dt_s;
         }
     }
@@ -316,13 +318,15 @@ impl Run {
         let step = self.stepper.last();
         let (end, crossing) = self.check_step(plan, &f, step)?;
         if let Some(crossing) = crossing {
-            self.output.fill(model, &phase, &f, step, crossing.t_s, &mut self.log.recorder);
+            let log = (&mut self.log.recorder, &mut self.log.peaks);
+            self.output.fill(model, &phase, &f, step, crossing.t_s, log);
             let end = f.sample(crossing.t_s, &crossing.state);
             self.log.peaks.step(step.t0_s, &step.y0, &end);
             (self.at.t_s, self.at.state) = (crossing.t_s, crossing.state);
             return Ok(StepEnd::Crossed(crossing));
         }
-        self.output.fill(model, &phase, &f, step, step.t1_s, &mut self.log.recorder);
+        let log = (&mut self.log.recorder, &mut self.log.peaks);
+        self.output.fill(model, &phase, &f, step, step.t1_s, log);
         self.log.peaks.step(step.t0_s, &step.y0, &end);
         (self.at.t_s, self.at.state) = (step.t1_s, step.y1);
         Ok(match plan.scheduled {
@@ -395,7 +399,8 @@ impl Run {
         (!self.phase.chute_open).then_some(chute.deploy)
     }
 
-    /// The first state event whose function changes sign from positive to non-positive.
+    /// The first state event whose function changes sign from positive to non-positive inside
+    /// `step`, or a landing at the step's lowest point where it turns up.
     #[inline(always)]
     fn earliest_crossing(
         &self,
@@ -405,20 +410,36 @@ impl Run {
     ) -> Option<Crossing> {
         let mut earliest: Option<Crossing> = None;
         let watch = plan.watch;
+        let at = |tau_s: f64| step.t0_s + tau_s;
         for &kind in watch.events() {
             let g = |t_s: f64, state: &State| {
                 watch.function(kind, &self.model, &self.phase, t_s, state)
             };
-            let (g_start, g_end) = (g(step.t0_s, &step.y0), g(step.t1_s, &step.y1));
+            let (g_start, mut g_end) = (g(step.t0_s, &step.y0), g(step.t1_s, &step.y1));
             if lands_where_it_is(kind, g_start, g_end) {
                 return Some(Crossing { kind, t_s: step.t0_s, state: step.y0 });
+            }
+            let mut span_s = step.t1_s - step.t0_s;
+            if kind == Watched::Landing
+                && !changes_sign(g_start, g_end)
+                && turns_up(&step.y0, &step.y1)
+            {
+                // The lowest point, where the velocity turns from down to up: the search for
+                // the ground ends there, if the ground is touched at all.
+                let speed_down = |tau_s: f64| -step.state_at(f, at(tau_s)).velocity_m_s;
+                let (down, up) = (-step.y0.velocity_m_s, -step.y1.velocity_m_s);
+                span_s = locate_crossing(speed_down, span_s, down, up);
+                g_end = g(at(span_s), &step.state_at(f, at(span_s)));
+                if g_start <= 0.0 {
+                    // At the pad's height and going down: it lands where it is.
+                    return Some(Crossing { kind, t_s: step.t0_s, state: step.y0 });
+                }
             }
             if !changes_sign(g_start, g_end) {
                 continue;
             }
-            let at = |tau_s: f64| step.t0_s + tau_s;
             let g_of_tau = |tau_s: f64| g(at(tau_s), &step.state_at(f, at(tau_s)));
-            let tau_s = locate_crossing(g_of_tau, step.t1_s - step.t0_s, g_start, g_end);
+            let tau_s = locate_crossing(g_of_tau, span_s, g_start, g_end);
             if earliest.as_ref().is_none_or(|e| at(tau_s) < e.t_s) {
                 earliest =
                     Some(Crossing { kind, t_s: at(tau_s), state: step.state_at(f, at(tau_s)) });
@@ -470,4 +491,4 @@ mod tests;
 mod watch;
 
 use budget::{samples_left, Progress};
-use watch::{changes_sign, lands_where_it_is, Watch, Watched};
+use watch::{changes_sign, lands_where_it_is, turns_up, Watch, Watched};

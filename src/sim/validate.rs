@@ -68,7 +68,8 @@ fn check_stage(index: usize, stage: &Stage) -> Result<(), ScenarioError> {
     }
     check(member(StageMember::IgnitionDelay), stage.ignition_delay_s, limits::DELAY)?;
     if index == 0 && stage.ignition_delay_s != 0.0 {
-        return Err(Problem::FirstStageDelay.at(member(StageMember::IgnitionDelay)));
+        let delay_s = stage.ignition_delay_s;
+        return Err(Problem::FirstStageDelay { delay_s }.at(member(StageMember::IgnitionDelay)));
     }
     Ok(())
 }

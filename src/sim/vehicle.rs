@@ -46,14 +46,6 @@ impl Propulsion {
         }
     }
 
-    /// Largest thrust, N.
-    pub fn peak_thrust_n(&self) -> f64 {
-        match self {
-            Propulsion::Constant { thrust_n, .. } => *thrust_n,
-            Propulsion::Curve(motor) => motor.curve.peak_thrust_n(),
-        }
-    }
-
     /// Mass before ignition, kg.
     pub fn loaded_mass_kg(&self) -> f64 {
         self.mass_kg(0.0)

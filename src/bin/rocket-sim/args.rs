@@ -79,10 +79,10 @@ pub struct SweepArgs {
     #[arg(long)]
     pub input: String,
     /// The first value, in the input's SI unit (default: half the scenario's value).
-    #[arg(long)]
+    #[arg(long, value_parser = finite)]
     pub from: Option<f64>,
     /// The last value, SI (default: one and a half times the scenario's value).
-    #[arg(long)]
+    #[arg(long, value_parser = finite)]
     pub to: Option<f64>,
     /// How many values, 2 to 1 001.
     #[arg(long, default_value_t = 101, value_parser = clap::value_parser!(u64).range(2..=1001))]
@@ -108,25 +108,25 @@ pub struct DispersionArgs {
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Thrust uncertainty, one standard deviation in percent (a thrust curve: every point alike).
-    #[arg(long, default_value_t = 3.0)]
+    #[arg(long, default_value_t = 3.0, value_parser = finite)]
     pub thrust_pct: f64,
     /// Burn time uncertainty, percent (a thrust curve: stretched in time).
-    #[arg(long, default_value_t = 3.0)]
+    #[arg(long, default_value_t = 3.0, value_parser = finite)]
     pub burn_time_pct: f64,
     /// Dry mass uncertainty of every stage, percent.
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, default_value_t = 2.0, value_parser = finite)]
     pub mass_pct: f64,
     /// Drag coefficient uncertainty, percent.
-    #[arg(long, default_value_t = 5.0)]
+    #[arg(long, default_value_t = 5.0, value_parser = finite)]
     pub cd_pct: f64,
     /// Parachute drag coefficient uncertainty, percent.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 10.0, value_parser = finite)]
     pub chute_cd_pct: f64,
     /// A target apogee, m: prints the share of flights within the tolerance of it.
-    #[arg(long)]
+    #[arg(long, value_parser = finite)]
     pub target: Option<f64>,
     /// The tolerance around the target, m.
-    #[arg(long, default_value_t = 10.0, requires = "target")]
+    #[arg(long, default_value_t = 10.0, requires = "target", value_parser = finite)]
     pub tolerance: f64,
     /// Where the results go.
     #[command(flatten)]
@@ -163,6 +163,20 @@ pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Parsed, String>
             _ => Err(with_usage(error.render().to_string())),
         },
     }
+}
+
+/// A number given on the command line: finite (`nan`, `inf` and `1e400` are refused).
+fn finite(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(value) if value.is_finite() => Ok(value),
+        Ok(_) => Err(format!("must be a finite number, not {text}")),
+        Err(_) => Err(format!("not a number: {text}")),
+    }
+}
+
+/// A usage error about `what` was given, as clap words its own: "error: …" and the usage.
+pub fn usage_error(what: &str) -> String {
+    with_usage(format!("error: {what}"))
 }
 
 /// A usage error's message, ending with the usage (clap leaves it out of some messages).

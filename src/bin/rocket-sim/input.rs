@@ -107,21 +107,37 @@ fn write_file(
     if same_file {
         return Err(format!("--csv {name} is the scenario file itself: give another file name"));
     }
-    let mut temporary = path.as_os_str().to_owned();
-    temporary.push(format!(".{}.tmp", std::process::id()));
-    let temporary = std::path::PathBuf::from(temporary);
-    let written = File::create(&temporary)
-        .map_err(|e| format!("cannot create CSV file {name}: {e}"))
-        .and_then(|file| {
-            write(&mut BufWriter::new(file))
-                .map_err(|e| format!("cannot write CSV file {name}: {e}"))
-        })
-        .and_then(|()| {
-            std::fs::rename(&temporary, path)
-                .map_err(|e| format!("cannot write CSV file {name}: {e}"))
-        });
-    if written.is_err() {
-        let _ = std::fs::remove_file(&temporary);
+    let writing = |file: File| {
+        write(&mut BufWriter::new(file)).map_err(|e| format!("cannot write CSV file {name}: {e}"))
+    };
+    // Through a symbolic link, its target is written (the link stays a link).
+    let target = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+    match std::fs::metadata(&target) {
+        // A device, a named pipe or a socket is written to as it is, never replaced.
+        Ok(metadata) if !metadata.is_file() => {
+            let file = File::options()
+                .write(true)
+                .open(&target)
+                .map_err(|e| format!("cannot open {name} for the CSV: {e}"))?;
+            writing(file)
+        }
+        // A regular file (or none yet) is replaced whole once the CSV is complete, so that a
+        // failure leaves the file as it was.
+        _ => {
+            let mut temporary = target.as_os_str().to_owned();
+            temporary.push(format!(".{}.tmp", std::process::id()));
+            let temporary = std::path::PathBuf::from(temporary);
+            let written = File::create(&temporary)
+                .map_err(|e| format!("cannot create CSV file {name}: {e}"))
+                .and_then(writing)
+                .and_then(|()| {
+                    std::fs::rename(&temporary, &target)
+                        .map_err(|e| format!("cannot write CSV file {name}: {e}"))
+                });
+            if written.is_err() {
+                let _ = std::fs::remove_file(&temporary);
+            }
+            written
+        }
     }
-    written
 }

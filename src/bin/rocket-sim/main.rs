@@ -90,9 +90,16 @@ fn run(arguments: impl IntoIterator<Item = std::ffi::OsString>) -> Result<(), Fa
     };
     let (source, scenario) = input::read_scenario(&path).map_err(Failure::Run)?;
     let in_file = |e: String| Failure::Run(format!("{source}: {e}"));
+    if cli.tool.is_some() {
+        // A tool flies the scenario many times: one that cannot fly is refused as a plain run
+        // refuses it, not counted as many refused flights.
+        scenario.validate().map_err(|e| in_file(e.to_string()))?;
+    }
     match &cli.tool {
         Some(Tool::Sweep(a)) => {
-            let report = tools::run_sweep(a, &scenario).map_err(in_file)?;
+            let usage = |e: String| Failure::Usage(args::usage_error(&e));
+            let report =
+                tools::run_sweep(tools::sweep_spec(a, &scenario).map_err(usage)?, &scenario);
             print(&tools::emit(&report, &a.output, &path).map_err(Failure::Run)?)
         }
         Some(Tool::Dispersion(a)) => {

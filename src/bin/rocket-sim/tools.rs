@@ -40,37 +40,35 @@ pub fn emit(
     })
 }
 
-/// The sweep that `args` asks for of `scenario`.
-fn sweep_spec(args: &SweepArgs, scenario: &Scenario) -> Result<SweepSpec, String> {
+/// The sweep that `args` asks for of `scenario`, or what is wrong with the arguments: an
+/// input the sweep cannot vary, or one this rocket does not have (a thrust curve has no
+/// thrust to set, a rocket without a parachute no diameter), whose flights would all be one.
+pub fn sweep_spec(args: &SweepArgs, scenario: &Scenario) -> Result<SweepSpec, String> {
     let names = SweepInput::ALL.map(SweepInput::id).join(", ");
     let input = SweepInput::from_id(&args.input).ok_or_else(|| {
         format!("--input {}: not an input a sweep can vary ({names})", args.input)
     })?;
-    let value = input.value(scenario);
-    let (from, to) = match (args.from, args.to, value) {
-        (Some(from), Some(to), _) => (from, to),
-        (from, to, Some(value)) => {
-            let (low, high) = input.default_range(value);
-            (from.unwrap_or(low), to.unwrap_or(high))
-        }
-        _ => {
-            return Err(format!(
-                "--input {}: this rocket has no such value; give --from and --to",
-                args.input
-            ))
-        }
+    let Some(value) = input.value(scenario) else {
+        let name = input.control().label().to_ascii_lowercase();
+        let why = match input {
+            SweepInput::ChuteDiameter => "it has no parachute",
+            SweepInput::StageDelay => "it has no second stage",
+            SweepInput::Field(_) => "its motor is a thrust curve, which sets it",
+        };
+        return Err(format!("--input {}: this rocket has no {name} to vary: {why}", args.input));
     };
+    let (low, high) = input.default_range(value);
+    let (from, to) = (args.from.unwrap_or(low), args.to.unwrap_or(high));
     let accuracy = if args.fast { SweepAccuracy::Fast } else { SweepAccuracy::AsScenario };
     Ok(SweepSpec { input, from, to, points: args.points as usize, accuracy })
 }
 
-/// Runs `rocket-sim sweep`.
-pub fn run_sweep(args: &SweepArgs, scenario: &Scenario) -> Result<Report, String> {
-    let spec = sweep_spec(args, scenario)?;
+/// Runs `rocket-sim sweep` of `spec` ([`sweep_spec`]).
+pub fn run_sweep(spec: SweepSpec, scenario: &Scenario) -> Report {
     let points =
         spec.values().into_par_iter().map(|v| sweep::fly_point(scenario, &spec, v)).collect();
     let swept = Sweep { spec, points };
-    Ok(sweep_report(&swept, scenario))
+    sweep_report(&swept, scenario)
 }
 
 fn sweep_report(swept: &Sweep, scenario: &Scenario) -> Report {

@@ -162,13 +162,14 @@ pub fn parse_eng(text: &str) -> Result<Vec<Motor>, EngError> {
     Ok(motors)
 }
 
-/// The lines with their numbers (from 1), each cut at `;` and trimmed.
+/// The lines with their numbers (from 1), each cut at `;` and trimmed, without the byte-order
+/// marks an editor or a concatenation of files leaves at a line's start (`trim` keeps them:
+/// U+FEFF is not white space).
 fn numbered_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let separator = if text.contains('\n') { '\n' } else { '\r' };
     text.split(separator).enumerate().map(|(i, raw)| {
-        let content = raw.split(';').next().unwrap_or_default();
-        (i + 1, content.trim())
+        let content = raw.trim_start_matches('\u{feff}').split(';').next().unwrap_or_default();
+        (i + 1, content.trim().trim_start_matches('\u{feff}'))
     })
 }
 

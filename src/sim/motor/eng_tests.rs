@@ -17,6 +17,17 @@ fn message(text: &str) -> String {
     parse_eng(text).unwrap_err().to_string()
 }
 
+/// Two files joined into one leave the second's byte-order mark at the start of its header
+/// line: it is not part of the motor's name.
+#[test]
+fn a_byte_order_mark_at_a_later_header_is_not_part_of_the_name() {
+    let joined =
+        format!("{}\n\u{feff}M1 18 70 0 0.0108 0.0231 Test\n0.1 10\n0.5 0\n", C6.trim_end());
+    let motors = parse_eng(&joined).expect("both motors read");
+    let names: Vec<&str> = motors.iter().map(|m| m.name.as_str()).collect();
+    assert_eq!(names, ["C6", "M1"]);
+}
+
 #[test]
 fn line_endings_spaces_tabs_comments_and_bom_give_the_same_motor() {
     let plain = only_motor(C6);

@@ -74,17 +74,38 @@ impl Run {
     fn burn_out(&mut self) -> Option<Outcome> {
         self.record();
         self.log(EventKind::Burnout);
-        let propulsion = &self.model.vehicle.stages[self.phase.stage].propulsion;
         if self.phase.held {
-            let thrust_n = propulsion.peak_thrust_n();
-            let weight_n = self.model.weight_excess_n(&self.phase, self.at.t_s)
-                + self.model.thrust_n(&self.phase, self.at.t_s);
-            return Some(Outcome::NoLiftoff { thrust_n, weight_n });
+            return Some(self.closest_to_liftoff());
         }
         self.phase.motor = MotorPhase::Spent { burnout_s: self.at.t_s };
         self.restart_phase();
         self.record();
         None
+    }
+
+    /// A rocket held on the pad through its whole burn, with the thrust and weight of the
+    /// instant where thrust came closest to the weight. Thrust is linear between the curve's
+    /// knots, which end steps, and the weight only falls as the motor burns, so that instant
+    /// is a knot or the burnout (now): a step end, where the pad still held the rocket, so the
+    /// thrust stated is below the weight stated.
+    fn closest_to_liftoff(&self) -> Outcome {
+        let (model, phase) = (&self.model, &self.phase);
+        let propulsion = &model.vehicle.stages[phase.stage].propulsion;
+        let ignited_s = match phase.motor {
+            MotorPhase::Burning { ignited_s } => ignited_s,
+            MotorPhase::Spent { burnout_s } => burnout_s,
+        };
+        let knots = propulsion.knots_s().iter().map(|k| ignited_s + k);
+        let times = knots.filter(|&t_s| t_s < self.at.t_s).chain([self.at.t_s]);
+        let figures = |t_s: f64| {
+            let weight_n = model.mass_kg(phase, t_s) * model.gravity.at(0.0);
+            (t_s, model.thrust_n(phase, t_s), weight_n)
+        };
+        let margin = |&(_, thrust_n, weight_n): &(f64, f64, f64)| thrust_n - weight_n;
+        let closest = times.map(figures).max_by(|a, b| margin(a).total_cmp(&margin(b)));
+        let (at_s, thrust_n, weight_n) = closest.unwrap_or_else(|| figures(self.at.t_s));
+        let burnt_out = at_s == self.at.t_s;
+        Outcome::NoLiftoff { thrust_n, weight_n, at_s: (!burnt_out).then_some(at_s) }
     }
 
     fn deploy(&mut self) {
@@ -101,12 +122,17 @@ impl Run {
         self.at.rate = self.model.rate(&self.phase, self.at.t_s, &self.at.state);
     }
 
-    /// Appends the current state to the time series and refreshes the cached rate.
+    /// Appends the current state to the time series, unless it is the last sample again (an
+    /// event that changes nothing a sample shows, such as the burnout of a curve that ends at
+    /// zero thrust), and refreshes the cached rate.
     pub(super) fn record(&mut self) {
         let equations = self.model.equations(&self.phase);
         let sample = equations.sample(self.at.t_s, &self.at.state);
         self.at.rate = equations.rate_from(&sample);
-        self.log.recorder.record(sample);
+        self.log.peaks.sample(&sample);
+        if self.log.recorder.last() != Some(sample) {
+            self.log.recorder.record(sample);
+        }
     }
 
     /// At a step's end, given its sample: fixed-step methods record every step; the adaptive

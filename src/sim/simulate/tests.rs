@@ -1,6 +1,6 @@
 //! The quiet loop against stepping one by one: the same flights, bit for bit.
 
-use super::watch::{changes_sign, lands_where_it_is, Watch, Watched};
+use super::watch::{lands_where_it_is, may_happen, Watch, Watched};
 use super::{fly, Stepping};
 use crate::drag::DragModel;
 use crate::dynamics::{Model, Phase};
@@ -148,7 +148,7 @@ fn each_watch_crossed_answers_as_its_events_functions_do() {
                 let by_functions = watch.events().iter().any(|&kind| {
                     let g_start = watch.function(kind, model, &phase, t0_s, y0);
                     let g_end = watch.function(kind, model, &phase, t1_s, y1);
-                    changes_sign(g_start, g_end) || lands_where_it_is(kind, g_start, g_end)
+                    may_happen(kind, (g_start, g_end), y0, y1)
                 });
                 assert_eq!(crossed, by_functions, "{watch:?} {t0_s}..{t1_s} s: {y0:?} → {y1:?}");
                 crossings += usize::from(crossed);

@@ -55,10 +55,10 @@ impl Watch {
         }
     }
 
-    /// Whether any watched event happens in the step from `(t0_s, y0)` to `(t1_s, y1)`: one of
-    /// [`Watch::events`] whose [`Watch::function`] [`changes_sign`] or [`lands_where_it_is`].
-    /// Written out per set rather than as a loop over the list, since the quiet loop asks it at
-    /// every step: the same functions and tests, so the same answer (tested).
+    /// Whether any watched event may happen in the step from `(t0_s, y0)` to `(t1_s, y1)`: one
+    /// of [`Watch::events`] for which [`may_happen`] holds. Written out per set rather than as
+    /// a loop over the list, since the quiet loop asks it at every step: the same functions
+    /// and tests, so the same answer (tested).
     #[inline(always)]
     pub fn crossed(
         self,
@@ -72,7 +72,7 @@ impl Watch {
             let landing =
                 changes_sign(h0_m, h1_m) || lands_where_it_is(Watched::Landing, h0_m, h1_m);
             // `|`, not `||`: each is a comparison or two, cheaper than a branch between them.
-            landing | changes_sign(y0.velocity_m_s, y1.velocity_m_s)
+            landing | turns_up(y0, y1) | changes_sign(y0.velocity_m_s, y1.velocity_m_s)
         };
         match self {
             Watch::OnThePad => {
@@ -85,6 +85,30 @@ impl Watch {
             }
         }
     }
+}
+
+/// Whether the event `kind`, whose function is `g_start` and `g_end` at the ends of the step
+/// from `y0` to `y1`, may happen in it: its function [`changes_sign`], or the rocket
+/// [`lands_where_it_is`], or, for the landing, it [`turns_up`] inside the step, whose lowest
+/// point may then touch the ground between two ends above it. The rule [`Watch::crossed`]
+/// writes out per set, and is tested against.
+#[cfg(test)]
+pub(super) fn may_happen(
+    kind: Watched,
+    (g_start, g_end): (f64, f64),
+    y0: &State,
+    y1: &State,
+) -> bool {
+    changes_sign(g_start, g_end)
+        || lands_where_it_is(kind, g_start, g_end)
+        || (kind == Watched::Landing && turns_up(y0, y1))
+}
+
+/// Whether the step from `y0` to `y1` turns from falling to rising (a falling upper stage lit
+/// again): its altitude has a lowest point inside.
+#[inline(always)]
+pub(super) fn turns_up(y0: &State, y1: &State) -> bool {
+    y0.velocity_m_s < 0.0 && y1.velocity_m_s > 0.0
 }
 
 /// Whether an event function with these values at a step's ends crosses zero in the step.

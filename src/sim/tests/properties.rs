@@ -8,6 +8,9 @@
 //! order, never below the pad and never massless.
 #![cfg(not(target_arch = "wasm32"))]
 
+mod common;
+
+use common::strategies::{scenario, valid_scenario, INVALID_OR_ZERO, NASTY};
 use proptest::prelude::*;
 use proptest::test_runner::Config;
 use proptest::test_runner::RngSeed;
@@ -15,7 +18,6 @@ use rocket_sim_core::atmosphere::AtmosphereModel;
 use rocket_sim_core::drag::DragModel;
 use rocket_sim_core::gravity::GravityModel;
 use rocket_sim_core::member::{MotorMember, StageMember};
-use rocket_sim_core::recovery::{Deployment, Parachute};
 use rocket_sim_core::{
     simulate_scenario, EventKind, Flight, Integrator, IntegratorSettings, Member, MotorSpec,
     Outcome, Problem, Sample, Scenario, ScenarioError, Stage, MAX_STEPS,
@@ -73,218 +75,19 @@ fn budget() -> Duration {
 /// Altitudes may undershoot the pad by round-off at a located landing.
 const GROUND_SLACK_M: f64 = -1e-9;
 
-/// Values that break naive code, for any numeric member: invalid ones (NaN, ±∞, negative),
-/// zeros, and valid but extreme ones (1e-300, the smallest subnormal, 1e300, `f64::MAX`).
-const NASTY: &[f64] = &[
-    f64::NAN,
-    f64::INFINITY,
-    f64::NEG_INFINITY,
-    -1.0,
-    -1e-300,
-    0.0,
-    -0.0,
-    1e-300,
-    5e-324,
-    f64::MIN_POSITIVE,
-    1e300,
-    f64::MAX,
-    -1e300,
-];
-
-/// The invalid values and zeros of [`NASTY`], without the valid extremes (which
-/// `flights_are_finite_and_above_the_pad_for_any_input` adds).
-const INVALID_OR_ZERO: &[f64] =
-    &[f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -1.0, -1e-300, 0.0, -0.0, -1e300];
-
-/// Mostly a plausible value in `lo..hi`, sometimes a nasty one (1 in 31, so that with ~15
-/// numeric members about half the scenarios are valid and fly).
-fn number(lo: f64, hi: f64, nasty: &'static [f64]) -> impl Strategy<Value = f64> {
-    prop_oneof![30 => lo..hi, 1 => prop::sample::select(nasty)]
-}
-
-/// Mostly 10^e for e in `lo_exp..hi_exp` (log-uniform), sometimes a nasty value.
-fn log_number(lo_exp: f64, hi_exp: f64, nasty: &'static [f64]) -> impl Strategy<Value = f64> {
-    prop_oneof![
-        30 => (lo_exp..hi_exp).prop_map(|e| 10f64.powf(e)),
-        1 => prop::sample::select(nasty),
-    ]
-}
-
-/// A time step: mostly 1 ms to 10 s (log-uniform), rarely 0.1 ms to 1 ms (long runs), or nasty.
-fn time_step_s(nasty: &'static [f64]) -> impl Strategy<Value = f64> {
-    prop_oneof![
-        30 => (-3.0f64..1.0).prop_map(|e| 10f64.powf(e)),
-        2 => (-4.0f64..-3.0).prop_map(|e| 10f64.powf(e)),
-        1 => prop::sample::select(nasty),
-    ]
-}
-
-/// A tolerance: mostly 1e-12 to 1e-3, sometimes nasty.
-fn tolerance(nasty: &'static [f64]) -> impl Strategy<Value = f64> {
-    log_number(-12.0, -3.0, nasty)
-}
-
-fn integrator(nasty: &'static [f64]) -> impl Strategy<Value = IntegratorSettings> {
-    let method = prop::sample::select(Integrator::ALL.to_vec());
-    (method, time_step_s(nasty), tolerance(nasty), tolerance(nasty))
-        .prop_map(|(method, dt_s, rtol, atol)| IntegratorSettings { method, dt_s, rtol, atol })
-}
-
-/// Built-in names, known (in several spellings) and unknown.
-const MOTOR_NAMES: [&str; 15] = [
-    "C6",
-    "F50T",
-    "AeroTech_H242",
-    "h242t",
-    "c6",
-    " H242T ",
-    "B6-0",
-    "F50T",
-    "M1670-BS",
-    "Cesaroni_M1670",
-    "Estes_B6-0",
-    "Z9",
-    "",
-    "H242",
-    "C6\u{0}",
-];
-
-/// A number as an `.eng` file might write it, or not.
-fn eng_number(nasty: &'static [f64]) -> impl Strategy<Value = String> {
-    prop_oneof![
-        20 => (0.001f64..100.0).prop_map(|v| format!("{v:.3}")),
-        4 => number(-10.0, 3000.0, nasty).prop_map(|v| v.to_string()),
-        1 => prop::sample::select(vec!["x".into(), "1e999".into(), "-0".into(), String::new()]),
-    ]
-}
-
-/// A small `.eng` text: a header, 0 to 6 points, random line endings, maybe a random tail.
-/// Mostly well formed (increasing times, propellant lighter than the motor) so that many
-/// motors are read and flown; otherwise any numbers in any order.
-fn eng_text(nasty: &'static [f64]) -> impl Strategy<Value = String> {
-    let masses = (0.001f64..1.0, 1.01f64..3.0).prop_map(|(propellant_kg, ratio)| {
-        (format!("{propellant_kg:.4}"), format!("{:.4}", propellant_kg * ratio))
-    });
-    let random_masses = (eng_number(nasty), eng_number(nasty));
-    let header = (
-        "[A-Z][0-9]{1,3}",
-        eng_number(nasty),
-        eng_number(nasty),
-        prop::sample::select(vec!["0", "P", "3-5-7"]),
-        prop_oneof![4 => masses, 1 => random_masses],
-        prop::sample::select(vec!["Test", "A B", "Estes ", ""]),
-    );
-    let increasing =
-        prop::collection::vec((0.001f64..0.5, 0.0f64..500.0), 1..7).prop_map(|steps| {
-            let mut t_s = 0.0;
-            let to_text = |(dt_s, f_n): (f64, f64)| {
-                t_s += dt_s;
-                (format!("{t_s:.3}"), format!("{f_n:.2}"))
-            };
-            steps.into_iter().map(to_text).collect::<Vec<_>>()
-        });
-    let random = prop::collection::vec((eng_number(nasty), eng_number(nasty)), 0..7);
-    let points = prop_oneof![4 => increasing, 1 => random];
-    let ending = prop::sample::select(vec!["\n", "\r\n", "\r"]);
-    let tail = prop_oneof![6 => Just(String::new()), 1 => "[ -~\n;]{0,40}"];
-    (header, points, ending, tail).prop_map(|(h, points, ending, tail)| {
-        let (propellant, total) = h.4;
-        let mut text =
-            format!("; random\n{} {} {} {} {propellant} {total} {}", h.0, h.1, h.2, h.3, h.5);
-        for (t, f) in points {
-            text.push_str(&format!("{ending}{t} {f}"));
-        }
-        text + ending + &tail
-    })
-}
-
-fn motor(nasty: &'static [f64]) -> impl Strategy<Value = MotorSpec> {
-    let constant =
-        (log_number(-1.0, 4.7, nasty), log_number(-2.0, 3.0, nasty), log_number(-2.0, 2.0, nasty))
-            .prop_map(|(thrust_n, fuel_mass_kg, burn_rate_kg_s)| MotorSpec::Constant {
-                thrust_n,
-                fuel_mass_kg,
-                burn_rate_kg_s,
-            });
-    let builtin = prop::sample::select(MOTOR_NAMES.to_vec())
-        .prop_map(|name| MotorSpec::Builtin { name: name.to_string() });
-    let name =
-        prop::option::of(prop::sample::select(vec!["A1".to_string(), "a1".into(), "X".into()]));
-    let eng =
-        (eng_text(nasty), name).prop_map(|(file_text, motor)| MotorSpec::Eng { file_text, motor });
-    prop_oneof![4 => constant, 3 => builtin, 2 => eng]
-}
-
-fn stage(nasty: &'static [f64]) -> impl Strategy<Value = Stage> {
-    // Mostly no delay: a first stage must have none.
-    let delay = prop_oneof![10 => Just(0.0), 1 => number(0.0, 5.0, nasty)];
-    (log_number(-2.0, 2.5, nasty), motor(nasty), delay).prop_map(
-        |(dry_mass_kg, motor, ignition_delay_s)| Stage { dry_mass_kg, motor, ignition_delay_s },
-    )
-}
-
-fn drag(nasty: &'static [f64]) -> impl Strategy<Value = DragModel> {
-    let constant = number(0.0, 2.0, nasty).prop_map(|cd| DragModel::Constant { cd });
-    let points = || prop::collection::vec((number(0.0, 5.0, nasty), number(0.0, 2.0, nasty)), 0..6);
-    let sorted = points().prop_map(|mut points| {
-        points.sort_by(|a, b| a.0.total_cmp(&b.0));
-        DragModel::MachTable { points }
-    });
-    let unsorted = points().prop_map(|points| DragModel::MachTable { points });
-    prop_oneof![6 => constant, 3 => sorted, 1 => unsorted]
-}
-
-fn parachute(nasty: &'static [f64]) -> impl Strategy<Value = Option<Parachute>> {
-    let deploy = prop_oneof![
-        number(0.0, 10.0, nasty).prop_map(|delay_s| Deployment::Apogee { delay_s }),
-        number(-10.0, 3000.0, nasty).prop_map(|altitude_m| Deployment::Altitude { altitude_m }),
-    ];
-    let chute = (number(0.0, 2.0, nasty), number(0.0, 3.0, nasty), deploy)
-        .prop_map(|(cd, diameter_m, deploy)| Parachute { cd, diameter_m, deploy });
-    prop::option::of(chute)
-}
-
-fn scenario(nasty: &'static [f64]) -> impl Strategy<Value = Scenario> {
-    let version = prop_oneof![30 => Just(1u32), 1 => any::<u32>()];
-    // Mostly 1 to 3 stages (valid), sometimes none or 4 (too many).
-    let stages = prop_oneof![
-        1 => prop::collection::vec(stage(nasty), 0..=0),
-        12 => prop::collection::vec(stage(nasty), 1..=3),
-        1 => prop::collection::vec(stage(nasty), 4..=4),
-    ];
-    let atmosphere = prop::sample::select(AtmosphereModel::ALL.to_vec());
-    let gravity = prop::sample::select(GravityModel::ALL.to_vec());
-    let models = (drag(nasty), atmosphere, gravity, parachute(nasty), integrator(nasty));
-    (version, stages, number(0.0, 1.0, nasty), models).prop_map(
-        |(version, stages, area_m2, (drag, atmosphere, gravity, parachute, integrator))| Scenario {
-            version,
-            description: String::new(),
-            name: String::new(),
-            stages,
-            area_m2,
-            drag,
-            atmosphere,
-            gravity,
-            parachute,
-            integrator,
-            pinned: Vec::new(),
-            units: Default::default(),
-            dispersion: None,
-        },
-    )
-}
-
-/// The invariants every result must keep: samples (at least the first) in time order.
+/// The invariants every result must keep: samples (at least the first) in time order, each
+/// after the one before except where an event changes what a sample shows (a burnout, a
+/// separation, a parachute opening): then a second sample at the same time, which differs.
 fn check_ordered(flight: &Flight) -> Result<(), TestCaseError> {
     prop_assert!(!flight.samples.is_empty(), "a flight has at least its first sample");
-    let times = flight.samples.iter().map(|s| s.t_s);
-    let mut previous_s = f64::NEG_INFINITY;
-    for (i, t_s) in times.enumerate() {
+    prop_assert!(flight.samples.iter().all(|s| s.t_s.is_finite()), "a time is not finite");
+    for (i, pair) in flight.samples.windows(2).enumerate() {
+        let (before, after) = (&pair[0], &pair[1]);
         prop_assert!(
-            t_s.is_finite() && t_s >= previous_s,
-            "sample {i}: time {t_s} after {previous_s}"
+            after.t_s > before.t_s || (after.t_s == before.t_s && after != before),
+            "sample {}: {after:?} after {before:?}",
+            i + 1
         );
-        previous_s = t_s;
     }
     let mut previous_s = f64::NEG_INFINITY;
     for event in &flight.events {
@@ -439,62 +242,6 @@ fn extreme_relative_tolerance_is_rejected_or_sound() {
     }
 }
 
-/// Plausible members only: every one valid, upper stages with a delay (see models.rs,
-/// `event_staging_with_no_delay_dopri5`, for the Dormand–Prince bug with none).
-fn valid_scenario() -> impl Strategy<Value = Scenario> {
-    let constant = (1.0f64..5e4, 0.1f64..500.0, 0.1f64..50.0).prop_map(
-        |(thrust_n, fuel_mass_kg, burn_rate_kg_s)| MotorSpec::Constant {
-            thrust_n,
-            fuel_mass_kg,
-            burn_rate_kg_s,
-        },
-    );
-    let builtin = prop::sample::select(vec!["B6-0", "C6", "F50T", "H242T", "M1670-BS"])
-        .prop_map(|name| MotorSpec::Builtin { name: name.into() });
-    let motor = prop_oneof![constant, builtin];
-    let stage = (0.01f64..500.0, motor, 0.01f64..5.0).prop_map(|(dry_mass_kg, motor, delay_s)| {
-        Stage { dry_mass_kg, motor, ignition_delay_s: delay_s }
-    });
-    let stages = prop::collection::vec(stage, 1..=3).prop_map(|mut stages| {
-        stages[0].ignition_delay_s = 0.0;
-        stages
-    });
-    let deploy = prop_oneof![
-        (0.0f64..5.0).prop_map(|delay_s| Deployment::Apogee { delay_s }),
-        (1.0f64..2000.0).prop_map(|altitude_m| Deployment::Altitude { altitude_m }),
-    ];
-    let chute = prop::option::of(
-        (0.1f64..2.0, 0.1f64..3.0, deploy).prop_map(|(cd, diameter_m, deploy)| Parachute {
-            cd,
-            diameter_m,
-            deploy,
-        }),
-    );
-    let method = prop::sample::select(Integrator::ALL.to_vec());
-    let integrator = (method, (-2.0f64..0.0).prop_map(|e| 10f64.powf(e)), -10.0f64..-6.0).prop_map(
-        |(method, dt_s, e)| IntegratorSettings {
-            method,
-            dt_s,
-            rtol: 10f64.powf(e),
-            atol: 10f64.powf(e),
-        },
-    );
-    let air = prop::sample::select(AtmosphereModel::ALL.to_vec());
-    let gravity = prop::sample::select(GravityModel::ALL.to_vec());
-    (stages, 0.0f64..0.5, 0.0f64..1.0, air, gravity, chute, integrator).prop_map(
-        |(stages, area_m2, cd, atmosphere, gravity, parachute, integrator)| Scenario {
-            stages,
-            area_m2,
-            drag: DragModel::Constant { cd },
-            atmosphere,
-            gravity,
-            parachute,
-            integrator,
-            ..Scenario::default()
-        },
-    )
-}
-
 proptest! {
     #![proptest_config(config(300))]
 
@@ -516,26 +263,14 @@ proptest! {
 type Maximum = (f64, f64, fn(&Sample) -> f64);
 
 /// The summary's invariants on every accepted flight, beyond [`check_flight`]: every summary
-/// figure finite and every maximum at least the largest sample's (they are located between
-/// steps), at a time within the flight; a flight that rose and landed has an apogee
+/// figure finite and every maximum at least the largest sample's, for every method (they are
+/// located between steps, and never below a recorded sample), at a time within the flight; a flight that rose and landed has an apogee
 /// and any later one follows a burn since the one before; the highest apogee is above every
 /// sample (`check_apogee`).
-fn check_summary_invariants(
-    flight: &Flight,
-    settings: &IntegratorSettings,
-) -> Result<(), TestCaseError> {
+fn check_summary_invariants(flight: &Flight) -> Result<(), TestCaseError> {
     check_flight(flight)?;
     let summary = &flight.summary;
     let end_s = flight.samples.last().map_or(0.0, |s| s.t_s);
-    // A fixed-step method's samples are its step ends, among which the maxima are located:
-    // at least as large, exactly. Dormand–Prince's output samples come from the dense output
-    // of any step, and the maxima are located in the steps next to the largest step end; a
-    // dense output may overshoot between step ends by its tolerance (seen: 0.45 m/s at
-    // 988 m/s with rtol = atol = 1e-3), so there, equal to ten tolerances.
-    let slack = |value: f64| match settings.method {
-        Integrator::Dopri5 => 10.0 * (settings.rtol * value.abs() + settings.atol),
-        _ => 1e-12 * value.abs(),
-    };
     let maxima: [Maximum; 5] = [
         (summary.max_speed_m_s, summary.max_speed_time_s, |s: &Sample| s.velocity_m_s.abs()),
         (summary.max_acceleration_m_s2, summary.max_acceleration_time_s, |s: &Sample| {
@@ -553,7 +288,7 @@ fn check_summary_invariants(
         prop_assert!(value.is_finite() && t_s.is_finite(), "maximum {index}: {summary:?}");
         prop_assert!((0.0..=end_s).contains(&t_s), "maximum {index} at {t_s} s of {end_s} s");
         let largest = flight.samples.iter().map(of).fold(0.0, f64::max);
-        prop_assert!(value >= largest - slack(largest), "maximum {index}: {value} < {largest}");
+        prop_assert!(value >= largest, "maximum {index}: {value} below a sample's {largest}");
     }
     let rose = flight.samples.iter().any(|s| s.altitude_m > 0.0);
     if flight.outcome == Outcome::Landed && rose {
@@ -597,12 +332,14 @@ fn summary_scenario() -> impl Strategy<Value = Scenario> {
 /// [`check_summary_invariants`] on every accepted flight.
 #[test]
 fn twenty_thousand_scenarios_keep_every_invariant() {
-    const CASES: u32 = 20_000;
-    let mut runner = proptest::test_runner::TestRunner::new(config(CASES));
+    // PROPERTY_CASES runs more (with PROPTEST_RNG_SEED, other) scenarios than CI's.
+    let cases: u32 =
+        std::env::var("PROPERTY_CASES").ok().and_then(|n| n.parse().ok()).unwrap_or(20_000);
+    let mut runner = proptest::test_runner::TestRunner::new(config(cases));
     let result = runner.run(&summary_scenario(), |scenario| {
         if let Ok(flight) = run(&scenario)? {
             ACCEPTED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            check_summary_invariants(&flight, &scenario.integrator)?;
+            check_summary_invariants(&flight)?;
         }
         Ok(())
     });
@@ -610,8 +347,8 @@ fn twenty_thousand_scenarios_keep_every_invariant() {
         panic!("{error}");
     }
     let accepted = ACCEPTED.load(std::sync::atomic::Ordering::Relaxed);
-    eprintln!("{CASES} scenarios, {accepted} flown and checked");
-    assert!(accepted >= CASES as usize / 2, "only {accepted} of {CASES} flew");
+    eprintln!("{cases} scenarios, {accepted} flown and checked");
+    assert!(accepted >= cases as usize / 2, "only {accepted} of {cases} flew");
 }
 
 /// A first stage burning for 2e-300 s leaves the rocket airborne at exactly h = 0; with Euler

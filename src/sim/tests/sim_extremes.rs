@@ -143,7 +143,7 @@ fn vacuum_maxima_have_closed_forms() {
 /// which the speed approaches the terminal speed v_t = √(m g / k) from below,
 /// v = v_t tanh(g t / v_t). After 14 s of falling (13 time constants v_t/g) it is within 1e-10
 /// of v_t, so the maximum speed is v_t to 1e-6 (RK4 at dt 0.01 s, Dormand–Prince), at
-/// landing, and never above it.
+/// landing (or where the speed is already the landing's to 1e-9), and never above it.
 #[test]
 fn max_speed_of_a_long_fall_is_the_terminal_speed() {
     let dry_kg = 1.0;
@@ -166,8 +166,17 @@ fn max_speed_of_a_long_fall_is_the_terminal_speed() {
         let what = format!("{method:?}: max speed");
         assert_close(summary.max_speed_m_s, v_t, Tol::Rel(1e-6), &what);
         assert!(summary.max_speed_m_s <= v_t * (1.0 + 1e-9), "{what} above v_t");
-        let landing_s = flight.samples.last().unwrap().t_s;
-        assert_close(summary.max_speed_time_s, landing_s, Tol::Abs(1e-9), "time of max speed");
+        let landing = flight.samples.last().unwrap();
+        if method == Integrator::Dopri5 {
+            // Its output samples come from the dense output, which may put a speed a hair
+            // (within its tolerance) above the landing's: the maximum is then that sample's,
+            // at its time, as flat as the landing's.
+            let landing_m_s = landing.velocity_m_s.abs();
+            assert_close(summary.max_speed_m_s, landing_m_s, Tol::Rel(1e-9), "max vs landing");
+            assert!(summary.max_speed_time_s > landing.t_s - 5.0, "{what} long before landing");
+        } else {
+            assert_close(summary.max_speed_time_s, landing.t_s, Tol::Abs(1e-9), "its time");
+        }
     }
 }
 

@@ -190,7 +190,7 @@ fn defect_no_pad_fixed_thrust_below_dry_weight_never_lifts_off() {
         let inputs = Inputs { thrust_n, ..Inputs::default() };
         let flight = simulate(&inputs).expect("valid inputs");
         let weight_n = inputs.dry_mass_kg() * GRAVITY_M_S2;
-        assert_eq!(flight.outcome, Outcome::NoLiftoff { thrust_n, weight_n });
+        assert_eq!(flight.outcome, Outcome::NoLiftoff { thrust_n, weight_n, at_s: None });
         let message = flight.outcome.to_string();
         assert!(message.to_lowercase().contains("does not lift off"), "{message}");
         assert!(message.contains(&format_number(thrust_n)), "{message} names the thrust");
@@ -370,4 +370,63 @@ fn regress_two_apogees_the_summary_gives_the_highest_at_its_time() {
     let top = flight.samples.iter().map(|s| s.altitude_m).fold(0.0, f64::max);
     assert_close(flight.summary.apogee_m, top, Tol::Rel(1e-12), "apogee");
     assert!(highest.at.altitude_m >= top * (1.0 - 1e-12), "the apogee event is the top");
+}
+
+/// A thrust curve that never lifts its rocket: the sentence states the thrust and weight of
+/// the instant where they came closest (the curve's peak), the thrust below the weight, and
+/// never two figures that read the same.
+#[test]
+fn regress_no_liftoff_states_the_figures_that_decided() {
+    let text = include_str!("../../../scenarios/too-heavy.json");
+    let mut scenario = rocket_sim_core::Scenario::from_json(text).expect("the example reads");
+    for dry_mass_kg in [1.5, 1.41, 1.4095, 1.4092] {
+        scenario.stages[0].dry_mass_kg = dry_mass_kg;
+        let flight = rocket_sim_core::simulate_scenario(&scenario).expect("it flies or stays");
+        let Outcome::NoLiftoff { thrust_n, weight_n, at_s } = flight.outcome else {
+            continue;
+        };
+        assert!(thrust_n < weight_n, "{dry_mass_kg} kg: {}", flight.outcome);
+        let peak =
+            rocket_sim_core::motor::builtin_motor("C6").expect("built in").curve.peak_thrust_n();
+        assert_eq!(thrust_n, peak, "{dry_mass_kg} kg: the figures of the curve's peak");
+        assert!(at_s.is_some_and(|t_s| t_s > 0.0 && t_s < 1.0), "{}", flight.outcome);
+        let message = flight.outcome.to_string();
+        let figures: Vec<&str> =
+            message.split(' ').filter(|w| w.starts_with(|c: char| c.is_ascii_digit())).collect();
+        assert_ne!(figures[0], figures[1], "{message}");
+    }
+}
+
+/// A falling upper stage lit just above the ground turns up 0.9 mm below it between two
+/// Dormand–Prince step ends above it: a landing, for every method, not a flight that touches
+/// the ground and flies on (to 430 m).
+#[test]
+fn regress_a_landing_between_two_step_ends_above_the_ground_is_found() {
+    use rocket_sim_core::{IntegratorSettings, MotorSpec, Scenario, Stage};
+    let constant = |thrust_n, fuel_mass_kg, burn_rate_kg_s| MotorSpec::Constant {
+        thrust_n,
+        fuel_mass_kg,
+        burn_rate_kg_s,
+    };
+    let booster =
+        Stage { dry_mass_kg: 1.0, motor: constant(60.0, 0.5, 0.5), ignition_delay_s: 0.0 };
+    let upper = Stage {
+        dry_mass_kg: 1.0,
+        motor: constant(25.0, 1.0, 0.1),
+        ignition_delay_s: 1.5099188897736897,
+    };
+    for method in Integrator::ALL {
+        let scenario = Scenario {
+            stages: vec![booster.clone(), upper.clone()],
+            area_m2: 0.001,
+            drag: rocket_sim_core::drag::DragModel::Constant { cd: 0.5 },
+            integrator: IntegratorSettings { method, dt_s: 0.01, rtol: 1e-9, atol: 1e-9 },
+            ..Scenario::default()
+        };
+        let flight = rocket_sim_core::simulate_scenario(&scenario).expect("it flies");
+        let lowest = flight.samples.iter().map(|s| s.altitude_m).fold(f64::INFINITY, f64::min);
+        assert!(lowest >= 0.0, "{method:?}: a sample {lowest} m below the pad");
+        let landing = event_at(&flight, EventKind::Landing);
+        assert!(landing.t_s < 5.0, "{method:?}: landed at {} s, after flying on", landing.t_s);
+    }
 }

@@ -209,9 +209,17 @@ fn rejects_zero_burn_rate_with_fuel() {
 #[test]
 fn rejects_structural_mistakes_naming_the_member() {
     let mut scenario = full_scenario();
-    scenario.stages[0].ignition_delay_s = 1.0;
-    let error = refused(&scenario, "first delay");
-    assert_eq!(error, Problem::FirstStageDelay.at(Member::Stage(0, StageMember::IgnitionDelay)));
+    for delay_s in [1.0, 1e-300] {
+        scenario.stages[0].ignition_delay_s = delay_s;
+        let error = refused(&scenario, "first delay");
+        let first_delay = Member::Stage(0, StageMember::IgnitionDelay);
+        assert_eq!(error, Problem::FirstStageDelay { delay_s }.at(first_delay));
+        let message = error.to_string();
+        assert!(
+            message.contains(&format!("not {} s", rocket_sim_core::format_number(delay_s))),
+            "{message}"
+        );
+    }
     let mut scenario = full_scenario();
     scenario.stages.clear();
     assert_eq!(refused(&scenario, "no stage"), Problem::StageCount { found: 0 }.at(Member::Stages));

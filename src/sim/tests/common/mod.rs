@@ -8,6 +8,8 @@
 #![allow(dead_code)]
 
 pub mod scenarios;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod strategies;
 
 use rocket_sim_core::recovery::{Deployment, Parachute};
 use rocket_sim_core::{
