@@ -423,17 +423,18 @@ impl Run {
             if kind == Watched::Landing
                 && !changes_sign(g_start, g_end)
                 && turns_up(&step.y0, &step.y1)
+                && step.y0.velocity_m_s < 0.0
             {
+                if g_start <= 0.0 {
+                    // At the pad's height and going down: it lands where it is.
+                    return Some(Crossing { kind, t_s: step.t0_s, state: step.y0 });
+                }
                 // The lowest point, where the velocity turns from down to up: the search for
                 // the ground ends there, if the ground is touched at all.
                 let speed_down = |tau_s: f64| -step.state_at(f, at(tau_s)).velocity_m_s;
                 let (down, up) = (-step.y0.velocity_m_s, -step.y1.velocity_m_s);
                 span_s = locate_crossing(speed_down, span_s, down, up);
                 g_end = g(at(span_s), &step.state_at(f, at(span_s)));
-                if g_start <= 0.0 {
-                    // At the pad's height and going down: it lands where it is.
-                    return Some(Crossing { kind, t_s: step.t0_s, state: step.y0 });
-                }
             }
             if !changes_sign(g_start, g_end) {
                 continue;

@@ -102,7 +102,7 @@ fn each_watch_crossed_answers_as_its_events_functions_do() {
     let model = Model { vehicle, atmosphere: scenario.atmosphere, gravity: scenario.gravity };
     let airborne = Phase { held: false, ..model.on_the_pad() };
     // Each side of zero and of the parachute's altitude (100 m), by a little and by one ulp,
-    // and the non-finite values a thrown step may reach before its finiteness is tested.
+    // and, as a step's start, the non-finite values a thrown step may reach.
     let (below_m, above_m) =
         (f64::from_bits(100f64.to_bits() - 1), f64::from_bits(100f64.to_bits() + 1));
     let values = [
@@ -141,7 +141,9 @@ fn each_watch_crossed_answers_as_its_events_functions_do() {
     ];
     let (mut crossings, mut tested) = (0, 0);
     for (watch, model, phase, times_s) in watches {
-        for (y0, y1) in states.iter().flat_map(|y0| states.iter().map(move |y1| (y0, y1))) {
+        // A step's end that is not finite ends the quiet loop whatever the answer.
+        let ends = states.iter().filter(|y| y.altitude_m.is_finite() && y.velocity_m_s.is_finite());
+        for (y0, y1) in states.iter().flat_map(|y0| ends.clone().map(move |y1| (y0, y1))) {
             for pair in times_s.windows(2).chain([[0.0, 0.1].as_slice()]) {
                 let (t0_s, t1_s) = (pair[0], pair[1]);
                 let crossed = watch.crossed(model, &phase, (t0_s, y0), (t1_s, y1));

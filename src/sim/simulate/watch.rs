@@ -71,8 +71,9 @@ impl Watch {
             let (h0_m, h1_m) = (y0.altitude_m, y1.altitude_m);
             let landing =
                 changes_sign(h0_m, h1_m) || lands_where_it_is(Watched::Landing, h0_m, h1_m);
-            // `|`, not `||`: each is a comparison or two, cheaper than a branch between them.
-            landing | turns_up(y0, y1) | changes_sign(y0.velocity_m_s, y1.velocity_m_s)
+            // The apogee's sign change or a turn up ([`turns_up`]): the velocity is above 0 at
+            // one end only. `|`, not `||`: cheaper than a branch between them.
+            landing | ((y0.velocity_m_s > 0.0) != (y1.velocity_m_s > 0.0))
         };
         match self {
             Watch::OnThePad => {
@@ -104,11 +105,11 @@ pub(super) fn may_happen(
         || (kind == Watched::Landing && turns_up(y0, y1))
 }
 
-/// Whether the step from `y0` to `y1` turns from falling to rising (a falling upper stage lit
-/// again): its altitude has a lowest point inside.
+/// Whether the step from `y0` to `y1` turns from falling (or rest) to rising, as a falling
+/// upper stage lit again does: its altitude may have a lowest point inside.
 #[inline(always)]
 pub(super) fn turns_up(y0: &State, y1: &State) -> bool {
-    y0.velocity_m_s < 0.0 && y1.velocity_m_s > 0.0
+    !(y0.velocity_m_s > 0.0) && y1.velocity_m_s > 0.0
 }
 
 /// Whether an event function with these values at a step's ends crosses zero in the step.
