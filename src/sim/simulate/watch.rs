@@ -109,7 +109,9 @@ pub(super) fn may_happen(
 /// upper stage lit again does: its altitude may have a lowest point inside.
 #[inline(always)]
 pub(super) fn turns_up(y0: &State, y1: &State) -> bool {
-    !(y0.velocity_m_s > 0.0) && y1.velocity_m_s > 0.0
+    // Not "below or at 0": a start that is not a number counts as not rising, as in `crossed`.
+    let rising_at_start = y0.velocity_m_s > 0.0;
+    !rising_at_start && y1.velocity_m_s > 0.0
 }
 
 /// Whether an event function with these values at a step's ends crosses zero in the step.
