@@ -165,11 +165,19 @@ pub(crate) struct Peaks {
     /// below a value the flight's own samples show, even where the search inside the steps
     /// around the largest step end misses a larger value inside another step.
     sampled: Located,
+    /// The highest of those samples' altitudes, m (Dormand–Prince's dense output can put an
+    /// output sample a hair above the apogee located where its velocity turns).
+    highest_sample: Peak,
 }
 
 impl Default for Peaks {
     fn default() -> Self {
-        Peaks { phase: PhaseMaxima::NONE, located: Located::default(), sampled: Located::default() }
+        Peaks {
+            phase: PhaseMaxima::NONE,
+            located: Located::default(),
+            sampled: Located::default(),
+            highest_sample: Peak::default(),
+        }
     }
 }
 
@@ -235,11 +243,20 @@ impl Peaks {
 
     /// Takes in a sample recorded other than at a step end.
     pub fn sample(&mut self, sample: &Sample) {
+        if sample.altitude_m > self.highest_sample.value {
+            self.highest_sample = Peak { value: sample.altitude_m, t_s: sample.t_s };
+        }
         for (best, value) in self.sampled.peaks_mut().into_iter().zip(values(sample)) {
             if value > best.value {
                 *best = Peak { value, t_s: sample.t_s };
             }
         }
+    }
+
+    /// The highest altitude of the samples taken in by [`Peaks::sample`] (0 m at t = 0 if none
+    /// is above the pad).
+    pub fn highest_sample(&self) -> Peak {
+        self.highest_sample
     }
 
     /// The maxima of the phases settled so far: each the located one, or a recorded sample's

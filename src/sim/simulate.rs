@@ -64,7 +64,8 @@ fn fly(
     let mut run = Run::new(model, &scenario.integrator, max_samples);
     run.settings.quiet_runs = stepping == Stepping::QuietRuns && !run.settings.method.is_adaptive();
     let outcome = run.fly()?;
-    let mut summary = Summary::new(&run.log.peaks.located(), &run.log.events);
+    let peaks = &run.log.peaks;
+    let mut summary = Summary::new(&peaks.located(), &run.log.events, peaks.highest_sample());
     summary.descent_rate_m_s = run.descent_rate_m_s();
     if !summary.is_finite() {
         return Err(run.diverged(Divergence::SummaryNotFinite));

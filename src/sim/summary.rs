@@ -2,7 +2,7 @@
 //! integration step (`peaks.rs`). Each maximum is over the whole flight and at least 0.
 
 use crate::flight::{Event, EventKind, Sample};
-use crate::peaks::Located;
+use crate::peaks::{Located, Peak};
 
 /// Time, altitude and velocity at one event.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -97,8 +97,10 @@ impl Summary {
         always.into_iter().chain(optional.into_iter().flatten()).chain(burnouts).all(f64::is_finite)
     }
 
-    /// Summarises a flight from the maxima located while it was simulated, and its events.
-    pub(crate) fn new(located: &Located, events: &[Event]) -> Summary {
+    /// Summarises a flight from the maxima located while it was simulated, its events, and its
+    /// highest sample other than at a step end: the apogee is the highest apogee event, or that
+    /// sample where it is higher, so that no sample is above the reported apogee.
+    pub(crate) fn new(located: &Located, events: &[Event], highest_sample: Peak) -> Summary {
         let at = |kind| events.iter().find(|e| e.kind == kind).map(|e| e.at);
         let liftoff = at(EventKind::Liftoff);
         let landing = at(EventKind::Landing);
@@ -110,9 +112,16 @@ impl Summary {
             .iter()
             .filter(|e| e.kind == EventKind::Apogee)
             .max_by(|a, b| a.at.altitude_m.total_cmp(&b.at.altitude_m));
+        let (apogee_m, apogee_time_s) = match highest {
+            Some(e) if e.at.altitude_m >= highest_sample.value => {
+                (e.at.altitude_m.max(0.0), Some(e.at.t_s))
+            }
+            _ if highest_sample.value > 0.0 => (highest_sample.value, Some(highest_sample.t_s)),
+            _ => (0.0, None),
+        };
         Summary {
-            apogee_m: highest.map_or(0.0, |e| e.at.altitude_m.max(0.0)),
-            apogee_time_s: highest.map(|e| e.at.t_s),
+            apogee_m,
+            apogee_time_s,
             max_speed_m_s: located.speed_m_s.value,
             max_speed_time_s: located.speed_m_s.t_s,
             max_acceleration_m_s2: located.acceleration_m_s2.value,

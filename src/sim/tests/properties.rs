@@ -133,7 +133,17 @@ fn check_apogee(flight: &Flight) -> Result<(), TestCaseError> {
         return Err(TestCaseError::fail(format!("landed without an apogee: {:?}", flight.events)));
     };
     let summary = &flight.summary;
-    prop_assert_eq!(summary.apogee_time_s, Some(highest.at.t_s));
+    // The highest apogee event, or a sample above it (a dense output's hair above the turn).
+    let at_sample = flight
+        .samples
+        .iter()
+        .any(|s| Some(s.t_s) == summary.apogee_time_s && s.altitude_m == summary.apogee_m);
+    prop_assert!(
+        summary.apogee_time_s == Some(highest.at.t_s) || at_sample,
+        "apogee {} m at {:?} s is neither the highest apogee event nor a sample",
+        summary.apogee_m,
+        summary.apogee_time_s
+    );
     let top = flight.samples.iter().map(|s| s.altitude_m).fold(0.0, f64::max);
     prop_assert!(summary.apogee_m >= top, "apogee {} below a sample at {top}", summary.apogee_m);
     Ok(())
