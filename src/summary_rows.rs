@@ -134,10 +134,11 @@ pub fn outcome_text(outcome: &Outcome, units: Units) -> String {
     match outcome {
         Outcome::NoLiftoff { thrust_n, weight_n, at_s } => {
             let force = Dimension::Force;
-            let [thrust, weight] = distinct_figures([*thrust_n, *weight_n], |si, digits| {
+            let written = |si, digits| {
                 let shown = format_significant(force.shown(si, units), digits);
                 format!("{shown} {}", force.unit(units))
-            });
+            };
+            let [thrust, weight] = distinct_figures([*thrust_n, *weight_n], &written);
             let when = no_liftoff_when(*at_s);
             format!("Does not lift off: thrust {thrust} is less than its weight {weight}{when}")
         }

@@ -127,9 +127,8 @@ impl fmt::Display for Outcome {
         match self {
             Outcome::Landed => write!(f, "Flew and landed"),
             Outcome::NoLiftoff { thrust_n, weight_n, at_s } => {
-                let [thrust, weight] = distinct_figures([*thrust_n, *weight_n], |value, digits| {
-                    format!("{} N", format_significant(value, digits))
-                });
+                let newtons = |value, digits| format!("{} N", format_significant(value, digits));
+                let [thrust, weight] = distinct_figures([*thrust_n, *weight_n], &newtons);
                 let when = no_liftoff_when(*at_s);
                 write!(
                     f,
@@ -149,18 +148,11 @@ pub fn no_liftoff_when(at_s: Option<f64>) -> String {
     }
 }
 
-/// `values` written by `format(value, significant digits)` with as few digits as tell them
+/// Two figures written by `format(value, significant digits)` with as few digits as tell them
 /// apart (at least 4): two different figures never read the same.
-pub fn distinct_figures<const N: usize>(
-    values: [f64; N],
-    format: impl Fn(f64, u32) -> String,
-) -> [String; N] {
+pub fn distinct_figures(values: [f64; 2], format: &dyn Fn(f64, u32) -> String) -> [String; 2] {
     let written = |digits: u32| values.map(|value| format(value, digits));
-    let distinct = |texts: &[String; N]| {
-        texts.iter().enumerate().all(|(i, a)| {
-            texts.iter().zip(values).skip(i + 1).all(|(b, v)| a != b || values[i] == v)
-        })
-    };
+    let distinct = |texts: &[String; 2]| texts[0] != texts[1] || values[0] == values[1];
     (4..=17).map(written).find(distinct).unwrap_or_else(|| written(17))
 }
 
@@ -191,8 +183,8 @@ mod tests {
     #[test]
     fn close_figures_get_the_digits_that_tell_them_apart() {
         let format = |value: f64, digits| format_significant(value, digits);
-        assert_eq!(distinct_figures([14.0912, 14.0949], format), ["14.091", "14.095"]);
-        assert_eq!(distinct_figures([4000.0, 4905.0], format), ["4 000", "4 905"]);
-        assert_eq!(distinct_figures([2.0, 2.0], format), ["2", "2"], "equal values read equal");
+        assert_eq!(distinct_figures([14.0912, 14.0949], &format), ["14.091", "14.095"]);
+        assert_eq!(distinct_figures([4000.0, 4905.0], &format), ["4 000", "4 905"]);
+        assert_eq!(distinct_figures([2.0, 2.0], &format), ["2", "2"], "equal values read equal");
     }
 }
