@@ -3,6 +3,7 @@
 //! while open, and only once the inputs have stopped changing for a moment.
 
 use super::canvas_backend::Canvas2dBackend;
+use super::clock::now_ms;
 use super::settled::settled_scenario;
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
@@ -37,10 +38,6 @@ struct Accuracy {
 /// Most time the curves may take, ms: a pause the reader notices but does not mind, once the
 /// inputs have settled (a costly rocket gets the largest, cheapest steps only).
 const CURVES_BUDGET_MS: f64 = 150.0;
-
-fn now_ms() -> f64 {
-    web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now())
-}
 
 fn measure(scenario: &Scenario) -> Result<Accuracy, String> {
     let error = step_error(scenario)?;

@@ -2,6 +2,7 @@
 //! attributes that tests and benchmarks read.
 
 use super::canvas_backend::Canvas2dBackend;
+use super::clock::now_ms;
 use super::state::{PinnedFlight, SharedFlight};
 use crate::chart::{
     draw_chart, text_scale_for_width, thinned_pairs, thinned_points, ChartLine, ChartStyle,
@@ -63,7 +64,6 @@ pub fn draw_on_canvas(
     size: CssSize,
     overlay: Overlay,
 ) -> Result<PlotFrame, String> {
-    let window = web_sys::window().ok_or("no window")?;
     let (backend, pixel_ratio) = sized_backend(canvas, size)?;
     let (css_width, width) = (size.width.max(200.0), canvas.width());
     let text_scale = overlay.text_scale * text_scale_for_width(css_width);
@@ -89,7 +89,7 @@ pub fn draw_on_canvas(
     let _ = canvas.set_attribute("data-markers", &drawn.labels.join(","));
     let _ = canvas.set_attribute("data-lines", &lines.len().to_string());
     let _ = canvas.set_attribute("data-label-px", &drawn.label_font_px.to_string());
-    mark_rendered(canvas, &window, flight.simulate_ms);
+    mark_rendered(canvas, flight.simulate_ms);
     // The frame in CSS pixels, where pointer events are.
     let css = |device_px: f64| device_px / pixel_ratio;
     let frame = drawn.frame;
@@ -125,16 +125,12 @@ pub fn sized_backend(
 pub fn mark_drawn(canvas: &HtmlCanvasElement) {
     let count: u64 =
         canvas.get_attribute("data-render-count").and_then(|text| text.parse().ok()).unwrap_or(0);
-    let now_ms = web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now());
     let _ = canvas.set_attribute("data-render-count", &(count + 1).to_string());
-    let _ = canvas.set_attribute("data-rendered-at", &now_ms.to_string());
+    let _ = canvas.set_attribute("data-rendered-at", &now_ms().to_string());
 }
 
-fn mark_rendered(canvas: &HtmlCanvasElement, window: &web_sys::Window, simulate_ms: f64) {
-    let count: u64 =
-        canvas.get_attribute("data-render-count").and_then(|text| text.parse().ok()).unwrap_or(0);
-    let now_ms = window.performance().map(|p| p.now()).unwrap_or(0.0);
-    let _ = canvas.set_attribute("data-render-count", &(count + 1).to_string());
-    let _ = canvas.set_attribute("data-rendered-at", &now_ms.to_string());
+/// As [`mark_drawn`], with the core's time for the flight drawn in `data-simulate-ms`.
+fn mark_rendered(canvas: &HtmlCanvasElement, simulate_ms: f64) {
+    mark_drawn(canvas);
     let _ = canvas.set_attribute("data-simulate-ms", &simulate_ms.to_string());
 }

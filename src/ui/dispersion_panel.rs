@@ -5,6 +5,7 @@
 //! of flights within a tolerance of a target apogee.
 
 use super::canvas_backend::Canvas2dBackend;
+use super::clock::now_ms;
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
 use super::unfolded::Unfolded;
@@ -23,10 +24,6 @@ use wasm_bindgen_futures::JsFuture;
 /// How long one slice of flights may run before the page gets the thread back, ms: well
 /// under a 60 Hz frame, so that a slider still moves while a long dispersion runs.
 const SLICE_MS: f64 = 10.0;
-
-fn now_ms() -> f64 {
-    web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now())
-}
 
 /// Resolves on the next task: the browser may paint and handle input in between.
 async fn next_task() {

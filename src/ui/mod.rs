@@ -8,6 +8,7 @@ mod canvas;
 mod canvas_backend;
 mod chart_canvas;
 mod choice_select;
+mod clock;
 mod comparison;
 mod dispersion_panel;
 mod display_options;

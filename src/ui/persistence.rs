@@ -12,6 +12,7 @@
 //! the address by `history.replaceState` (so the back button is not flooded, and within
 //! browsers' limits on how often it may be called: Safari refuses more than 100 calls in 30 s).
 
+use super::clock;
 use super::state::AppState;
 use crate::share::{from_fragment, from_stored, to_fragment, to_stored, FRAGMENT_PREFIX};
 use crate::sim::Scenario;
@@ -53,9 +54,7 @@ fn fragment() -> String {
 
 /// Whether this page load is a reload (not a link opened or typed).
 fn is_reload() -> bool {
-    let Some(performance) = web_sys::window().and_then(|w| w.performance()) else {
-        return false;
-    };
+    let Some(performance) = clock::performance() else { return false };
     let entries = performance.get_entries_by_type("navigation");
     let timing = entries.get(0).dyn_into::<web_sys::PerformanceNavigationTiming>().ok();
     timing.is_some_and(|t| t.type_() == web_sys::NavigationType::Reload)

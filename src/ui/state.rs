@@ -1,6 +1,7 @@
 //! The app's reactive state: the scenario in one signal (the one model of the inputs), the
 //! text of number boxes while they are being typed in, and the simulation derived from them.
 
+use super::clock::now_ms;
 use crate::analysis::report::report_run;
 use crate::chart::Quantity;
 use crate::controls::field::with_low_speed_cd;
@@ -113,12 +114,11 @@ fn table_of(scenario: &Scenario) -> Option<DragModel> {
 /// the widest chart, far fewer than a fine time step makes (the summary still uses every step).
 const DISPLAY_SAMPLES: usize = 8000;
 
-/// Simulates `scenario`, timing the core with `performance.now()`.
+/// Simulates `scenario`, timing the core.
 fn timed_simulation(scenario: &Scenario) -> Result<SharedFlight, ScenarioError> {
-    let now = || web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now());
-    let started_ms = now();
+    let started_ms = now_ms();
     let result = simulate_scenario_keeping(scenario, Some(DISPLAY_SAMPLES));
-    let simulate_ms = now() - started_ms;
+    let simulate_ms = now_ms() - started_ms;
     if result.is_err() {
         mark_refused(simulate_ms);
     }

@@ -4,6 +4,7 @@
 //! scenario's own method), and how far that is from the full flight is said beside it.
 
 use super::canvas_backend::Canvas2dBackend;
+use super::clock::now_ms;
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
 use super::unfolded::Unfolded;
@@ -22,10 +23,6 @@ use plotters::prelude::DrawingArea;
 /// Most time one change may spend on the sweep, ms: what a 60 Hz frame leaves after the
 /// flight and its charts. The report's rocket needs about a tenth of it (101 points).
 const SWEEP_BUDGET_MS: f64 = 12.0;
-
-fn now_ms() -> f64 {
-    web_sys::window().and_then(|w| w.performance()).map_or(0.0, |p| p.now())
-}
 
 /// The second figures a sweep can show under the apogee.
 const SECOND_FIGURES: [ComparedFigure; 3] =
