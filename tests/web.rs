@@ -30,8 +30,9 @@ async fn mount_page() -> (Element, AppState) {
     let (sender, receiver) = std::sync::mpsc::channel();
     leptos::mount::mount_to(root.clone().unchecked_into(), move || {
         let state = AppState::new(Scenario::default());
+        provide_context(state);
         sender.send(state).unwrap();
-        view! { <Page state=state /> }
+        view! { <Page /> }
     })
     .forget();
     let state = receiver.recv().unwrap();

@@ -78,12 +78,10 @@ fn verdict(a: &Accuracy, units: Units) -> String {
 
 /// The folded area.
 #[component]
-pub fn AccuracyPanel(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn AccuracyPanel() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let open = RwSignal::new(false);
-    let settled = settled_scenario(state, open.into(), Duration::from_millis(200));
+    let settled = settled_scenario(state.flight_inputs, open.into(), Duration::from_millis(200));
     let result = Memo::new(move |_| settled.with(|s| s.as_ref().map(measure)));
     let text = move || match result.get() {
         None => "Measuring…".to_string(),
@@ -113,7 +111,7 @@ pub fn AccuracyPanel(
         view! {
             <p class="verdict" data-testid="accuracy-verdict" aria-live="polite">{text}</p>
             <Show when=move || open.get()>
-                <ToolCanvas state=state test_id="accuracy-chart" label=label paint=paint />
+                <ToolCanvas test_id="accuracy-chart" label=label paint=paint />
             </Show>
             <p class="hint" data-testid="accuracy-orders">{orders}</p>
         }

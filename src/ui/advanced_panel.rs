@@ -17,36 +17,31 @@ use leptos::prelude::*;
 
 /// The advanced model choices, one labelled control each.
 #[component]
-pub fn AdvancedPanel(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn AdvancedPanel() -> impl IntoView {
     view! {
         <div class="advanced-controls">
             <ChoiceSelect
-                state=state
                 label="Atmosphere"
                 options=AtmosphereModel::ALL.map(|m| (m.id(), m.label())).to_vec()
                 get=|s| s.atmosphere.id()
                 set=|s, id| if let Some(model) = AtmosphereModel::from_id(id) { s.atmosphere = model }
             />
             <ChoiceSelect
-                state=state
                 label="Gravity"
                 options=GravityModel::ALL.map(|m| (m.id(), m.label())).to_vec()
                 get=|s| s.gravity.id()
                 set=|s, id| if let Some(model) = GravityModel::from_id(id) { s.gravity = model }
             />
-            <DragChoice state=state />
-            <MotorPicker state=state index=0 />
-            <StagesEditor state=state />
-            <ParachuteControls state=state />
+            <DragChoice />
+            <MotorPicker index=0 />
+            <StagesEditor />
+            <ParachuteControls />
             <fieldset class="control tolerances">
                 <legend>"Dormand\u{2013}Prince tolerances"</legend>
-                <LabeledNumber state=state control=ControlId::RelativeTolerance label="Relative " />
-                <LabeledNumber state=state control=ControlId::AbsoluteTolerance label="Absolute (m, m/s) " />
+                <LabeledNumber control=ControlId::RelativeTolerance label="Relative " />
+                <LabeledNumber control=ControlId::AbsoluteTolerance label="Absolute (m, m/s) " />
             </fieldset>
-            <ScenarioIo state=state />
+            <ScenarioIo />
         </div>
     }
 }
@@ -54,10 +49,8 @@ pub fn AdvancedPanel(
 /// Constant Cd, or a Cd–Mach table (the transonic example scaled from the drag coefficient,
 /// or a loaded scenario's own).
 #[component]
-fn DragChoice(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+fn DragChoice() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let table =
         Memo::new(move |_| state.scenario.with(|s| matches!(s.drag, DragModel::MachTable { .. })));
     let error = Memo::new(move |_| state.error_for(ControlId::Drag));

@@ -34,37 +34,36 @@ pub fn App() -> impl IntoView {
     let restored = restore();
     let state = AppState::new(restored.scenario);
     state.notice.set(restored.notice);
+    provide_context(state);
     keep(state);
-    view! { <Page state=state /> }
+    view! { <Page /> }
 }
 
-/// The page for `state`.
+/// The page, for the [`AppState`] in context.
 #[component]
-pub fn Page(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
-    let controls = Field::ALL.map(|field| view! { <FieldControl state=state field=field /> });
-    let shown = Signal::from(state.shown);
+pub fn Page() -> impl IntoView {
+    let state = expect_context::<AppState>();
+    let controls = Field::ALL.map(|field| view! { <FieldControl field=field /> });
+    let (shown, units) = (Signal::from(state.shown), Signal::from(state.units));
     let stale = Signal::from(Memo::new(move |_| state.stale_reason()));
     let charts = Quantity::REPORT.map(|quantity| {
-        view! { <ChartCanvas state=state quantity=quantity flight=shown /> }
+        view! { <ChartCanvas quantity=quantity flight=shown /> }
     });
     let flow_charts = move || {
         [Quantity::Mach, Quantity::DynamicPressure].map(|quantity| {
-            view! { <ChartCanvas state=state quantity=quantity flight=shown /> }
+            view! { <ChartCanvas quantity=quantity flight=shown /> }
         })
     };
     let (advanced, more_results) = (Unfolded::new(), Unfolded::new());
     let more_content = move || {
         view! {
             <div class="charts">{flow_charts}</div>
-            <EventsTable flight=shown units=Signal::from(state.units) />
+            <EventsTable flight=shown units=units />
         }
     };
     let advanced_content = move || {
         view! {
-            <AdvancedPanel state=state />
+            <AdvancedPanel />
         }
     };
     let general = Memo::new(move |_| state.general_error());
@@ -81,17 +80,17 @@ pub fn Page(
                     "A rocket flying straight up under thrust, drag and its weight: move a slider or type a value and the flight is simulated again."
                 </p>
             </div>
-            <DisplayOptions state=state />
+            <DisplayOptions />
         </header>
-        <KeyFigures state=state />
+        <KeyFigures flight=shown units=units />
         <main class="layout">
             <section class="inputs" aria-labelledby="inputs-title">
                 <h2 id="inputs-title">"Rocket and simulation"</h2>
-                <ExamplePicker state=state />
+                <ExamplePicker />
                 <p class="print-only models-line" data-testid="models-line">{models}</p>
                 <AboutModel />
                 {controls}
-                <IntegratorSelect state=state />
+                <IntegratorSelect />
                 <details class="advanced" data-testid="advanced" on:toggle=move |ev| { advanced.toggled(&ev, advanced_content); }>
                     <summary>"Advanced models: atmosphere, gravity, drag, motor, stages, parachute, files"</summary>
                 </details>
@@ -99,7 +98,7 @@ pub fn Page(
                     <button type="button" class="reset" data-testid="reset" on:click=move |_| state.replace_rocket(Scenario::default())>
                         "Reset to the starting rocket"
                     </button>
-                    <ShareControls state=state />
+                    <ShareControls />
                 </div>
             </section>
             <section class="results" class:is-stale=move || stale.get().is_some() aria-label="Results">
@@ -111,17 +110,17 @@ pub fn Page(
                     <p class="general-error" data-testid="general-error" hidden=move || general.get().is_none()>
                         {general}
                     </p>
-                    <LiftAdvice state=state id="summary" />
-                    <SummaryPanel flight=shown stale=stale units=Signal::from(state.units) />
+                    <LiftAdvice id="summary" />
+                    <SummaryPanel flight=shown stale=stale units=units />
                     <div class="result-actions">
-                        <PinButton state=state />
-                        <ResultActions state=state />
+                        <PinButton />
+                        <ResultActions />
                     </div>
-                    <PinnedLegend state=state />
+                    <PinnedLegend />
                 </div>
                 <div class="results-main">
                     <div class="charts">{charts}</div>
-                    <ComparisonTable state=state />
+                    <ComparisonTable />
                     <details
                         class="more-results"
                         data-testid="more-results"
@@ -129,11 +128,11 @@ pub fn Page(
                     >
                         <summary>"Mach number, dynamic pressure and the list of events"</summary>
                     </details>
-                    <SamplesTable state=state />
-                    <SweepPanel state=state />
-                    <DispersionPanel state=state />
-                    <ReportPanel state=state />
-                    <AccuracyPanel state=state />
+                    <SamplesTable flight=shown units=units />
+                    <SweepPanel />
+                    <DispersionPanel />
+                    <ReportPanel />
+                    <AccuracyPanel />
                 </div>
             </section>
         </main>

@@ -37,13 +37,12 @@ fn moved_cursor(key: &str, shift: bool, at_s: Option<f64>, frame: &PlotFrame) ->
 /// A chart of `quantity` against time.
 #[component]
 pub fn ChartCanvas(
-    /// The app state (pinned flights, units, readout time).
-    state: AppState,
     /// What to plot.
     quantity: Quantity,
     /// The flight (`None` draws nothing).
     flight: Signal<Option<SharedFlight>>,
 ) -> impl IntoView {
+    let state = expect_context::<AppState>();
     let canvas_ref = NodeRef::<Canvas>::new();
     // The canvas's CSS size as a ResizeObserver reports it, rather than read from the layout
     // at each draw: that read forced a layout of the page (changed by the summary) on every
@@ -146,7 +145,7 @@ pub fn ChartCanvas(
                     style:top=crosshair_top
                     style:height=crosshair_height
                 ></div>
-                <Readout state=state chart=quantity frame=frame />
+                <Readout chart=quantity frame=frame />
             </div>
         </figure>
     }

@@ -8,8 +8,6 @@ use leptos::prelude::*;
 /// `set(scenario, id)` when another is chosen.
 #[component]
 pub fn ChoiceSelect<G, S>(
-    /// The app state.
-    state: AppState,
     /// The visible label; also the element id and test id, lower-cased.
     label: &'static str,
     /// `(id, label)` of each option.
@@ -23,6 +21,7 @@ where
     G: Fn(&Scenario) -> &'static str + Copy + Send + Sync + 'static,
     S: Fn(&mut Scenario, &str) + Copy + Send + Sync + 'static,
 {
+    let state = expect_context::<AppState>();
     let id = label.to_ascii_lowercase();
     let current = Memo::new(move |_| state.scenario.with(get));
     let options = options

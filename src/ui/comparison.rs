@@ -48,10 +48,8 @@ fn named(current: &Scenario, pinned: &[PinnedFlight], units: Units) -> Vec<Named
 
 /// "Pin this flight", with how many are pinned.
 #[component]
-pub fn PinButton(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn PinButton() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let count = Memo::new(move |_| state.scenario.with(|s| s.pinned.len()));
     let label = move || match count.get() {
         MAX_PINNED => {
@@ -87,10 +85,8 @@ fn named_rows(state: AppState) -> Vec<Named> {
 /// The legend of the current and pinned flights, each with a button that removes it, and one
 /// that removes them all; nothing while no flight is pinned.
 #[component]
-pub fn PinnedLegend(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn PinnedLegend() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let rows = move || named_rows(state);
     let any = any_pinned(state);
     let legend = move || {
@@ -128,10 +124,8 @@ pub fn PinnedLegend(
 /// The comparison table: each pinned flight's figures and their differences to the current
 /// flight's; nothing while no flight is pinned.
 #[component]
-pub fn ComparisonTable(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn ComparisonTable() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let rows = move || named_rows(state);
     let current_summary =
         move || state.shown.with(|f| f.as_ref().map(|f| f.flight.summary.clone()));

@@ -180,8 +180,6 @@ fn only_reads_the_result(setting: &Setting) -> bool {
 /// A number box for one setting, in the page's units.
 #[component]
 fn SettingBox(
-    /// The app state.
-    state: AppState,
     /// The setting.
     setting: Setting,
     /// The last run's apogees, to read a new target from without flying again.
@@ -191,6 +189,7 @@ fn SettingBox(
     /// The scenario's record (or the defaults), read once for every box.
     settings: Memo<DispersionRecord>,
 ) -> impl IntoView {
+    let state = expect_context::<AppState>();
     let shown = move || {
         let value = settings.with(|r| (setting.get)(r));
         format_for_box(setting.dimension.shown(value, state.units.get()))
@@ -260,10 +259,8 @@ fn bins_of(spread: &Spread) -> Vec<(f64, f64, usize)> {
 
 /// The folded area.
 #[component]
-pub fn DispersionPanel(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn DispersionPanel() -> impl IntoView {
+    let state = expect_context::<AppState>();
     // A memo: every slider tick changes the scenario, and the record (compared, not copied
     // for each box and figure) changes only when a setting does.
     let settings = Memo::new(move |_| record(state));
@@ -385,7 +382,7 @@ pub fn DispersionPanel(
     let setting_boxes = move |settings_shown: &'static [Setting]| {
         settings_shown
             .iter()
-            .map(|&setting| view! { <SettingBox state=state setting=setting apogees=apogees running=running settings=settings /> })
+            .map(|&setting| view! { <SettingBox setting=setting apogees=apogees running=running settings=settings /> })
             .collect_view()
     };
     let (uncertainties, run_settings) = SETTINGS.split_at(UNCERTAINTIES);
@@ -411,8 +408,8 @@ pub fn DispersionPanel(
             <ul class="stats" data-testid="dispersion-stats">{summary}</ul>
             <Show when=has_result>
                 <div class="histograms">
-                    <ToolCanvas state=state test_id="dispersion-apogee" label="Histogram of the apogees" paint=histogram_of(true) />
-                    <ToolCanvas state=state test_id="dispersion-flight-time" label="Histogram of the flight times" paint=histogram_of(false) />
+                    <ToolCanvas test_id="dispersion-apogee" label="Histogram of the apogees" paint=histogram_of(true) />
+                    <ToolCanvas test_id="dispersion-flight-time" label="Histogram of the flight times" paint=histogram_of(false) />
                 </div>
             </Show>
         }

@@ -15,10 +15,8 @@ fn local_storage() -> Option<web_sys::Storage> {
 
 /// The units select and the "Large text" toggle.
 #[component]
-pub fn DisplayOptions(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn DisplayOptions() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let stored = local_storage().and_then(|s| s.get_item(LARGE_TEXT_KEY).ok().flatten());
     state.large_text.set(stored.as_deref() == Some("1"));
     Effect::new(move |_| {

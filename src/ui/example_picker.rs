@@ -11,10 +11,8 @@ const OWN_ID: &str = "own";
 
 /// A labelled select of the example rockets.
 #[component]
-pub fn ExamplePicker(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn ExamplePicker() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let matched = Memo::new(move |_| state.scenario.with(|s| matching(s).map(|p| p.id)));
     let own_label = Memo::new(move |_| {
         state.scenario.with(|s| match s.name.as_str() {

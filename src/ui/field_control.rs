@@ -55,11 +55,10 @@ struct TouchDrag {
 /// A slider plus a typed number box for one of the report's inputs.
 #[component]
 pub fn FieldControl(
-    /// The app state.
-    state: AppState,
     /// The input.
     field: Field,
 ) -> impl IntoView {
+    let state = expect_context::<AppState>();
     let control = ControlId::Field(field);
     let label = field.label();
     let id = field_id(label);
@@ -91,7 +90,7 @@ pub fn FieldControl(
                     </p>
                 }
             >
-                <SliderRow state=state field=field reading=reading error_id=row_error_id.clone() />
+                <SliderRow field=field reading=reading error_id=row_error_id.clone() />
             </Show>
             <p class="field-error" id=error_id.clone() data-testid=error_id aria-live="polite">
                 {error}
@@ -103,8 +102,6 @@ pub fn FieldControl(
 /// The slider, the number box and the unit of `field`.
 #[component]
 fn SliderRow(
-    /// The app state.
-    state: AppState,
     /// The input.
     field: Field,
     /// What the field reads in the scenario (read once for the whole control).
@@ -112,6 +109,7 @@ fn SliderRow(
     /// Id of the element holding its message.
     error_id: String,
 ) -> impl IntoView {
+    let state = expect_context::<AppState>();
     let control = ControlId::Field(field);
     let slider = Slider::for_field(field);
     let label = field.label();
@@ -212,7 +210,6 @@ fn SliderRow(
                 </div>
             </div>
             <NumberBox
-                state=state
                 control=control
                 value=value
                 unit=unit

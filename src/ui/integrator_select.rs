@@ -7,10 +7,8 @@ use leptos::prelude::*;
 
 /// A labelled `<select>` of the integrators.
 #[component]
-pub fn IntegratorSelect(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn IntegratorSelect() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let method = Memo::new(move |_| state.scenario.with(|s| s.integrator.method));
     let options = Integrator::ALL.map(|m| view! { <option value=m.id()>{m.label()}</option> });
     view! {

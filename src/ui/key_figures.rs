@@ -1,20 +1,23 @@
 //! The key figures of the flight on show in one line that stays at the top of a phone's screen
 //! while the inputs below are adjusted (on wider screens the summary is beside the inputs).
 
-use super::state::AppState;
+use super::state::SharedFlight;
 use crate::compare::ComparedFigure;
+use crate::sim::Units;
 use leptos::prelude::*;
 
 /// Apogee, max speed and flight time, kept in view on narrow screens.
 #[component]
 pub fn KeyFigures(
-    /// The app state.
-    state: AppState,
+    /// The flight on show.
+    flight: Signal<Option<SharedFlight>>,
+    /// The units shown.
+    units: Signal<Units>,
 ) -> impl IntoView {
     let figures = [ComparedFigure::Apogee, ComparedFigure::MaxSpeed, ComparedFigure::FlightTime];
     let items = move || {
-        let units = state.units.get();
-        state.shown.with(|shown| {
+        let units = units.get();
+        flight.with(|shown| {
             let Some(shown) = shown else { return Vec::new() };
             figures
                 .into_iter()

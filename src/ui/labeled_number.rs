@@ -10,8 +10,6 @@ use leptos::prelude::*;
 /// `label` and a number box for `control`, with the message about its value below.
 #[component]
 pub fn LabeledNumber(
-    /// The app state.
-    state: AppState,
     /// The control.
     control: ControlId,
     /// The visible label, without the unit (the unit follows the box).
@@ -20,6 +18,7 @@ pub fn LabeledNumber(
     #[prop(optional, into)]
     changing_label: Option<Signal<String>>,
 ) -> impl IntoView {
+    let state = expect_context::<AppState>();
     let id = field_id(&control.label());
     let error = Memo::new(move |_| state.error_for(control));
     let unit = Memo::new(move |_| state.scenario.with(|s| control.unit(s)));
@@ -34,7 +33,6 @@ pub fn LabeledNumber(
         <div class="inline-number" class:invalid=move || error.get().is_some()>
             <label for=id.clone()>{move || changing_label.map_or_else(|| label.to_string(), |l| l.get())}</label>
             <NumberBox
-                state=state
                 control=control
                 value=value
                 unit=unit

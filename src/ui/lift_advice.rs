@@ -37,11 +37,10 @@ fn lift_advice(scenario: &Scenario) -> Option<(String, Option<&'static Preset>)>
 /// What the first stage's motor can lift, with a button to the example rocket that flies on it.
 #[component]
 pub fn LiftAdvice(
-    /// The app state.
-    state: AppState,
     /// Test id stem.
     id: &'static str,
 ) -> impl IntoView {
+    let state = expect_context::<AppState>();
     let advice = Memo::new(move |_| state.scenario.with(lift_advice));
     let text = move || advice.get().map(|a| a.0);
     let preset = move || advice.get().and_then(|a| a.1);

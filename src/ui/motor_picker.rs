@@ -54,11 +54,10 @@ fn describe(figures: &MotorFigures, units: Units) -> String {
 /// A select of motors plus a file picker and drop zone for `.eng` files, for stage `index`.
 #[component]
 pub fn MotorPicker(
-    /// The app state.
-    state: AppState,
     /// Which stage (0 = the first).
     index: usize,
 ) -> impl IntoView {
+    let state = expect_context::<AppState>();
     let control = ControlId::Motor(index);
     let id = if index == 0 { "motor".to_string() } else { format!("stage-{}-motor", index + 1) };
     let motor = Memo::new(move |_| state.scenario.with(|s| motor_of(s, index)));
@@ -129,7 +128,7 @@ pub fn MotorPicker(
                 <option value=FILE_ID hidden=move || !is_file()>"Your .eng file"</option>
             </select>
             <Show when=is_file>
-                <FileMotorSelect state=state index=index />
+                <FileMotorSelect index=index />
             </Show>
             <div class="with-help">
                 <p class="hint motor-figures" data-testid=format!("{id}-figures")>{figures}</p>
@@ -149,7 +148,7 @@ pub fn MotorPicker(
             <Help term=Term::Eng />
             <p class="field-error" data-testid=format!("{id}-error") aria-live="polite">{message}</p>
             <Show when=move || index == 0>
-                <LiftAdvice state=state id="motor" />
+                <LiftAdvice id="motor" />
             </Show>
         </div>
     }
@@ -158,11 +157,10 @@ pub fn MotorPicker(
 /// Which motor of an `.eng` file with several.
 #[component]
 fn FileMotorSelect(
-    /// The app state.
-    state: AppState,
     /// Which stage.
     index: usize,
 ) -> impl IntoView {
+    let state = expect_context::<AppState>();
     let names = Memo::new(move |_| {
         state.scenario.with(|s| match motor_of(s, index) {
             Some(MotorSpec::Eng { file_text, .. }) => parse_eng(&file_text)

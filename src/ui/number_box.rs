@@ -9,8 +9,6 @@ use leptos::prelude::*;
 /// A text box for `control`'s value.
 #[component]
 pub fn NumberBox(
-    /// The app state.
-    state: AppState,
     /// The control it sets.
     control: ControlId,
     /// The control's value (its caller reads the scenario once for all its parts).
@@ -26,6 +24,7 @@ pub fn NumberBox(
     /// Id of the element holding its message.
     error_id: String,
 ) -> impl IntoView {
+    let state = expect_context::<AppState>();
     // A memo, so that a slider tick elsewhere (which changes the scenario) writes nothing here.
     let invalid = Memo::new(move |_| if state.has_error(control) { "true" } else { "false" });
     // The scenario is SI; the box shows and takes the page's units (converted here only).

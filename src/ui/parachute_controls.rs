@@ -8,10 +8,8 @@ use leptos::prelude::*;
 
 /// Parachute settings.
 #[component]
-pub fn ParachuteControls(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn ParachuteControls() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let enabled = Memo::new(move |_| state.scenario.with(|s| s.parachute.is_some()));
     let mode = Memo::new(move |_| {
         state
@@ -45,15 +43,15 @@ pub fn ParachuteControls(
             </legend>
             <Show when=move || enabled.get()>
                 <div class="parachute-settings">
-                    <LabeledNumber state=state control=ControlId::ChuteDiameter label="Diameter " />
-                    <LabeledNumber state=state control=ControlId::ChuteCd label="Cd " />
+                    <LabeledNumber control=ControlId::ChuteDiameter label="Diameter " />
+                    <LabeledNumber control=ControlId::ChuteCd label="Cd " />
                     <label class="inline-number">
                         "Opens "
                         <select data-testid="parachute-deploy" on:change=set_mode prop:value=move || mode.get()>
                             {DeployMode::ALL.map(|m| view! { <option value=m.id()>{m.label()}</option> })}
                         </select>
                     </label>
-                    <LabeledNumber state=state control=ControlId::ChuteDeploy label="" changing_label=deploy_label />
+                    <LabeledNumber control=ControlId::ChuteDeploy label="" changing_label=deploy_label />
                 </div>
             </Show>
         </fieldset>

@@ -32,13 +32,12 @@ fn cells(flight: &SharedFlight, quantities: &[Quantity], t_s: f64, units: Units)
 /// The readout over `chart`, hidden unless that chart is pointed at or focused.
 #[component]
 pub fn Readout(
-    /// The app state.
-    state: AppState,
     /// The chart it belongs to.
     chart: Quantity,
     /// Where that chart's plot is, CSS px.
     frame: RwSignal<Option<PlotFrame>>,
 ) -> impl IntoView {
+    let state = expect_context::<AppState>();
     let here = Memo::new(move |_| state.cursor.get().filter(|c| c.chart == chart).map(|c| c.t_s));
     let quantities = move || shown_quantities(state.flow_open.get());
     let headings = move || {

@@ -10,10 +10,8 @@ use leptos::prelude::*;
 
 /// The folded area with its checkbox and its list of differences.
 #[component]
-pub fn ReportPanel(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn ReportPanel() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let said = move || {
         let run = state.report_run.get()?;
         let units = state.units.get();

@@ -77,10 +77,8 @@ fn picture(state: AppState) -> Result<String, String> {
 
 /// "Download CSV", "Download PNG" and "Print", with a line for what went wrong.
 #[component]
-pub fn ResultActions(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn ResultActions() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let status = RwSignal::new(String::new());
     let report = move |result: Result<(), String>| {
         status.set(result.err().map(|e| format!("Could not download: {e}")).unwrap_or_default())

@@ -1,7 +1,7 @@
 //! The flight's samples as a table in a folded area, thinned to a readable count: the charts'
 //! data for a screen reader and for copying into a lab report.
 
-use super::state::{AppState, SharedFlight};
+use super::state::SharedFlight;
 use crate::chart::{table_rows, Quantity};
 use crate::sim::{format_number, Units};
 use leptos::prelude::*;
@@ -36,12 +36,14 @@ fn rows_of(flight: &SharedFlight, units: Units) -> Vec<AnyView> {
 /// A folded table of the current flight's samples; built only while open.
 #[component]
 pub fn SamplesTable(
-    /// The app state.
-    state: AppState,
+    /// The flight on show.
+    flight: Signal<Option<SharedFlight>>,
+    /// The units shown.
+    units: Signal<Units>,
 ) -> impl IntoView {
     let open = RwSignal::new(false);
     let headings = move || {
-        let units = state.units.get();
+        let units = units.get();
         Quantity::REPORT
             .into_iter()
             .map(|q| view! { <th scope="col">{q.heading(units)}</th> })
@@ -51,8 +53,8 @@ pub fn SamplesTable(
         if !open.get() {
             return Vec::new();
         }
-        let units = state.units.get();
-        state.shown.with(|f| f.as_ref().map(|f| rows_of(f, units)).unwrap_or_default())
+        let units = units.get();
+        flight.with(|f| f.as_ref().map(|f| rows_of(f, units)).unwrap_or_default())
     };
     view! {
         <details class="samples" data-testid="samples" on:toggle=move |ev| open.set(event_target::<web_sys::HtmlDetailsElement>(&ev).open())>

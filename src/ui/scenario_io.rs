@@ -7,10 +7,8 @@ use leptos::prelude::*;
 
 /// "Save scenario" and "Load scenario" buttons with a status line.
 #[component]
-pub fn ScenarioIo(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn ScenarioIo() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let status = RwSignal::new(String::new());
     let save = move |_| {
         let json = state.scenario.with_untracked(Scenario::to_json);

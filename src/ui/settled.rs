@@ -1,15 +1,14 @@
 //! The scenario once it has stopped changing for a moment: what the costlier teaching tools
 //! follow, so that a slider drag is not slowed by them.
 
-use super::state::AppState;
-use crate::sim::Scenario;
+use crate::sim::{Scenario, ScenarioError};
 use leptos::prelude::*;
 use std::time::Duration;
 
-/// The scenario's flight inputs ([`Scenario::to_pin`]) `delay` after the last change, while
-/// `open`; `None` until then.
+/// The scenario's flight inputs ([`Scenario::to_pin`], as `flight_inputs` follows them)
+/// `delay` after the last change, while `open`; `None` until then.
 pub fn settled_scenario(
-    state: AppState,
+    flight_inputs: Memo<(Scenario, Result<(), ScenarioError>)>,
     open: Signal<bool>,
     delay: Duration,
 ) -> ReadSignal<Option<Scenario>> {
@@ -19,7 +18,7 @@ pub fn settled_scenario(
         if !open.get() {
             return;
         }
-        let flight = state.flight_inputs.with(|(flight, _)| flight.clone());
+        let flight = flight_inputs.with(|(flight, _)| flight.clone());
         if let Some(handle) = pending.get_value() {
             handle.clear();
         }

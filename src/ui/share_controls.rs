@@ -17,10 +17,8 @@ fn clipboard() -> Option<web_sys::Clipboard> {
 /// A "Copy link" button with a status line, and the link itself to select by hand where the
 /// browser refuses the clipboard (pages not served over HTTPS or from this computer).
 #[component]
-pub fn ShareControls(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn ShareControls() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let status = RwSignal::new(String::new());
     let shown_link = RwSignal::new(None::<String>);
     let copy = move |_| {

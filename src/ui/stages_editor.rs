@@ -13,11 +13,10 @@ use leptos::prelude::*;
 /// Upper stage `index`'s row.
 #[component]
 fn StageRow(
-    /// The app state.
-    state: AppState,
     /// Which stage (≥ 1).
     index: usize,
 ) -> impl IntoView {
+    let state = expect_context::<AppState>();
     let constant = Memo::new(move |_| {
         state.scenario.with(|s| {
             matches!(s.stages.get(index).map(|st| &st.motor), Some(MotorSpec::Constant { .. }))
@@ -27,14 +26,14 @@ fn StageRow(
     view! {
         <fieldset class="stage" data-testid=format!("stage-{}", index + 1)>
             <legend>{format!("Stage {}", index + 1)}</legend>
-            <LabeledNumber state=state control=ControlId::StageDryMass(index) label="Dry mass, without its motor " />
-            <MotorPicker state=state index=index />
+            <LabeledNumber control=ControlId::StageDryMass(index) label="Dry mass, without its motor " />
+            <MotorPicker index=index />
             <Show when=move || constant.get()>
-                <LabeledNumber state=state control=ControlId::StageThrust(index) label="Thrust " />
-                <LabeledNumber state=state control=ControlId::StageFuel(index) label="Fuel mass " />
-                <LabeledNumber state=state control=ControlId::StageBurnRate(index) label="Burn rate " />
+                <LabeledNumber control=ControlId::StageThrust(index) label="Thrust " />
+                <LabeledNumber control=ControlId::StageFuel(index) label="Fuel mass " />
+                <LabeledNumber control=ControlId::StageBurnRate(index) label="Burn rate " />
             </Show>
-            <LabeledNumber state=state control=ControlId::StageDelay(index) label="Ignition delay after the burnout below " />
+            <LabeledNumber control=ControlId::StageDelay(index) label="Ignition delay after the burnout below " />
             <button type="button" class="small" data-testid=format!("remove-stage-{}", index + 1) on:click=remove>
                 {format!("Remove stage {}", index + 1)}
             </button>
@@ -44,14 +43,11 @@ fn StageRow(
 
 /// The upper stages with an "add" button.
 #[component]
-pub fn StagesEditor(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn StagesEditor() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let count = Memo::new(move |_| state.scenario.with(|s| s.stages.len()));
-    let rows = move || {
-        (1..count.get()).map(|index| view! { <StageRow state=state index=index /> }).collect_view()
-    };
+    let rows =
+        move || (1..count.get()).map(|index| view! { <StageRow index=index /> }).collect_view();
     let add = move |_| state.edit(ControlId::Stages, add_stage);
     let full = move || count.get() >= MAX_STAGES;
     let error = Memo::new(move |_| state.error_for(ControlId::Stages));

@@ -99,10 +99,8 @@ fn accuracy_text(swept: &Swept) -> String {
 
 /// The folded area.
 #[component]
-pub fn SweepPanel(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn SweepPanel() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let open = RwSignal::new(false);
     let input = RwSignal::new(SweepInput::Field(crate::controls::Field::FuelMass));
     let second = RwSignal::new(ComparedFigure::MaxSpeed);
@@ -225,7 +223,7 @@ pub fn SweepPanel(
             <figure class="tool-figure">
                 <figcaption class="hint" data-testid="sweep-accuracy">{accuracy}</figcaption>
                 <Show when=move || open.get()>
-                    <ToolCanvas state=state test_id="sweep-chart" label=label paint=paint />
+                    <ToolCanvas test_id="sweep-chart" label=label paint=paint />
                 </Show>
             </figure>
         }

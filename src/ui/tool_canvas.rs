@@ -15,8 +15,6 @@ use plotters::prelude::{DrawingArea, IntoDrawingArea};
 /// A canvas painted by `paint`, described by `label` to screen readers.
 #[component]
 pub fn ToolCanvas<F>(
-    /// The app state (units, text size).
-    state: AppState,
     /// Test id.
     test_id: &'static str,
     /// What it shows, in words.
@@ -31,6 +29,7 @@ where
         + Sync
         + 'static,
 {
+    let state = expect_context::<AppState>();
     let canvas_ref = NodeRef::<Canvas>::new();
     let size = observe_size(canvas_ref);
     let error = RwSignal::new(None::<String>);
