@@ -8,6 +8,8 @@
 //! - [`presets`]: the example rockets, embedded from `scenarios/`.
 //! - [`share`]: the scenario in a link and in the browser's storage.
 //! - [`compare`]: what a pinned flight changes, and the figures a comparison shows.
+//! - [`page`]: the page's rules, apart from its signals and markup: what an edit clears, the
+//!   pinned flights' looks, the teaching tools' settings and messages.
 //! - [`units`]: SI or US customary units at the display edge.
 //! - [`csv`]: a flight's time series as CSV (the command line's and the page's download).
 //! - [`summary_rows`]: the flight summary's rows as the page shows them, in its units.
@@ -21,6 +23,7 @@ pub mod compare;
 pub mod controls;
 pub mod csv;
 pub mod edits;
+pub mod page;
 pub mod presets;
 pub mod share;
 pub use rocket_sim_core as sim;

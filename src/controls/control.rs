@@ -214,6 +214,27 @@ pub fn shown_problem(error: &ScenarioError, control: ControlId, scenario: &Scena
     in_shown_units(problem, control.dimension(scenario), scenario.units)
 }
 
+/// `error` as a person reads it beside `control`: the control's label and the problem in its
+/// terms and the page's units ("Time step: must be between 0.000 001 and 10 s, not 20 s").
+pub fn message_at(error: &ScenarioError, control: ControlId, scenario: &Scenario) -> String {
+    format!("{}: {}", control.label(), shown_problem(error, control, scenario))
+}
+
+/// `error` as a person reads it away from its control (a tool, a pinned flight's legend):
+/// named by the control that owns its member as [`message_at`] says it, given the control
+/// changed last; by the member itself only when no control of the page sets it (a member a
+/// file or a link sets, which the file's reader must find).
+pub fn error_message(
+    error: &ScenarioError,
+    last_changed: Option<ControlId>,
+    scenario: &Scenario,
+) -> String {
+    match owner(error, last_changed) {
+        Some(control) => message_at(error, control, scenario),
+        None => error.to_string(),
+    }
+}
+
 /// An out-of-range value and its range in `units`, as the box shows and takes them.
 fn in_shown_units(problem: Problem, dimension: Dimension, units: Units) -> Problem {
     match problem {

@@ -95,7 +95,7 @@ pub fn Page() -> impl IntoView {
                     <summary>"Advanced models: atmosphere, gravity, drag, motor, stages, parachute, files"</summary>
                 </details>
                 <div class="actions">
-                    <button type="button" class="reset" data-testid="reset" on:click=move |_| state.replace_rocket(Scenario::default())>
+                    <button type="button" class="reset" data-testid="reset" on:click=move |_| state.replace_rocket(&Scenario::default())>
                         "Reset to the starting rocket"
                     </button>
                     <ShareControls />

@@ -3,11 +3,11 @@
 
 use super::canvas_backend::Canvas2dBackend;
 use super::clock::now_ms;
-use super::state::{PinnedFlight, SharedFlight};
 use crate::chart::{
     draw_chart, text_scale_for_width, thinned_pairs, thinned_points, ChartLine, ChartStyle,
     LineLook, PlotFrame, Quantity,
 };
+use crate::page::pinned::{PinnedFlight, SharedFlight};
 use crate::sim::report_algorithm::{ReportRun, ReportSample};
 use crate::sim::Units;
 use plotters::prelude::IntoDrawingArea;

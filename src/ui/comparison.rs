@@ -1,11 +1,11 @@
 //! Pinned flights: the button that pins the current flight, the legend that names each line
 //! by what it changes (with a button to remove it), and the table of their figures beside the
-//! current flight's.
+//! current flight's. What they say is [`crate::page::pinned`].
 
-use super::state::{AppState, PinnedFlight};
+use super::state::AppState;
 use crate::chart::{line_css, LineLook};
-use crate::compare::{legend_name, ComparedFigure};
-use crate::sim::{Scenario, Summary, Units, MAX_PINNED};
+use crate::compare::ComparedFigure;
+use crate::page::pinned::{named, pin_label, Named};
 use leptos::prelude::*;
 
 /// A short line in the colour and dash pattern of `look`, as the charts draw it.
@@ -18,46 +18,12 @@ pub fn swatch(look: LineLook) -> impl IntoView {
     }
 }
 
-/// One pinned flight as the legend and the table show it.
-struct Named {
-    /// Its place in the list (what removing it takes).
-    index: usize,
-    /// Its line's look.
-    look: LineLook,
-    /// The legend's name for it.
-    name: String,
-    /// Its summary, or why it does not fly.
-    summary: Result<Summary, String>,
-}
-
-/// The legend's name of each pinned flight beside `current`, and its summary if it flies.
-fn named(current: &Scenario, pinned: &[PinnedFlight], units: Units) -> Vec<Named> {
-    pinned
-        .iter()
-        .enumerate()
-        .map(|(i, p)| {
-            let name = legend_name(current, &p.scenario, units);
-            let summary = match &p.flight {
-                Ok(shared) => Ok(shared.flight.summary.clone()),
-                Err(error) => Err(format!("does not fly: {error}")),
-            };
-            Named { index: i, look: LineLook::Pinned(p.look), name, summary }
-        })
-        .collect()
-}
-
 /// "Pin this flight", with how many are pinned.
 #[component]
 pub fn PinButton() -> impl IntoView {
     let state = expect_context::<AppState>();
     let count = Memo::new(move |_| state.scenario.with(|s| s.pinned.len()));
-    let label = move || match count.get() {
-        MAX_PINNED => {
-            format!("Pin this flight ({MAX_PINNED} of {MAX_PINNED} pinned: remove one first)")
-        }
-        0 => "Pin this flight to compare".to_string(),
-        n => format!("Pin this flight ({n} of {MAX_PINNED} pinned)"),
-    };
+    let label = move || pin_label(count.get());
     view! {
         <button
             type="button"

@@ -1,6 +1,6 @@
 //! The list of located events of the flight on show.
 
-use super::state::SharedFlight;
+use crate::page::pinned::SharedFlight;
 use crate::sim::{format_number, Units};
 use crate::units::Dimension;
 use leptos::prelude::*;

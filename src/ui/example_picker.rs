@@ -33,7 +33,7 @@ pub fn ExamplePicker() -> impl IntoView {
         .collect_view();
     let on_change = move |ev: leptos::ev::Event| {
         if let Some(p) = preset(&event_target_value(&ev)) {
-            state.replace_rocket(p.scenario.clone());
+            state.replace_rocket(&p.scenario);
         }
     };
     view! {

@@ -1,8 +1,8 @@
 //! The key figures of the flight on show in one line that stays at the top of a phone's screen
 //! while the inputs below are adjusted (on wider screens the summary is beside the inputs).
 
-use super::state::SharedFlight;
 use crate::compare::ComparedFigure;
+use crate::page::pinned::SharedFlight;
 use crate::sim::Units;
 use leptos::prelude::*;
 

@@ -51,7 +51,7 @@ pub fn LiftAdvice(
             <Show when=move || preset().is_some()>
                 <button type="button" data-testid=button_id.clone() on:click=move |_| {
                     if let Some(p) = preset() {
-                        state.replace_rocket(p.scenario.clone());
+                        state.replace_rocket(&p.scenario);
                     }
                 }>
                     {move || preset().map(|p| format!("Use the example rocket: {}", p.scenario.name))}

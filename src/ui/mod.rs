@@ -43,7 +43,7 @@ mod unfolded;
 
 pub use app::{App, Page};
 pub use canvas_backend::Canvas2dBackend;
-pub use state::{AppState, PinnedFlight, SharedFlight};
+pub use state::AppState;
 
 /// Starts the app in the page: installs the panic banner, removes the loading notice and
 /// mounts [`App`] to `<body>`.

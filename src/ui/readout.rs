@@ -3,9 +3,10 @@
 //! while their charts are open), with units. It floats over the chart pointed at, in the
 //! half of the plot away from the crosshair, so that nothing moves under the pointer.
 
-use super::state::{AppState, SharedFlight};
+use super::state::AppState;
 use crate::chart::{value_at, PlotFrame, Quantity};
 use crate::compare::legend_name;
+use crate::page::pinned::SharedFlight;
 use crate::sim::{format_number, Units};
 use leptos::prelude::*;
 

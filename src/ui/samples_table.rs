@@ -1,8 +1,8 @@
 //! The flight's samples as a table in a folded area, thinned to a readable count: the charts'
 //! data for a screen reader and for copying into a lab report.
 
-use super::state::SharedFlight;
 use crate::chart::{table_rows, Quantity};
+use crate::page::pinned::SharedFlight;
 use crate::sim::{format_number, Units};
 use leptos::prelude::*;
 

@@ -4,31 +4,13 @@
 use super::clock::now_ms;
 use crate::analysis::report::report_run;
 use crate::chart::Quantity;
-use crate::controls::field::with_low_speed_cd;
-use crate::controls::{owner, parse_number, shown_problem, ControlId, Drafts, Field, NumberError};
-use crate::sim::drag::DragModel;
+use crate::controls::{message_at, owner, parse_number, ControlId, Drafts, NumberError};
+use crate::page::editing::{edited, stale_draft, with_rocket, DragShape};
+use crate::page::pinned::{pinned_flights, same_list, PinnedFlight, SharedFlight};
 use crate::sim::report_algorithm::ReportRun;
-use crate::sim::{
-    simulate_scenario_keeping, DispersionRecord, Flight, Scenario, ScenarioError, Units, MAX_PINNED,
-};
+use crate::sim::{simulate_scenario_keeping, Scenario, ScenarioError, Units, MAX_PINNED};
 use leptos::prelude::*;
 use std::sync::Arc;
-
-/// A simulated flight shared between the summary and the charts without copying. Two values
-/// are equal only when they are the same simulation, so comparing is O(1).
-#[derive(Clone, Debug)]
-pub struct SharedFlight {
-    /// The flight.
-    pub flight: Arc<Flight>,
-    /// How long `simulate` took in this browser, ms (shown to the benchmark).
-    pub simulate_ms: f64,
-}
-
-impl PartialEq for SharedFlight {
-    fn eq(&self, other: &Self) -> bool {
-        Arc::ptr_eq(&self.flight, &other.flight)
-    }
-}
 
 /// The crosshair's time, and the chart that shows its readout (the one pointed at or focused).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,74 +22,6 @@ pub struct Cursor {
     /// Whether the keys moved it (then a screen reader announces the readout; a pointer's
     /// every move would flood it).
     pub by_keyboard: bool,
-}
-
-/// A pinned flight: its scenario, its simulation (a pinned scenario from a file or a link
-/// may not fly; the legend says why), and the look of its line.
-#[derive(Clone, Debug)]
-pub struct PinnedFlight {
-    /// The pinned scenario.
-    pub scenario: Arc<Scenario>,
-    /// Its flight, or why it has none.
-    pub flight: Result<SharedFlight, ScenarioError>,
-    /// Which of the pinned looks (colour and dashes) its line has: kept while it stays
-    /// pinned, so that removing another does not repaint it.
-    pub look: usize,
-}
-
-impl PartialEq for PinnedFlight {
-    /// The same pinned flight: the same scenario object and simulation (O(1), where comparing
-    /// scenarios would compare their `.eng` texts on every tick).
-    fn eq(&self, other: &Self) -> bool {
-        Arc::ptr_eq(&self.scenario, &other.scenario)
-            && self.flight == other.flight
-            && self.look == other.look
-    }
-}
-
-/// Whether `before` holds exactly the scenarios of `list`, in order.
-fn same_list(before: &[PinnedFlight], list: &[Scenario]) -> bool {
-    before.len() == list.len() && before.iter().zip(list).all(|(p, s)| *p.scenario == *s)
-}
-
-/// The pinned flights of `list`, reusing the simulations and looks of `previous` for
-/// scenarios it has (pinning one more flight simulates that one only); a new one takes the
-/// lowest look no other has.
-fn pinned_flights(list: &[Scenario], previous: Option<&Vec<PinnedFlight>>) -> Vec<PinnedFlight> {
-    let before = previous.map_or(&[][..], Vec::as_slice);
-    let mut taken: Vec<Option<&PinnedFlight>> =
-        list.iter().map(|s| before.iter().find(|old| *old.scenario == *s)).collect();
-    // One old flight per scenario (two equal pins get two lines).
-    for i in 0..taken.len() {
-        if let Some(old) = taken[i] {
-            if taken[..i].iter().flatten().any(|o| std::ptr::eq(*o, old)) {
-                taken[i] = None;
-            }
-        }
-    }
-    let mut used: Vec<usize> = taken.iter().flatten().map(|p| p.look).collect();
-    list.iter()
-        .zip(taken)
-        .map(|(scenario, known)| match known {
-            Some(old) => old.clone(),
-            None => {
-                let look = (0..).find(|l| !used.contains(l)).unwrap_or(0);
-                used.push(look);
-                PinnedFlight {
-                    scenario: Arc::new(scenario.clone()),
-                    flight: timed_simulation(scenario),
-                    look,
-                }
-            }
-        })
-        .collect()
-}
-
-/// `scenario`'s Cd–Mach table, if it has one whose low-speed Cd is more than 0.
-fn table_of(scenario: &Scenario) -> Option<DragModel> {
-    let table =
-        matches!(scenario.drag, DragModel::MachTable { .. }) && scenario.drag.cd_at(0.0) > 0.0;
-    table.then(|| scenario.drag.clone())
 }
 
 /// Samples kept for display (between this and twice as many): several per device pixel of
@@ -149,9 +63,8 @@ pub struct AppState {
     /// A one-line notice for the general area (a link or a stored rocket that could not be
     /// read), until dismissed.
     pub notice: RwSignal<Option<String>>,
-    /// The last Cd–Mach table set other than by the drag coefficient: the drag coefficient
-    /// scales it, so that its shape survives a Cd of 0 and repeated scaling does not drift.
-    drag_shape: StoredValue<Option<DragModel>>,
+    /// The Cd–Mach table the drag coefficient scales.
+    drag_shape: StoredValue<DragShape>,
     /// What the flight depends on: the scenario without pinned flights, units and dispersion
     /// ([`Scenario::to_pin`]), and whether its list of pinned flights is sound. Tools that fly
     /// the rocket follow this, not the whole scenario.
@@ -179,7 +92,7 @@ pub struct AppState {
 impl AppState {
     /// State holding `scenario`.
     pub fn new(scenario: Scenario) -> AppState {
-        let drag_shape = StoredValue::new(table_of(&scenario));
+        let drag_shape = StoredValue::new(DragShape::of(&scenario));
         let scenario = RwSignal::new(scenario);
         // The flight depends on neither the pinned flights nor the units: pinning, removing or
         // switching units does not simulate it again (only the pins' count is checked).
@@ -202,7 +115,9 @@ impl AppState {
                 let list = &s.pinned[..s.pinned.len().min(MAX_PINNED)];
                 match previous {
                     Some(before) if same_list(before, list) => before.clone(),
-                    _ => pinned_flights(list, previous),
+                    _ => {
+                        pinned_flights(list, previous.map_or(&[], Vec::as_slice), timed_simulation)
+                    }
                 }
             })
         });
@@ -281,20 +196,8 @@ impl AppState {
         if self.last_changed.get_untracked() != Some(control) {
             self.last_changed.set(Some(control));
         }
-        let mut next = self.scenario.get_untracked();
-        edit(&mut next);
-        if self.scenario.with_untracked(|now| *now == next) {
-            return;
-        }
-        // A dispersion's result is of the rocket it was run on.
-        if let Some(dispersion) = next.dispersion.as_mut() {
-            dispersion.result = None;
-        }
-        if control != ControlId::Field(Field::DragCoefficient) {
-            if let Some(table) = table_of(&next) {
-                self.drag_shape.set_value(Some(table));
-            }
-        }
+        let Some(next) = self.scenario.with_untracked(|now| edited(now, edit)) else { return };
+        self.drag_shape.update_value(|shape| shape.note(control, &next));
         self.drop_stale_drafts(control, &next);
         self.scenario.set(next);
     }
@@ -310,37 +213,21 @@ impl AppState {
     /// Sets number control `control` to `value` (a Cd–Mach table is scaled from its shape).
     pub fn set_number(&self, control: ControlId, value: f64) {
         let shape = self.drag_shape.get_value();
-        self.edit(control, |s| match (control, shape, &s.drag) {
-            (
-                ControlId::Field(Field::DragCoefficient),
-                Some(shape),
-                DragModel::MachTable { .. },
-            ) => s.drag = with_low_speed_cd(&shape, value),
-            _ => control.write(s, value),
-        });
+        self.edit(control, |s| shape.write(control, s, value));
     }
 
-    /// Drops the typed text of controls that `next` no longer has (a field now set by the
-    /// motor, a parachute turned off) and, when stages change, of every stage's boxes, whose
-    /// indices may now be another stage's.
+    /// Drops the typed text that `control`'s change to `next` made stale ([`stale_draft`]).
     fn drop_stale_drafts(&self, control: ControlId, next: &Scenario) {
-        let stale = |c: ControlId| {
-            c.read(next).is_none() || (control == ControlId::Stages && c.stage_index().is_some())
-        };
+        let stale = |c: ControlId| stale_draft(control, c, next);
         if self.drafts.with_untracked(|d| d.any(stale)) {
             self.drafts.update(|d| d.retain(|c| !stale(c)));
         }
     }
 
-    /// Replaces the rocket (an example rocket, a reset, a motor's own rocket) but keeps the
-    /// page's units and pinned flights: choosing another rocket to compare with the pinned
-    /// ones must not lose them.
-    pub fn replace_rocket(&self, rocket: Scenario) {
-        let (units, pinned, dispersion) =
-            self.scenario.with_untracked(|s| (s.units, s.pinned.clone(), s.dispersion.clone()));
-        // The dispersion's settings stay; its result was of the rocket replaced.
-        let dispersion = dispersion.map(|d| DispersionRecord { result: None, ..d });
-        self.replace(Scenario { units, pinned, dispersion, ..rocket.to_pin() });
+    /// Replaces the rocket (an example rocket, a reset, a motor's own rocket), keeping what
+    /// [`with_rocket`] keeps: the page's units, pinned flights and dispersion settings.
+    pub fn replace_rocket(&self, rocket: &Scenario) {
+        self.replace(self.scenario.with_untracked(|s| with_rocket(s, rocket)));
     }
 
     /// Replaces the whole scenario (a file, a link): typed text is dropped and the boxes show
@@ -348,7 +235,7 @@ impl AppState {
     pub fn replace(&self, scenario: Scenario) {
         self.drafts.set(Drafts::new());
         self.last_changed.set(None);
-        self.drag_shape.set_value(table_of(&scenario));
+        self.drag_shape.set_value(DragShape::of(&scenario));
         self.scenario.set(scenario);
     }
 
@@ -379,8 +266,7 @@ impl AppState {
         let last = self.last_changed.get();
         self.simulation.with(|s| match s {
             Err(error) if owner(error, last) == Some(control) => {
-                let problem = self.scenario.with_untracked(|s| shown_problem(error, control, s));
-                Some(format!("{}: {problem}", control.label()))
+                Some(self.scenario.with_untracked(|s| message_at(error, control, s)))
             }
             _ => None,
         })

@@ -1,6 +1,6 @@
 //! The figures of the flight on show, with their units.
 
-use super::state::SharedFlight;
+use crate::page::pinned::SharedFlight;
 use crate::sim::{Outcome, Units};
 use crate::summary_rows::{outcome_text, summary_rows};
 use leptos::prelude::*;

@@ -1,0 +1,10 @@
+//! The page's rules, pure and tested natively: what the components of `ui` decide, apart from
+//! their signals and markup, so that `cargo test` runs them (`ui` builds for wasm32 only).
+//!
+//! - [`editing`]: what an edit clears, what replacing the rocket keeps, which typed text goes
+//!   stale, and the Cd–Mach table's shape that the drag coefficient scales.
+//! - [`pinned`]: the pinned flights' simulations and looks, the pin button's words and the
+//!   legend's names.
+
+pub mod editing;
+pub mod pinned;
