@@ -269,6 +269,20 @@ fn spread(values: &[f64]) -> Option<Spread> {
     })
 }
 
+/// The bins of a kept histogram: (lower edge, upper edge, count) each, from its spread's
+/// smallest value to its largest, as [`histogram`] counted them.
+pub fn bins_of(spread: &Spread) -> Vec<(f64, f64, usize)> {
+    let n = spread.histogram.len().max(1) as f64;
+    let width = (spread.max - spread.min) / n;
+    let edge = |i: usize| spread.min + i as f64 * width;
+    spread
+        .histogram
+        .iter()
+        .enumerate()
+        .map(|(i, &count)| (edge(i), edge(i + 1), count as usize))
+        .collect()
+}
+
 /// What `collected` gave, as a record keeps it (`None` if no flight flew).
 pub fn outcome_of(
     collected: &Collected,
@@ -329,6 +343,16 @@ mod tests {
             outcome.share_within_target,
             Some(share_within(&collected.apogees_m, 40_000.0, 2_000.0))
         );
+    }
+
+    #[test]
+    fn a_kept_histogram_gives_back_the_bins_it_counted() {
+        let values: Vec<f64> =
+            (0..500).map(|i| 1000.0 + (f64::from(i) * 0.37).sin() * 80.0).collect();
+        let kept = spread(&values).unwrap();
+        assert_eq!(bins_of(&kept), histogram(&values, HISTOGRAM_BINS));
+        let same = spread(&[5.0, 5.0, 5.0]).unwrap();
+        assert_eq!(bins_of(&same), vec![(5.0, 5.0, 3)], "one bin when every value is the same");
     }
 
     #[test]

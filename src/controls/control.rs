@@ -235,8 +235,9 @@ pub fn error_message(
     }
 }
 
-/// An out-of-range value and its range in `units`, as the box shows and takes them.
-fn in_shown_units(problem: Problem, dimension: Dimension, units: Units) -> Problem {
+/// An out-of-range value and its range in `units`, as a box of `dimension` shows and takes
+/// them (other problems as they are).
+pub fn in_shown_units(problem: Problem, dimension: Dimension, units: Units) -> Problem {
     match problem {
         Problem::OutOfRange { value, range }
             if units != Units::Si && range.unit == dimension.unit(Units::Si) =>

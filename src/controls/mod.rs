@@ -9,7 +9,9 @@ pub mod field;
 pub mod number;
 pub mod slider;
 
-pub use control::{error_message, member_owner, message_at, owner, shown_problem, ControlId};
+pub use control::{
+    error_message, in_shown_units, member_owner, message_at, owner, shown_problem, ControlId,
+};
 pub use drafts::Drafts;
 pub use field::{same_value, Field, Reading};
 pub use number::{format_for_box, parse_number, NumberError};

@@ -5,6 +5,9 @@
 //!   stale, and the Cd–Mach table's shape that the drag coefficient scales.
 //! - [`pinned`]: the pinned flights' simulations and looks, the pin button's words and the
 //!   legend's names.
+//! - [`dispersion`]: the dispersion panel's settings, when a result still stands, its
+//!   histograms and its messages.
 
+pub mod dispersion;
 pub mod editing;
 pub mod pinned;

@@ -5,10 +5,11 @@ use super::args::{is_std_stream, DispersionArgs, Output, SweepArgs};
 use super::input;
 use rayon::prelude::*;
 use rocket_sim::analysis::dispersion::{self, Collected, DispersionSpec};
+use rocket_sim::analysis::dispersion_text::{command_line_text, Within};
 use rocket_sim::analysis::stats::{share_within, Stats};
 use rocket_sim::analysis::sweep::{self, Sweep, SweepAccuracy, SweepInput, SweepSpec};
 use rocket_sim::compare::ComparedFigure;
-use rocket_sim::sim::{format_number, format_with_unit, DispersionRecord, Scenario};
+use rocket_sim::sim::{format_with_unit, DispersionRecord, Scenario};
 use serde_json::{json, Value};
 
 /// What a tool prints: text or JSON for stdout, and CSV for `--csv`.
@@ -219,33 +220,13 @@ fn dispersion_report(
 ) -> Report {
     let apogee = Stats::of(&collected.apogees_m);
     let time = Stats::of(&collected.flight_times_s);
-    let line = |what: &str, stats: Option<Stats>, unit: &str| match stats {
-        Some(s) => format!(
-            "{what}: mean {}, standard deviation {}, 5–95 %: {} to {}\n",
-            format_with_unit(s.mean, unit),
-            format_with_unit(s.std_dev, unit),
-            format_number(s.p5),
-            format_with_unit(s.p95, unit)
-        ),
-        None => format!("{what}: no flight\n"),
-    };
-    let mut text = format!(
-        "{} flights (seed {}), {} refused.\n",
-        format_number(spec.flights as f64),
-        spec.seed,
-        collected.refused
-    );
-    text.push_str(&line("Apogee", apogee, "m"));
-    text.push_str(&line("Flight time", time, "s"));
     let share = target.map(|(t, tol)| share_within(&collected.apogees_m, t, tol));
-    if let (Some((t, tol)), Some(share)) = (target, share) {
-        text.push_str(&format!(
-            "Within {} of {}: {} % of the flights that flew.\n",
-            format_with_unit(tol, "m"),
-            format_with_unit(t, "m"),
-            format_number(100.0 * share)
-        ));
-    }
+    let within = target.zip(share).map(|((target_m, tolerance_m), share)| Within {
+        target_m,
+        tolerance_m,
+        share,
+    });
+    let text = command_line_text(spec, collected.refused, apogee.as_ref(), time.as_ref(), within);
     let stats_json = |s: Option<Stats>| {
         s.map(|s| json!({ "mean": s.mean, "std_dev": s.std_dev, "p5": s.p5, "p95": s.p95, "min": s.min, "max": s.max, "count": s.count }))
     };
