@@ -7,7 +7,9 @@
 //!   legend's names.
 //! - [`dispersion`]: the dispersion panel's settings, when a result still stands, its
 //!   histograms and its messages.
+//! - [`lift_advice`]: what a motor too weak for the rocket can lift, and its example rocket.
 
 pub mod dispersion;
 pub mod editing;
+pub mod lift_advice;
 pub mod pinned;
