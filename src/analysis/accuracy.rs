@@ -2,7 +2,7 @@
 //! (Dormand–Prince at a tight tolerance), and how the error of Euler and RK4 falls with the
 //! step: on a log–log chart their slopes are their orders, 1 and 4.
 
-use crate::sim::{simulate_scenario_keeping, Integrator, Scenario};
+use crate::sim::{simulate_scenario_keeping, Integrator, Scenario, ScenarioError};
 
 /// The reference's tolerances (relative and absolute): about a thousandth of the smallest
 /// error the error curve shows (RK4 at 0.01 s, near 1e-10 relative on the report's example).
@@ -52,19 +52,17 @@ fn with_method(scenario: &Scenario, method: Integrator, dt_s: f64) -> Scenario {
     flown
 }
 
-fn apogee_of(scenario: &Scenario) -> Result<f64, String> {
-    simulate_scenario_keeping(scenario, Some(KEPT_SAMPLES))
-        .map(|f| f.summary.apogee_m)
-        .map_err(|e| e.to_string())
+fn apogee_of(scenario: &Scenario) -> Result<f64, ScenarioError> {
+    simulate_scenario_keeping(scenario, Some(KEPT_SAMPLES)).map(|f| f.summary.apogee_m)
 }
 
 /// The reference apogee of `scenario`: Dormand–Prince at [`REFERENCE_TOLERANCE`].
-pub fn reference_apogee_m(scenario: &Scenario) -> Result<f64, String> {
+pub fn reference_apogee_m(scenario: &Scenario) -> Result<f64, ScenarioError> {
     apogee_of(&with_method(scenario, Integrator::Dopri5, scenario.integrator.dt_s))
 }
 
 /// The error of `scenario`'s own method and step.
-pub fn step_error(scenario: &Scenario) -> Result<StepError, String> {
+pub fn step_error(scenario: &Scenario) -> Result<StepError, ScenarioError> {
     Ok(StepError {
         apogee_m: apogee_of(&scenario.to_pin())?,
         reference_apogee_m: reference_apogee_m(scenario)?,

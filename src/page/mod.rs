@@ -7,8 +7,10 @@
 //!   legend's names.
 //! - [`dispersion`]: the dispersion panel's settings, when a result still stands, its
 //!   histograms and its messages.
+//! - [`accuracy`]: what "Is the time step small enough?" measures and says.
 //! - [`lift_advice`]: what a motor too weak for the rocket can lift, and its example rocket.
 
+pub mod accuracy;
 pub mod dispersion;
 pub mod editing;
 pub mod lift_advice;

@@ -101,6 +101,38 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
     await page.getByTestId("accuracy-tool").locator("summary").click();
   });
 
+  await check("tools: a refused time step is named by its control in the accuracy panel, not by the scenario's member", async () => {
+    await page.getByTestId("reset").click();
+    await open(page, "accuracy-tool");
+    try {
+      await page.getByTestId("time-step-number").fill("20");
+      await page.waitForFunction(() => document.querySelector("[data-testid=accuracy-verdict]").innerText.startsWith("Cannot measure"));
+      const said = await text(page, "accuracy-verdict");
+      const beside = await text(page, "time-step-error");
+      assert(beside.startsWith("Time step: "), `beside the control: ${beside}`);
+      assert(said === `Cannot measure: ${beside}`, `the panel: ${said}\nbeside the control: ${beside}`);
+    } finally {
+      await page.getByTestId("reset").click();
+      await page.getByTestId("accuracy-tool").locator("summary").click();
+    }
+  });
+
+  await check("tools: a dispersion setting out of range is named by its box, not by the scenario's member", async () => {
+    await open(page, "dispersion-tool");
+    try {
+      await page.getByTestId("dispersion-cd").fill("50");
+      await page.getByTestId("dispersion-cd").blur();
+      await page.getByTestId("dispersion-run").click();
+      await page.waitForFunction(() => !document.querySelector("[data-testid=dispersion-problem]").hidden);
+      const problem = await text(page, "dispersion-problem");
+      assert(problem === "Drag coefficient ±: must be between 0 and 30 %, not 50 %", problem);
+    } finally {
+      await page.getByTestId("dispersion-cd").fill("5");
+      await page.getByTestId("dispersion-cd").blur();
+      await page.getByTestId("dispersion-tool").locator("summary").click();
+    }
+  });
+
   await check("tools: a dispersion gives the command line's numbers for its seed; 10 000 flights show progress and cancel", async () => {
     await page.getByTestId("reset").click();
     await open(page, "dispersion-tool");
