@@ -392,18 +392,18 @@ fn a_message_away_from_its_control_names_the_control_not_the_member() {
     let error = error_of(&scenario).expect("a step of 20 s is refused");
     assert_eq!(error.to_string(), "integrator.dt_s: must be between 0.000 001 and 10 s, not 20 s");
     assert_eq!(
-        error_message(&error, None, &scenario),
+        error_message(&error, None, &scenario, scenario.units),
         "Time step: must be between 0.000 001 and 10 s, not 20 s"
     );
     // A relation between two inputs is named where the user changed it.
     let mut heavy = Scenario::default();
     Field::FuelMass.write(&mut heavy, 2e7);
     let error = error_of(&heavy).expect("20 000 t of fuel is refused");
-    let fuel = error_message(&error, Some(ControlId::Field(Field::FuelMass)), &heavy);
+    let fuel = error_message(&error, Some(ControlId::Field(Field::FuelMass)), &heavy, heavy.units);
     assert!(fuel.starts_with("Fuel mass: "), "{fuel}");
     // A member no control sets is all there is to name.
     let mut lit_late = Scenario::default();
     lit_late.stages[0].ignition_delay_s = 1.0;
     let error = error_of(&lit_late).expect("a first stage lit late is refused");
-    assert_eq!(error_message(&error, None, &lit_late), error.to_string());
+    assert_eq!(error_message(&error, None, &lit_late, lit_late.units), error.to_string());
 }

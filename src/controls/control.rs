@@ -210,27 +210,44 @@ pub fn owner(error: &ScenarioError, last_changed: Option<ControlId>) -> Option<C
 /// the dry mass is shown shifted by that (20 000 000 kg typed is "not 20 000 000 kg", not the
 /// dry mass left).
 pub fn shown_problem(error: &ScenarioError, control: ControlId, scenario: &Scenario) -> Problem {
+    problem_in(error, control, scenario, scenario.units)
+}
+
+/// [`shown_problem`] in `units`.
+fn problem_in(
+    error: &ScenarioError,
+    control: ControlId,
+    scenario: &Scenario,
+    units: Units,
+) -> Problem {
     let problem = in_control_terms(error, control, scenario);
-    in_shown_units(problem, control.dimension(scenario), scenario.units)
+    in_shown_units(problem, control.dimension(scenario), units)
 }
 
-/// `error` as a person reads it beside `control`: the control's label and the problem in its
-/// terms and the page's units ("Time step: must be between 0.000 001 and 10 s, not 20 s").
-pub fn message_at(error: &ScenarioError, control: ControlId, scenario: &Scenario) -> String {
-    format!("{}: {}", control.label(), shown_problem(error, control, scenario))
+/// `error` of `scenario` as a person reads it beside `control`, in `units` (the page's, which
+/// a pinned scenario does not carry): the control's label and the problem in its terms ("Time
+/// step: must be between 0.000 001 and 10 s, not 20 s").
+pub fn message_at(
+    error: &ScenarioError,
+    control: ControlId,
+    scenario: &Scenario,
+    units: Units,
+) -> String {
+    format!("{}: {}", control.label(), problem_in(error, control, scenario, units))
 }
 
-/// `error` as a person reads it away from its control (a tool, a pinned flight's legend):
-/// named by the control that owns its member as [`message_at`] says it, given the control
-/// changed last; by the member itself only when no control of the page sets it (a member a
-/// file or a link sets, which the file's reader must find).
+/// `error` of `scenario` as a person reads it away from its control (a tool, a pinned
+/// flight's legend), in `units`: named by the control that owns its member as [`message_at`]
+/// says it, given the control changed last; by the member itself only when no control of the
+/// page sets it (a member a file or a link sets, which the file's reader must find).
 pub fn error_message(
     error: &ScenarioError,
     last_changed: Option<ControlId>,
     scenario: &Scenario,
+    units: Units,
 ) -> String {
     match owner(error, last_changed) {
-        Some(control) => message_at(error, control, scenario),
+        Some(control) => message_at(error, control, scenario, units),
         None => error.to_string(),
     }
 }

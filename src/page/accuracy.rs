@@ -88,7 +88,8 @@ pub fn unmeasured(
 ) -> String {
     match why {
         Unmeasured::Refused(error) => {
-            format!("Cannot measure: {}", error_message(error, last_changed, scenario))
+            let message = error_message(error, last_changed, scenario, scenario.units);
+            format!("Cannot measure: {message}")
         }
         Unmeasured::NoLiftoff => {
             "Cannot measure: the rocket does not lift off: every method gives the same".into()
@@ -174,7 +175,7 @@ mod tests {
         Field::Thrust.write(&mut thrust, 1e9);
         let why = measure(&thrust.to_pin(), || 0.0).unwrap_err();
         let Unmeasured::Refused(error) = &why else { panic!("{why:?}") };
-        let beside = message_at(error, ControlId::Field(Field::Thrust), &thrust);
+        let beside = message_at(error, ControlId::Field(Field::Thrust), &thrust, thrust.units);
         assert_eq!(unmeasured(&why, None, &thrust), format!("Cannot measure: {beside}"));
         assert!(beside.starts_with("Thrust: must be between 0 and ") && beside.ends_with(" lbf"));
     }

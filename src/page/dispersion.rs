@@ -6,8 +6,8 @@ use crate::analysis::dispersion::{bins_of, record_of, DispersionSpec};
 use crate::analysis::stats::share_within;
 use crate::controls::in_shown_units;
 use crate::sim::member::{DispersionMember, Member};
-use crate::sim::{format_number, DispersionOutcome, DispersionRecord, Scenario, ScenarioError};
-use crate::sim::{Spread, Units};
+use crate::sim::{format_number, DispersionOutcome, DispersionRecord, Problem, Scenario};
+use crate::sim::{ScenarioError, Spread, Units};
 use crate::units::Dimension;
 
 /// Largest seed the page takes: 2^53, below which every whole number has a double of its own,
@@ -233,8 +233,14 @@ pub fn problem_message(error: &ScenarioError, units: Units) -> String {
     match error.member {
         Member::Dispersion(member) => {
             let setting = Setting::of(member);
-            let problem = in_shown_units(error.problem.clone(), setting.dimension(), units);
-            format!("{}: {problem}", setting.name())
+            match error.problem {
+                Problem::OutOfRange { value, range } => {
+                    let problem = Problem::OutOfRange { value, range };
+                    let shown = in_shown_units(problem, setting.dimension(), units);
+                    format!("{}: {shown}", setting.name())
+                }
+                ref problem => format!("{}: {problem}", setting.name()),
+            }
         }
         _ => format!("This dispersion's {error}"),
     }

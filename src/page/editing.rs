@@ -7,11 +7,10 @@ use crate::controls::{ControlId, Field};
 use crate::sim::drag::DragModel;
 use crate::sim::{DispersionRecord, Scenario};
 
-/// `current` changed by `edit`, or `None` when `edit` changes nothing (the page then does not
-/// simulate again). A change clears the dispersion's result, which was of the rocket before.
-pub fn edited(current: &Scenario, edit: impl FnOnce(&mut Scenario)) -> Option<Scenario> {
-    let mut next = current.clone();
-    edit(&mut next);
+/// The scenario an edit of `current` into `next` leaves, or `None` when it changes nothing
+/// (the page then does not simulate again). A change clears the dispersion's result, which
+/// was of the rocket before.
+pub fn edited(current: &Scenario, mut next: Scenario) -> Option<Scenario> {
     if next == *current {
         return None;
     }
@@ -86,6 +85,13 @@ mod tests {
 
     const CD: ControlId = ControlId::Field(Field::DragCoefficient);
 
+    /// `scenario` changed by `edit`, as the page's edits make it.
+    fn with(scenario: &Scenario, edit: impl FnOnce(&mut Scenario)) -> Scenario {
+        let mut next = scenario.clone();
+        edit(&mut next);
+        next
+    }
+
     fn with_result() -> Scenario {
         let spread = Spread {
             count: 1,
@@ -112,7 +118,7 @@ mod tests {
     #[test]
     fn an_edit_clears_the_dispersions_result_and_keeps_its_settings() {
         let before = with_result();
-        let after = edited(&before, |s| Field::Thrust.write(s, 15_000.0)).unwrap();
+        let after = edited(&before, with(&before, |s| Field::Thrust.write(s, 15_000.0))).unwrap();
         let (was, now) = (before.dispersion.unwrap(), after.dispersion.unwrap());
         assert_eq!(now.result, None);
         assert_eq!(now, DispersionRecord { result: None, ..was });
@@ -121,8 +127,8 @@ mod tests {
     #[test]
     fn an_edit_that_changes_nothing_is_none_and_keeps_the_result() {
         let before = with_result();
-        assert_eq!(edited(&before, |s| Field::Thrust.write(s, 20_000.0)), None);
-        assert_eq!(edited(&before, |_| {}), None);
+        assert_eq!(edited(&before, with(&before, |s| Field::Thrust.write(s, 20_000.0))), None);
+        assert_eq!(edited(&before, before.clone()), None);
     }
 
     #[test]

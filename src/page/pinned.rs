@@ -119,8 +119,7 @@ pub fn named(current: &Scenario, pinned: &[PinnedFlight], units: Units) -> Vec<N
             let summary = match &p.flight {
                 Ok(shared) => Ok(shared.flight.summary.clone()),
                 Err(error) => {
-                    let shown = Scenario { units, ..(*p.scenario).clone() };
-                    Err(format!("does not fly: {}", error_message(error, None, &shown)))
+                    Err(format!("does not fly: {}", error_message(error, None, &p.scenario, units)))
                 }
             };
             Named { index: i, look: LineLook::Pinned(p.look), name, summary }
@@ -198,11 +197,19 @@ mod tests {
         let mut broken = Scenario::default();
         broken.integrator.dt_s = 20.0;
         let pinned = pinned_flights(&[broken], &[], fly);
-        let named = named(&Scenario::default(), &pinned, Units::Si);
+        let in_si = named(&Scenario::default(), &pinned, Units::Si);
         assert_eq!(
-            named[0].summary,
+            in_si[0].summary,
             Err("does not fly: Time step: must be between 0.000 001 and 10 s, not 20 s".into())
         );
-        assert_eq!(named[0].look, LineLook::Pinned(0));
+        assert_eq!(in_si[0].look, LineLook::Pinned(0));
+        // In the page's units, which a pinned scenario does not carry.
+        let mut loud = Scenario::default();
+        crate::controls::Field::Thrust.write(&mut loud, 1e9);
+        let pinned = pinned_flights(&[loud.to_pin()], &[], fly);
+        let in_us = named(&Scenario::default(), &pinned, Units::UsCustomary);
+        let said = in_us[0].summary.clone().unwrap_err();
+        assert!(said.starts_with("does not fly: Thrust: must be between 0 and "), "{said}");
+        assert!(said.ends_with(" lbf"), "{said}");
     }
 }

@@ -24,13 +24,15 @@ pub fn AccuracyPanel() -> impl IntoView {
     let open = RwSignal::new(false);
     let settled = settled_scenario(state.flight_inputs, open.into(), Duration::from_millis(200));
     let result = Memo::new(move |_| settled.with(|s| s.as_ref().map(|s| measure(s, now_ms))));
-    let text = move || match result.get() {
-        None => "Measuring…".to_string(),
-        Some(Err(why)) => {
-            let last = state.last_changed.get();
-            state.scenario.with_untracked(|s| unmeasured(&why, last, s))
-        }
-        Some(Ok(a)) => verdict(&a, state.units.get()),
+    let text = move || {
+        result.with(|r| match r {
+            None => "Measuring…".to_string(),
+            Some(Err(why)) => {
+                let last = state.last_changed.get();
+                state.scenario.with_untracked(|s| unmeasured(why, last, s))
+            }
+            Some(Ok(a)) => verdict(a, state.units.get()),
+        })
     };
     let orders = move || {
         result
@@ -38,10 +40,13 @@ pub fn AccuracyPanel() -> impl IntoView {
             .unwrap_or_default()
     };
     let paint = move |area: &DrawingArea<Canvas2dBackend, Shift>, style: &ChartStyle| {
-        let Some(Ok(a)) = result.get() else { return Ok(()) };
-        let current = (a.method != Integrator::Dopri5).then(|| (a.dt_s, a.error.error_m().abs()));
-        let curves = ErrorCurves { euler: &a.euler, rk4: &a.rk4, current };
-        draw_error_curves(area, &curves, style).map_err(|e| e.to_string())
+        result.with(|r| {
+            let Some(Ok(a)) = r else { return Ok(()) };
+            let current =
+                (a.method != Integrator::Dopri5).then(|| (a.dt_s, a.error.error_m().abs()));
+            let curves = ErrorCurves { euler: &a.euler, rk4: &a.rk4, current };
+            draw_error_curves(area, &curves, style).map_err(|e| e.to_string())
+        })
     };
     let label =
         Signal::derive(move || format!("Apogee error against time step, log–log. {}", orders()));

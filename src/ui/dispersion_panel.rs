@@ -151,13 +151,15 @@ pub fn DispersionPanel() -> impl IntoView {
         state.scenario.with(|s| s.dispersion.as_ref().and_then(|d| d.result.clone()))
     });
     let summary = move || {
-        let lines = page_summary(&result.get()?, &settings.get(), state.units.get());
+        let units = state.units.get();
+        let lines =
+            result.with(|r| settings.with(|s| Some(page_summary(r.as_ref()?, s, units))))?;
         Some(lines.into_iter().map(|l| view! { <li>{l}</li> }).collect_view())
     };
     let histogram_of = move |which: Histogram| {
         move |area: &DrawingArea<Canvas2dBackend, Shift>, style: &ChartStyle| {
-            let Some(r) = result.get() else { return Ok(()) };
-            let Some(view) = settings.with(|s| histogram(&r, s, which)) else { return Ok(()) };
+            let view = result.with(|r| settings.with(|s| histogram(r.as_ref()?, s, which)));
+            let Some(view) = view else { return Ok(()) };
             let HistogramView { bins, label, dimension, marks } = view;
             let data = HistogramData { bins: &bins, label, dimension, marks };
             draw_histogram(area, &data, style).map_err(|e| e.to_string())

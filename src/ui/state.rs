@@ -191,12 +191,20 @@ impl AppState {
     /// Applies `edit` to the scenario on behalf of `control`. An edit that changes nothing
     /// does not simulate again; typed text of controls that no longer apply is dropped.
     pub fn edit(&self, control: ControlId, edit: impl FnOnce(&mut Scenario)) {
+        let mut next = self.scenario.get_untracked();
+        edit(&mut next);
+        self.take_edit(control, next);
+    }
+
+    /// What follows any edit on behalf of `control` that made `next`: one function rather
+    /// than a copy in each edit's code.
+    fn take_edit(&self, control: ControlId, next: Scenario) {
         // Signals notify even when set to the value they hold: on a slider tick this would
         // re-run every control's message for nothing.
         if self.last_changed.get_untracked() != Some(control) {
             self.last_changed.set(Some(control));
         }
-        let Some(next) = self.scenario.with_untracked(|now| edited(now, edit)) else { return };
+        let Some(next) = self.scenario.with_untracked(|now| edited(now, next)) else { return };
         self.drag_shape.update_value(|shape| shape.note(control, &next));
         self.drop_stale_drafts(control, &next);
         self.scenario.set(next);
@@ -266,7 +274,7 @@ impl AppState {
         let last = self.last_changed.get();
         self.simulation.with(|s| match s {
             Err(error) if owner(error, last) == Some(control) => {
-                Some(self.scenario.with_untracked(|s| message_at(error, control, s)))
+                Some(self.scenario.with_untracked(|s| message_at(error, control, s, s.units)))
             }
             _ => None,
         })
