@@ -5,13 +5,14 @@
 //!   stale, and the Cd–Mach table's shape that the drag coefficient scales.
 //! - [`pinned`]: the pinned flights' simulations and looks, the pin button's words and the
 //!   legend's names.
-//! - [`dispersion`]: the dispersion panel's settings, when a result still stands, its
-//!   histograms and its messages.
+//! - [`dispersion`]: the dispersion panel's settings and its message about them;
+//!   [`dispersion_run`]: when a run's result still stands, its histograms.
 //! - [`accuracy`]: what "Is the time step small enough?" measures and says.
 //! - [`lift_advice`]: what a motor too weak for the rocket can lift, and its example rocket.
 
 pub mod accuracy;
 pub mod dispersion;
+pub mod dispersion_run;
 pub mod editing;
 pub mod lift_advice;
 pub mod pinned;

@@ -14,9 +14,9 @@ use crate::analysis::dispersion::{fly, outcome_of, spec_of, Collected};
 use crate::analysis::dispersion_text::page_summary;
 use crate::chart::{draw_histogram, ChartStyle, HistogramData};
 use crate::controls::{format_for_box, parse_number};
-use crate::page::dispersion::{
-    all_refused, default_record, histogram, keep_result, problem_message, Histogram, HistogramView,
-    LastRun, Setting,
+use crate::page::dispersion::{default_record, problem_message, Setting};
+use crate::page::dispersion_run::{
+    all_refused, histogram, keep_result, Histogram, HistogramView, LastRun,
 };
 use crate::sim::{format_number, DispersionRecord, Scenario};
 use leptos::prelude::*;
