@@ -50,7 +50,8 @@ fn mark_refused(simulate_ms: f64) {
     }
 }
 
-/// Everything the components share. All members are `Copy` handles.
+/// Everything the components share, provided once by [`super::App`] as context
+/// (`expect_context::<AppState>()`). All members are `Copy` handles.
 #[derive(Clone, Copy)]
 pub struct AppState {
     /// Every input: what the page shows, stores and shares.
