@@ -7,8 +7,9 @@ use super::help::{Help, Term};
 use super::panic_banner;
 use super::readout::Readout;
 use super::resize::observe_size;
-use super::state::{AppState, Cursor, SharedFlight};
+use super::state::{AppState, Cursor};
 use crate::chart::{describe, PlotFrame, Quantity};
+use crate::page::pinned::SharedFlight;
 use leptos::ev::{KeyboardEvent, PointerEvent};
 use leptos::html::Canvas;
 use leptos::prelude::*;
@@ -37,13 +38,12 @@ fn moved_cursor(key: &str, shift: bool, at_s: Option<f64>, frame: &PlotFrame) ->
 /// A chart of `quantity` against time.
 #[component]
 pub fn ChartCanvas(
-    /// The app state (pinned flights, units, readout time).
-    state: AppState,
     /// What to plot.
     quantity: Quantity,
     /// The flight (`None` draws nothing).
     flight: Signal<Option<SharedFlight>>,
 ) -> impl IntoView {
+    let state = expect_context::<AppState>();
     let canvas_ref = NodeRef::<Canvas>::new();
     // The canvas's CSS size as a ResizeObserver reports it, rather than read from the layout
     // at each draw: that read forced a layout of the page (changed by the summary) on every
@@ -146,7 +146,7 @@ pub fn ChartCanvas(
                     style:top=crosshair_top
                     style:height=crosshair_height
                 ></div>
-                <Readout state=state chart=quantity frame=frame />
+                <Readout chart=quantity frame=frame />
             </div>
         </figure>
     }

@@ -11,10 +11,8 @@ const OWN_ID: &str = "own";
 
 /// A labelled select of the example rockets.
 #[component]
-pub fn ExamplePicker(
-    /// The app state.
-    state: AppState,
-) -> impl IntoView {
+pub fn ExamplePicker() -> impl IntoView {
+    let state = expect_context::<AppState>();
     let matched = Memo::new(move |_| state.scenario.with(|s| matching(s).map(|p| p.id)));
     let own_label = Memo::new(move |_| {
         state.scenario.with(|s| match s.name.as_str() {
@@ -35,7 +33,7 @@ pub fn ExamplePicker(
         .collect_view();
     let on_change = move |ev: leptos::ev::Event| {
         if let Some(p) = preset(&event_target_value(&ev)) {
-            state.replace_rocket(p.scenario.clone());
+            state.replace_rocket(&p.scenario);
         }
     };
     view! {

@@ -8,6 +8,7 @@ mod canvas;
 mod canvas_backend;
 mod chart_canvas;
 mod choice_select;
+mod clock;
 mod comparison;
 mod dispersion_panel;
 mod display_options;
@@ -42,7 +43,7 @@ mod unfolded;
 
 pub use app::{App, Page};
 pub use canvas_backend::Canvas2dBackend;
-pub use state::{AppState, PinnedFlight, SharedFlight};
+pub use state::AppState;
 
 /// Starts the app in the page: installs the panic banner, removes the loading notice and
 /// mounts [`App`] to `<body>`.
