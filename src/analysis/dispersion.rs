@@ -352,7 +352,10 @@ mod tests {
         let kept = spread(&values).unwrap();
         assert_eq!(bins_of(&kept), histogram(&values, HISTOGRAM_BINS));
         let same = spread(&[5.0, 5.0, 5.0]).unwrap();
-        assert_eq!(bins_of(&same), vec![(5.0, 5.0, 3)], "one bin when every value is the same");
+        let bins = bins_of(&same);
+        assert_eq!(bins.len(), HISTOGRAM_BINS, "every value the same: still {HISTOGRAM_BINS} bins");
+        assert!(bins.iter().all(|b| (b.0, b.1) == (5.0, 5.0)), "of zero width at the value");
+        assert_eq!(bins.iter().map(|b| b.2).sum::<usize>(), 3);
     }
 
     #[test]
