@@ -3,9 +3,10 @@
 //! while their charts are open), with units. It floats over the chart pointed at, in the
 //! half of the plot away from the crosshair, so that nothing moves under the pointer.
 
-use super::state::{AppState, SharedFlight};
+use super::state::AppState;
 use crate::chart::{value_at, PlotFrame, Quantity};
 use crate::compare::legend_name;
+use crate::page::pinned::SharedFlight;
 use crate::sim::{format_number, Units};
 use leptos::prelude::*;
 
@@ -32,13 +33,12 @@ fn cells(flight: &SharedFlight, quantities: &[Quantity], t_s: f64, units: Units)
 /// The readout over `chart`, hidden unless that chart is pointed at or focused.
 #[component]
 pub fn Readout(
-    /// The app state.
-    state: AppState,
     /// The chart it belongs to.
     chart: Quantity,
     /// Where that chart's plot is, CSS px.
     frame: RwSignal<Option<PlotFrame>>,
 ) -> impl IntoView {
+    let state = expect_context::<AppState>();
     let here = Memo::new(move |_| state.cursor.get().filter(|c| c.chart == chart).map(|c| c.t_s));
     let quantities = move || shown_quantities(state.flow_open.get());
     let headings = move || {
