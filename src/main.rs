@@ -7,6 +7,8 @@ fn main() {
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
-    eprintln!("rocket-sim-app is the browser app: serve it with `./scripts/serve` (see README.md).");
+    eprintln!(
+        "rocket-sim-app is the browser app: serve it with `./scripts/serve` (see README.md)."
+    );
     std::process::exit(2);
 }
