@@ -15,11 +15,17 @@
 // ship unpatched or half-patched. The fast path is checked against TextDecoder first, every
 // build.
 //
+// The glue ships without its comments (wasm-bindgen's JSDoc and line comments, 0.7 KB of the
+// gzipped bundle): they are for readers of the generated file, not for the browser. Only whole
+// comment lines go, and the result must still parse (node --check), or the build fails here.
+//
 // The patched file gets a name of its own: Trunk's hash in the name is of cargo's wasm, not of
 // the glue, so a change here alone would otherwise ship other bytes under a name a browser or
 // proxy may have cached, whose integrity check would then fail and stop the page.
-import { readFileSync, readdirSync, unlinkSync, writeFileSync } from "node:fs";
+import { readFileSync, readdirSync, unlinkSync, writeFileSync, mkdtempSync, rmSync } from "node:fs";
+import { execFileSync } from "node:child_process";
 import { createHash } from "node:crypto";
+import { tmpdir } from "node:os";
 import { join } from "node:path";
 
 const FROM = `function getStringFromWasm0(ptr, len) {
@@ -83,6 +89,36 @@ function selfTest() {
   }
 }
 
+// `text` without its whole-line comments: lines that start with a line comment, and block
+// comments that start a line and end one.
+function withoutComments(text) {
+  const kept = [];
+  let inBlock = false;
+  for (const line of text.split("\n")) {
+    const code = line.trim();
+    if (inBlock) {
+      inBlock = !code.endsWith("*/");
+    } else if (code.startsWith("/**")) {
+      inBlock = !code.endsWith("*/");
+    } else if (!code.startsWith("//")) {
+      kept.push(line);
+    }
+  }
+  return kept.join("\n");
+}
+
+/** Throws unless `text` parses as a JavaScript module. */
+function checkSyntax(text) {
+  const dir = mkdtempSync(join(tmpdir(), "short-strings-"));
+  try {
+    const file = join(dir, "glue.mjs");
+    writeFileSync(file, text);
+    execFileSync(process.execPath, ["--check", file], { stdio: "inherit" });
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+}
+
 /** The integrity attribute's value for `bytes`: their SHA-384, base64. */
 function integrity(bytes) {
   return `sha384-${createHash("sha384").update(bytes).digest("base64")}`;
@@ -100,7 +136,9 @@ const parts = before.split(FROM);
 if (parts.length !== 2) {
   throw new Error(`short-strings: ${glue[0]} has ${parts.length - 1} copies of wasm-bindgen 0.2.130's getStringFromWasm0; update FROM in scripts/short-strings.mjs for this wasm-bindgen`);
 }
-const patched = Buffer.from(parts.join(TO));
+const shipped = withoutComments(parts.join(TO));
+checkSyntax(shipped);
+const patched = Buffer.from(shipped);
 // Trunk's name with its hash (16 hex digits or fewer) replaced by the patched file's.
 const digest = createHash("sha256").update(patched).digest("hex").slice(0, 16);
 const name = glue[0].replace(/-[0-9a-f]{1,16}\.js$/, `-${digest}.js`);
