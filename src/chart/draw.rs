@@ -1,6 +1,7 @@
 //! Drawing one chart with plotters, generic over the backend.
 
-use super::markers::{label_places, markers, LabelPlace, Marker, MarkerKind};
+use super::labels::{place_labels, LabelSpace};
+use super::markers::{markers, MarkerKind};
 use super::series::Quantity;
 use crate::sim::{format_number, EventKind, Flight, Units, MAX_PINNED};
 use plotters::coord::Shift;
@@ -122,9 +123,18 @@ const STAGING_COLOR: RGBColor = RGBColor(126, 34, 206);
 const RECOVERY_COLOR: RGBColor = RGBColor(15, 118, 110);
 const MAX_Q_COLOR: RGBColor = RGBColor(190, 18, 60);
 const GROUND_COLOR: RGBColor = RGBColor(71, 85, 105);
-/// Marker labels' font size, CSS px, and the width of one character in it (about 0.6 em).
+/// Marker labels' font size, CSS px, and the width of one character in it, em: an upper
+/// estimate (the widest of the labels measures 0.59 em a character in Chromium's sans-serif,
+/// most 0.35 to 0.53), so that estimated boxes hold the drawn text.
 const MARKER_FONT_PX: f64 = 12.0;
 const CHAR_WIDTH_EM: f64 = 0.6;
+/// A row of marker labels, em of their font (the text and a little space under it), and the
+/// space above the first row, CSS px.
+const ROW_EM: f64 = 1.25;
+const LABEL_TOP_PX: f64 = 3.0;
+/// The markers' dashes and the gaps between them, CSS px.
+const DASH_PX: f64 = 4.0;
+const DASH_GAP_PX: f64 = 3.0;
 /// Axis labels' font size, CSS px.
 const LABEL_FONT_PX: f64 = 13.0;
 /// Left and right margins and the value axis's label area, CSS px (at normal text size).
@@ -226,13 +236,40 @@ pub fn draw_chart<DB: DrawingBackend>(
         t_end_s: x_range.end,
     };
     let marked = markers(flight);
-    let char_px = text(MARKER_FONT_PX) * CHAR_WIDTH_EM;
-    let time_per_char_s =
-        char_px / (frame.right_px - frame.left_px).max(1.0) * (x_range.end - x_range.start);
-    let places = label_places(&marked, time_per_char_s, x_range.end);
     let font_px = text(MARKER_FONT_PX);
-    for (marker, place) in marked.iter().zip(places) {
-        draw_marker(&mut chart, marker, place, &y_range, &px, font_px)?;
+    let space = LabelSpace {
+        left_px: frame.left_px,
+        right_px: frame.right_px,
+        top_px: frame.top_px + px(LABEL_TOP_PX),
+        bottom_px: frame.bottom_px,
+        char_px: font_px * CHAR_WIDTH_EM,
+        row_px: (font_px * ROW_EM).ceil(),
+    };
+    let x_px: Vec<f64> = marked.iter().map(|m| frame.x_of(m.t_s)).collect();
+    let placed = place_labels(&marked, &x_px, &space);
+    let plot = chart.plotting_area().strip_coord_spec();
+    // The stripped plot's coordinates start at its top left corner.
+    let at =
+        |x: f64, y: f64| ((x - frame.left_px).round() as i32, (y - frame.top_px).round() as i32);
+    for ((marker, &x), &top) in marked.iter().zip(&x_px).zip(&placed.line_tops_px) {
+        let style = marker_color(marker.kind).stroke_width(px(1.5) as u32);
+        let (on, off) = (px(DASH_PX), px(DASH_GAP_PX));
+        let mut bottom = frame.bottom_px;
+        while bottom > top {
+            let dash = [at(x, bottom), at(x, (bottom - on).max(top))];
+            plot.draw(&PathElement::new(dash, style))?;
+            bottom -= on + off;
+        }
+    }
+    for label in placed.labels {
+        // A label naming several events is in none of their colours.
+        let color = match label.markers.len() {
+            1 => marker_color(marked[label.markers.start].kind),
+            _ => INK,
+        };
+        let font = (FONT, font_px).into_font().color(&color);
+        let position = at(label.left_px, space.row_top_px(label.row));
+        plot.draw(&Text::new(label.text, position, font))?;
     }
     area.present()?;
     let label_font_px = text(LABEL_FONT_PX) / style.pixel_ratio;
@@ -250,43 +287,6 @@ fn marker_color(kind: MarkerKind) -> RGBColor {
         MarkerKind::Event(EventKind::Liftoff | EventKind::Landing) => GROUND_COLOR,
         MarkerKind::MaxQ => MAX_Q_COLOR,
     }
-}
-
-fn draw_marker<DB: DrawingBackend>(
-    chart: &mut ChartContext<
-        DB,
-        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
-    >,
-    marker: &Marker,
-    place: LabelPlace,
-    y_range: &Range<f64>,
-    px: &impl Fn(f64) -> f64,
-    font_px: f64,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let color = marker_color(marker.kind);
-    let style = color.stroke_width(px(1.5) as u32);
-    let dashes = dashed_vertical(marker.t_s, y_range, 24);
-    chart.draw_series(dashes.into_iter().map(|segment| PathElement::new(segment, style)))?;
-    let font = (FONT, font_px).into_font().color(&color);
-    let row_height = 0.09 * (y_range.end - y_range.start);
-    let top = y_range.end - 0.01 * (y_range.end - y_range.start) - place.row as f64 * row_height;
-    chart.draw_series(std::iter::once(Text::new(
-        format!(" {}", marker.label),
-        (place.start_s, top),
-        font,
-    )))?;
-    Ok(())
-}
-
-/// Segments of a dashed vertical line at `t_s` across `y_range`.
-fn dashed_vertical(t_s: f64, y_range: &Range<f64>, dashes: usize) -> Vec<Vec<(f64, f64)>> {
-    let span = (y_range.end - y_range.start) / (2 * dashes) as f64;
-    (0..dashes)
-        .map(|i| {
-            let y0 = y_range.start + (2 * i) as f64 * span;
-            vec![(t_s, y0), (t_s, y0 + span)]
-        })
-        .collect()
 }
 
 /// Axis ranges that hold every point with a little headroom, never empty.

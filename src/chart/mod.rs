@@ -8,6 +8,7 @@
 mod analysis;
 mod describe;
 mod draw;
+mod labels;
 mod markers;
 mod report;
 mod series;
@@ -20,6 +21,10 @@ pub use describe::{describe, table_rows, TableRow};
 pub use draw::{
     draw_chart, line_css, text_scale_for_width, ChartLine, ChartStyle, Drawn, LineLook, PlotFrame,
 };
-pub use markers::{label_places, markers, LabelPlace, Marker, MarkerKind};
+pub use labels::{place_labels, Label, LabelSpace, Labels};
+pub use markers::{markers, Marker, MarkerKind};
 pub use report::{draw_report, report_height_css, ReportContent, ReportFlight};
 pub use series::{thinned_pairs, thinned_points, value_at, Quantity};
+
+#[cfg(test)]
+mod label_tests;
