@@ -268,7 +268,10 @@ fn broken_scenarios_are_explained_on_stderr() {
     assert_rejected("infinite-flight", infinite.as_bytes(), &expected);
     assert_rejected("not-utf8", b"{\"name\": \"\xff\"}", &["not UTF-8"]);
     assert_rejected("empty", b"", &["empty"]);
-    assert_rejected("array", b"[1, 2]", &["JSON object"]);
+    let not_a_scenario =
+        ["json: not a scenario file: a scenario is a JSON file", "{\"version\": 1, …}"];
+    assert_rejected("array", b"[1, 2]", &not_a_scenario);
+    assert_rejected("altimeter-csv", b"time_s,altitude_m\n0,0\n0.1,1.2\n", &not_a_scenario);
 }
 
 #[test]

@@ -1,6 +1,9 @@
-//! Reading a scenario's JSON text: serde_json's errors, and one it does not give. A number
-//! too small for a double (`1e-400`) is read by serde_json as 0, silently; a scenario file
-//! that says `1e-400` means something else than 0, so it is refused, with its place.
+//! Reading a scenario's JSON text: serde_json's errors, and two it does not give. A text that
+//! does not start with `{` is another kind of file (a CSV, an `.eng` file), whose first
+//! character serde_json would report as a token it expected otherwise ("expected ident"): it is
+//! refused as not a scenario, with what a scenario looks like. A number too small for a double
+//! (`1e-400`) is read by serde_json as 0, silently; a scenario file that says `1e-400` means
+//! something else than 0, so it is refused, with its place.
 
 use crate::format::format_number;
 use std::fmt;
@@ -8,6 +11,9 @@ use std::fmt;
 /// Why a text is not a scenario.
 #[derive(Debug)]
 pub enum ReadError {
+    /// The text does not start as every scenario does, with `{`: another kind of file (a CSV,
+    /// an `.eng` file), a JSON array or value, or no text at all. It has no one place.
+    NotAScenario,
     /// The text is not JSON, or not JSON of a scenario: serde_json's error, and where it is
     /// (serde_json's place, except for an unknown member inside a tagged object such as
     /// `motor`, which serde_json places at the object's end: the member's own place then).
@@ -34,13 +40,15 @@ impl ReadError {
     /// Line of the problem, from 1 (0 where there is no one place).
     pub fn line(&self) -> usize {
         match self {
+            ReadError::NotAScenario => 0,
             ReadError::Json { line, .. } | ReadError::TooSmall { line, .. } => *line,
         }
     }
 
-    /// Column of the problem, from 1.
+    /// Column of the problem, from 1 (0 where there is no one place).
     pub fn column(&self) -> usize {
         match self {
+            ReadError::NotAScenario => 0,
             ReadError::Json { column, .. } | ReadError::TooSmall { column, .. } => *column,
         }
     }
@@ -53,9 +61,14 @@ impl ReadError {
 }
 
 impl fmt::Display for ReadError {
-    /// serde_json's message, and for a number too small the same form: "… at line L column C".
+    /// serde_json's message, and for a number too small the same form: "… at line L column C";
+    /// for a text that is not a scenario, what a scenario is (its place would say nothing).
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            ReadError::NotAScenario => f.write_str(
+                "not a scenario file: a scenario is a JSON file such as the page's Save scenario \
+                 or `rocket-sim --example` writes, starting with {\"version\": 1, …}",
+            ),
             ReadError::Json { error, line, column } => {
                 let text = error.to_string();
                 let suffix = format!(" at line {} column {}", error.line(), error.column());
@@ -77,8 +90,13 @@ impl fmt::Display for ReadError {
 
 impl std::error::Error for ReadError {}
 
-/// The scenario type's reader, with the check serde_json does not make.
+/// The scenario type's reader, with the checks serde_json does not make.
 pub(crate) fn from_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, ReadError> {
+    // JSON's white space is ASCII.
+    let start = text.bytes().position(|b| !b.is_ascii_whitespace()).unwrap_or(text.len());
+    if text.as_bytes().get(start) != Some(&b'{') {
+        return Err(ReadError::NotAScenario);
+    }
     let value = serde_json::from_str(text).map_err(|error| located(text, error))?;
     match first_underflow(text) {
         Some(error) => Err(error),
@@ -197,6 +215,29 @@ mod tests {
         let error = Scenario::from_json(&top).unwrap_err();
         let line = top.lines().position(|l| l.contains("area_m3")).unwrap() + 1;
         assert_eq!(error.line(), line, "{error}");
+    }
+
+    #[test]
+    fn a_text_that_does_not_start_with_a_brace_is_not_a_scenario() {
+        for text in [
+            "time_s,altitude_m\n0,0\n",
+            "\n  [1, 2]",
+            "; an .eng file\nC6 18 70 0 0.0108 0.0231 Estes\n",
+            "",
+        ] {
+            let error = Scenario::from_json(text).unwrap_err();
+            assert!(matches!(error, super::ReadError::NotAScenario), "{text:?}: {error:?}");
+            let message = error.to_string();
+            assert!(
+                message.starts_with("not a scenario file: a scenario is a JSON file"),
+                "{message}"
+            );
+            assert!(message.contains("{\"version\": 1, …}"), "{message}");
+            assert!(!error.is_syntax());
+        }
+        // A scenario's text after white space is read as before.
+        let spaced = format!("\n  {}", Scenario::default().to_json());
+        assert_eq!(Scenario::from_json(&spaced).unwrap(), Scenario::default());
     }
 
     #[test]

@@ -2,7 +2,7 @@
 
 use super::files;
 use super::state::AppState;
-use crate::sim::Scenario;
+use crate::sim::{ReadError, Scenario};
 use leptos::prelude::*;
 
 /// "Save scenario" and "Load scenario" buttons with a status line.
@@ -23,7 +23,11 @@ pub fn ScenarioIo(
         let Some(file) = files::picked_file(&ev) else { return };
         files::read_text(file, move |result| {
             let loaded = result.and_then(|(name, text)| {
-                let scenario = Scenario::from_json(&text).map_err(|e| format!("{name}: {e}"))?;
+                let scenario = Scenario::from_json(&text).map_err(|e| {
+                    // "altimeter.csv is not a scenario file: a scenario is …"
+                    let joint = if let ReadError::NotAScenario = e { " is " } else { ": " };
+                    format!("{name}{joint}{e}")
+                })?;
                 state.replace(scenario);
                 Ok(format!("Loaded {name}."))
             });

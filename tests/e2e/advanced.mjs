@@ -115,6 +115,12 @@ export async function advanced(page) {
     assert((await page.getByTestId("initial-mass-number").inputValue()) === "0.06", "initial mass after loading");
     await page.getByTestId("load-scenario").setInputFiles({ name: "broken.json", mimeType: "application/json", buffer: Buffer.from("{\"version\": 1,") });
     await page.waitForFunction(() => /broken\.json/.test(document.querySelector('[data-testid="scenario-status"]').innerText));
+    // Another kind of file: what it is not, and what a scenario file looks like.
+    const csv = "time_s,altitude_m\n0,0\n0.1,1.2\n";
+    await page.getByTestId("load-scenario").setInputFiles({ name: "altimeter.csv", mimeType: "text/csv", buffer: Buffer.from(csv) });
+    await page.waitForFunction(() => /altimeter\.csv/.test(document.querySelector('[data-testid="scenario-status"]').innerText));
+    const status = await text(page, "scenario-status");
+    assert(status.startsWith("altimeter.csv is not a scenario file: ") && status.includes('{"version": 1') && /Save scenario/.test(status), status);
     await page.getByTestId("reset").click();
     await apogeeIs(page, "40 070 m");
   });

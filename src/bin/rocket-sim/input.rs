@@ -32,15 +32,6 @@ fn parse(text: &str) -> Result<Scenario, String> {
     if start.is_empty() {
         return Err(": the file is empty; `rocket-sim --example` prints a scenario".into());
     }
-    let valid_json = || serde_json::from_str::<serde_json::Value>(text).is_ok();
-    if !start.starts_with('{') && valid_json() {
-        // serde would read a JSON array as the members in order, with confusing messages.
-        return Err(
-            ": not a valid scenario: a scenario is a JSON object, `{ \"version\": 1, … }`; \
-            `rocket-sim --example` prints one"
-                .into(),
-        );
-    }
     Scenario::from_json(text).map_err(|e| json_message(&e))
 }
 
@@ -67,8 +58,12 @@ fn read_bytes(path: &Path) -> io::Result<Vec<u8>> {
     Ok(bytes)
 }
 
-/// `:line:column: problem` for a JSON error (serde_json puts the place at the end).
+/// `:line:column: problem` for a JSON error (serde_json puts the place at the end); for a
+/// text that is no scenario at all (a CSV, a JSON array), what a scenario is.
 fn json_message(error: &ReadError) -> String {
+    if let ReadError::NotAScenario = error {
+        return format!(": {error}");
+    }
     let (line, column) = (error.line(), error.column());
     let text = error.to_string();
     let suffix = format!(" at line {line} column {column}");

@@ -17,7 +17,7 @@ use rocket_sim_core::recovery::{Deployment, Parachute};
 use rocket_sim_core::scenario::SCENARIO_VERSION;
 use rocket_sim_core::{
     simulate_scenario, DispersionOutcome, DispersionRecord, Integrator, IntegratorSettings, Member,
-    MotorSpec, Problem, Scenario, Spread, Stage, Units,
+    MotorSpec, Problem, ReadError, Scenario, Spread, Stage, Units,
 };
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -246,9 +246,16 @@ fn read(text: &str) -> Result<Result<Scenario, String>, TestCaseError> {
         Ok(scenario) => Ok(Ok(scenario)),
         Err(error) => {
             let message = error.to_string();
-            let located =
-                message.contains(&format!("line {} column {}", error.line(), error.column()));
-            prop_assert!(located && error.line() >= 1, "no position in \"{message}\"");
+            // A text that does not start with a brace is no scenario at all: its message says
+            // what a scenario is instead of a place (its first character would say nothing).
+            let located = match error {
+                ReadError::NotAScenario => message.starts_with("not a scenario file"),
+                _ => {
+                    let place = format!("line {} column {}", error.line(), error.column());
+                    message.contains(&place) && error.line() >= 1
+                }
+            };
+            prop_assert!(located, "no position in \"{message}\"");
             prop_assert!(message.len() < 500, "message too long: {message}");
             Ok(Err(message))
         }
