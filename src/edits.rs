@@ -2,8 +2,10 @@
 //! removing stages, the parachute, the drag model. Pure functions of the scenario, tested
 //! natively; the components call them inside one signal update.
 //!
-//! Edits keep what the user sees fixed: "Initial mass" (the liftoff mass) stays as it was when
-//! a motor or a stage changes, so the first stage's dry mass absorbs the difference.
+//! A motor swap keeps the airframe, as swapping the motor of a real rocket does: the stage's
+//! dry mass stays, and "Initial mass" (the liftoff mass) changes by the motors' difference.
+//! Adding or removing a stage keeps the liftoff mass, and the first stage's dry mass absorbs
+//! the difference.
 
 use crate::controls::field::tidy;
 use crate::controls::Field;
@@ -35,18 +37,10 @@ pub fn constant_like(motor: &MotorSpec) -> MotorSpec {
     }
 }
 
-/// Gives stage `index` the motor `motor`. The first stage keeps the rocket's liftoff mass; an
-/// upper stage keeps its dry mass.
+/// Gives stage `index` the motor `motor`, keeping the stage's dry mass (its airframe).
 pub fn set_motor(scenario: &mut Scenario, index: usize, motor: MotorSpec) {
-    let apply = |s: &mut Scenario| {
-        if let Some(stage) = s.stages.get_mut(index) {
-            stage.motor = motor;
-        }
-    };
-    if index == 0 {
-        keeping_liftoff_mass(scenario, apply);
-    } else {
-        apply(scenario);
+    if let Some(stage) = scenario.stages.get_mut(index) {
+        stage.motor = motor;
     }
 }
 
@@ -178,10 +172,29 @@ mod tests {
     }
 
     #[test]
-    fn a_builtin_motor_keeps_the_liftoff_mass_and_flies() {
+    fn a_motor_swap_keeps_the_airframe_and_changes_the_liftoff_mass_by_the_motors_difference() {
+        let mut scenario = crate::presets::preset("estes-c6-parachute").unwrap().scenario.clone();
+        let loaded =
+            |name: &str| MotorSpec::Builtin { name: name.into() }.figures().unwrap().loaded_mass_kg;
+        assert!((liftoff(&scenario) - (0.035 + loaded("C6"))).abs() < 1e-15);
+        set_motor(&mut scenario, 0, MotorSpec::Builtin { name: "B6-0".into() });
+        assert_eq!(scenario.stages[0].dry_mass_kg, 0.035, "the airframe");
+        assert!((liftoff(&scenario) - (0.035 + loaded("B6-0"))).abs() < 1e-15);
+        // Back to the C6: the example rocket again.
+        set_motor(&mut scenario, 0, MotorSpec::Builtin { name: "C6".into() });
+        assert_eq!(crate::presets::matching(&scenario).map(|p| p.id), Some("estes-c6-parachute"));
+        // An upper stage keeps its airframe too.
+        add_stage(&mut scenario);
+        let upper = scenario.stages[1].dry_mass_kg;
+        set_motor(&mut scenario, 1, MotorSpec::Builtin { name: "B6-0".into() });
+        assert_eq!(scenario.stages[1].dry_mass_kg, upper);
+    }
+
+    #[test]
+    fn a_builtin_motor_in_the_report_rocket_keeps_its_dry_mass_and_flies() {
         let mut scenario = Scenario::default();
         set_motor(&mut scenario, 0, MotorSpec::Builtin { name: "C6".into() });
-        assert!((liftoff(&scenario) - 1000.0).abs() < 1e-12);
+        assert_eq!(scenario.stages[0].dry_mass_kg, 500.0);
         Field::InitialMass.write(&mut scenario, 0.06);
         Field::DragCoefficient.write(&mut scenario, 0.45);
         Field::Area.write(&mut scenario, 0.00048);

@@ -67,6 +67,22 @@ pub fn matching(scenario: &Scenario) -> Option<&'static Preset> {
     presets().iter().find(|p| same_rocket(&p.scenario, scenario))
 }
 
+/// The name and the description the page shows for `scenario` (empty where it has none): its
+/// example's while it is that example; once it is not, its own, except a name or description
+/// it kept from the example it was made from, which no longer describes it.
+pub fn shown_texts(scenario: &Scenario) -> (&str, &str) {
+    if let Some(example) = matching(scenario) {
+        return (&example.scenario.name, &example.scenario.description);
+    }
+    let kept = |text: &str, of: fn(&Scenario) -> &String| {
+        presets().iter().any(|p| of(&p.scenario) == text)
+    };
+    let name = if kept(&scenario.name, |s| &s.name) { "" } else { &scenario.name };
+    let description =
+        if kept(&scenario.description, |s| &s.description) { "" } else { &scenario.description };
+    (name, description)
+}
+
 /// Whether two scenarios fly the same rocket the same way (their names and descriptions aside).
 fn same_rocket(a: &Scenario, b: &Scenario) -> bool {
     a.version == b.version
@@ -77,4 +93,22 @@ fn same_rocket(a: &Scenario, b: &Scenario) -> bool {
         && a.gravity == b.gravity
         && a.parachute == b.parachute
         && a.integrator == b.integrator
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_example_changed_is_no_longer_described_as_the_example() {
+        let example = &preset("estes-c6-parachute").unwrap().scenario;
+        let mut changed = example.clone();
+        assert_eq!(shown_texts(&changed), (example.name.as_str(), example.description.as_str()));
+        changed.stages[0].motor = MotorSpec::Builtin { name: "B6-0".into() };
+        assert_eq!(shown_texts(&changed), ("", ""), "a B6-0 rocket is not the C6 example");
+        // A file's own name and description stay the rocket's.
+        changed.name = "Alpha III on a B6".into();
+        changed.description = "Our club's rocket.".into();
+        assert_eq!(shown_texts(&changed), ("Alpha III on a B6", "Our club's rocket."));
+    }
 }

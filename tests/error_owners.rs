@@ -138,18 +138,6 @@ fn cases() -> Vec<Case> {
             field(Field::InitialMass),
         ),
         case(
-            "heavier first motor",
-            |s| {
-                Field::InitialMass.write(s, 700.0);
-                let motor =
-                    MotorSpec::Constant { thrust_n: 2e4, fuel_mass_kg: 800.0, burn_rate_kg_s: 5.0 };
-                edits::set_motor(s, 0, motor);
-            },
-            Some(ControlId::Motor(0)),
-            stage(0, S::DryMass),
-            Some(ControlId::Motor(0)),
-        ),
-        case(
             "stage added",
             |s| {
                 Field::InitialMass.write(s, 650.05);

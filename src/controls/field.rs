@@ -256,9 +256,9 @@ mod tests {
     #[test]
     fn masses_formed_as_differences_keep_no_round_off() {
         let mut scenario = Scenario::default();
-        // 0.06 kg with the report's 500 kg of fuel, then a C6 keeping the 0.06 kg.
-        Field::InitialMass.write(&mut scenario, 0.06);
+        // 0.06 kg with a C6 of 23.1 g in it: 0.0369 kg, not 0.06 − 0.0231 = 0.036899999….
         crate::edits::set_motor(&mut scenario, 0, MotorSpec::Builtin { name: "C6".into() });
+        Field::InitialMass.write(&mut scenario, 0.06);
         assert_eq!(scenario.stages[0].dry_mass_kg, 0.0369);
         assert_eq!(Field::InitialMass.value(&scenario), Some(0.06));
         assert_eq!(tidy(0.04000000000000227), 0.04);

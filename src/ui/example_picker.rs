@@ -1,9 +1,10 @@
 //! The example rockets: a select of the files in `scenarios/`, with the chosen one's
 //! description. The select shows the example the scenario is (names and descriptions aside),
-//! or "Your rocket" once anything differs.
+//! or "Your rocket" once anything differs, without the example's name and description
+//! ([`shown_texts`]).
 
 use super::state::AppState;
-use crate::presets::{matching, preset, presets};
+use crate::presets::{matching, preset, presets, shown_texts};
 use leptos::prelude::*;
 
 /// The value of the select's option for a scenario that is none of the examples.
@@ -17,17 +18,16 @@ pub fn ExamplePicker(
 ) -> impl IntoView {
     let matched = Memo::new(move |_| state.scenario.with(|s| matching(s).map(|p| p.id)));
     let own_label = Memo::new(move |_| {
-        state.scenario.with(|s| match s.name.as_str() {
+        state.scenario.with(|s| match shown_texts(s).0 {
             "" => "Your rocket".to_string(),
             name => format!("Your rocket: {name}"),
         })
     });
-    let description = Memo::new(move |_| match matched.get().and_then(preset) {
-        Some(p) => p.scenario.description.clone(),
-        None => state.scenario.with(|s| match s.description.as_str() {
+    let description = Memo::new(move |_| {
+        state.scenario.with(|s| match shown_texts(s).1 {
             "" => "Your own rocket: change any input, or choose an example.".to_string(),
             text => text.to_string(),
-        }),
+        })
     });
     let options = presets()
         .iter()

@@ -125,6 +125,22 @@ export async function advanced(page) {
     await apogeeIs(page, "40 070 m");
   });
 
+  await check("advanced: a motor swap keeps the airframe and changes the liftoff mass; the example's description goes once the rocket is no longer it", async () => {
+    await page.getByTestId("examples").selectOption("estes-c6-parachute");
+    await page.waitForFunction(() => /C6-5/.test(document.querySelector('[data-testid="examples-description"]').innerText));
+    assert((await page.getByTestId("initial-mass-number").inputValue()) === "0.0581", await page.getByTestId("initial-mass-number").inputValue());
+    await page.getByTestId("motor").selectOption("B6-0");
+    await page.waitForFunction(() => /B6-0/.test(document.querySelector('[data-testid="motor-figures"]').innerText));
+    const loaded = Number(/([\d.]+) g loaded/.exec(await text(page, "motor-figures"))[1]);
+    const initial = Number(await page.getByTestId("initial-mass-number").inputValue());
+    // The airframe of 35 g with the B6-0 in it.
+    assert(Math.abs(initial - (0.035 + loaded / 1000)) < 2e-4, `initial mass ${initial} kg with a ${loaded} g motor in the 35 g airframe`);
+    const description = await text(page, "examples-description");
+    assert(!/C6-5/.test(description), `still described as the example: ${description}`);
+    await page.getByTestId("reset").click();
+    await apogeeIs(page, "40 070 m");
+  });
+
   await check("one input event's work is bounded: the costliest flights the budget allows are refused within a second, the last valid flight stays", async () => {
     // The flights that use the whole step budget, each model at its dearest (tests/scenarios);
     // the page leaves a refused flight's core time on <html data-simulate-ms>.
