@@ -12,8 +12,8 @@ pub enum Term {
     Mach,
     /// Dynamic pressure.
     DynamicPressure,
-    /// The Dormand–Prince method.
-    DormandPrince,
+    /// The integration methods: Euler, Runge–Kutta 4, Dormand–Prince.
+    Integrator,
     /// RASP `.eng` thrust-curve files.
     Eng,
     /// Newton-seconds, total impulse.
@@ -26,7 +26,7 @@ impl Term {
             Term::Cd => "cd",
             Term::Mach => "mach",
             Term::DynamicPressure => "dynamic-pressure",
-            Term::DormandPrince => "dormand-prince",
+            Term::Integrator => "integrator",
             Term::Eng => "eng",
             Term::NewtonSeconds => "newton-seconds",
         }
@@ -37,7 +37,7 @@ impl Term {
             Term::Cd => "the drag coefficient (Cd)",
             Term::Mach => "the Mach number",
             Term::DynamicPressure => "dynamic pressure",
-            Term::DormandPrince => "Dormand–Prince",
+            Term::Integrator => "the integrator",
             Term::Eng => "a RASP .eng file",
             Term::NewtonSeconds => "N·s",
         }
@@ -48,7 +48,7 @@ impl Term {
             Term::Cd => "Drag coefficient (Cd): how strongly the rocket's shape resists the air, for its size; about 0.3 to 0.75 for model rockets. Drag = ½ × air density × speed² × Cd × area.",
             Term::Mach => "Mach number: the rocket's speed divided by the speed of sound in the air around it (about 340 m/s near the ground); above 1 it flies faster than sound.",
             Term::DynamicPressure => "Dynamic pressure: ½ × air density × speed², the push of the oncoming air on each square metre; where it is largest (Max Q) the rocket is loaded most.",
-            Term::DormandPrince => "Dormand–Prince: a method that chooses its own step sizes to keep its error below the tolerances; the time step then only sets how often a point is plotted.",
+            Term::Integrator => "Integrator: how the flight is stepped forward in time. Euler, the original student program's, uses each step's starting speed and acceleration all through it: simplest, least accurate. Runge–Kutta 4 averages four looks within each step: far more accurate at the same step. Dormand–Prince chooses its own steps to keep its error below the tolerances; the time step then only sets how often a point is plotted.",
             Term::Eng => "RASP .eng: the plain-text file of a motor's thrust curve (pairs of time and thrust) that thrustcurve.org, OpenRocket and RockSim use.",
             Term::NewtonSeconds => "N·s (newton-seconds): total impulse, the thrust added up over the burn; motor classes go by it (a C motor has 5 to 10 N·s).",
         }

@@ -16,7 +16,7 @@ pub fn IntegratorSelect(
     view! {
         <div class="control integrator">
             <label class="control-label" for="integrator">"Integrator"</label>
-            <Help term=Term::DormandPrince />
+            <Help term=Term::Integrator />
             <select
                 id="integrator"
                 data-testid="integrator"

@@ -18,9 +18,13 @@ export async function classroom(browser, url, screenshots, consoleErrors) {
     assert((await help.getAttribute("aria-expanded")) === "true", "Enter did not open it");
     const explained = await page.locator(`#${await help.getAttribute("aria-controls")}`).innerText();
     assert(explained.startsWith("Drag coefficient (Cd):"), explained);
-    const dp = page.getByTestId("help-dormand-prince");
-    await dp.click();
-    assert((await page.locator(`#${await dp.getAttribute("aria-controls")}`).innerText()).includes("step sizes"), "no Dormand–Prince");
+    // Whichever method is chosen, the integrator's "?" explains all three.
+    const methods = page.locator(".integrator button.help");
+    await methods.click();
+    const integrators = await page.locator(`#${await methods.getAttribute("aria-controls")}`).innerText();
+    for (const method of ["Euler", "Runge–Kutta 4", "Dormand–Prince"]) {
+      assert(integrators.includes(method), `the integrator's help does not explain ${method}: ${integrators}`);
+    }
     assert((await page.getByTestId("about").innerText()).includes("About this model"), "no About");
     const labels = await page.locator("label, button, option, figcaption, summary").allInnerTexts();
     const report = labels.filter((l) => /\breport\b/i.test(l));
