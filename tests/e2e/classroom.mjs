@@ -86,6 +86,62 @@ export async function classroom(browser, url, screenshots, consoleErrors) {
     assert(small.length === 0, `under 44 px: ${JSON.stringify(small)}`);
   });
 
+  await check("phone: the \"?\" buttons are round 44 px targets", async () => {
+    await phone.getByTestId("advanced").locator("summary").click();
+    const helps = await phone.locator("button.help").evaluateAll((els) =>
+      els.filter((e) => e.offsetParent !== null).map((e) => [e.dataset.testid, Math.round(e.getBoundingClientRect().width), Math.round(e.getBoundingClientRect().height)]));
+    const odd = helps.filter(([, w, h]) => w < 44 || h < 44 || Math.abs(w - h) > 1);
+    assert(helps.length > 0 && odd.length === 0, `"?" buttons not round 44 px: ${JSON.stringify(odd)}`);
+  });
+
+  await check("phone: Load scenario's text sits in its button as Save scenario's does", async () => {
+    // Where each button's text sits in its box: the same for both.
+    const textPlace = (selector) => phone.locator(selector).evaluate((button) => {
+      const range = document.createRange();
+      const node = [...button.childNodes].find((n) => n.nodeType === Node.TEXT_NODE && n.textContent.trim());
+      range.selectNodeContents(node);
+      const [text, box] = [range.getBoundingClientRect(), button.getBoundingClientRect()];
+      return { above: text.top - box.top, below: box.bottom - text.bottom, height: box.height };
+    });
+    const save = await textPlace("[data-testid=save-scenario]");
+    const load = await textPlace(".scenario-io .button-like");
+    assert(Math.abs(save.above - load.above) <= 1 && Math.abs(save.height - load.height) <= 1,
+      `Save scenario's text ${JSON.stringify(save)}, Load scenario's ${JSON.stringify(load)}`);
+    await phone.getByTestId("advanced").locator("summary").click();
+  });
+
+  await check("phone: no word in the events table is broken inside (the model rocket's Deployment)", async () => {
+    await phone.getByTestId("examples").selectOption("estes-c6-parachute");
+    await phone.getByTestId("more-results").locator("summary").click();
+    try {
+      await phone.waitForFunction(() => /Deployment/.test(document.querySelector("[data-testid=events]")?.innerText ?? ""));
+      const broken = await phone.getByTestId("events").evaluate((table) => {
+        const found = [];
+        const walker = document.createTreeWalker(table, NodeFilter.SHOW_TEXT);
+        for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+          const text = node.textContent;
+          let lastTop = null;
+          for (let i = 0; i < text.length; i++) {
+            const range = document.createRange();
+            range.setStart(node, i);
+            range.setEnd(node, i + 1);
+            const rect = range.getClientRects()[0];
+            if (!rect) continue;
+            // A new line may start after a space or a hyphen, never inside a word.
+            if (lastTop !== null && rect.top > lastTop + 2 && !/[\s-]/.test(text[i - 1]) && !/\s/.test(text[i])) found.push(`${text.slice(0, i)}/${text.slice(i)}`);
+            lastTop = rect.top;
+          }
+        }
+        return found;
+      });
+      await phone.getByTestId("events").screenshot({ path: `${screenshots}/events-phone-390x844.png` });
+      assert(broken.length === 0, `broken inside a word: ${broken.join(", ")}`);
+    } finally {
+      await phone.getByTestId("more-results").locator("summary").click();
+      await phone.getByTestId("reset").click();
+    }
+  });
+
   await check("phone: a tap on a slider's track does not jump the value; a drag moves it", async () => {
     const slider = phone.getByTestId("thrust-slider");
     await slider.scrollIntoViewIfNeeded();

@@ -131,6 +131,28 @@ export async function compare(browser, url, root, screenshots, consoleErrors) {
     await page.emulateMedia({ media: "screen" });
   });
 
+  await check("compare: printed, every input shows its whole value (Euler's long name too)", async () => {
+    await page.getByTestId("integrator").selectOption("euler");
+    // An A4 page's width inside 12 mm margins: 186 mm at 96 CSS px to the inch.
+    await page.setViewportSize({ width: 703, height: 1000 });
+    await page.emulateMedia({ media: "print" });
+    const cut = await page.locator(".inputs select, .inputs input.number").evaluateAll((fields) => {
+      const context = document.createElement("canvas").getContext("2d");
+      return fields.filter((f) => f.getClientRects().length > 0).flatMap((field) => {
+        const style = getComputedStyle(field);
+        context.font = `${style.fontStyle} ${style.fontWeight} ${style.fontSize} ${style.fontFamily}`;
+        const shown = field.tagName === "SELECT" ? field.options[field.selectedIndex].text : field.value;
+        const room = field.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
+        const needed = context.measureText(shown).width;
+        return needed > room + 1 ? [`${field.id || field.dataset.testid}: "${shown}" needs ${Math.ceil(needed)} px, has ${Math.floor(room)}`] : [];
+      });
+    });
+    await page.emulateMedia({ media: "screen" });
+    await page.setViewportSize({ width: 1366, height: 768 });
+    await page.getByTestId("integrator").selectOption("rk4");
+    assert(cut.length === 0, `printed cut: ${cut.join("; ")}`);
+  });
+
   await check("compare: the units switch changes the summary, the typed boxes and the charts, and back", async () => {
     await page.getByTestId("units").selectOption("us");
     await page.waitForFunction(() => document.querySelector("[data-testid=summary-apogee]").innerText.endsWith(" ft"));

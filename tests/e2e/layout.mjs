@@ -34,6 +34,34 @@ export async function layout(browser, page, url, screenshots, consoleErrors) {
     await page.setViewportSize({ width: 1366, height: 768 });
   });
 
+  await check("the inputs panel holds its controls: with the advanced models, a parachute and a second stage open, nothing sticks out past its border at laptop, projector, small-laptop and phone sizes", async () => {
+    const inputs = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+    inputs.on("pageerror", (error) => consoleErrors.push(String(error)));
+    await inputs.goto(url);
+    await waitForRenders(inputs, 1);
+    await inputs.locator("details.advanced > summary").click();
+    await inputs.getByTestId("examples").selectOption("estes-c6-parachute");
+    await inputs.getByTestId("add-stage").click();
+    await inputs.getByTestId("stage-2").waitFor();
+    for (const [, width, height] of SIZES) {
+      await inputs.setViewportSize({ width, height });
+      await inputs.waitForTimeout(200);
+      const outside = await inputs.evaluate(() => {
+        const panel = document.querySelector(".inputs");
+        const style = getComputedStyle(panel);
+        const box = panel.getBoundingClientRect();
+        const inner = { left: box.left + parseFloat(style.borderLeftWidth), right: box.right - parseFloat(style.borderRightWidth) };
+        return [...panel.querySelectorAll("*")]
+          .filter((e) => e.getClientRects().length > 0)
+          .map((e) => [e.dataset.testid || e.id || `${e.tagName.toLowerCase()}.${e.className}`, e.getBoundingClientRect()])
+          .filter(([, r]) => r.width > 0 && (r.right > inner.right + 0.5 || r.left < inner.left - 0.5))
+          .map(([name, r]) => `${name} ${Math.round(r.left - inner.left)}..${Math.round(r.right - inner.right)} px`);
+      });
+      assert(outside.length === 0, `${width}×${height}: past the panel's border: ${outside.slice(0, 8).join(", ")}`);
+    }
+    await inputs.close();
+  });
+
   await check("sharp on HiDPI: canvas pixels = CSS pixels × devicePixelRatio", async () => {
     const hidpi = await browser.newPage({ viewport: { width: 1366, height: 768 }, deviceScaleFactor: 2 });
     hidpi.on("pageerror", (error) => consoleErrors.push(String(error)));
