@@ -177,12 +177,16 @@ pub fn ComparisonTable(
         .into_iter()
         .map(|figure| view! { <th scope="col">{figure.label()}</th> })
         .collect::<Vec<_>>();
+    // The note is outside the table, which may scroll sideways: a caption would scroll with
+    // it, and be cut.
     view! {
         <section class="comparison" aria-labelledby="comparison-title" data-testid="comparison" hidden=move || !any.get()>
             <h2 id="comparison-title">"Comparison with the pinned flights"</h2>
+            <p class="table-note" id="comparison-note">
+                "Each pinned flight's figures, and under each its difference to the current flight (pinned − current)"
+            </p>
             <div class="table-scroll">
-                <table class="compare" data-testid="compare-table">
-                    <caption>"Each pinned flight's figures, and under each its difference to the current flight (pinned − current)"</caption>
+                <table class="compare" data-testid="compare-table" aria-labelledby="comparison-title" aria-describedby="comparison-note">
                     <thead><tr><th scope="col">"Flight"</th>{headings}</tr></thead>
                     <tbody>{table_rows}</tbody>
                 </table>

@@ -37,6 +37,39 @@ function pngSize(bytes) {
   return { width: bytes.readUInt32BE(16), height: bytes.readUInt32BE(20) };
 }
 
+/** The mean grey level (0 black to 255 white) of a PNG, decoded by the page. */
+async function meanGrey(page, png) {
+  return page.evaluate(async (base64) => {
+    const image = new Image();
+    image.src = `data:image/png;base64,${base64}`;
+    await image.decode();
+    const canvas = document.createElement("canvas");
+    [canvas.width, canvas.height] = [image.width, image.height];
+    const context = canvas.getContext("2d");
+    context.drawImage(image, 0, 0);
+    const { data } = context.getImageData(0, 0, image.width, image.height);
+    let sum = 0;
+    for (let i = 0; i < data.length; i += 4) sum += (data[i] + data[i + 1] + data[i + 2]) / 3;
+    return sum / (data.length / 4);
+  }, png.toString("base64"));
+}
+
+/** Texts of `selector`'s elements that an ancestor's overflow cuts off, with how much. */
+async function clipped(page, selector) {
+  return page.locator(selector).evaluateAll((elements) =>
+    elements.flatMap((element) => {
+      const box = element.getBoundingClientRect();
+      const cut = [];
+      for (let a = element.parentElement; a; a = a.parentElement) {
+        if (getComputedStyle(a).overflowX === "visible") continue;
+        const clip = a.getBoundingClientRect();
+        const beyond = Math.max(box.right - clip.right, clip.left - box.left);
+        if (beyond > 0.5) cut.push(`"${element.innerText.slice(0, 40)}" by ${Math.round(beyond)} px`);
+      }
+      return cut;
+    }));
+}
+
 export async function compare(browser, url, root, screenshots, consoleErrors) {
   const context = await browser.newContext({ viewport: { width: 1366, height: 768 }, acceptDownloads: true });
   const page = await context.newPage();
@@ -196,6 +229,56 @@ export async function compare(browser, url, root, screenshots, consoleErrors) {
       await page.screenshot({ path: `${screenshots}/compare-${name}-${width}x${height}.png`, fullPage: true });
     }
     await page.mouse.move(1, 1);
+  });
+
+  /** A laptop, a small laptop and a phone: the comparison's column is narrowest there. */
+  const tableSizes = [[1366, 768], [1024, 768], [390, 844]];
+  await check("compare: the table's caption is never cut", async () => {
+    await page.getByTestId("examples").selectOption("estes-c6-parachute");
+    await page.getByRole("button", { name: /Pin/ }).click();
+    await page.getByTestId("examples").selectOption("report-example");
+    await page.waitForFunction(() => document.querySelectorAll("[data-testid=compare-pinned]").length === 3);
+    for (const [width, height] of tableSizes) {
+      await page.setViewportSize({ width, height });
+      await page.waitForTimeout(300);
+      const cut = await clipped(page, "[data-testid=comparison] caption, #comparison-note");
+      assert(cut.length === 0, `${width}×${height}: caption cut: ${cut}`);
+    }
+    await page.setViewportSize({ width: 1366, height: 768 });
+  });
+
+  await check("compare: a table wider than its box shows at its right edge that it scrolls sideways", async () => {
+    let scrolled = 0;
+    for (const [width, height] of tableSizes) {
+      await page.setViewportSize({ width, height });
+      await page.waitForTimeout(300);
+      const scroller = page.locator("[data-testid=comparison] .table-scroll");
+      await scroller.scrollIntoViewIfNeeded();
+      const wide = await scroller.evaluate((e) => e.scrollWidth > e.clientWidth + 1);
+      if (!wide) continue;
+      scrolled++;
+      // The box's own painting at its right edge, without the table's text and rules (hidden,
+      // in place) and above a scroll bar.
+      const box = await scroller.boundingBox();
+      const edge = { x: box.x + box.width - 10, y: box.y, width: 8, height: box.height - 20 };
+      const greyAt = async (end) => {
+        await scroller.evaluate((e, atEnd) => {
+          e.querySelector("table").style.visibility = "hidden";
+          e.scrollLeft = atEnd ? e.scrollWidth : 0;
+        }, end);
+        return meanGrey(page, await page.screenshot({ clip: edge }));
+      };
+      const [atStart, atEnd] = [await greyAt(false), await greyAt(true)];
+      await scroller.evaluate((e) => {
+        e.querySelector("table").style.visibility = "";
+        e.scrollLeft = 0;
+      });
+      assert(atEnd - atStart >= 6, `${width}×${height}: the table scrolls sideways, but its right edge is no darker before the end (grey ${atStart.toFixed(1)}) than at it (${atEnd.toFixed(1)})`);
+    }
+    await page.getByTestId("comparison").screenshot({ path: `${screenshots}/compare-table-phone-390x844.png` });
+    await page.setViewportSize({ width: 1366, height: 768 });
+    // Three pinned flights do not fit a phone's width: the check above has run at least there.
+    assert(scrolled > 0, "the table scrolled sideways at none of the sizes");
   });
   await context.close();
 }
