@@ -53,7 +53,13 @@ export async function classroom(browser, url, screenshots, consoleErrors) {
     await page.getByTestId("advanced").locator("summary").click();
   });
 
-  await check("large text: the charts' labels and the summary grow, and it is kept", async () => {
+  await check("large text: the charts' labels, the summary and the controls grow, and it is kept", async () => {
+    // A control's label, number box, slider ends, select and button, and the advanced models'.
+    await page.getByTestId("advanced").locator("summary").click();
+    const controls = ["[data-testid=control-thrust] .control-label", "[data-testid=thrust-number]", "[data-testid=control-thrust] .slider-ends",
+      "[data-testid=integrator]", "[data-testid=reset]", "[data-testid=atmosphere]", "[data-testid=save-scenario]"];
+    const fontSizes = () => Promise.all(controls.map((c) => page.locator(c).evaluate((e) => parseFloat(getComputedStyle(e).fontSize))));
+    const controlsBefore = await fontSizes();
     const before = await page.locator("[data-testid=summary-apogee]").evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
     const labelBefore = Number(await page.getByTestId("chart-altitude").getAttribute("data-label-px"));
     const renders = await page.getByTestId("chart-altitude").getAttribute("data-render-count");
@@ -63,6 +69,12 @@ export async function classroom(browser, url, screenshots, consoleErrors) {
     const labelAfter = Number(await page.getByTestId("chart-altitude").getAttribute("data-label-px"));
     assert(after >= 1.3 * before, `summary ${before} → ${after} px`);
     assert(labelAfter >= 1.3 * labelBefore, `chart labels ${labelBefore} → ${labelAfter} px`);
+    const controlsAfter = await fontSizes();
+    const small = controls.filter((_, i) => controlsAfter[i] < 1.2 * controlsBefore[i]).map((c) => `${c} ${controlsBefore[controls.indexOf(c)]} → ${controlsAfter[controls.indexOf(c)]} px`);
+    assert(small.length === 0, `controls that do not grow: ${small.join(", ")}`);
+    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+    assert(overflow <= 0, `large text: ${overflow} px of horizontal scroll`);
+    await page.getByTestId("advanced").locator("summary").click();
     await page.reload();
     await waitForRenders(page, 1);
     assert((await page.getByTestId("large-text").getAttribute("aria-pressed")) === "true", "not kept");
