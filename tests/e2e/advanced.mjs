@@ -115,6 +115,28 @@ export async function advanced(page) {
     assert((await page.getByTestId("initial-mass-number").inputValue()) === "0.06", "initial mass after loading");
     await page.getByTestId("load-scenario").setInputFiles({ name: "broken.json", mimeType: "application/json", buffer: Buffer.from("{\"version\": 1,") });
     await page.waitForFunction(() => /broken\.json/.test(document.querySelector('[data-testid="scenario-status"]').innerText));
+    // Another kind of file: what it is not, and what a scenario file looks like.
+    const csv = "time_s,altitude_m\n0,0\n0.1,1.2\n";
+    await page.getByTestId("load-scenario").setInputFiles({ name: "altimeter.csv", mimeType: "text/csv", buffer: Buffer.from(csv) });
+    await page.waitForFunction(() => /altimeter\.csv/.test(document.querySelector('[data-testid="scenario-status"]').innerText));
+    const status = await text(page, "scenario-status");
+    assert(status.startsWith("altimeter.csv is not a scenario file: ") && status.includes('{"version": 1') && /Save scenario/.test(status), status);
+    await page.getByTestId("reset").click();
+    await apogeeIs(page, "40 070 m");
+  });
+
+  await check("advanced: a motor swap keeps the airframe and changes the liftoff mass; the example's description goes once the rocket is no longer it", async () => {
+    await page.getByTestId("examples").selectOption("estes-c6-parachute");
+    await page.waitForFunction(() => /C6-5/.test(document.querySelector('[data-testid="examples-description"]').innerText));
+    assert((await page.getByTestId("initial-mass-number").inputValue()) === "0.0581", await page.getByTestId("initial-mass-number").inputValue());
+    await page.getByTestId("motor").selectOption("B6-0");
+    await page.waitForFunction(() => /B6-0/.test(document.querySelector('[data-testid="motor-figures"]').innerText));
+    const loaded = Number(/([\d.]+) g loaded/.exec(await text(page, "motor-figures"))[1]);
+    const initial = Number(await page.getByTestId("initial-mass-number").inputValue());
+    // The airframe of 35 g with the B6-0 in it.
+    assert(Math.abs(initial - (0.035 + loaded / 1000)) < 2e-4, `initial mass ${initial} kg with a ${loaded} g motor in the 35 g airframe`);
+    const description = await text(page, "examples-description");
+    assert(!/C6-5/.test(description), `still described as the example: ${description}`);
     await page.getByTestId("reset").click();
     await apogeeIs(page, "40 070 m");
   });

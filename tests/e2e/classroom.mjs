@@ -18,9 +18,13 @@ export async function classroom(browser, url, screenshots, consoleErrors) {
     assert((await help.getAttribute("aria-expanded")) === "true", "Enter did not open it");
     const explained = await page.locator(`#${await help.getAttribute("aria-controls")}`).innerText();
     assert(explained.startsWith("Drag coefficient (Cd):"), explained);
-    const dp = page.getByTestId("help-dormand-prince");
-    await dp.click();
-    assert((await page.locator(`#${await dp.getAttribute("aria-controls")}`).innerText()).includes("step sizes"), "no Dormand–Prince");
+    // Whichever method is chosen, the integrator's "?" explains all three.
+    const methods = page.locator(".integrator button.help");
+    await methods.click();
+    const integrators = await page.locator(`#${await methods.getAttribute("aria-controls")}`).innerText();
+    for (const method of ["Euler", "Runge–Kutta 4", "Dormand–Prince"]) {
+      assert(integrators.includes(method), `the integrator's help does not explain ${method}: ${integrators}`);
+    }
     assert((await page.getByTestId("about").innerText()).includes("About this model"), "no About");
     const labels = await page.locator("label, button, option, figcaption, summary").allInnerTexts();
     const report = labels.filter((l) => /\breport\b/i.test(l));
@@ -49,7 +53,13 @@ export async function classroom(browser, url, screenshots, consoleErrors) {
     await page.getByTestId("advanced").locator("summary").click();
   });
 
-  await check("large text: the charts' labels and the summary grow, and it is kept", async () => {
+  await check("large text: the charts' labels, the summary and the controls grow, and it is kept", async () => {
+    // A control's label, number box, slider ends, select and button, and the advanced models'.
+    await page.getByTestId("advanced").locator("summary").click();
+    const controls = ["[data-testid=control-thrust] .control-label", "[data-testid=thrust-number]", "[data-testid=control-thrust] .slider-ends",
+      "[data-testid=integrator]", "[data-testid=reset]", "[data-testid=atmosphere]", "[data-testid=save-scenario]"];
+    const fontSizes = () => Promise.all(controls.map((c) => page.locator(c).evaluate((e) => parseFloat(getComputedStyle(e).fontSize))));
+    const controlsBefore = await fontSizes();
     const before = await page.locator("[data-testid=summary-apogee]").evaluate((e) => parseFloat(getComputedStyle(e).fontSize));
     const labelBefore = Number(await page.getByTestId("chart-altitude").getAttribute("data-label-px"));
     const renders = await page.getByTestId("chart-altitude").getAttribute("data-render-count");
@@ -59,6 +69,12 @@ export async function classroom(browser, url, screenshots, consoleErrors) {
     const labelAfter = Number(await page.getByTestId("chart-altitude").getAttribute("data-label-px"));
     assert(after >= 1.3 * before, `summary ${before} → ${after} px`);
     assert(labelAfter >= 1.3 * labelBefore, `chart labels ${labelBefore} → ${labelAfter} px`);
+    const controlsAfter = await fontSizes();
+    const small = controls.filter((_, i) => controlsAfter[i] < 1.2 * controlsBefore[i]).map((c) => `${c} ${controlsBefore[controls.indexOf(c)]} → ${controlsAfter[controls.indexOf(c)]} px`);
+    assert(small.length === 0, `controls that do not grow: ${small.join(", ")}`);
+    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+    assert(overflow <= 0, `large text: ${overflow} px of horizontal scroll`);
+    await page.getByTestId("advanced").locator("summary").click();
     await page.reload();
     await waitForRenders(page, 1);
     assert((await page.getByTestId("large-text").getAttribute("aria-pressed")) === "true", "not kept");
@@ -80,6 +96,62 @@ export async function classroom(browser, url, screenshots, consoleErrors) {
     const small = await phone.locator("input.number, input[type=range], select, button").evaluateAll((els) =>
       els.filter((e) => e.offsetParent !== null).map((e) => [e.dataset.testid ?? e.id ?? e.tagName, e.getBoundingClientRect().height]).filter(([, h]) => h < 44));
     assert(small.length === 0, `under 44 px: ${JSON.stringify(small)}`);
+  });
+
+  await check("phone: the \"?\" buttons are round 44 px targets", async () => {
+    await phone.getByTestId("advanced").locator("summary").click();
+    const helps = await phone.locator("button.help").evaluateAll((els) =>
+      els.filter((e) => e.offsetParent !== null).map((e) => [e.dataset.testid, Math.round(e.getBoundingClientRect().width), Math.round(e.getBoundingClientRect().height)]));
+    const odd = helps.filter(([, w, h]) => w < 44 || h < 44 || Math.abs(w - h) > 1);
+    assert(helps.length > 0 && odd.length === 0, `"?" buttons not round 44 px: ${JSON.stringify(odd)}`);
+  });
+
+  await check("phone: Load scenario's text sits in its button as Save scenario's does", async () => {
+    // Where each button's text sits in its box: the same for both.
+    const textPlace = (selector) => phone.locator(selector).evaluate((button) => {
+      const range = document.createRange();
+      const node = [...button.childNodes].find((n) => n.nodeType === Node.TEXT_NODE && n.textContent.trim());
+      range.selectNodeContents(node);
+      const [text, box] = [range.getBoundingClientRect(), button.getBoundingClientRect()];
+      return { above: text.top - box.top, below: box.bottom - text.bottom, height: box.height };
+    });
+    const save = await textPlace("[data-testid=save-scenario]");
+    const load = await textPlace(".scenario-io .button-like");
+    assert(Math.abs(save.above - load.above) <= 1 && Math.abs(save.height - load.height) <= 1,
+      `Save scenario's text ${JSON.stringify(save)}, Load scenario's ${JSON.stringify(load)}`);
+    await phone.getByTestId("advanced").locator("summary").click();
+  });
+
+  await check("phone: no word in the events table is broken inside (the model rocket's Deployment)", async () => {
+    await phone.getByTestId("examples").selectOption("estes-c6-parachute");
+    await phone.getByTestId("more-results").locator("summary").click();
+    try {
+      await phone.waitForFunction(() => /Deployment/.test(document.querySelector("[data-testid=events]")?.innerText ?? ""));
+      const broken = await phone.getByTestId("events").evaluate((table) => {
+        const found = [];
+        const walker = document.createTreeWalker(table, NodeFilter.SHOW_TEXT);
+        for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+          const text = node.textContent;
+          let lastTop = null;
+          for (let i = 0; i < text.length; i++) {
+            const range = document.createRange();
+            range.setStart(node, i);
+            range.setEnd(node, i + 1);
+            const rect = range.getClientRects()[0];
+            if (!rect) continue;
+            // A new line may start after a space or a hyphen, never inside a word.
+            if (lastTop !== null && rect.top > lastTop + 2 && !/[\s-]/.test(text[i - 1]) && !/\s/.test(text[i])) found.push(`${text.slice(0, i)}/${text.slice(i)}`);
+            lastTop = rect.top;
+          }
+        }
+        return found;
+      });
+      await phone.getByTestId("events").screenshot({ path: `${screenshots}/events-phone-390x844.png` });
+      assert(broken.length === 0, `broken inside a word: ${broken.join(", ")}`);
+    } finally {
+      await phone.getByTestId("more-results").locator("summary").click();
+      await phone.getByTestId("reset").click();
+    }
   });
 
   await check("phone: a tap on a slider's track does not jump the value; a drag moves it", async () => {
