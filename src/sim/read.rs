@@ -42,8 +42,8 @@ pub enum ReadError {
         line: usize,
         /// Its column, from 1.
         column: usize,
-        /// The member whose value it is (`None` for the whole text).
-        member: Option<String>,
+        /// The member whose value it is.
+        member: String,
     },
 }
 
@@ -100,13 +100,9 @@ impl fmt::Display for ReadError {
                 shortened(text),
                 format_number(f64::MIN_POSITIVE)
             ),
-            ReadError::List { line, column, member: Some(member) } => write!(
+            ReadError::List { line, column, member } => write!(
                 f,
-                "`{member}` must be an object with named members ({{\"name\": value, …}}), not a list at line {line} column {column}"
-            ),
-            ReadError::List { line, column, member: None } => write!(
-                f,
-                "a scenario is an object with named members ({{\"version\": 1, …}}), not a list at line {line} column {column}"
+                "`{member}` must be an object with named members, not a list at line {line} column {column}"
             ),
         }
     }
@@ -114,19 +110,16 @@ impl fmt::Display for ReadError {
 
 impl std::error::Error for ReadError {}
 
-/// The longest number a message quotes in full, characters.
-const QUOTED_NUMBER_CHARS: usize = 24;
+/// The longest number a message quotes in full, bytes (a number is ASCII).
+const QUOTED_NUMBER_BYTES: usize = 24;
 
 /// `number` as a message quotes it: whole if short, else its start and end around an ellipsis
-/// with its length (a file may hold a number of a hundred thousand digits).
+/// (a file may hold a number of a hundred thousand digits).
 fn shortened(number: &str) -> String {
-    let length = number.chars().count();
-    if length <= QUOTED_NUMBER_CHARS {
-        return number.to_string();
+    match (number.get(..12), number.get(number.len().saturating_sub(8)..)) {
+        (Some(start), Some(end)) if number.len() > QUOTED_NUMBER_BYTES => format!("{start}…{end}"),
+        _ => number.to_string(),
     }
-    let start: String = number.chars().take(12).collect();
-    let end: String = number.chars().skip(length - 8).collect();
-    format!("{start}…{end} (a number of {} characters)", format_number(length as f64))
 }
 
 /// The scenario type's reader, with the checks serde_json does not make.
@@ -194,7 +187,8 @@ fn first_unread_problem(text: &str) -> Option<ReadError> {
                     None => None,
                 };
                 if !list_allowed(within.last()) {
-                    let (member, column) = (member.map(str::to_string), place(i, line_start));
+                    let member = member.unwrap_or("").to_string();
+                    let column = place(i, line_start);
                     return Some(ReadError::List { line, column, member });
                 }
                 within.push(Container::List { member });
@@ -319,11 +313,7 @@ mod tests {
             .to_json()
             .replace("\"area_m2\": 0.5", &format!("\"area_m2\": {tiny}"));
         let message = Scenario::from_json(&file).unwrap_err().to_string();
-        assert!(
-            message
-                .starts_with("0.0000000000…00000001 (a number of 100 003 characters) is too small"),
-            "{message}"
-        );
+        assert!(message.starts_with("0.0000000000…00000001 is too small"), "{message}");
         assert!(message.chars().count() < 250, "{message}");
     }
 

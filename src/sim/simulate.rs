@@ -416,16 +416,13 @@ impl Run {
             let g = |t_s: f64, state: &State| {
                 watch.function(kind, &self.model, &self.phase, t_s, state)
             };
-            // One function of τ for both searches (the event's, and the lowest point's), so
-            // that the root finder is compiled once.
-            let along = |lowest_point: bool| {
+            // One function of τ for both searches (the event's, and a turn-up's lowest point,
+            // where the apogee's function with its sign turned crosses zero), so that the root
+            // finder is compiled once.
+            let along = |kind: Watched, sign: f64| {
                 move |tau_s: f64| {
                     let state = step.state_at(f, at(tau_s));
-                    if lowest_point {
-                        -state.velocity_m_s
-                    } else {
-                        g(at(tau_s), &state)
-                    }
+                    sign * watch.function(kind, &self.model, &self.phase, at(tau_s), &state)
                 }
             };
             let (g_start, mut g_end) = (g(step.t0_s, &step.y0), g(step.t1_s, &step.y1));
@@ -445,13 +442,13 @@ impl Run {
                 // The lowest point, where the velocity turns from down to up: the search for
                 // the ground ends there, if the ground is touched at all.
                 let (down, up) = (-step.y0.velocity_m_s, -step.y1.velocity_m_s);
-                span_s = locate_crossing(along(true), span_s, down, up);
+                span_s = locate_crossing(along(Watched::Apogee, -1.0), span_s, down, up);
                 g_end = g(at(span_s), &step.state_at(f, at(span_s)));
             }
             if !changes_sign(g_start, g_end) {
                 continue;
             }
-            let tau_s = locate_crossing(along(false), span_s, g_start, g_end);
+            let tau_s = locate_crossing(along(kind, 1.0), span_s, g_start, g_end);
             if earliest.as_ref().is_none_or(|e| at(tau_s) < e.t_s) {
                 earliest =
                     Some(Crossing { kind, t_s: at(tau_s), state: step.state_at(f, at(tau_s)) });
