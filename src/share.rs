@@ -96,7 +96,8 @@ fn compact_json(scenario: &Scenario) -> String {
 
 /// Writes the JSON value that starts at byte `at` of the compact `json` to `out`, leaving out
 /// of every object the members of [`DEFAULT_MEMBERS`] whose value (itself written so first)
-/// is the default. Returns where the value ends, or `None` if `json` is not JSON.
+/// is the default. Returns where the value ends, or `None` where a bracket, a member or a
+/// string is out of place (every step moves on, so it always ends).
 fn without_defaults(json: &str, at: usize, out: &mut String) -> Option<usize> {
     let bytes = json.as_bytes();
     match *bytes.get(at)? {
@@ -106,6 +107,9 @@ fn without_defaults(json: &str, at: usize, out: &mut String) -> Option<usize> {
             while *bytes.get(at)? != b'}' {
                 let key_end = string_end(bytes, at)?;
                 let key = json.get(at + 1..key_end - 1)?;
+                if bytes.get(key_end) != Some(&b':') {
+                    return None;
+                }
                 let mut value = String::new();
                 let end = without_defaults(json, key_end + 1, &mut value)?;
                 if !DEFAULT_MEMBERS.contains(&(key, value.as_str())) {
@@ -114,7 +118,11 @@ fn without_defaults(json: &str, at: usize, out: &mut String) -> Option<usize> {
                     out.push_str(&value);
                     first = false;
                 }
-                at = if bytes.get(end) == Some(&b',') { end + 1 } else { end };
+                at = match bytes.get(end)? {
+                    b',' => end + 1,
+                    b'}' => end,
+                    _ => return None,
+                };
             }
             out.push('}');
             Some(at + 1)
@@ -124,9 +132,13 @@ fn without_defaults(json: &str, at: usize, out: &mut String) -> Option<usize> {
             let mut at = at + 1;
             while *bytes.get(at)? != b']' {
                 at = without_defaults(json, at, out)?;
-                if bytes.get(at) == Some(&b',') {
-                    out.push(',');
-                    at += 1;
+                match bytes.get(at)? {
+                    b',' => {
+                        out.push(',');
+                        at += 1;
+                    }
+                    b']' => {}
+                    _ => return None,
                 }
             }
             out.push(']');
@@ -245,6 +257,13 @@ mod tests {
         let compact = compact_json(&scenario);
         assert!(compact.contains(r#""ignition_delay_s":0.05"#), "{compact}");
         assert!(!compact.contains(r#""ignition_delay_s":0.0,"#), "{compact}");
+    }
+
+    #[test]
+    fn text_that_is_not_json_is_not_compacted_and_never_loops() {
+        for text in ["[1}", "{\"a\" 1}", "{\"a\":1]", "[", "{\"a\":", "\"open", "[1,"] {
+            assert_eq!(without_defaults(text, 0, &mut String::new()), None, "{text}");
+        }
     }
 
     #[test]

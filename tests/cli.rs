@@ -497,7 +497,7 @@ fn csv_writes_into_devices_pipes_and_links_without_replacing_them() {
     assert!(std::fs::metadata(&pipe).unwrap().file_type().is_fifo(), "the pipe was replaced");
     let through_pipe = std::fs::read_to_string(&pipe).expect("the pipe reads");
     assert!(tool.wait().expect("the tool ends").success());
-    assert!(through_pipe.starts_with("t_s,altitude_m"), "{}", &through_pipe[..40]);
+    assert!(through_pipe.starts_with("t_s,altitude_m"), "{:?}", through_pipe.get(..40));
     // A symbolic link: its target gets the CSV, the link stays.
     let target = dir.join("target.csv");
     std::fs::write(&target, "old").unwrap();
@@ -507,5 +507,13 @@ fn csv_writes_into_devices_pipes_and_links_without_replacing_them() {
     assert!(output.status.success(), "{}", stderr(&output));
     assert!(std::fs::symlink_metadata(&link).unwrap().file_type().is_symlink(), "link replaced");
     assert!(std::fs::read_to_string(&target).unwrap().starts_with("t_s,"), "target not written");
+    // A link to a file not there yet: the file is made where it points, the link stays.
+    let dangling = dir.join("dangling.csv");
+    std::os::unix::fs::symlink("made-through-the-link.csv", &dangling).expect("a link");
+    let output = run(&["--csv", dangling.to_str().unwrap(), &example("report-example.json")]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(std::fs::symlink_metadata(&dangling).unwrap().file_type().is_symlink());
+    let made = std::fs::read_to_string(dir.join("made-through-the-link.csv")).unwrap();
+    assert!(made.starts_with("t_s,"), "the link's target is the CSV");
     // (Not tried on a device such as /dev/null: a regression would replace the machine's.)
 }

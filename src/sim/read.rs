@@ -8,6 +8,7 @@
 //! scenario's members are always named, so a list where an object belongs is refused too.
 
 use crate::format::format_number;
+use std::borrow::Cow;
 use std::fmt;
 
 /// Why a text is not a scenario.
@@ -143,16 +144,16 @@ const LIST_MEMBERS: [&str; 4] = ["stages", "pinned", "histogram", "points"];
 /// What a scan of the text is inside: an object (with the last key read in it) or a list (with
 /// the member whose value it is).
 enum Container<'a> {
-    Object { key: Option<&'a str> },
-    List { member: Option<&'a str> },
+    Object { key: Option<Cow<'a, str>> },
+    List { member: Option<Cow<'a, str>> },
 }
 
 /// Whether a list may open here, inside `within` (the innermost container): only as a member
 /// of [`LIST_MEMBERS`], or as a point of a Cd–Mach table's list.
 fn list_allowed(within: Option<&Container>) -> bool {
     match within {
-        Some(Container::Object { key: Some(key) }) => LIST_MEMBERS.contains(key),
-        Some(Container::List { member: Some(member) }) => *member == "points",
+        Some(Container::Object { key: Some(key) }) => LIST_MEMBERS.contains(&key.as_ref()),
+        Some(Container::List { member: Some(member) }) => member == "points",
         _ => false,
     }
 }
@@ -173,7 +174,7 @@ fn first_unread_problem(text: &str) -> Option<ReadError> {
                 if let Some(Container::Object { key }) = within.last_mut() {
                     let after = text[end..].trim_start();
                     if after.starts_with(':') {
-                        *key = text.get(i + 1..end - 1);
+                        *key = key_text(text.get(i..end).unwrap_or_default());
                     }
                 }
                 i = end;
@@ -182,12 +183,12 @@ fn first_unread_problem(text: &str) -> Option<ReadError> {
             b'{' => within.push(Container::Object { key: None }),
             b'[' => {
                 let member = match within.last() {
-                    Some(Container::Object { key }) => *key,
-                    Some(Container::List { member }) => *member,
+                    Some(Container::Object { key }) => key.clone(),
+                    Some(Container::List { member }) => member.clone(),
                     None => None,
                 };
                 if !list_allowed(within.last()) {
-                    let member = member.unwrap_or("").to_string();
+                    let member = member.unwrap_or_default().into_owned();
                     let column = place(i, line_start);
                     return Some(ReadError::List { line, column, member });
                 }
@@ -219,6 +220,15 @@ fn first_unread_problem(text: &str) -> Option<ReadError> {
         i += 1;
     }
     None
+}
+
+/// A member's name from its quoted JSON text: as written, or decoded where it has escapes
+/// (`"st\u0061ges"` is `stages`).
+fn key_text(quoted: &str) -> Option<Cow<'_, str>> {
+    match quoted.get(1..quoted.len().saturating_sub(1)) {
+        Some(raw) if !raw.contains('\\') => Some(Cow::Borrowed(raw)),
+        _ => serde_json::from_str::<String>(quoted).ok().map(Cow::Owned),
+    }
 }
 
 /// The byte offset just after the string that starts with the `"` at `start`.
@@ -332,6 +342,13 @@ mod tests {
         );
         let whole = Scenario::from_json("[1,\"\",\"\",[],0.5]").unwrap_err();
         assert!(whole.to_string().starts_with("not a scenario file"), "{whole}");
+    }
+
+    #[test]
+    fn a_member_name_written_with_escapes_is_its_name() {
+        let file = Scenario::default().to_json().replacen("\"stages\"", "\"st\\u0061ges\"", 1);
+        assert!(file.contains("st\\u0061ges"), "{file}");
+        assert_eq!(Scenario::from_json(&file).unwrap(), Scenario::default());
     }
 
     #[test]

@@ -430,17 +430,18 @@ impl Run {
                 return Some(Crossing { kind, t_s: step.t0_s, state: step.y0 });
             }
             let mut span_s = step.t1_s - step.t0_s;
-            if kind == Watched::Landing
+            let by_altitude = matches!(kind, Watched::Landing | Watched::Deployment);
+            if by_altitude
                 && !changes_sign(g_start, g_end)
                 && turns_up(&step.y0, &step.y1)
                 && step.y0.velocity_m_s < 0.0
             {
-                if g_start <= 0.0 {
+                if kind == Watched::Landing && g_start <= 0.0 {
                     // At the pad's height and going down: it lands where it is.
                     return Some(Crossing { kind, t_s: step.t0_s, state: step.y0 });
                 }
                 // The lowest point, where the velocity turns from down to up: the search for
-                // the ground ends there, if the ground is touched at all.
+                // the ground (or the parachute's altitude) ends there, if it is reached at all.
                 let (down, up) = (-step.y0.velocity_m_s, -step.y1.velocity_m_s);
                 span_s = locate_crossing(along(Watched::Apogee, -1.0), span_s, down, up);
                 g_end = g(at(span_s), &step.state_at(f, at(span_s)));

@@ -113,7 +113,7 @@ impl Summary {
             .filter(|e| e.kind == EventKind::Apogee)
             .max_by(|a, b| a.at.altitude_m.total_cmp(&b.at.altitude_m));
         let (apogee_m, apogee_time_s) = match highest {
-            Some(e) if e.at.altitude_m >= highest_sample.value => {
+            Some(e) if e.at.altitude_m.max(0.0) >= highest_sample.value => {
                 (e.at.altitude_m.max(0.0), Some(e.at.t_s))
             }
             _ if highest_sample.value > 0.0 => (highest_sample.value, Some(highest_sample.t_s)),

@@ -76,7 +76,7 @@ pub struct Output {
 pub struct SweepArgs {
     /// The input varied: initial-mass, fuel-mass, thrust, burn-rate, drag-coefficient,
     /// cross-sectional-area, time-step, parachute-diameter or stage-2-ignition-delay.
-    #[arg(long)]
+    #[arg(long, value_parser = sweep_input)]
     pub input: String,
     /// The first value, in the input's SI unit (default: half the scenario's value).
     #[arg(long, value_parser = finite)]
@@ -174,9 +174,24 @@ fn finite(text: &str) -> Result<f64, String> {
     }
 }
 
-/// A usage error about `what` was given, as clap words its own: "error: …" and the usage.
-pub fn usage_error(what: &str) -> String {
-    with_usage(format!("error: {what}"))
+/// An input a sweep can vary, by its name.
+fn sweep_input(text: &str) -> Result<String, String> {
+    use rocket_sim::analysis::sweep::SweepInput;
+    match SweepInput::from_id(text) {
+        Some(_) => Ok(text.to_string()),
+        None => Err(format!(
+            "not an input a sweep can vary ({})",
+            SweepInput::ALL.map(SweepInput::id).join(", ")
+        )),
+    }
+}
+
+/// A usage error of `rocket-sim sweep`, as clap words its own: "error: …" and its usage.
+pub fn sweep_usage_error(what: &str) -> String {
+    format!(
+        "error: {what}\n\nUsage: rocket-sim sweep [OPTIONS] --input <INPUT> <SCENARIO.json> \
+         (rocket-sim sweep --help)"
+    )
 }
 
 /// A usage error's message, ending with the usage (clap leaves it out of some messages).

@@ -89,6 +89,15 @@ pub fn write_text(path: &Path, input: &Path, text: &str) -> Result<(), String> {
     write_file(path, input, |out| out.write_all(text.as_bytes()).and_then(|()| out.flush()))
 }
 
+/// Where the symbolic link at `path` points (relative to the link's folder), or `path` itself
+/// for anything else.
+fn link_target(path: &Path) -> std::path::PathBuf {
+    match std::fs::read_link(path) {
+        Ok(target) => path.parent().map_or(target.clone(), |folder| folder.join(&target)),
+        Err(_) => path.to_path_buf(),
+    }
+}
+
 fn write_file(
     path: &Path,
     input: &Path,
@@ -105,8 +114,9 @@ fn write_file(
     let writing = |file: File| {
         write(&mut BufWriter::new(file)).map_err(|e| format!("cannot write CSV file {name}: {e}"))
     };
-    // Through a symbolic link, its target is written (the link stays a link).
-    let target = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+    // Through a symbolic link, its target is written (the link stays a link), also a target
+    // that does not exist yet.
+    let target = std::fs::canonicalize(path).unwrap_or_else(|_| link_target(path));
     match std::fs::metadata(&target) {
         // A device, a named pipe or a socket is written to as it is, never replaced.
         Ok(metadata) if !metadata.is_file() => {

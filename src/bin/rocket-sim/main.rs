@@ -97,7 +97,7 @@ fn run(arguments: impl IntoIterator<Item = std::ffi::OsString>) -> Result<(), Fa
     }
     match &cli.tool {
         Some(Tool::Sweep(a)) => {
-            let usage = |e: String| Failure::Usage(args::usage_error(&e));
+            let usage = |e: String| Failure::Usage(args::sweep_usage_error(&e));
             let report =
                 tools::run_sweep(tools::sweep_spec(a, &scenario).map_err(usage)?, &scenario);
             print(&tools::emit(&report, &a.output, &path).map_err(Failure::Run)?)

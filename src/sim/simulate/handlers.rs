@@ -84,10 +84,11 @@ impl Run {
     }
 
     /// A rocket held on the pad through its whole burn, with the thrust and weight of the
-    /// instant where thrust came closest to the weight. Thrust is linear between the curve's
-    /// knots, which end steps, and the weight only falls as the motor burns, so that instant
-    /// is a knot or the burnout (now): a step end, where the pad still held the rocket, so the
-    /// thrust stated is below the weight stated.
+    /// instant where thrust came closest to the weight among the curve's knots and the burnout
+    /// (now). Thrust is linear between the knots and the weight falls as the motor burns, so
+    /// the closest approach is at a knot or next to one (inside a segment of falling thrust it
+    /// can lie a little after the knot). Each knot ends a step, where the pad still held the
+    /// rocket, so the thrust stated is below the weight stated.
     fn closest_to_liftoff(&self) -> Outcome {
         let (model, phase) = (&self.model, &self.phase);
         let propulsion = &model.vehicle.stages[phase.stage].propulsion;

@@ -41,6 +41,13 @@ fn scenarios() -> Vec<Scenario> {
         (by_altitude.integrator.method, by_altitude.integrator.dt_s) = (Integrator::Rk4, dt_s);
         all.push(by_altitude);
     }
+    // A falling upper stage lit just above the ground, turning up inside a step: without and
+    // with a parachute to open on the way down.
+    for (dt_s, chute) in [(0.01, false), (0.001, false), (0.01, true)] {
+        for method in [Integrator::Rk4, Integrator::Euler] {
+            all.push(relit_near_the_ground(method, dt_s, chute));
+        }
+    }
     for text in [
         include_str!("../../../scenarios/estes-c6-parachute.json"),
         include_str!("../../../scenarios/two-stage.json"),
@@ -54,6 +61,37 @@ fn scenarios() -> Vec<Scenario> {
         }
     }
     all
+}
+
+/// The booster of a two-stage rocket falls back, and its upper stage is lit 1.5 s after its
+/// burnout, a hair above the ground: it turns up inside a step.
+fn relit_near_the_ground(method: Integrator, dt_s: f64, chute: bool) -> Scenario {
+    let constant = |thrust_n, fuel_mass_kg, burn_rate_kg_s| crate::MotorSpec::Constant {
+        thrust_n,
+        fuel_mass_kg,
+        burn_rate_kg_s,
+    };
+    let booster =
+        crate::Stage { dry_mass_kg: 1.0, motor: constant(60.0, 0.5, 0.5), ignition_delay_s: 0.0 };
+    let upper = crate::Stage {
+        dry_mass_kg: 1.0,
+        motor: constant(25.0, 1.0, 0.1),
+        ignition_delay_s: 1.5099188897736897,
+    };
+    let parachute = chute.then_some(crate::recovery::Parachute {
+        cd: 0.75,
+        diameter_m: 0.3,
+        deploy: Deployment::Altitude { altitude_m: 1.0 },
+    });
+    let mut scenario = Scenario {
+        stages: vec![booster, upper],
+        area_m2: 0.001,
+        drag: DragModel::Constant { cd: 0.5 },
+        parachute,
+        ..Scenario::default()
+    };
+    (scenario.integrator.method, scenario.integrator.dt_s) = (method, dt_s);
+    scenario
 }
 
 #[test]

@@ -90,8 +90,8 @@ impl Watch {
 
 /// Whether the event `kind`, whose function is `g_start` and `g_end` at the ends of the step
 /// from `y0` to `y1`, may happen in it: its function [`changes_sign`], or the rocket
-/// [`lands_where_it_is`], or, for the landing, it [`turns_up`] inside the step, whose lowest
-/// point may then touch the ground between two ends above it. The rule [`Watch::crossed`]
+/// [`lands_where_it_is`], or, for the landing and the parachute's altitude, it [`turns_up`]
+/// inside the step, whose lowest point may then reach that height between two ends above it. The rule [`Watch::crossed`]
 /// writes out per set, and is tested against.
 #[cfg(test)]
 pub(super) fn may_happen(
@@ -102,7 +102,7 @@ pub(super) fn may_happen(
 ) -> bool {
     changes_sign(g_start, g_end)
         || lands_where_it_is(kind, g_start, g_end)
-        || (kind == Watched::Landing && turns_up(y0, y1))
+        || (matches!(kind, Watched::Landing | Watched::Deployment) && turns_up(y0, y1))
 }
 
 /// Whether the step from `y0` to `y1` turns from falling (or rest) to rising, as a falling

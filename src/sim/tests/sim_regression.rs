@@ -379,16 +379,17 @@ fn regress_two_apogees_the_summary_gives_the_highest_at_its_time() {
 fn regress_no_liftoff_states_the_figures_that_decided() {
     let text = include_str!("../../../scenarios/too-heavy.json");
     let mut scenario = rocket_sim_core::Scenario::from_json(text).expect("the example reads");
-    for dry_mass_kg in [1.5, 1.41, 1.4095, 1.4092] {
+    // The C6's 14.09 N peak lifts 14.09 / 9.81 = 1.43629 kg, 0.02166 kg of it the motor then:
+    // the last two airframes leave the peak's thrust and weight a hair apart.
+    for dry_mass_kg in [1.5, 1.4147, 1.41465] {
         scenario.stages[0].dry_mass_kg = dry_mass_kg;
         let flight = rocket_sim_core::simulate_scenario(&scenario).expect("it flies or stays");
         let Outcome::NoLiftoff { thrust_n, weight_n, at_s } = flight.outcome else {
-            continue;
+            panic!("{dry_mass_kg} kg lifted off: {}", flight.outcome);
         };
         assert!(thrust_n < weight_n, "{dry_mass_kg} kg: {}", flight.outcome);
-        let peak =
-            rocket_sim_core::motor::builtin_motor("C6").expect("built in").curve.peak_thrust_n();
-        assert_eq!(thrust_n, peak, "{dry_mass_kg} kg: the figures of the curve's peak");
+        let c6 = rocket_sim_core::motor::builtin_motor("C6").expect("built in");
+        assert_eq!(thrust_n, c6.curve.peak_thrust_n(), "{dry_mass_kg} kg: the peak's figures");
         assert!(at_s.is_some_and(|t_s| t_s > 0.0 && t_s < 1.0), "{}", flight.outcome);
         let message = flight.outcome.to_string();
         let figures: Vec<&str> =
