@@ -223,12 +223,30 @@ fn first_unread_problem(text: &str) -> Option<ReadError> {
 }
 
 /// A member's name from its quoted JSON text: as written, or decoded where it has escapes
-/// (`"st\u0061ges"` is `stages`).
+/// (`"st\u0061ges"` is `stages`; a name that does not decode is no member's).
 fn key_text(quoted: &str) -> Option<Cow<'_, str>> {
-    match quoted.get(1..quoted.len().saturating_sub(1)) {
-        Some(raw) if !raw.contains('\\') => Some(Cow::Borrowed(raw)),
-        _ => serde_json::from_str::<String>(quoted).ok().map(Cow::Owned),
+    let raw = quoted.get(1..quoted.len().saturating_sub(1))?;
+    if !raw.contains('\\') {
+        return Some(Cow::Borrowed(raw));
     }
+    let (mut name, mut rest) = (String::new(), raw);
+    while let Some(at) = rest.find('\\') {
+        name.push_str(&rest[..at]);
+        let escaped = rest.get(at + 1..)?;
+        let (c, used) = match escaped.as_bytes().first()? {
+            b'u' => (char::from_u32(u32::from_str_radix(escaped.get(1..5)?, 16).ok()?)?, 5),
+            b'n' => ('\n', 1),
+            b't' => ('\t', 1),
+            b'r' => ('\r', 1),
+            b'b' => ('\u{8}', 1),
+            b'f' => ('\u{c}', 1),
+            &other => (char::from(other), 1),
+        };
+        name.push(c);
+        rest = escaped.get(used..)?;
+    }
+    name.push_str(rest);
+    Some(Cow::Owned(name))
 }
 
 /// The byte offset just after the string that starts with the `"` at `start`.
@@ -349,6 +367,17 @@ mod tests {
         let file = Scenario::default().to_json().replacen("\"stages\"", "\"st\\u0061ges\"", 1);
         assert!(file.contains("st\\u0061ges"), "{file}");
         assert_eq!(Scenario::from_json(&file).unwrap(), Scenario::default());
+    }
+
+    #[test]
+    fn member_names_with_any_escape_decode_or_are_no_name() {
+        use super::key_text;
+        assert_eq!(key_text(r#""st\u0061ges""#).as_deref(), Some("stages"));
+        assert_eq!(key_text(r#""a\"b\\c\/d""#).as_deref(), Some("a\"b\\c/d"));
+        for odd in [r#""\u12""#, r#""\""#, r#""\uD800""#, "\"\\\u{e9}\"", r#""\u00e9x""#, "\"", ""]
+        {
+            let _ = key_text(odd);
+        }
     }
 
     #[test]
