@@ -153,13 +153,6 @@ impl Model {
         self.equations(phase).mass_kg(t_s)
     }
 
-    /// Weight minus thrust at the pad, N: positive while the pad must hold the rocket (the
-    /// liftoff event function).
-    #[inline(always)]
-    pub fn weight_excess_n(&self, phase: &Phase, t_s: f64) -> f64 {
-        self.equations(phase).weight_excess_n(t_s)
-    }
-
     /// The sample at `(t_s, state)` in `phase`.
     pub fn sample(&self, phase: &Phase, t_s: f64, state: &State) -> Sample {
         self.equations(phase).sample(t_s, state)
@@ -168,6 +161,13 @@ impl Model {
     /// The equations of motion in `phase`.
     pub fn rate(&self, phase: &Phase, t_s: f64, state: &State) -> Rate {
         self.equations(phase).rate(t_s, state)
+    }
+
+    /// Weight minus thrust at the pad, N: positive while the pad must hold the rocket (the
+    /// liftoff event function).
+    #[inline(always)]
+    pub fn weight_excess_n(&self, phase: &Phase, t_s: f64) -> f64 {
+        self.equations(phase).weight_excess_n(t_s)
     }
 }
 
@@ -275,20 +275,74 @@ impl<L: Laws> System<State> for Equations<L> {
     }
 }
 
-/// The same equations, evaluated out of line: for the rare evaluations (locating events and
-/// maxima inside a step, taking a step again), where copies of the inlined forces in every
-/// method's stages only cost the bundle bytes. The same arithmetic, so the same bits.
-#[derive(Clone, Copy)]
-pub(crate) struct OutOfLine<'a, L>(pub &'a Equations<L>);
+/// The vertical flight: today's state, its equations on any laws, and its sample as record.
+impl crate::motion::Motion for State {
+    type Record = Sample;
+    type Equations<'m> = Equations<AnyLaws<'m>>;
 
-impl<L: Laws> System<State> for OutOfLine<'_, L> {
     #[inline(always)]
-    fn rate(&self, t_s: f64, state: &State) -> Rate {
-        rate_out_of_line(self.0, t_s, state)
+    fn altitude_m(&self) -> f64 {
+        self.altitude_m
     }
-}
 
-#[inline(never)]
-fn rate_out_of_line<L: Laws>(f: &Equations<L>, t_s: f64, state: &State) -> Rate {
-    f.rate(t_s, state)
+    #[inline(always)]
+    fn climb_m_s(&self) -> f64 {
+        self.velocity_m_s
+    }
+
+    fn at_apogee(self) -> State {
+        State { velocity_m_s: 0.0, ..self }
+    }
+
+    fn on_the_ground(self) -> State {
+        State { altitude_m: 0.0, ..self }
+    }
+
+    #[inline(always)]
+    fn climb_and_acceleration(&self, rate: &Rate) -> (f64, f64) {
+        (self.velocity_m_s, rate.acceleration_m_s2)
+    }
+
+    #[inline(always)]
+    fn equations<'m>(model: &'m Model, phase: &Phase) -> Equations<AnyLaws<'m>> {
+        model.equations(phase)
+    }
+
+    #[inline(always)]
+    fn record(f: &Equations<AnyLaws<'_>>, t_s: f64, y: &State) -> Sample {
+        f.sample(t_s, y)
+    }
+
+    fn record_in(model: &Model, phase: &Phase, t_s: f64, y: &State) -> Sample {
+        model.sample(phase, t_s, y)
+    }
+
+    fn rate_in(model: &Model, phase: &Phase, t_s: f64, y: &State) -> Rate {
+        model.rate(phase, t_s, y)
+    }
+
+    #[inline(always)]
+    fn rate_from(f: &Equations<AnyLaws<'_>>, record: &Sample) -> Rate {
+        f.rate_from(record)
+    }
+
+    #[inline(always)]
+    fn sample(record: &Sample) -> &Sample {
+        record
+    }
+
+    #[inline(always)]
+    fn followed(record: &Sample) -> [f64; 5] {
+        [
+            record.velocity_m_s.abs(),
+            record.acceleration_m_s2,
+            -record.acceleration_m_s2,
+            record.mach,
+            record.dynamic_pressure_pa,
+        ]
+    }
+
+    fn samples(records: Vec<Sample>) -> Vec<Sample> {
+        records
+    }
 }

@@ -28,6 +28,7 @@ mod format;
 mod inputs;
 mod integrator;
 mod laws;
+mod motion;
 mod peaks;
 mod read;
 mod recorder;

@@ -13,31 +13,17 @@
 //! the acceleration just before burnout, not after.
 
 use crate::events::locate_maximum;
-use crate::flight::Sample;
-use crate::state::State;
+use crate::motion::Motion;
 
-/// How many quantities are followed: see [`values`].
+/// How many quantities are followed: see [`Motion::followed`].
 const COUNT: usize = 5;
-
-/// The followed quantities of a sample: speed, acceleration, deceleration, Mach number,
-/// dynamic pressure (in the order of [`Located`]'s members).
-#[inline(always)]
-fn values(sample: &Sample) -> [f64; COUNT] {
-    [
-        sample.velocity_m_s.abs(),
-        sample.acceleration_m_s2,
-        -sample.acceleration_m_s2,
-        sample.mach,
-        sample.dynamic_pressure_pa,
-    ]
-}
 
 /// One integration step of the current phase, from `(t0_s, y0)` to `t1_s`: enough to take it
 /// again.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Span {
+pub(crate) struct Span<S> {
     pub t0_s: f64,
-    pub y0: State,
+    pub y0: S,
     pub t1_s: f64,
 }
 
@@ -53,7 +39,7 @@ pub(crate) struct Span {
 /// nothing. By quantity, in arrays, so that a step compares and keeps all five without a
 /// branch each.
 #[derive(Clone, Copy, Debug)]
-struct PhaseMaxima {
+struct PhaseMaxima<S> {
     /// Each quantity's largest value at the phase's points so far.
     value: [f64; COUNT],
     /// When it was reached, s.
@@ -64,32 +50,35 @@ struct PhaseMaxima {
     /// Bit i: quantity i is not rising and has no `after` yet, so a step must look at it.
     waiting: u8,
     /// The step that ended at each point (none at the phase's first point).
-    before: [Option<Span>; COUNT],
+    before: [Option<Span<S>>; COUNT],
     /// The step that began at it (none at the phase's last point).
-    after: [Option<Span>; COUNT],
+    after: [Option<Span<S>>; COUNT],
     /// The last step taken in.
-    last: Span,
+    last: Span<S>,
 }
 
 /// Every quantity's bit in [`PhaseMaxima::rising`] and [`PhaseMaxima::waiting`].
 const ALL: u8 = (1 << COUNT) - 1;
 
-impl PhaseMaxima {
-    const NONE: PhaseMaxima = PhaseMaxima {
-        value: [f64::NEG_INFINITY; COUNT],
-        t_s: [0.0; COUNT],
-        rising: 0,
-        waiting: ALL,
-        before: [None; COUNT],
-        after: [None; COUNT],
-        last: Span { t0_s: 0.0, y0: State { altitude_m: 0.0, velocity_m_s: 0.0 }, t1_s: 0.0 },
-    };
+impl<S: Motion> PhaseMaxima<S> {
+    /// No point yet.
+    fn none() -> PhaseMaxima<S> {
+        PhaseMaxima {
+            value: [f64::NEG_INFINITY; COUNT],
+            t_s: [0.0; COUNT],
+            rising: 0,
+            waiting: ALL,
+            before: [None; COUNT],
+            after: [None; COUNT],
+            last: Span { t0_s: 0.0, y0: S::default(), t1_s: 0.0 },
+        }
+    }
 
     /// Takes in which quantities `rose` in the step `span` from `t0_s`: a quantity that
     /// starts rising has no step after its point yet; one that stops keeps the last step as
     /// the one before it, and this one, which begins at its point, as the one after.
     #[inline(never)]
-    fn mark(&mut self, rose: u8, t0_s: f64, span: &Span) {
+    fn mark(&mut self, rose: u8, t0_s: f64, span: &Span<S>) {
         for i in 0..COUNT {
             let bit = 1 << i;
             if rose & bit != 0 {
@@ -110,7 +99,7 @@ impl PhaseMaxima {
     }
 
     /// Quantity `index`'s point and the steps around it.
-    fn candidate(&self, index: usize) -> (Peak, Option<Span>, Option<Span>) {
+    fn candidate(&self, index: usize) -> (Peak, Option<Span<S>>, Option<Span<S>>) {
         let before =
             if self.rising & (1 << index) != 0 { Some(self.last) } else { self.before[index] };
         let point = Peak { value: self.value[index], t_s: self.t_s[index] };
@@ -157,8 +146,8 @@ impl Located {
 
 /// Follows the quantities step by step and locates their maxima phase by phase.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Peaks {
-    phase: PhaseMaxima,
+pub(crate) struct Peaks<S> {
+    phase: PhaseMaxima<S>,
     located: Located,
     /// The largest of each quantity over the samples recorded other than at step ends (the
     /// adaptive method's output samples, an event's samples): a reported maximum is never
@@ -170,10 +159,10 @@ pub(crate) struct Peaks {
     highest_sample: Peak,
 }
 
-impl Default for Peaks {
+impl<S: Motion> Default for Peaks<S> {
     fn default() -> Self {
         Peaks {
-            phase: PhaseMaxima::NONE,
+            phase: PhaseMaxima::none(),
             located: Located::default(),
             sampled: Located::default(),
             highest_sample: Peak::default(),
@@ -181,23 +170,25 @@ impl Default for Peaks {
     }
 }
 
-impl Peaks {
+impl<S: Motion> Peaks<S> {
     /// Starts a phase at its first point, `sample` (the state just after the event).
-    pub fn begin_phase(&mut self, sample: &Sample) {
+    pub fn begin_phase(&mut self, record: &S::Record) {
+        let t_s = S::sample(record).t_s;
         self.phase =
-            PhaseMaxima { value: values(sample), t_s: [sample.t_s; COUNT], ..PhaseMaxima::NONE };
+            PhaseMaxima { value: S::followed(record), t_s: [t_s; COUNT], ..PhaseMaxima::none() };
     }
 
     /// Takes in the step of the current phase from `(t0_s, y0)` to `end`'s time.
     #[inline(always)]
-    pub fn step(&mut self, t0_s: f64, y0: &State, end: &Sample) {
-        let span = Span { t0_s, y0: *y0, t1_s: end.t_s };
+    pub fn step(&mut self, t0_s: f64, y0: &S, end: &S::Record) {
+        let end_s = S::sample(end).t_s;
+        let span = Span { t0_s, y0: *y0, t1_s: end_s };
         let phase = &mut self.phase;
         let mut rose = 0;
-        for (i, value) in values(end).into_iter().enumerate() {
+        for (i, value) in S::followed(end).into_iter().enumerate() {
             let up = value > phase.value[i];
             phase.value[i] = if up { value } else { phase.value[i] };
-            phase.t_s[i] = if up { end.t_s } else { phase.t_s[i] };
+            phase.t_s[i] = if up { end_s } else { phase.t_s[i] };
             rose |= u8::from(up) << i;
         }
         if rose != phase.rising || phase.waiting != 0 {
@@ -209,10 +200,10 @@ impl Peaks {
     /// Ends the current phase: locates each quantity's maximum inside the steps around its
     /// largest point and keeps it if it is the flight's largest so far. `along(span)` gives
     /// the sample at any time inside `span`, by the integrator's own solution in this phase.
-    pub fn settle<A, S>(&mut self, mut along: A)
+    pub fn settle<A, R>(&mut self, mut along: A)
     where
-        A: FnMut(&Span) -> S,
-        S: Fn(f64) -> Sample,
+        A: FnMut(&Span<S>) -> R,
+        R: Fn(f64) -> S::Record,
     {
         let phase = self.phase;
         for (index, best) in self.located.peaks_mut().into_iter().enumerate() {
@@ -228,7 +219,7 @@ impl Peaks {
                 let value_at = |t_s: f64| {
                     let side = if t_s <= t_point_s { &before } else { &after };
                     side.as_ref()
-                        .map_or(f64::NEG_INFINITY, |sample_at| values(&sample_at(t_s))[index])
+                        .map_or(f64::NEG_INFINITY, |record_at| S::followed(&record_at(t_s))[index])
                 };
                 let (t_s, value) =
                     locate_maximum(value_at, (start_s, end_s), (t_point_s, point.value));
@@ -238,15 +229,16 @@ impl Peaks {
                 *best = peak;
             }
         }
-        self.phase = PhaseMaxima::NONE;
+        self.phase = PhaseMaxima::none();
     }
 
     /// Takes in a sample recorded other than at a step end.
-    pub fn sample(&mut self, sample: &Sample) {
+    pub fn sample(&mut self, record: &S::Record) {
+        let sample = S::sample(record);
         if sample.altitude_m > self.highest_sample.value {
             self.highest_sample = Peak { value: sample.altitude_m, t_s: sample.t_s };
         }
-        for (best, value) in self.sampled.peaks_mut().into_iter().zip(values(sample)) {
+        for (best, value) in self.sampled.peaks_mut().into_iter().zip(S::followed(record)) {
             if value > best.value {
                 *best = Peak { value, t_s: sample.t_s };
             }
@@ -276,6 +268,13 @@ impl Peaks {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::flight::Sample;
+    use crate::state::State;
+
+    /// The followed quantities of a vertical flight's sample.
+    fn values(sample: &Sample) -> [f64; COUNT] {
+        State::followed(sample)
+    }
 
     fn sample(t_s: f64, velocity_m_s: f64) -> Sample {
         Sample { t_s, velocity_m_s, ..Sample::default() }
@@ -287,8 +286,8 @@ mod tests {
     #[derive(Clone, Copy, Debug)]
     struct Record {
         point: Peak,
-        before: Option<Span>,
-        after: Option<Span>,
+        before: Option<Span<State>>,
+        after: Option<Span<State>>,
     }
 
     impl Record {
@@ -322,7 +321,7 @@ mod tests {
             seed ^= seed << 17;
             seed
         };
-        let mut peaks = Peaks::default();
+        let mut peaks = Peaks::<State>::default();
         let mut records = [Record::NONE; COUNT];
         let (mut t_s, mut level) = (0.0_f64, [0.0_f64; 4]);
         for call in 0..20_000 {
@@ -386,7 +385,7 @@ mod tests {
     #[test]
     fn locates_a_maximum_between_points() {
         let v = |t: f64| 10.0 - (t - 1.3) * (t - 1.3);
-        let mut peaks = Peaks::default();
+        let mut peaks = Peaks::<State>::default();
         peaks.begin_phase(&sample(0.0, v(0.0)));
         for t in 1..=4 {
             let t0 = f64::from(t - 1);
@@ -402,7 +401,7 @@ mod tests {
     /// value at the last point, exactly.
     #[test]
     fn a_maximum_at_the_phase_end_is_its_last_point() {
-        let mut peaks = Peaks::default();
+        let mut peaks = Peaks::<State>::default();
         peaks.begin_phase(&sample(0.0, 1.0));
         peaks.step(0.0, &State::default(), &sample(0.5, 2.0));
         peaks.step(0.5, &State::default(), &sample(1.0, 3.0));

@@ -3,8 +3,8 @@
 
 use crate::flight::Sample;
 
-/// Keeps the samples of one simulation.
-pub(crate) struct Recorder {
+/// Keeps the samples (or what a kind of motion records at each) of one simulation.
+pub(crate) struct Recorder<R = Sample> {
     /// Most samples to keep (`usize::MAX`: all). Thinning halves the kept samples when it is
     /// exceeded twice over, so between `max` and `2 max` are kept.
     max: usize,
@@ -15,15 +15,15 @@ pub(crate) struct Recorder {
     skip: usize,
     /// Regular samples offered so far.
     offered: usize,
-    kept: Vec<Sample>,
+    kept: Vec<R>,
     /// Whether each kept sample is an event's (never thinned out).
     pinned: Vec<bool>,
-    last: Option<Sample>,
+    last: Option<R>,
 }
 
-impl Recorder {
+impl<R: Copy + PartialEq> Recorder<R> {
     /// A recorder keeping about `max` samples (all when `None`), with room for `expected`.
-    pub fn new(max: Option<usize>, expected: usize) -> Recorder {
+    pub fn new(max: Option<usize>, expected: usize) -> Recorder<R> {
         let max = max.unwrap_or(usize::MAX).max(16);
         let capacity = expected.min(max.saturating_mul(2)) + 8;
         Recorder {
@@ -38,7 +38,7 @@ impl Recorder {
     }
 
     /// Offers a sample of the time series.
-    pub fn record(&mut self, sample: Sample) {
+    pub fn record(&mut self, sample: R) {
         let mut batch = self.batch();
         batch.record(sample);
         batch.finish(Some(sample));
@@ -46,7 +46,7 @@ impl Recorder {
 
     /// Starts a run of samples offered in a loop: see [`Batch`].
     #[inline(always)]
-    pub fn batch(&mut self) -> Batch<'_> {
+    pub fn batch(&mut self) -> Batch<'_, R> {
         Batch { skip: self.skip, offered: self.offered, recorder: self }
     }
 
@@ -64,7 +64,7 @@ impl Recorder {
     }
 
     /// The last sample offered.
-    pub fn last(&self) -> Option<Sample> {
+    pub fn last(&self) -> Option<R> {
         self.last
     }
 
@@ -74,7 +74,7 @@ impl Recorder {
     }
 
     /// The kept samples.
-    pub fn into_samples(self) -> Vec<Sample> {
+    pub fn into_samples(self) -> Vec<R> {
         self.kept
     }
 
@@ -82,7 +82,7 @@ impl Recorder {
     /// into the buffer read back the caller's eight-byte stores as sixteen-byte loads, which
     /// store forwarding cannot serve (a third of a fine-stepped Euler flight, `perf annotate`).
     #[inline(always)]
-    fn push(&mut self, sample: Sample, pinned: bool) {
+    fn push(&mut self, sample: R, pinned: bool) {
         self.kept.push(sample);
         if self.max != usize::MAX {
             self.push_pinned(pinned);
@@ -122,16 +122,16 @@ impl Recorder {
 /// held by value here, so that they can stay in registers, and are written back
 /// by [`Batch::finish`]; updated in the recorder's memory at every step, they made a
 /// fine-stepped flight about 6 % slower in wasm.
-pub(crate) struct Batch<'a> {
-    recorder: &'a mut Recorder,
+pub(crate) struct Batch<'a, R = Sample> {
+    recorder: &'a mut Recorder<R>,
     skip: usize,
     offered: usize,
 }
 
-impl Batch<'_> {
+impl<R: Copy + PartialEq> Batch<'_, R> {
     /// Offers a sample of the time series.
     #[inline(always)]
-    pub fn record(&mut self, sample: Sample) {
+    pub fn record(&mut self, sample: R) {
         if self.skip == 0 {
             self.skip = self.recorder.stride - 1;
             self.recorder.push(sample, false);
@@ -150,7 +150,7 @@ impl Batch<'_> {
     /// Writes the running figures back to the recorder, with the last sample offered if
     /// any was (given here, not kept at every step: that cost a store of each sample).
     #[inline(always)]
-    pub fn finish(self, last: Option<Sample>) {
+    pub fn finish(self, last: Option<R>) {
         let recorder = self.recorder;
         if last.is_some() {
             recorder.last = last;

@@ -3,20 +3,20 @@
 //! altitude deployment, landing) inside the step where their event function changes sign.
 
 use crate::constants::MAX_STEPS;
-use crate::dynamics::{Equations, Model, MotorPhase, OutOfLine, Phase};
+use crate::dynamics::{Model, MotorPhase, Phase};
 use crate::error::{Divergence, Problem, ScenarioError};
 use crate::events::locate_crossing;
-use crate::flight::{Event, EventKind, Flight, Outcome, Sample};
+use crate::flight::{Event, EventKind, Flight, Outcome};
 use crate::inputs::Inputs;
 use crate::integrator::Integrator;
-use crate::laws::AnyLaws;
 use crate::member::{IntegratorMember, Member};
+use crate::motion::{Motion, OutOfLine};
 use crate::ode::System;
 use crate::peaks::Peaks;
 use crate::recorder::Recorder;
 use crate::recovery::Deployment;
 use crate::scenario::{IntegratorSettings, Scenario};
-use crate::state::{Rate, State};
+use crate::state::State;
 use crate::stepper::{Grid, Step, StepSize, Stepper};
 use crate::summary::Summary;
 use crate::vehicle::Vehicle;
@@ -61,7 +61,7 @@ fn fly(
 ) -> Result<Flight, ScenarioError> {
     let vehicle = Vehicle::resolve(scenario)?;
     let model = Model { vehicle, atmosphere: scenario.atmosphere, gravity: scenario.gravity };
-    let mut run = Run::new(model, &scenario.integrator, max_samples);
+    let mut run = Run::<State>::new(model, &scenario.integrator, max_samples);
     run.settings.quiet_runs = stepping == Stepping::QuietRuns && !run.settings.method.is_adaptive();
     let outcome = run.fly()?;
     let peaks = &run.log.peaks;
@@ -71,7 +71,7 @@ fn fly(
         return Err(run.diverged(Divergence::SummaryNotFinite));
     }
     Ok(Flight {
-        samples: run.log.recorder.into_samples(),
+        samples: State::samples(run.log.recorder.into_samples()),
         events: run.log.events,
         outcome,
         summary,
@@ -99,19 +99,19 @@ struct Plan {
 }
 
 /// A state event found inside a step.
-struct Crossing {
+struct Crossing<S> {
     kind: Watched,
     t_s: f64,
-    state: State,
+    state: S,
 }
 
 /// What ended a step: how the driver goes on from its end.
-enum StepEnd {
+enum StepEnd<S: Motion> {
     /// Nothing happened: the step ended on the grid (or, for the adaptive method, where its
-    /// error control put it), at this sample.
-    Quiet(Sample),
+    /// error control put it), at this record.
+    Quiet(S::Record),
     /// A watched state event inside the step, where the step is cut.
-    Crossed(Crossing),
+    Crossed(Crossing<S>),
     /// The scheduled event at the step's end, or due now without a step.
     Scheduled(Scheduled),
 }
@@ -130,17 +130,14 @@ struct Output {
 impl Output {
     /// Appends the samples due inside `step` before `until_s`, from its dense output.
     #[inline(always)]
-    fn fill<F>(
+    fn fill<S: Motion>(
         &mut self,
-        model: &Model,
-        phase: &Phase,
-        f: &F,
-        step: &Step,
+        (model, phase): (&Model, &Phase),
+        f: &S::Equations<'_>,
+        step: &Step<S>,
         until_s: f64,
-        (recorder, peaks): (&mut Recorder, &mut Peaks),
-    ) where
-        F: System<State>,
-    {
+        (recorder, peaks): (&mut Recorder<S::Record>, &mut Peaks<S>),
+    ) {
         if !self.enabled {
             return;
         }
@@ -149,9 +146,9 @@ impl Output {
                 self.cut = true;
                 return;
             }
-            let sample = model.sample(phase, self.next_s, &step.state_at(f, self.next_s));
-            peaks.sample(&sample);
-            recorder.record(sample);
+            let record = S::record_in(model, phase, self.next_s, &step.state_at(f, self.next_s));
+            peaks.sample(&record);
+            recorder.record(record);
             self.next_s += self.dt_s;
         }
     }
@@ -159,11 +156,11 @@ impl Output {
 
 /// Where the flight has got to: what moves at every step.
 #[derive(Clone, Copy)]
-pub(super) struct Cursor {
+pub(super) struct Cursor<S: Motion> {
     pub t_s: f64,
-    pub state: State,
+    pub state: S,
     /// f(t, state) in the current phase, kept so that each step evaluates it once.
-    pub rate: Rate,
+    pub rate: S::Rate,
     /// Steps taken so far.
     pub steps: usize,
     /// The adaptive method's step attempts so far, rejected ones included.
@@ -185,10 +182,10 @@ struct Settings {
 
 /// What the flight leaves behind: the samples, the events, and what the driver must
 /// remember of them.
-struct Log {
-    recorder: Recorder,
+struct Log<S: Motion> {
+    recorder: Recorder<S::Record>,
     /// The figures of merit, over every step.
-    peaks: Peaks,
+    peaks: Peaks<S>,
     events: Vec<Event>,
     apogee_s: Option<f64>,
     /// The step count at the last apogee.
@@ -196,23 +193,23 @@ struct Log {
 }
 
 /// One simulation in progress.
-struct Run {
+struct Run<S: Motion> {
     model: Model,
-    stepper: Stepper,
+    stepper: Stepper<S>,
     settings: Settings,
     /// What moves.
-    at: Cursor,
+    at: Cursor<S>,
     /// What the rocket is doing between two events.
     phase: Phase,
     /// The events ahead; `None` after an event, until computed again.
     plan: Option<Plan>,
     output: Output,
     /// What is logged.
-    log: Log,
+    log: Log<S>,
 }
 
-impl Run {
-    fn new(model: Model, settings: &IntegratorSettings, max_samples: Option<usize>) -> Run {
+impl<S: Quiet> Run<S> {
+    fn new(model: Model, settings: &IntegratorSettings, max_samples: Option<usize>) -> Run<S> {
         let phase = model.on_the_pad();
         let burn_s = model.vehicle.stages[0].propulsion.burn_time_s();
         // Room for a typical flight (about three burn times) without regrowing and copying.
@@ -229,8 +226,8 @@ impl Run {
             },
             at: Cursor {
                 t_s: 0.0,
-                state: State::default(),
-                rate: Rate::default(),
+                state: S::default(),
+                rate: S::Rate::default(),
                 steps: 0,
                 attempts: 0,
                 grid: Grid::starting_at(step, 0.0),
@@ -270,7 +267,7 @@ impl Run {
         loop {
             if self.settings.quiet_runs {
                 let plan = self.plan();
-                self.take_quiet_steps(&plan);
+                S::take_quiet_steps(self, &plan);
             }
             self.within_budget(Progress::Flying)?;
             if let Some(outcome) = self.advance()? {
@@ -299,15 +296,14 @@ impl Run {
 
     /// Takes one step of `plan` from the current state, refusing it if it diverged, and moves
     /// to its end (or to the crossing that cuts it), with its outputs and peaks taken in.
-    fn take_step(&mut self, plan: &Plan) -> Result<StepEnd, ScenarioError> {
+    fn take_step(&mut self, plan: &Plan) -> Result<StepEnd<S>, ScenarioError> {
         if let Some(event) = plan.scheduled.filter(|_| plan.stop_s <= self.at.t_s) {
             // Due now (e.g. an ignition with no delay): no step to take first. Counted as a
             // step, so that even a chain of such events stays within the budget.
             self.at.steps += 1;
             return Ok(StepEnd::Scheduled(event));
         }
-        let (model, phase) = (&self.model, self.phase);
-        let f = model.equations(&phase);
+        let f = S::equations(&self.model, &self.phase);
         let stops = (self.at.grid.next_s(), plan.stop_s);
         let stepped = self.stepper.step(&f, self.at.t_s, &self.at.state, &self.at.rate, stops);
         match stepped {
@@ -320,14 +316,14 @@ impl Run {
         let (end, crossing) = self.check_step(plan, &f, step)?;
         if let Some(crossing) = crossing {
             let log = (&mut self.log.recorder, &mut self.log.peaks);
-            self.output.fill(model, &phase, &f, step, crossing.t_s, log);
-            let end = f.sample(crossing.t_s, &crossing.state);
+            self.output.fill((&self.model, &self.phase), &f, step, crossing.t_s, log);
+            let end = S::record(&f, crossing.t_s, &crossing.state);
             self.log.peaks.step(step.t0_s, &step.y0, &end);
             (self.at.t_s, self.at.state) = (crossing.t_s, crossing.state);
             return Ok(StepEnd::Crossed(crossing));
         }
         let log = (&mut self.log.recorder, &mut self.log.peaks);
-        self.output.fill(model, &phase, &f, step, step.t1_s, log);
+        self.output.fill((&self.model, &self.phase), &f, step, step.t1_s, log);
         self.log.peaks.step(step.t0_s, &step.y0, &end);
         (self.at.t_s, self.at.state) = (step.t1_s, step.y1);
         Ok(match plan.scheduled {
@@ -338,7 +334,7 @@ impl Run {
 
     /// Handles an event reached now: the phase that ends is settled first (its maxima
     /// located by its own equations), the next one begun after.
-    fn at_event(&mut self, handle: impl FnOnce(&mut Run) -> Option<Outcome>) -> Option<Outcome> {
+    fn at_event(&mut self, handle: impl FnOnce(&mut Run<S>) -> Option<Outcome>) -> Option<Outcome> {
         self.settle_peaks();
         let outcome = handle(self);
         self.begin_peaks();
@@ -347,18 +343,18 @@ impl Run {
 
     /// Locates the maxima of the phase that ends now, by the integrator's own solution.
     fn settle_peaks(&mut self) {
-        let f = self.model.equations(&self.phase);
+        let f = S::equations(&self.model, &self.phase);
         let stepper = &self.stepper;
         self.log.peaks.settle(|span| {
             let step = stepper.retake(&OutOfLine(&f), span.t0_s, &span.y0, span.t1_s);
-            move |t_s| sample_along(&f, &step, t_s)
+            move |t_s| sample_along::<S>(&f, &step, t_s)
         });
     }
 
     /// Starts following the maxima of the phase that begins now.
     fn begin_peaks(&mut self) {
-        let sample = self.model.sample(&self.phase, self.at.t_s, &self.at.state);
-        self.log.peaks.begin_phase(&sample);
+        let record = S::record_in(&self.model, &self.phase, self.at.t_s, &self.at.state);
+        self.log.peaks.begin_phase(&record);
     }
 
     fn diverged(&self, reason: Divergence) -> ScenarioError {
@@ -406,16 +402,15 @@ impl Run {
     fn earliest_crossing(
         &self,
         plan: &Plan,
-        f: &impl System<State>,
-        step: &Step,
-    ) -> Option<Crossing> {
-        let mut earliest: Option<Crossing> = None;
+        f: &impl System<S>,
+        step: &Step<S>,
+    ) -> Option<Crossing<S>> {
+        let mut earliest: Option<Crossing<S>> = None;
         let watch = plan.watch;
         let at = |tau_s: f64| step.t0_s + tau_s;
         for &kind in watch.events() {
-            let g = |t_s: f64, state: &State| {
-                watch.function(kind, &self.model, &self.phase, t_s, state)
-            };
+            let g =
+                |t_s: f64, state: &S| watch.function(kind, &self.model, &self.phase, t_s, state);
             // One function of τ for both searches (the event's, and a turn-up's lowest point,
             // where the apogee's function with its sign turned crosses zero), so that the root
             // finder is compiled once.
@@ -434,7 +429,7 @@ impl Run {
             if by_altitude
                 && !changes_sign(g_start, g_end)
                 && turns_up(&step.y0, &step.y1)
-                && step.y0.velocity_m_s < 0.0
+                && step.y0.climb_m_s() < 0.0
             {
                 if kind == Watched::Landing && g_start <= 0.0 {
                     // At the pad's height and going down: it lands where it is.
@@ -442,7 +437,7 @@ impl Run {
                 }
                 // The lowest point, where the velocity turns from down to up: the search for
                 // the ground (or the parachute's altitude) ends there, if it is reached at all.
-                let (down, up) = (-step.y0.velocity_m_s, -step.y1.velocity_m_s);
+                let (down, up) = (-step.y0.climb_m_s(), -step.y1.climb_m_s());
                 span_s = locate_crossing(along(Watched::Apogee, -1.0), span_s, down, up);
                 g_end = g(at(span_s), &step.state_at(f, at(span_s)));
             }
@@ -487,8 +482,8 @@ impl Run {
 /// maximum search calls it from several places, and inlined each time it would copy the
 /// forces into each of them.
 #[inline(never)]
-fn sample_along(f: &Equations<AnyLaws<'_>>, step: &Step, t_s: f64) -> Sample {
-    f.sample(t_s, &step.state_at(&OutOfLine(f), t_s))
+fn sample_along<S: Motion>(f: &S::Equations<'_>, step: &Step<S>, t_s: f64) -> S::Record {
+    S::record(f, t_s, &step.state_at(&OutOfLine(f), t_s))
 }
 
 mod budget;
@@ -501,4 +496,5 @@ mod tests;
 mod watch;
 
 use budget::{samples_left, Progress};
+use quiet::Quiet;
 use watch::{changes_sign, lands_where_it_is, turns_up, Watch, Watched};

@@ -1,27 +1,26 @@
 //! One integration step at a time, fixed or adaptive, never past a given stop time, with the
 //! state anywhere inside the step for locating events.
 
-use crate::dopri5::{self, AcceptedStep, StepControl, StepError, Tolerance};
+use crate::dopri5::{self, AcceptedStep, ErrorNorm, StepControl, StepError, Tolerance};
 use crate::integrator::Integrator;
 use crate::ode::System;
 use crate::scenario::IntegratorSettings;
-use crate::state::{Rate, State};
 
 /// A step from `t0_s` to `t1_s`.
-pub(crate) struct Step {
+pub(crate) struct Step<S: ErrorNorm> {
     pub t0_s: f64,
     pub t1_s: f64,
-    pub y0: State,
-    pub y1: State,
-    rate0: Rate,
+    pub y0: S,
+    pub y1: S,
+    rate0: S::Rate,
     method: Integrator,
-    dense: Option<AcceptedStep<State>>,
+    dense: Option<AcceptedStep<S>>,
 }
 
-impl Step {
+impl<S: ErrorNorm> Step<S> {
     /// The state at `t_s` within the step: the method's own partial step from its start
     /// (Euler, RK4) or the continuous extension (Dormand–Prince).
-    pub fn state_at(&self, f: &impl System<State>, t_s: f64) -> State {
+    pub fn state_at(&self, f: &impl System<S>, t_s: f64) -> S {
         match &self.dense {
             Some(dense) => dense.state_at(t_s),
             None if t_s >= self.t1_s => self.y1,
@@ -32,26 +31,26 @@ impl Step {
 
 /// Chooses and takes steps; the last step is kept in place (it is large for the adaptive
 /// method, and moving it every step cost more than the step itself).
-pub(crate) struct Stepper {
+pub(crate) struct Stepper<S: ErrorNorm> {
     method: Integrator,
     dt_s: f64,
     control: StepControl,
     /// The adaptive method's proposal for its next step (`None` after a phase change).
     next_s: Option<f64>,
-    last: Step,
+    last: Step<S>,
 }
 
-impl Stepper {
-    pub fn new(settings: &IntegratorSettings) -> Stepper {
+impl<S: ErrorNorm<Rate: Default> + Default> Stepper<S> {
+    pub fn new(settings: &IntegratorSettings) -> Stepper<S> {
         let tolerance = Tolerance { rtol: settings.rtol, atol: settings.atol };
         let control = StepControl { tolerance, ..StepControl::default() };
-        let origin = State::default();
+        let origin = S::default();
         let last = Step {
             t0_s: 0.0,
             t1_s: 0.0,
             y0: origin,
             y1: origin,
-            rate0: Rate::default(),
+            rate0: S::Rate::default(),
             method: settings.method,
             dense: None,
         };
@@ -70,12 +69,12 @@ impl Stepper {
         &mut self,
         f: &F,
         t_s: f64,
-        y: &State,
-        rate: &Rate,
+        y: &S,
+        rate: &S::Rate,
         (next_s, t_stop_s): (f64, f64),
     ) -> Result<usize, StepError>
     where
-        F: System<State>,
+        F: System<S>,
     {
         let last = &mut self.last;
         (last.t0_s, last.y0, last.rate0) = (t_s, *y, *rate);
@@ -97,7 +96,7 @@ impl Stepper {
 
     /// The step from `(t0_s, y0)` to `t1_s` again, by the same method (for the adaptive one,
     /// without error control: the step was accepted once), in the same equations `f`.
-    pub fn retake<F: System<State>>(&self, f: &F, t0_s: f64, y0: &State, t1_s: f64) -> Step {
+    pub fn retake<F: System<S>>(&self, f: &F, t0_s: f64, y0: &S, t1_s: f64) -> Step<S> {
         let rate0 = f.rate(t0_s, y0);
         let (y1, dense) = if self.method.is_adaptive() {
             let dense = dopri5::step_to(f, t0_s, y0, &rate0, t1_s);
@@ -109,7 +108,7 @@ impl Stepper {
     }
 
     /// The last step taken.
-    pub fn last(&self) -> &Step {
+    pub fn last(&self) -> &Step<S> {
         &self.last
     }
 }

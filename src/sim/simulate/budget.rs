@@ -2,7 +2,7 @@
 //! many samples offered, and [`MAX_ADAPTIVE_ATTEMPTS`] adaptive step attempts. Past it the
 //! flight is refused, never returned cut short, so that no input hangs the page.
 
-use super::Run;
+use super::{Quiet, Run};
 use crate::constants::{MAX_ADAPTIVE_ATTEMPTS, MAX_STEPS};
 use crate::error::{Problem, ScenarioError};
 use crate::member::{IntegratorMember, Member};
@@ -29,7 +29,7 @@ pub(super) fn fixed_steps_left(steps: usize, offered: usize) -> usize {
     MAX_STEPS.saturating_sub(steps).min(samples_left(offered))
 }
 
-impl Run {
+impl<S: Quiet> Run<S> {
     /// Refuses the flight once its work is over the budget, naming the setting to change: the
     /// time step (or output interval), or the adaptive method's tolerance when its steps
     /// ran out.

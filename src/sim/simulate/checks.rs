@@ -2,17 +2,14 @@
 //! crossing an event in a way no sound integration does. A refused step is never part of a
 //! flight.
 
-use super::{Crossing, Plan, Run, Watched};
-use crate::dynamics::{Equations, OutOfLine};
+use super::{Crossing, Plan, Quiet, Run, Watched};
 use crate::error::{Divergence, Problem, ScenarioError};
 use crate::flight::Sample;
-use crate::laws::AnyLaws;
 use crate::member::{IntegratorMember, Member};
-use crate::ode::OdeState;
-use crate::state::State;
+use crate::motion::OutOfLine;
 use crate::stepper::Step;
 
-impl Run {
+impl<S: Quiet> Run<S> {
     /// The sample at the end of `step` and the earliest watched event inside it, or the
     /// refusal of a step that diverged, checked in this order: a state that is not finite;
     /// a fixed step beyond the method's stability limit ([`step_unstable`]; error control
@@ -21,18 +18,18 @@ impl Run {
     pub(super) fn check_step(
         &self,
         plan: &Plan,
-        f: &Equations<AnyLaws<'_>>,
-        step: &Step,
-    ) -> Result<(Sample, Option<Crossing>), ScenarioError> {
+        f: &S::Equations<'_>,
+        step: &Step<S>,
+    ) -> Result<(S::Record, Option<Crossing<S>>), ScenarioError> {
         if !step.y1.is_finite() {
             return Err(self.diverged(Divergence::NotFinite));
         }
-        let end = f.sample(step.t1_s, &step.y1);
+        let end = S::record(f, step.t1_s, &step.y1);
         let limit = self.settings.method.stability_limit();
-        let start = (step.y0.velocity_m_s, self.at.rate.acceleration_m_s2);
+        let start = step.y0.climb_and_acceleration(&self.at.rate);
         let fixed = !self.settings.method.is_adaptive();
-        if fixed && step_unstable(start, &end, step.t1_s - step.t0_s, limit) {
-            return Err(self.unstable((step.t0_s, &step.y0), &end, limit));
+        if fixed && step_unstable(start, S::sample(&end), step.t1_s - step.t0_s, limit) {
+            return Err(self.unstable((step.t0_s, &step.y0), S::sample(&end), limit));
         }
         let crossing = self.earliest_crossing(plan, &OutOfLine(f), step);
         if let Some(reason) = crossing.as_ref().and_then(|c| self.impossible(c)) {
@@ -42,10 +39,10 @@ impl Run {
     }
 
     /// What makes `crossing` impossible for a sound integration, if anything.
-    fn impossible(&self, crossing: &Crossing) -> Option<Divergence> {
+    fn impossible(&self, crossing: &Crossing<S>) -> Option<Divergence> {
         let crossed_down = crossing.t_s > self.at.t_s;
         match crossing.kind {
-            Watched::Landing if crossed_down && crossing.state.velocity_m_s > 0.0 => {
+            Watched::Landing if crossed_down && crossing.state.climb_m_s() > 0.0 => {
                 Some(Divergence::LandedMovingUp)
             }
             // From above the pad, a flight turns over (an apogee, located first even in the
@@ -67,13 +64,13 @@ impl Run {
     /// and weight (where the speed is being pulled), if the end's is above that.
     #[cold]
     #[inline(never)]
-    fn unstable(&self, (t0_s, y0): (f64, &State), end: &Sample, limit: f64) -> ScenarioError {
+    fn unstable(&self, (t0_s, y0): (f64, &S), end: &Sample, limit: f64) -> ScenarioError {
         let (model, phase) = (&self.model, &self.phase);
-        let start = model.sample(phase, t0_s, y0);
-        let air = model.atmosphere.air_at(y0.altitude_m);
+        let start = *S::sample(&S::record_in(model, phase, t0_s, y0));
+        let air = model.atmosphere.air_at(y0.altitude_m());
         let drag_factor_kg_m =
-            0.5 * air.density_kg_m3 * model.drag_area_m2(phase, air.mach(y0.velocity_m_s));
-        let g_m_s2 = model.gravity.at(y0.altitude_m);
+            0.5 * air.density_kg_m3 * model.drag_area_m2(phase, air.mach(y0.climb_m_s()));
+        let g_m_s2 = model.gravity.at(y0.altitude_m());
         // Thrust and mass depend on time alone, so the end's are right even where its state
         // is not; the mass falls along the step, and the rate rises with it.
         let balance_rate_per_s = |s: &Sample| {

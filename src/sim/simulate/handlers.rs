@@ -1,11 +1,11 @@
 //! What happens at each event, and the recording of samples and events.
 
-use super::{Run, Scheduled, Watched};
+use super::{Quiet, Run, Scheduled, Watched};
 use crate::dynamics::MotorPhase;
-use crate::flight::{Event, EventKind, Outcome, Sample};
+use crate::flight::{Event, EventKind, Outcome};
 use crate::recovery::Deployment;
 
-impl Run {
+impl<S: Quiet> Run<S> {
     /// Handles a state event at the current state; returns the outcome if the flight is over.
     pub(super) fn handle(&mut self, kind: Watched) -> Option<Outcome> {
         self.plan = None;
@@ -18,13 +18,13 @@ impl Run {
                 None
             }
             Watched::Apogee => {
-                self.at.state.velocity_m_s = 0.0;
+                self.at.state = self.at.state.at_apogee();
                 self.record();
                 self.log(EventKind::Apogee);
                 self.log.apogee_s = Some(self.at.t_s);
                 self.log.apogee_step = Some(self.at.steps);
                 if let Some(Deployment::Altitude { altitude_m }) = self.deployment() {
-                    if self.at.state.altitude_m <= altitude_m {
+                    if self.at.state.altitude_m() <= altitude_m {
                         self.deploy();
                     }
                 }
@@ -36,7 +36,7 @@ impl Run {
                 None
             }
             Watched::Landing => {
-                self.at.state.altitude_m = 0.0;
+                self.at.state = self.at.state.on_the_ground();
                 self.record();
                 self.log(EventKind::Landing);
                 Some(Outcome::Landed)
@@ -49,7 +49,7 @@ impl Run {
         self.plan = None;
         match event {
             Scheduled::Knot => {
-                let end = self.model.sample(&self.phase, self.at.t_s, &self.at.state);
+                let end = S::record_in(&self.model, &self.phase, self.at.t_s, &self.at.state);
                 self.record_step_end(&end);
                 None
             }
@@ -120,26 +120,26 @@ impl Run {
     fn restart_phase(&mut self) {
         self.model.refresh(&mut self.phase);
         self.stepper.restart();
-        self.at.rate = self.model.rate(&self.phase, self.at.t_s, &self.at.state);
+        self.at.rate = S::rate_in(&self.model, &self.phase, self.at.t_s, &self.at.state);
     }
 
     /// Appends the current state to the time series, unless it is the last sample again (an
     /// event that changes nothing a sample shows, such as the burnout of a curve that ends at
     /// zero thrust), and refreshes the cached rate.
     pub(super) fn record(&mut self) {
-        let equations = self.model.equations(&self.phase);
-        let sample = equations.sample(self.at.t_s, &self.at.state);
-        self.at.rate = equations.rate_from(&sample);
-        self.log.peaks.sample(&sample);
-        if self.log.recorder.last() != Some(sample) {
-            self.log.recorder.record(sample);
+        let f = S::equations(&self.model, &self.phase);
+        let record = S::record(&f, self.at.t_s, &self.at.state);
+        self.at.rate = S::rate_from(&f, &record);
+        self.log.peaks.sample(&record);
+        if self.log.recorder.last() != Some(record) {
+            self.log.recorder.record(record);
         }
     }
 
     /// At a step's end, given its sample: fixed-step methods record every step; the adaptive
     /// one records its evenly spaced outputs instead. The rate there is the sample's.
-    pub(super) fn record_step_end(&mut self, end: &Sample) {
-        self.at.rate = self.model.equations(&self.phase).rate_from(end);
+    pub(super) fn record_step_end(&mut self, end: &S::Record) {
+        self.at.rate = S::rate_from(&S::equations(&self.model, &self.phase), end);
         if !self.settings.method.is_adaptive() {
             self.log.recorder.record(*end);
         }
@@ -147,9 +147,9 @@ impl Run {
 
     /// Logs an event at the last recorded sample.
     pub(super) fn log(&mut self, kind: EventKind) {
-        if let Some(at) = self.log.recorder.last() {
+        if let Some(last) = self.log.recorder.last() {
             self.log.recorder.pin_last();
-            self.log.events.push(Event { kind, stage: self.phase.stage, at });
+            self.log.events.push(Event { kind, stage: self.phase.stage, at: *S::sample(&last) });
         }
     }
 

@@ -9,23 +9,31 @@ use super::budget::fixed_steps_left;
 use super::checks::step_unstable;
 use super::{Cursor, Plan, Run};
 use crate::dynamics::{Equations, Model, Phase};
+use crate::flight::Sample;
 use crate::integrator::{euler_step, rk4_step, Integrator};
 use crate::laws::Laws;
+use crate::motion::Motion;
 use crate::ode::OdeState;
 use crate::peaks::Peaks;
 use crate::recorder::Recorder;
 use crate::state::{Rate, State};
 use crate::stepper::fixed_step_end_s;
 
-impl Run {
+/// A kind of motion's run of quiet fixed steps, if it has one: the vertical flight's is a
+/// tight loop of its own; any other takes every step through [`Run::advance`].
+pub(super) trait Quiet: Motion {
     /// Takes fixed steps, recording each, for as long as nothing happens in them. It stops
     /// before a step that would end at a scheduled event, cross a watched state event or
     /// reach a non-finite state, and at the work budget: [`Run::advance`] then takes that step
     /// again (the same arithmetic, so the same result) and handles it.
-    pub(super) fn take_quiet_steps(&mut self, plan: &Plan) {
-        let Run { model, phase, settings, at, log, .. } = self;
+    fn take_quiet_steps(run: &mut Run<Self>, plan: &Plan);
+}
+
+impl Quiet for State {
+    fn take_quiet_steps(run: &mut Run<State>, plan: &Plan) {
+        let Run { model, phase, settings, at, log, .. } = run;
         let recorder = &mut log.recorder;
-        let mut run = QuietRun {
+        let mut quiet = QuietRun {
             model,
             phase,
             plan,
@@ -37,10 +45,10 @@ impl Run {
         let equations = model.equations(phase);
         // One loop per method and kind of laws, so that no choice is made again at each step.
         match (settings.method, equations.as_report()) {
-            (Integrator::Euler, Some(report)) => run.steps(&report, at, euler_step),
-            (Integrator::Euler, None) => run.steps(&equations, at, euler_step),
-            (Integrator::Rk4, Some(report)) => run.steps(&report, at, rk4_step),
-            (Integrator::Rk4, None) => run.steps(&equations, at, rk4_step),
+            (Integrator::Euler, Some(report)) => quiet.steps(&report, at, euler_step),
+            (Integrator::Euler, None) => quiet.steps(&equations, at, euler_step),
+            (Integrator::Rk4, Some(report)) => quiet.steps(&report, at, rk4_step),
+            (Integrator::Rk4, None) => quiet.steps(&equations, at, rk4_step),
             // Its steps are not fixed: all of them go through `advance`.
             (Integrator::Dopri5, _) => {}
         }
@@ -55,15 +63,15 @@ struct QuietRun<'a> {
     dt_s: f64,
     /// The method's stability limit (see `drag_unstable`).
     stability_limit: f64,
-    recorder: &'a mut Recorder,
-    peaks: &'a mut Peaks,
+    recorder: &'a mut Recorder<Sample>,
+    peaks: &'a mut Peaks<State>,
 }
 
 impl QuietRun<'_> {
     /// Takes the quiet steps from `at` with `method` on `f`, and moves `at` to where they
     /// end. Out of line: a small function of its own, whose values stay in registers.
     #[inline(never)]
-    fn steps<L, M>(&mut self, f: &Equations<L>, at: &mut Cursor, method: M)
+    fn steps<L, M>(&mut self, f: &Equations<L>, at: &mut Cursor<State>, method: M)
     where
         L: Laws,
         M: Fn(&Equations<L>, f64, &State, f64, &Rate) -> State,

@@ -1,11 +1,11 @@
 //! The time-known events ahead: burnout, the thrust curve's next bend, the next stage's
 //! ignition, and a parachute opened at a set time after apogee or burnout.
 
-use super::{Run, Scheduled};
+use super::{Quiet, Run, Scheduled};
 use crate::dynamics::MotorPhase;
 use crate::recovery::Deployment;
 
-impl Run {
+impl<S: Quiet> Run<S> {
     /// The earliest time-known event after now, and its time (∞ if none).
     pub(super) fn next_scheduled(&self) -> (f64, Option<Scheduled>) {
         let mut next = (f64::INFINITY, None);

@@ -2,7 +2,7 @@
 //! the quiet loop's test of whether any of them happens in a step.
 
 use crate::dynamics::{Model, Phase};
-use crate::state::State;
+use crate::motion::Motion;
 
 /// A state event: one whose time is found where its event function changes sign.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -45,13 +45,20 @@ impl Watch {
     /// The value of `kind`'s event function at `(t_s, state)` in `phase`: positive before the
     /// event, zero or negative from it on (+∞ for an event not watched here).
     #[inline(always)]
-    pub fn function(self, kind: Watched, model: &Model, phase: &Phase, t_s: f64, y: &State) -> f64 {
+    pub fn function<S: Motion>(
+        self,
+        kind: Watched,
+        model: &Model,
+        phase: &Phase,
+        t_s: f64,
+        y: &S,
+    ) -> f64 {
         match (kind, self) {
             (Watched::Liftoff, _) => model.weight_excess_n(phase, t_s),
-            (Watched::Apogee, _) => y.velocity_m_s,
-            (Watched::Deployment, Watch::ToDeploy { altitude_m }) => y.altitude_m - altitude_m,
+            (Watched::Apogee, _) => y.climb_m_s(),
+            (Watched::Deployment, Watch::ToDeploy { altitude_m }) => y.altitude_m() - altitude_m,
             (Watched::Deployment, _) => f64::INFINITY,
-            (Watched::Landing, _) => y.altitude_m,
+            (Watched::Landing, _) => y.altitude_m(),
         }
     }
 
@@ -60,20 +67,20 @@ impl Watch {
     /// a loop over the list, since the quiet loop asks it at every step: the same functions
     /// and tests, so the same answer (tested).
     #[inline(always)]
-    pub fn crossed(
+    pub fn crossed<S: Motion>(
         self,
         model: &Model,
         phase: &Phase,
-        (t0_s, y0): (f64, &State),
-        (t1_s, y1): (f64, &State),
+        (t0_s, y0): (f64, &S),
+        (t1_s, y1): (f64, &S),
     ) -> bool {
         let airborne = || {
-            let (h0_m, h1_m) = (y0.altitude_m, y1.altitude_m);
+            let (h0_m, h1_m) = (y0.altitude_m(), y1.altitude_m());
             let landing =
                 changes_sign(h0_m, h1_m) || lands_where_it_is(Watched::Landing, h0_m, h1_m);
             // The apogee's sign change or a turn up ([`turns_up`]): the velocity is above 0 at
             // one end only. `|`, not `||`: cheaper than a branch between them.
-            landing | ((y0.velocity_m_s > 0.0) != (y1.velocity_m_s > 0.0))
+            landing | ((y0.climb_m_s() > 0.0) != (y1.climb_m_s() > 0.0))
         };
         match self {
             Watch::OnThePad => {
@@ -81,7 +88,8 @@ impl Watch {
             }
             Watch::Airborne => airborne(),
             Watch::ToDeploy { altitude_m } => {
-                let deploys = changes_sign(y0.altitude_m - altitude_m, y1.altitude_m - altitude_m);
+                let deploys =
+                    changes_sign(y0.altitude_m() - altitude_m, y1.altitude_m() - altitude_m);
                 airborne() | deploys
             }
         }
@@ -91,14 +99,14 @@ impl Watch {
 /// Whether the event `kind`, whose function is `g_start` and `g_end` at the ends of the step
 /// from `y0` to `y1`, may happen in it: its function [`changes_sign`], or the rocket
 /// [`lands_where_it_is`], or, for the landing and the parachute's altitude, it [`turns_up`]
-/// inside the step, whose lowest point may then reach that height between two ends above it. The rule [`Watch::crossed`]
-/// writes out per set, and is tested against.
+/// inside the step, whose lowest point may then reach that height between two ends above it.
+/// The rule [`Watch::crossed`] writes out per set, and is tested against.
 #[cfg(test)]
-pub(super) fn may_happen(
+pub(super) fn may_happen<S: Motion>(
     kind: Watched,
     (g_start, g_end): (f64, f64),
-    y0: &State,
-    y1: &State,
+    y0: &S,
+    y1: &S,
 ) -> bool {
     changes_sign(g_start, g_end)
         || lands_where_it_is(kind, g_start, g_end)
@@ -108,10 +116,10 @@ pub(super) fn may_happen(
 /// Whether the step from `y0` to `y1` turns from falling (or rest) to rising, as a falling
 /// upper stage lit again does: its altitude may have a lowest point inside.
 #[inline(always)]
-pub(super) fn turns_up(y0: &State, y1: &State) -> bool {
+pub(super) fn turns_up<S: Motion>(y0: &S, y1: &S) -> bool {
     // Not "below or at 0": a start that is not a number counts as not rising, as in `crossed`.
-    let rising_at_start = y0.velocity_m_s > 0.0;
-    !rising_at_start && y1.velocity_m_s > 0.0
+    let rising_at_start = y0.climb_m_s() > 0.0;
+    !rising_at_start && y1.climb_m_s() > 0.0
 }
 
 /// Whether an event function with these values at a step's ends crosses zero in the step.
