@@ -41,6 +41,20 @@ fn column_names(units: Units) -> Vec<String> {
         .collect()
 }
 
+/// The track's columns, for a flight that leaves the vertical: where it is over the ground and
+/// its speed along the path.
+const TRACK_NAMES: [&str; 3] = ["east_m", "north_m", "speed_m_s"];
+/// Their dimensions.
+const TRACK_DIMENSIONS: [Dimension; 3] = [Dimension::Length, Dimension::Length, Dimension::Speed];
+
+/// The track's column names in `units`.
+fn track_names(units: Units) -> [&'static str; 3] {
+    match units {
+        Units::Si => TRACK_NAMES,
+        Units::UsCustomary => ["east_ft", "north_ft", "speed_ft_s"],
+    }
+}
+
 /// The CSV of `flight` in `units` as text (an error if a value is not finite).
 pub fn to_string(flight: &Flight, units: Units) -> Result<String, String> {
     let mut out = Vec::new();
@@ -53,22 +67,39 @@ pub fn to_string(flight: &Flight, units: Units) -> Result<String, String> {
 /// (1e-300, not three hundred digits). A flight with a value that is not finite is refused
 /// before anything is written.
 pub fn write(out: &mut impl Write, flight: &Flight, units: Units) -> io::Result<()> {
-    if let Some(sample) = flight.samples.iter().find(|s| !s.values().iter().all(|v| v.is_finite()))
-    {
+    let track_finite = flight
+        .track
+        .iter()
+        .all(|t| [t.east_m, t.north_m, t.speed_m_s].iter().all(|v| v.is_finite()));
+    let bad_sample = flight.samples.iter().find(|s| !s.values().iter().all(|v| v.is_finite()));
+    if let Some(sample) = bad_sample.or(flight.samples.first().filter(|_| !track_finite)) {
         let message =
             format!("the flight has a value that is not a number at t = {} s", sample.t_s);
         return Err(io::Error::other(message));
     }
-    // The header: every column with its unit, then the events.
-    writeln!(out, "{},event", column_names(units).join(","))?;
+    // The header: every column with its unit (the track's too, for a flight that has one),
+    // then the events.
+    let mut names = column_names(units);
+    let tracked = !flight.track.is_empty();
+    if tracked {
+        names.extend(track_names(units).map(String::from));
+    }
+    writeln!(out, "{},event", names.join(","))?;
     let mut events = flight.events.iter().peekable();
     // Each row is formed in one buffer and written at once: number by number through
     // `write!`, the text formatting would take many times as long as the flight.
     let mut row = Vec::with_capacity(256);
     let mut digits = zmij::Buffer::new();
-    for sample in &flight.samples {
+    for (index, sample) in flight.samples.iter().enumerate() {
         row.clear();
         push_numbers(&mut row, &mut digits, sample, units);
+        if let Some(track) = flight.track.get(index).filter(|_| tracked) {
+            let values = [track.east_m, track.north_m, track.speed_m_s];
+            for (value, dimension) in values.into_iter().zip(TRACK_DIMENSIONS) {
+                row.push(b',');
+                push_number(&mut row, &mut digits, dimension.shown(value, units));
+            }
+        }
         // Each event is a copy of the sample recorded when it was logged, and both lists are in
         // time order: so the next events equal to this sample are its events.
         let mut separator = ",";

@@ -4,8 +4,8 @@
 
 use crate::sim::drag::DragModel;
 use crate::sim::{
-    distinct_figures, format_number, format_significant, no_liftoff_when, MotorSpec, Outcome,
-    Scenario, Summary, Units,
+    distinct_figures, format_number, format_significant, no_liftoff_weight, no_liftoff_when,
+    MotorSpec, Outcome, Scenario, Summary, Units,
 };
 use crate::units::Dimension;
 
@@ -132,15 +132,15 @@ fn stage_label(stage: usize) -> &'static str {
 /// its weight 1 102 lbf, even with all its fuel burnt".
 pub fn outcome_text(outcome: &Outcome, units: Units) -> String {
     match outcome {
-        Outcome::NoLiftoff { thrust_n, weight_n, at_s } => {
+        Outcome::NoLiftoff { thrust_n, weight_n, at_s, along_rail } => {
             let force = Dimension::Force;
             let written = |si, digits| {
                 let shown = format_significant(force.shown(si, units), digits);
                 format!("{shown} {}", force.unit(units))
             };
             let [thrust, weight] = distinct_figures([*thrust_n, *weight_n], &written);
-            let when = no_liftoff_when(*at_s);
-            format!("Does not lift off: thrust {thrust} is less than its weight {weight}{when}")
+            let (when, compared) = (no_liftoff_when(*at_s), no_liftoff_weight(*along_rail));
+            format!("Does not lift off: thrust {thrust} is less than {compared} {weight}{when}")
         }
         other => other.to_string(),
     }
@@ -202,7 +202,12 @@ mod tests {
 
     #[test]
     fn the_outcome_is_in_the_pages_units_and_as_the_core_says_it_in_si() {
-        let outcome = Outcome::NoLiftoff { thrust_n: 4_000.0, weight_n: 4_905.0, at_s: None };
+        let outcome = Outcome::NoLiftoff {
+            thrust_n: 4_000.0,
+            weight_n: 4_905.0,
+            at_s: None,
+            along_rail: false,
+        };
         assert_eq!(outcome_text(&outcome, Units::Si), outcome.to_string());
         let us = outcome_text(&outcome, Units::UsCustomary);
         assert!(us.contains("thrust 899.2 lbf") && us.contains("weight 1 103 lbf"), "{us}");

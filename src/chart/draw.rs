@@ -284,7 +284,9 @@ fn marker_color(kind: MarkerKind) -> RGBColor {
         MarkerKind::Event(EventKind::Separation | EventKind::Ignition) => STAGING_COLOR,
         MarkerKind::Event(EventKind::Apogee) => APOGEE_COLOR,
         MarkerKind::Event(EventKind::Deployment) => RECOVERY_COLOR,
-        MarkerKind::Event(EventKind::Liftoff | EventKind::Landing) => GROUND_COLOR,
+        MarkerKind::Event(EventKind::Liftoff | EventKind::RailExit | EventKind::Landing) => {
+            GROUND_COLOR
+        }
         MarkerKind::MaxQ => MAX_Q_COLOR,
     }
 }

@@ -107,6 +107,7 @@ fn importance(kind: MarkerKind) -> u8 {
         MarkerKind::Event(EventKind::Separation) => 5,
         MarkerKind::Event(EventKind::Liftoff) => 6,
         MarkerKind::Event(EventKind::Landing) => 7,
+        MarkerKind::Event(EventKind::RailExit) => 8,
     }
 }
 

@@ -294,7 +294,9 @@ pub fn member_owner(member: Member) -> Option<ControlId> {
         | Member::Stage(0, StageMember::IgnitionDelay)
         | Member::Pinned
         | Member::PinnedFlight(_)
-        | Member::Dispersion(_) => return None,
+        | Member::Dispersion(_)
+        | Member::Launch(_)
+        | Member::Wind(_) => return None,
         Member::Stages => ControlId::Stages,
         Member::Stage(0, StageMember::DryMass) => ControlId::Field(Field::InitialMass),
         Member::Stage(0, StageMember::Motor(MotorMember::Thrust)) => {

@@ -97,6 +97,12 @@ pub trait ErrorNorm: OdeState {
     /// error estimate h Σ eᵢkᵢ is formed without cancellation.
     const ZERO: Self;
 
+    /// The zero vector of the same kind as this state (for a state that can be of several
+    /// kinds; [`ErrorNorm::ZERO`] otherwise).
+    fn zero(&self) -> Self {
+        Self::ZERO
+    }
+
     /// The norm of the displacement `error` of a step from `self` to `y_new`, scaled so that 1
     /// means "exactly at the tolerance" (e.g. [`scaled_rms_norm`]). NaN if anything is NaN.
     fn error_norm(&self, y_new: &Self, error: &Self, tolerance: &Tolerance) -> f64;
@@ -260,7 +266,7 @@ where
     F: System<S>,
 {
     let (y1, k) = stages(f, t_s, y, rate, h_s, t1_s);
-    (y1, combine(&S::ZERO, h_s, &E, &k), k)
+    (y1, combine(&y.zero(), h_s, &E, &k), k)
 }
 
 /// One fifth-order step of fixed size `dt_s`, without error control (for convergence tests
@@ -369,11 +375,11 @@ where
     F: System<S>,
 {
     let norm = |v: &S| y.error_norm(y, v, &control.tolerance);
-    let (d0, d1) = (norm(y), norm(&S::ZERO.advanced(1.0, rate)));
+    let (d0, d1) = (norm(y), norm(&y.zero().advanced(1.0, rate)));
     let span_s = t_stop_s - t_s;
     let h0_s = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 }.min(span_s);
     let rate1 = f.rate(t_s + h0_s, &y.advanced(h0_s, rate));
-    let d2 = norm(&S::ZERO.advanced(1.0, &rate1).advanced(-1.0, rate)) / h0_s;
+    let d2 = norm(&y.zero().advanced(1.0, &rate1).advanced(-1.0, rate)) / h0_s;
     let d12 = d1.max(d2);
     let h1_s = if d12 <= 1e-15 { (1e-3 * h0_s).max(1e-6) } else { libm::pow(0.01 / d12, 0.2) };
     let h_s = (100.0 * h0_s).min(h1_s).min(control.max_step_s).min(span_s);

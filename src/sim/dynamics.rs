@@ -7,10 +7,12 @@
 
 use crate::atmosphere::{Air, AtmosphereModel};
 use crate::drag::{self, DragModel};
-use crate::flight::Sample;
+use crate::flight::{Sample, Track};
 use crate::gravity::GravityModel;
+use crate::launch::{Rail, WindField};
 use crate::laws::{AnyLaws, DragLaw, Laws, MotorLaw, ReportLaws};
 use crate::ode::System;
+use crate::scenario::Scenario;
 use crate::state::{Rate, State};
 use crate::vehicle::{Propulsion, Vehicle};
 
@@ -34,6 +36,8 @@ pub(crate) struct Phase {
     pub motor: MotorPhase,
     /// Whether the parachute is open.
     pub chute_open: bool,
+    /// On the launch rail (after liftoff, until it leaves the rail's end).
+    pub on_rail: bool,
     /// Mass of the attached stages other than the active motor, kg (fixed within a phase).
     pub carried_mass_kg: f64,
     /// Cd·A of rocket and open parachute, m², when it does not depend on Mach (constant
@@ -57,9 +61,28 @@ pub(crate) struct Model {
     pub vehicle: Vehicle,
     pub atmosphere: AtmosphereModel,
     pub gravity: GravityModel,
+    /// The launch rail.
+    pub rail: Rail,
+    /// The wind.
+    pub wind: WindField,
+    /// Whether the flight stays over the pad (a vertical rail in still air): it is then the
+    /// vertical model's.
+    pub vertical: bool,
 }
 
 impl Model {
+    /// The model of `scenario`'s flight with its resolved `vehicle`.
+    pub fn new(vehicle: Vehicle, scenario: &Scenario) -> Model {
+        Model {
+            vehicle,
+            atmosphere: scenario.atmosphere,
+            gravity: scenario.gravity,
+            rail: scenario.launch.rail(),
+            wind: scenario.wind.field(),
+            vertical: scenario.flies_vertically(),
+        }
+    }
+
     /// The phase at t = 0: the first stage lit, held by the pad, the parachute stowed.
     pub fn on_the_pad(&self) -> Phase {
         self.lit(Phase {
@@ -67,6 +90,7 @@ impl Model {
             stage: 0,
             motor: MotorPhase::Burning { ignited_s: 0.0 },
             chute_open: false,
+            on_rail: self.rail.length_m > 0.0,
             carried_mass_kg: self.vehicle.stack_mass_kg(0, 0.0),
             fixed_drag_area_m2: None,
         })
@@ -140,7 +164,12 @@ impl Model {
             },
         };
         let laws = AnyLaws { motor, drag, atmosphere: self.atmosphere, gravity: self.gravity };
-        Equations { held: phase.held, carried_mass_kg: phase.carried_mass_kg, laws }
+        Equations {
+            held: phase.held,
+            carried_mass_kg: phase.carried_mass_kg,
+            cos_tilt: self.rail.cos_tilt,
+            laws,
+        }
     }
 
     /// Thrust at `t_s`, N.
@@ -178,17 +207,20 @@ impl Model {
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Equations<L> {
     /// Held by the pad: no motion.
-    held: bool,
+    pub held: bool,
     /// Mass of the attached stages other than the active motor, kg.
-    carried_mass_kg: f64,
-    laws: L,
+    pub carried_mass_kg: f64,
+    /// cos θ of the rail's tilt: the share of the weight the thrust must exceed on the pad.
+    cos_tilt: f64,
+    pub laws: L,
 }
 
 impl<'a> Equations<AnyLaws<'a>> {
     /// The same equations on [`ReportLaws`], if the phase's models are the report's.
     pub fn as_report(&self) -> Option<Equations<ReportLaws>> {
         let laws = self.laws.as_report()?;
-        Some(Equations { held: self.held, carried_mass_kg: self.carried_mass_kg, laws })
+        let (held, carried_mass_kg, cos_tilt) = (self.held, self.carried_mass_kg, self.cos_tilt);
+        Some(Equations { held, carried_mass_kg, cos_tilt, laws })
     }
 }
 
@@ -204,11 +236,13 @@ impl<L: Laws> Equations<L> {
         self.carried_mass_kg + self.motor_at(t_s).1
     }
 
-    /// Weight minus thrust at the pad, N.
+    /// The weight's share along the rail minus thrust at the pad, N (for a vertical rail,
+    /// cos θ = 1 exactly, the whole weight).
     #[inline(always)]
     fn weight_excess_n(&self, t_s: f64) -> f64 {
         let (thrust_n, motor_mass_kg) = self.motor_at(t_s);
-        (self.carried_mass_kg + motor_mass_kg) * self.laws.gravity_m_s2(0.0) - thrust_n
+        let weight_n = (self.carried_mass_kg + motor_mass_kg) * self.laws.gravity_m_s2(0.0);
+        weight_n * self.cos_tilt - thrust_n
     }
 
     /// Forces and acceleration at `(t_s, state)`.
@@ -279,6 +313,7 @@ impl<L: Laws> System<State> for Equations<L> {
 impl crate::motion::Motion for State {
     type Record = Sample;
     type Equations<'m> = Equations<AnyLaws<'m>>;
+    const FOLLOWED: usize = 5;
 
     #[inline(always)]
     fn altitude_m(&self) -> f64 {
@@ -290,6 +325,14 @@ impl crate::motion::Motion for State {
         self.velocity_m_s
     }
 
+    fn rail_exit_changes_equations(&self) -> bool {
+        false
+    }
+
+    fn rail_travel_m(&self, _rail: &Rail) -> f64 {
+        self.altitude_m
+    }
+
     fn at_apogee(self) -> State {
         State { velocity_m_s: 0.0, ..self }
     }
@@ -299,8 +342,9 @@ impl crate::motion::Motion for State {
     }
 
     #[inline(always)]
-    fn climb_and_acceleration(&self, rate: &Rate) -> (f64, f64) {
-        (self.velocity_m_s, rate.acceleration_m_s2)
+    fn step_unstable(&self, rate: &Rate, end: &Sample, dt_s: f64, limit: f64) -> bool {
+        let start = (self.velocity_m_s, rate.acceleration_m_s2);
+        crate::simulate::step_unstable(start, end, dt_s, limit)
     }
 
     #[inline(always)]
@@ -332,17 +376,18 @@ impl crate::motion::Motion for State {
     }
 
     #[inline(always)]
-    fn followed(record: &Sample) -> [f64; 5] {
+    fn followed(record: &Sample) -> [f64; 6] {
         [
             record.velocity_m_s.abs(),
             record.acceleration_m_s2,
             -record.acceleration_m_s2,
             record.mach,
             record.dynamic_pressure_pa,
+            0.0,
         ]
     }
 
-    fn samples(records: Vec<Sample>) -> Vec<Sample> {
-        records
+    fn kept_track(_record: &Sample) -> Option<Track> {
+        None
     }
 }

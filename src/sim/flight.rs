@@ -57,11 +57,47 @@ impl Sample {
     }
 }
 
+/// Where the rocket is over the ground at one instant, and how fast it moves along its path:
+/// what a flight in three dimensions adds to its [`Sample`] (whose components are vertical).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Track {
+    /// Distance east of the pad, m.
+    pub east_m: f64,
+    /// Distance north of the pad, m.
+    pub north_m: f64,
+    /// Speed along the path (magnitude of the velocity over the ground), m/s.
+    pub speed_m_s: f64,
+}
+
+impl Track {
+    /// The track of a vertical flight's `sample`: over the pad, at its vertical speed.
+    pub fn over_the_pad(sample: &Sample) -> Track {
+        Track { east_m: 0.0, north_m: 0.0, speed_m_s: sample.velocity_m_s.abs() }
+    }
+
+    /// Horizontal distance from the pad, m.
+    pub fn distance_m(&self) -> f64 {
+        // Not `hypot`, whose last bits differ between platforms.
+        (self.east_m * self.east_m + self.north_m * self.north_m).sqrt()
+    }
+
+    /// Bearing from the pad, degrees clockwise from north in [0, 360); `None` at the pad.
+    pub fn bearing_deg(&self) -> Option<f64> {
+        if self.east_m == 0.0 && self.north_m == 0.0 {
+            return None;
+        }
+        let degrees = crate::angles::atan2_deg(self.east_m, self.north_m);
+        Some(if degrees < 0.0 { degrees + 360.0 } else { degrees })
+    }
+}
+
 /// The kinds of discrete change in a flight.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum EventKind {
     /// Thrust first exceeds weight and the rocket leaves the pad.
     Liftoff,
+    /// The rocket leaves the launch rail's end.
+    RailExit,
     /// A stage's fuel is gone.
     Burnout,
     /// The spent stage below is dropped.
@@ -81,6 +117,7 @@ impl EventKind {
     pub fn label(self) -> &'static str {
         match self {
             EventKind::Liftoff => "Liftoff",
+            EventKind::RailExit => "Rail exit",
             EventKind::Burnout => "Burnout",
             EventKind::Separation => "Separation",
             EventKind::Ignition => "Ignition",
@@ -101,6 +138,8 @@ pub struct Event {
     pub stage: usize,
     /// The state when it happened.
     pub at: Sample,
+    /// Where it happened over the ground, and the speed along the path.
+    pub track: Track,
 }
 
 /// How the flight ended.
@@ -113,10 +152,12 @@ pub enum Outcome {
         /// Thrust where it came closest to the weight (the constant thrust, or a thrust
         /// curve's value at one of its points), N.
         thrust_n: f64,
-        /// Weight at that instant, N.
+        /// Weight at that instant, N: on a tilted rail its share along the rail, m g cos θ.
         weight_n: f64,
         /// That instant, s: `None` at burnout, with all the fuel burnt.
         at_s: Option<f64>,
+        /// Whether the rail is tilted (so that the weight is its share along the rail).
+        along_rail: bool,
     },
     /// There was no fuel, so no thrust.
     NoFuel,
@@ -126,17 +167,27 @@ impl fmt::Display for Outcome {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Outcome::Landed => write!(f, "Flew and landed"),
-            Outcome::NoLiftoff { thrust_n, weight_n, at_s } => {
+            Outcome::NoLiftoff { thrust_n, weight_n, at_s, along_rail } => {
                 let newtons = |value, digits| format!("{} N", format_significant(value, digits));
                 let [thrust, weight] = distinct_figures([*thrust_n, *weight_n], &newtons);
-                let when = no_liftoff_when(*at_s);
+                let (when, compared) = (no_liftoff_when(*at_s), no_liftoff_weight(*along_rail));
                 write!(
                     f,
-                    "Does not lift off: thrust {thrust} is less than its weight {weight}{when}"
+                    "Does not lift off: thrust {thrust} is less than {compared} {weight}{when}"
                 )
             }
             Outcome::NoFuel => write!(f, "Does not lift off: there is no fuel to burn"),
         }
+    }
+}
+
+/// What [`Outcome::NoLiftoff`] compares the thrust with: "its weight", or on a tilted rail
+/// "its weight along the rail".
+pub fn no_liftoff_weight(along_rail: bool) -> &'static str {
+    if along_rail {
+        "its weight along the rail"
+    } else {
+        "its weight"
     }
 }
 
@@ -161,6 +212,9 @@ pub fn distinct_figures(values: [f64; 2], format: &dyn Fn(f64, u32) -> String) -
 pub struct Flight {
     /// The time series: every step's end, plus every event (twice where the acceleration jumps).
     pub samples: Vec<Sample>,
+    /// Where each sample is over the ground, for a flight that leaves the vertical (tilted or
+    /// in wind); empty for a vertical flight, which stays over the pad.
+    pub track: Vec<Track>,
     /// The events in time order.
     pub events: Vec<Event>,
     /// How it ended.

@@ -1,4 +1,5 @@
-//! The simulation core: a rocket flying straight up under thrust, quadratic drag and weight.
+//! The simulation core: a rocket flying under thrust, quadratic drag and weight, straight up
+//! or from a tilted rail into wind.
 //!
 //! Pure Rust with no web dependencies: the same code runs natively (tests, benchmarks) and in
 //! WebAssembly (the app). All quantities are SI and every dimensional name carries its unit.
@@ -10,6 +11,7 @@ pub mod atmosphere;
 pub mod dopri5;
 pub mod drag;
 pub mod gravity;
+pub mod launch;
 pub mod limits;
 pub mod member;
 pub mod motor;
@@ -18,12 +20,14 @@ pub mod recovery;
 pub mod report_algorithm;
 pub mod scenario;
 
+mod angles;
 mod constants;
 mod dynamics;
 mod error;
 mod events;
 mod figures;
 mod flight;
+mod flying;
 mod format;
 mod inputs;
 mod integrator;
@@ -33,6 +37,7 @@ mod peaks;
 mod read;
 mod recorder;
 mod simulate;
+mod spatial;
 mod state;
 mod stepper;
 mod summary;
@@ -43,10 +48,14 @@ pub use constants::{AIR_DENSITY_KG_M3, GRAVITY_M_S2, MAX_ADAPTIVE_ATTEMPTS, MAX_
 pub use error::check;
 pub use error::{Carried, Divergence, Problem, ScenarioError};
 pub use figures::MotorFigures;
-pub use flight::{distinct_figures, no_liftoff_when, Event, EventKind, Flight, Outcome, Sample};
+pub use flight::{
+    distinct_figures, no_liftoff_weight, no_liftoff_when, Event, EventKind, Flight, Outcome,
+    Sample, Track,
+};
 pub use format::{format_duration, format_number, format_significant, format_with_unit};
 pub use inputs::Inputs;
 pub use integrator::Integrator;
+pub use launch::{Launch, Wind, WindProfile};
 pub use member::Member;
 pub use ode::{OdeState, System};
 pub use read::ReadError;
@@ -55,4 +64,4 @@ pub use scenario::{
     Units, MAX_PINNED,
 };
 pub use simulate::{simulate, simulate_scenario, simulate_scenario_keeping};
-pub use summary::{EventState, Summary};
+pub use summary::{EventState, Summary, Warning, SAFE_RAIL_EXIT_SPEED_M_S};

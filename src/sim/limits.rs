@@ -92,6 +92,21 @@ pub const TIME_STEP: Range = Range::closed(1e-6, 10.0, "s");
 /// where error control stops making sense in doubles) to 0.01 (looser and the adaptive steps
 /// miss the flight's shape).
 pub const TOLERANCE: Range = Range::closed(1e-14, 1e-2, "");
+/// A launch rail's length: none, up to 100 m (club rails are 1–6 m; a sounding rocket's
+/// tower some tens).
+pub const RAIL_LENGTH: Range = Range::closed(0.0, 100.0, "m");
+/// A rail's tilt from the vertical: up to 85° (a launch nearly along the ground is not a
+/// launch; safety codes allow 20° or 30°, NAR Model Rocket Safety Code §8).
+pub const RAIL_TILT: Range = Range::closed(0.0, 85.0, "°");
+/// A bearing, degrees clockwise from north.
+pub const BEARING: Range = Range::closed(0.0, 360.0, "°");
+/// A wind's speed: up to 100 m/s (past any wind a rocket is launched in; a hurricane's).
+pub const WIND_SPEED: Range = Range::closed(0.0, 100.0, "m/s");
+/// A power law's reference height: above the ground, up to 1 000 m.
+pub const WIND_REFERENCE_HEIGHT: Range = Range::above(0.0, 1000.0, "m");
+/// A power law's exponent: from 0 (constant) to 1 (wind proportional to height); measured
+/// values lie between about 0.06 and 0.6 (Peterson & Hennessey 1978).
+pub const WIND_EXPONENT: Range = Range::closed(0.0, 1.0, "");
 /// A dispersion's uncertainty, one standard deviation: up to 30 % (cut at three, a draw is then
 /// at most 90 % off, and still positive).
 pub const UNCERTAINTY: Range = Range::closed(0.0, 30.0, "%");

@@ -20,6 +20,10 @@ pub enum Member {
     Drag(DragMember),
     /// A member of `parachute`.
     Parachute(ParachuteMember),
+    /// A member of `launch`.
+    Launch(LaunchMember),
+    /// A member of `wind`.
+    Wind(WindMember),
     /// A member of `integrator`.
     Integrator(IntegratorMember),
     /// `pinned`, the list itself (how many there are).
@@ -103,6 +107,30 @@ pub enum ParachuteMember {
     DeployAltitude,
 }
 
+/// A member of the launch rail.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum LaunchMember {
+    /// `rail_length_m`.
+    RailLength,
+    /// `angle_deg`: the tilt from the vertical.
+    Angle,
+    /// `azimuth_deg`: the bearing it leans towards.
+    Azimuth,
+}
+
+/// A member of the wind.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum WindMember {
+    /// `speed_m_s`.
+    Speed,
+    /// `from_deg`.
+    From,
+    /// `profile.reference_height_m` of a power law.
+    ReferenceHeight,
+    /// `profile.exponent` of a power law.
+    Exponent,
+}
+
 /// A member of the integrator settings.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum IntegratorMember {
@@ -123,11 +151,34 @@ impl fmt::Display for Member {
             Member::Area => f.write_str("area_m2"),
             Member::Drag(member) => write!(f, "drag.{member}"),
             Member::Parachute(member) => write!(f, "parachute.{member}"),
+            Member::Launch(member) => write!(f, "launch.{member}"),
+            Member::Wind(member) => write!(f, "wind.{member}"),
             Member::Integrator(member) => write!(f, "integrator.{member}"),
             Member::Pinned => f.write_str("pinned"),
             Member::PinnedFlight(index) => write!(f, "pinned[{index}]"),
             Member::Dispersion(member) => write!(f, "dispersion.{member}"),
         }
+    }
+}
+
+impl fmt::Display for LaunchMember {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            LaunchMember::RailLength => "rail_length_m",
+            LaunchMember::Angle => "angle_deg",
+            LaunchMember::Azimuth => "azimuth_deg",
+        })
+    }
+}
+
+impl fmt::Display for WindMember {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            WindMember::Speed => "speed_m_s",
+            WindMember::From => "from_deg",
+            WindMember::ReferenceHeight => "profile.reference_height_m",
+            WindMember::Exponent => "profile.exponent",
+        })
     }
 }
 
@@ -214,6 +265,8 @@ mod tests {
             (Member::Parachute(ParachuteMember::DeployDelay), "parachute.deploy.delay_s"),
             (Member::Integrator(IntegratorMember::RelativeTolerance), "integrator.rtol"),
             (Member::PinnedFlight(2), "pinned[2]"),
+            (Member::Launch(LaunchMember::Angle), "launch.angle_deg"),
+            (Member::Wind(WindMember::Exponent), "wind.profile.exponent"),
         ];
         for (member, path) in cases {
             assert_eq!(member.to_string(), path);

@@ -1,10 +1,12 @@
 //! What the flight driver needs of a kind of motion: its state, the equations of a phase, what
 //! it records at an instant, and the vertical motion the events watch (altitude, climb). The
-//! driver is written once over this; today's one kind is the vertical flight of `state.rs`.
+//! driver is written once over this, for the vertical flight of `state.rs` and the flight in
+//! three dimensions of `spatial.rs`.
 
 use crate::dopri5::ErrorNorm;
 use crate::dynamics::{Model, Phase};
-use crate::flight::Sample;
+use crate::flight::{Sample, Track};
+use crate::launch::Rail;
 use crate::ode::System;
 use std::fmt::Debug;
 
@@ -15,17 +17,26 @@ pub(crate) trait Motion: ErrorNorm<Rate: Default> + Default + PartialEq + Debug 
     /// The equations of motion of one phase, by value.
     type Equations<'m>: System<Self> + Copy;
 
+    /// The state at rest on the pad of a flight of `model`.
+    fn on_the_pad(_model: &Model) -> Self {
+        Self::default()
+    }
     /// Height above the pad, m.
     fn altitude_m(&self) -> f64;
     /// Vertical velocity, m/s, positive upward.
     fn climb_m_s(&self) -> f64;
+    /// Whether leaving the rail changes this motion's equations (so that the step is cut
+    /// there), or only marks a point of the flight (the vertical flight's rail is its path).
+    fn rail_exit_changes_equations(&self) -> bool;
+    /// Distance travelled along `rail` from the pad, m.
+    fn rail_travel_m(&self, rail: &Rail) -> f64;
     /// The state at an apogee located here: not climbing.
     fn at_apogee(self) -> Self;
     /// The state at a landing located here: at the pad's height.
     fn on_the_ground(self) -> Self;
-    /// The climb and the vertical acceleration at the start of a step, from its state and
-    /// rate: what the stability check compares a step's change of velocity with.
-    fn climb_and_acceleration(&self, rate: &Self::Rate) -> (f64, f64);
+    /// Whether the fixed step of `dt_s` from this state, whose rate is `rate`, to `end` is
+    /// beyond `limit`, the method's stability interval (see `simulate/checks.rs`).
+    fn step_unstable(&self, rate: &Self::Rate, end: &Self::Record, dt_s: f64, limit: f64) -> bool;
 
     /// The equations of motion in `phase`.
     fn equations<'m>(model: &'m Model, phase: &Phase) -> Self::Equations<'m>;
@@ -40,11 +51,14 @@ pub(crate) trait Motion: ErrorNorm<Rate: Default> + Default + PartialEq + Debug 
     fn rate_from(f: &Self::Equations<'_>, record: &Self::Record) -> Self::Rate;
     /// The record's sample.
     fn sample(record: &Self::Record) -> &Sample;
+    /// How many of [`Motion::followed`]'s quantities this motion follows: a vertical flight
+    /// has no horizontal distance to follow, and its hot loop no time to spend on it.
+    const FOLLOWED: usize;
     /// The summary's followed quantities at a record (see `peaks.rs`): speed, acceleration,
-    /// deceleration, Mach number, dynamic pressure.
-    fn followed(record: &Self::Record) -> [f64; 5];
-    /// The flight's samples from its records.
-    fn samples(records: Vec<Self::Record>) -> Vec<Sample>;
+    /// deceleration, Mach number, dynamic pressure, horizontal distance from the pad.
+    fn followed(record: &Self::Record) -> [f64; 6];
+    /// The track the flight keeps beside the record's sample: none for a vertical flight.
+    fn kept_track(record: &Self::Record) -> Option<Track>;
 }
 
 /// The same equations, evaluated out of line: for the rare evaluations (locating events and

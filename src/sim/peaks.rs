@@ -1,5 +1,5 @@
 //! The largest values the summary reports (speed, acceleration, deceleration, Mach number,
-//! dynamic pressure), found over every integration step and located inside the step where
+//! dynamic pressure, horizontal distance), found over every integration step and located inside the step where
 //! they occur, not read off the kept samples (read off samples 0.1 s apart, an Estes C6's
 //! peak acceleration would come out 9 % low, at a time snapped to the output grid).
 //!
@@ -15,8 +15,9 @@
 use crate::events::locate_maximum;
 use crate::motion::Motion;
 
-/// How many quantities are followed: see [`Motion::followed`].
-const COUNT: usize = 5;
+/// How many quantities there are to follow: see [`Motion::followed`]. A kind of motion
+/// follows the first [`Motion::FOLLOWED`] of them.
+const COUNT: usize = 6;
 
 /// One integration step of the current phase, from `(t0_s, y0)` to `t1_s`: enough to take it
 /// again.
@@ -36,7 +37,7 @@ pub(crate) struct Span<S> {
 /// The step before a point is copied into `before[i]` only once the quantity stops rising
 /// ([`PhaseMaxima::mark`]): while it rises, its newest point is the end of the last step, so
 /// that step is `last` itself, and a step in which every quantity goes on as before copies
-/// nothing. By quantity, in arrays, so that a step compares and keeps all five without a
+/// nothing. By quantity, in arrays, so that a step compares and keeps all of them without a
 /// branch each.
 #[derive(Clone, Copy, Debug)]
 struct PhaseMaxima<S> {
@@ -57,17 +58,18 @@ struct PhaseMaxima<S> {
     last: Span<S>,
 }
 
-/// Every quantity's bit in [`PhaseMaxima::rising`] and [`PhaseMaxima::waiting`].
-const ALL: u8 = (1 << COUNT) - 1;
-
 impl<S: Motion> PhaseMaxima<S> {
+    /// Every followed quantity's bit in [`PhaseMaxima::rising`] and
+    /// [`PhaseMaxima::waiting`].
+    const ALL: u8 = (1 << S::FOLLOWED) - 1;
+
     /// No point yet.
     fn none() -> PhaseMaxima<S> {
         PhaseMaxima {
             value: [f64::NEG_INFINITY; COUNT],
             t_s: [0.0; COUNT],
             rising: 0,
-            waiting: ALL,
+            waiting: Self::ALL,
             before: [None; COUNT],
             after: [None; COUNT],
             last: Span { t0_s: 0.0, y0: S::default(), t1_s: 0.0 },
@@ -79,7 +81,7 @@ impl<S: Motion> PhaseMaxima<S> {
     /// the one before it, and this one, which begins at its point, as the one after.
     #[inline(never)]
     fn mark(&mut self, rose: u8, t0_s: f64, span: &Span<S>) {
-        for i in 0..COUNT {
+        for i in 0..S::FOLLOWED {
             let bit = 1 << i;
             if rose & bit != 0 {
                 self.after[i] = None;
@@ -93,7 +95,7 @@ impl<S: Motion> PhaseMaxima<S> {
             }
         }
         self.rising = rose;
-        self.waiting = (0..COUNT)
+        self.waiting = (0..S::FOLLOWED)
             .filter(|&i| rose & (1 << i) == 0 && self.after[i].is_none())
             .fold(0, |bits, i| bits | 1 << i);
     }
@@ -130,6 +132,8 @@ pub(crate) struct Located {
     pub mach: Peak,
     /// Largest dynamic pressure, Pa.
     pub dynamic_pressure_pa: Peak,
+    /// Largest horizontal distance from the pad, m.
+    pub horizontal_distance_m: Peak,
 }
 
 impl Located {
@@ -140,6 +144,7 @@ impl Located {
             &mut self.deceleration_m_s2,
             &mut self.mach,
             &mut self.dynamic_pressure_pa,
+            &mut self.horizontal_distance_m,
         ]
     }
 }
@@ -170,6 +175,29 @@ impl<S: Motion> Default for Peaks<S> {
     }
 }
 
+impl<S: Copy> Peaks<S> {
+    /// The same peaks with each state of the steps they keep mapped by `f` (to follow them
+    /// as another kind of state for a while, and back).
+    pub fn map_states<T: Copy>(&self, f: impl Fn(S) -> T) -> Peaks<T> {
+        let span = |s: Span<S>| Span { t0_s: s.t0_s, y0: f(s.y0), t1_s: s.t1_s };
+        let phase = &self.phase;
+        Peaks {
+            phase: PhaseMaxima {
+                value: phase.value,
+                t_s: phase.t_s,
+                rising: phase.rising,
+                waiting: phase.waiting,
+                before: phase.before.map(|s| s.map(span)),
+                after: phase.after.map(|s| s.map(span)),
+                last: span(phase.last),
+            },
+            located: self.located,
+            sampled: self.sampled,
+            highest_sample: self.highest_sample,
+        }
+    }
+}
+
 impl<S: Motion> Peaks<S> {
     /// Starts a phase at its first point, `sample` (the state just after the event).
     pub fn begin_phase(&mut self, record: &S::Record) {
@@ -185,7 +213,7 @@ impl<S: Motion> Peaks<S> {
         let span = Span { t0_s, y0: *y0, t1_s: end_s };
         let phase = &mut self.phase;
         let mut rose = 0;
-        for (i, value) in S::followed(end).into_iter().enumerate() {
+        for (i, value) in S::followed(end).into_iter().take(S::FOLLOWED).enumerate() {
             let up = value > phase.value[i];
             phase.value[i] = if up { value } else { phase.value[i] };
             phase.t_s[i] = if up { end_s } else { phase.t_s[i] };
@@ -206,7 +234,7 @@ impl<S: Motion> Peaks<S> {
         R: Fn(f64) -> S::Record,
     {
         let phase = self.phase;
-        for (index, best) in self.located.peaks_mut().into_iter().enumerate() {
+        for (index, best) in self.located.peaks_mut().into_iter().enumerate().take(S::FOLLOWED) {
             let (point, before_span, after_span) = phase.candidate(index);
             let mut peak = point;
             let before = before_span.as_ref().map(&mut along);
@@ -238,7 +266,8 @@ impl<S: Motion> Peaks<S> {
         if sample.altitude_m > self.highest_sample.value {
             self.highest_sample = Peak { value: sample.altitude_m, t_s: sample.t_s };
         }
-        for (best, value) in self.sampled.peaks_mut().into_iter().zip(S::followed(record)) {
+        let followed = S::followed(record).into_iter().take(S::FOLLOWED);
+        for (best, value) in self.sampled.peaks_mut().into_iter().zip(followed) {
             if value > best.value {
                 *best = Peak { value, t_s: sample.t_s };
             }
@@ -365,7 +394,7 @@ mod tests {
                     t_s = end.t_s;
                 }
             }
-            for (index, record) in records.iter().enumerate() {
+            for (index, record) in records.iter().enumerate().take(State::FOLLOWED) {
                 let (point, before, after) = peaks.phase.candidate(index);
                 let same = point.value.to_bits() == record.point.value.to_bits()
                     && point.t_s == record.point.t_s

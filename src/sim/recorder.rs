@@ -1,10 +1,11 @@
 //! Recording the time series: every step, or evenly thinned to a bounded number of samples
 //! for the browser (the figures of merit are followed over every step by `peaks.rs`).
 
-use crate::flight::Sample;
+use crate::flight::{Sample, Track};
 
-/// Keeps the samples (or what a kind of motion records at each) of one simulation.
-pub(crate) struct Recorder<R = Sample> {
+/// Keeps the samples of one simulation, and their tracks for a flight that has them (one
+/// that leaves the vertical).
+pub(crate) struct Recorder {
     /// Most samples to keep (`usize::MAX`: all). Thinning halves the kept samples when it is
     /// exceeded twice over, so between `max` and `2 max` are kept.
     max: usize,
@@ -15,15 +16,17 @@ pub(crate) struct Recorder<R = Sample> {
     skip: usize,
     /// Regular samples offered so far.
     offered: usize,
-    kept: Vec<R>,
+    kept: Vec<Sample>,
+    /// Each kept sample's track, if the flight has tracks (then as many as `kept`).
+    tracks: Vec<Track>,
     /// Whether each kept sample is an event's (never thinned out).
     pinned: Vec<bool>,
-    last: Option<R>,
+    last: Option<(Sample, Option<Track>)>,
 }
 
-impl<R: Copy + PartialEq> Recorder<R> {
+impl Recorder {
     /// A recorder keeping about `max` samples (all when `None`), with room for `expected`.
-    pub fn new(max: Option<usize>, expected: usize) -> Recorder<R> {
+    pub fn new(max: Option<usize>, expected: usize) -> Recorder {
         let max = max.unwrap_or(usize::MAX).max(16);
         let capacity = expected.min(max.saturating_mul(2)) + 8;
         Recorder {
@@ -32,21 +35,27 @@ impl<R: Copy + PartialEq> Recorder<R> {
             skip: 0,
             offered: 0,
             kept: Vec::with_capacity(capacity),
+            tracks: Vec::new(),
             pinned: Vec::with_capacity(if max == usize::MAX { 0 } else { capacity }),
             last: None,
         }
     }
 
-    /// Offers a sample of the time series.
-    pub fn record(&mut self, sample: R) {
-        let mut batch = self.batch();
-        batch.record(sample);
-        batch.finish(Some(sample));
+    /// Offers a sample of the time series, with its track if the flight has tracks.
+    pub fn record(&mut self, sample: Sample, track: Option<Track>) {
+        if self.skip == 0 {
+            self.skip = self.stride - 1;
+            self.push((sample, track), false);
+        } else {
+            self.skip -= 1;
+        }
+        self.offered += 1;
+        self.last = Some((sample, track));
     }
 
-    /// Starts a run of samples offered in a loop: see [`Batch`].
+    /// Starts a run of samples without tracks offered in a loop: see [`Batch`].
     #[inline(always)]
-    pub fn batch(&mut self) -> Batch<'_, R> {
+    pub fn batch(&mut self) -> Batch<'_> {
         Batch { skip: self.skip, offered: self.offered, recorder: self }
     }
 
@@ -54,7 +63,7 @@ impl<R: Copy + PartialEq> Recorder<R> {
     pub fn pin_last(&mut self) {
         let Some(last) = self.last else { return };
         match self.kept.last() {
-            Some(kept) if *kept == last => {
+            Some(kept) if *kept == last.0 && self.tracks.last().copied() == last.1 => {
                 if let Some(flag) = self.pinned.last_mut() {
                     *flag = true;
                 }
@@ -63,8 +72,8 @@ impl<R: Copy + PartialEq> Recorder<R> {
         }
     }
 
-    /// The last sample offered.
-    pub fn last(&self) -> Option<R> {
+    /// The last sample offered, and its track.
+    pub fn last(&self) -> Option<(Sample, Option<Track>)> {
         self.last
     }
 
@@ -73,17 +82,20 @@ impl<R: Copy + PartialEq> Recorder<R> {
         self.offered
     }
 
-    /// The kept samples.
-    pub fn into_samples(self) -> Vec<R> {
-        self.kept
+    /// The kept samples, and their tracks (none for a flight without).
+    pub fn into_series(self) -> (Vec<Sample>, Vec<Track>) {
+        (self.kept, self.tracks)
     }
 
     /// Inlined into the hot loops: called out of line with the sample in memory, its copy
     /// into the buffer read back the caller's eight-byte stores as sixteen-byte loads, which
     /// store forwarding cannot serve (a third of a fine-stepped Euler flight, `perf annotate`).
     #[inline(always)]
-    fn push(&mut self, sample: R, pinned: bool) {
+    fn push(&mut self, (sample, track): (Sample, Option<Track>), pinned: bool) {
         self.kept.push(sample);
+        if let Some(track) = track {
+            self.tracks.push(track);
+        }
         if self.max != usize::MAX {
             self.push_pinned(pinned);
         }
@@ -109,10 +121,14 @@ impl<R: Copy + PartialEq> Recorder<R> {
             }
             if pin || regular % 2 == 1 {
                 (self.kept[len], self.pinned[len]) = (self.kept[i], pin);
+                if let Some(&track) = self.tracks.get(i) {
+                    self.tracks[len] = track;
+                }
                 len += 1;
             }
         }
         self.kept.truncate(len);
+        self.tracks.truncate(len.min(self.tracks.len()));
         self.pinned.truncate(len);
         self.stride *= 2;
     }
@@ -122,19 +138,19 @@ impl<R: Copy + PartialEq> Recorder<R> {
 /// held by value here, so that they can stay in registers, and are written back
 /// by [`Batch::finish`]; updated in the recorder's memory at every step, they made a
 /// fine-stepped flight about 6 % slower in wasm.
-pub(crate) struct Batch<'a, R = Sample> {
-    recorder: &'a mut Recorder<R>,
+pub(crate) struct Batch<'a> {
+    recorder: &'a mut Recorder,
     skip: usize,
     offered: usize,
 }
 
-impl<R: Copy + PartialEq> Batch<'_, R> {
+impl Batch<'_> {
     /// Offers a sample of the time series.
     #[inline(always)]
-    pub fn record(&mut self, sample: R) {
+    pub fn record(&mut self, sample: Sample) {
         if self.skip == 0 {
             self.skip = self.recorder.stride - 1;
-            self.recorder.push(sample, false);
+            self.recorder.push((sample, None), false);
         } else {
             self.skip -= 1;
         }
@@ -150,10 +166,10 @@ impl<R: Copy + PartialEq> Batch<'_, R> {
     /// Writes the running figures back to the recorder, with the last sample offered if
     /// any was (given here, not kept at every step: that cost a store of each sample).
     #[inline(always)]
-    pub fn finish(self, last: Option<R>) {
+    pub fn finish(self, last: Option<Sample>) {
         let recorder = self.recorder;
-        if last.is_some() {
-            recorder.last = last;
+        if let Some(sample) = last {
+            recorder.last = Some((sample, None));
         }
         (recorder.skip, recorder.offered) = (self.skip, self.offered);
     }

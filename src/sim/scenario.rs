@@ -1,8 +1,9 @@
 //! The scenario: every input of a simulation in one versioned, serde-(de)serialisable value.
 //!
 //! JSON layout (`docs/scenario-format.md`): `version`, `stages` (bottom first), `area_m2`,
-//! `drag`, `atmosphere`, `gravity`, `parachute`, `integrator`. Omitted optional members take
-//! the report's model (constant drag, air and gravity; no parachute; RK4 at 0.1 s).
+//! `drag`, `atmosphere`, `gravity`, `parachute`, `launch`, `wind`, `integrator`. Omitted
+//! optional members take the report's model (constant drag, air and gravity; no parachute; a
+//! vertical rail of length 0 in still air; RK4 at 0.1 s).
 
 use crate::atmosphere::AtmosphereModel;
 use crate::drag::DragModel;
@@ -10,6 +11,7 @@ use crate::error::ScenarioError;
 use crate::gravity::GravityModel;
 use crate::inputs::Inputs;
 use crate::integrator::Integrator;
+use crate::launch::{Launch, Wind};
 use crate::read::ReadError;
 use crate::recovery::Parachute;
 use crate::vehicle::Vehicle;
@@ -72,6 +74,12 @@ pub struct Scenario {
     /// An optional parachute on the last stage.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub parachute: Option<Parachute>,
+    /// The launch rail (a vertical one of length 0 when omitted).
+    #[serde(default, skip_serializing_if = "Launch::is_default")]
+    pub launch: Launch,
+    /// The wind (none when omitted).
+    #[serde(default, skip_serializing_if = "Wind::is_default")]
+    pub wind: Wind,
     /// The integration method and its step or tolerances.
     #[serde(default)]
     pub integrator: IntegratorSettings,
@@ -281,6 +289,8 @@ impl From<&Inputs> for Scenario {
             atmosphere: AtmosphereModel::Constant,
             gravity: GravityModel::Constant,
             parachute: None,
+            launch: Launch::default(),
+            wind: Wind::default(),
             integrator: IntegratorSettings {
                 method: inputs.integrator,
                 dt_s: inputs.dt_s,
@@ -300,6 +310,12 @@ impl Scenario {
         Vehicle::resolve(self).map(drop)
     }
 
+    /// Whether the flight stays over the pad: a vertical rail in still air. It is then flown
+    /// by the vertical model, which the flight in three dimensions reduces to.
+    pub fn flies_vertically(&self) -> bool {
+        self.launch.angle_deg == 0.0 && self.wind.is_calm()
+    }
+
     /// This scenario as a flight to pin, or to simulate: without pinned flights of its own
     /// (not even copied), and in SI (the units are the page's, not the flight's).
     pub fn to_pin(&self) -> Scenario {
@@ -313,6 +329,8 @@ impl Scenario {
             atmosphere: self.atmosphere,
             gravity: self.gravity,
             parachute: self.parachute,
+            launch: self.launch,
+            wind: self.wind,
             integrator: self.integrator,
             pinned: Vec::new(),
             units: Units::Si,

@@ -7,6 +7,7 @@ use crate::dynamics::{Model, MotorPhase, Phase};
 use crate::error::{Divergence, Problem, ScenarioError};
 use crate::events::locate_crossing;
 use crate::flight::{Event, EventKind, Flight, Outcome};
+use crate::flying::Flying;
 use crate::inputs::Inputs;
 use crate::integrator::Integrator;
 use crate::member::{IntegratorMember, Member};
@@ -16,9 +17,8 @@ use crate::peaks::Peaks;
 use crate::recorder::Recorder;
 use crate::recovery::Deployment;
 use crate::scenario::{IntegratorSettings, Scenario};
-use crate::state::State;
 use crate::stepper::{Grid, Step, StepSize, Stepper};
-use crate::summary::Summary;
+use crate::summary::{Summary, Warning, SAFE_RAIL_EXIT_SPEED_M_S};
 use crate::vehicle::Vehicle;
 
 /// Simulates the report's rocket described by `inputs` (a shorthand for
@@ -60,8 +60,21 @@ fn fly(
     stepping: Stepping,
 ) -> Result<Flight, ScenarioError> {
     let vehicle = Vehicle::resolve(scenario)?;
-    let model = Model { vehicle, atmosphere: scenario.atmosphere, gravity: scenario.gravity };
-    let mut run = Run::<State>::new(model, &scenario.integrator, max_samples);
+    let model = Model::new(vehicle, scenario);
+    let mut flight = fly_as::<Flying>(model, scenario, max_samples, stepping)?;
+    flight.summary.warnings = warnings(scenario, &flight.summary);
+    Ok(flight)
+}
+
+/// Flies `model` as the motion `S`.
+fn fly_as<S: Quiet>(
+    model: Model,
+    scenario: &Scenario,
+    max_samples: Option<usize>,
+    stepping: Stepping,
+) -> Result<Flight, ScenarioError> {
+    let mut run = Run::<S>::new(model, &scenario.integrator, max_samples);
+    run.at.state = S::on_the_pad(&run.model);
     run.settings.quiet_runs = stepping == Stepping::QuietRuns && !run.settings.method.is_adaptive();
     let outcome = run.fly()?;
     let peaks = &run.log.peaks;
@@ -70,12 +83,23 @@ fn fly(
     if !summary.is_finite() {
         return Err(run.diverged(Divergence::SummaryNotFinite));
     }
-    Ok(Flight {
-        samples: State::samples(run.log.recorder.into_samples()),
-        events: run.log.events,
-        outcome,
-        summary,
-    })
+    let (samples, track) = run.log.recorder.into_series();
+    Ok(Flight { samples, track, events: run.log.events, outcome, summary })
+}
+
+/// The launch field's warnings about a flight of `scenario`.
+fn warnings(scenario: &Scenario, summary: &Summary) -> Vec<Warning> {
+    let mut warnings = Vec::new();
+    match summary.rail_exit_speed_m_s {
+        Some(speed_m_s) if speed_m_s < SAFE_RAIL_EXIT_SPEED_M_S => {
+            warnings.push(Warning::SlowRailExit { speed_m_s });
+        }
+        None if scenario.launch.rail_length_m == 0.0 && !scenario.wind.is_calm() => {
+            warnings.push(Warning::NoRailInWind);
+        }
+        _ => {}
+    }
+    warnings
 }
 
 /// A time-known event: steps are cut to end on it.
@@ -136,7 +160,7 @@ impl Output {
         f: &S::Equations<'_>,
         step: &Step<S>,
         until_s: f64,
-        (recorder, peaks): (&mut Recorder<S::Record>, &mut Peaks<S>),
+        (recorder, peaks): (&mut Recorder, &mut Peaks<S>),
     ) {
         if !self.enabled {
             return;
@@ -148,7 +172,7 @@ impl Output {
             }
             let record = S::record_in(model, phase, self.next_s, &step.state_at(f, self.next_s));
             peaks.sample(&record);
-            recorder.record(record);
+            recorder.record(*S::sample(&record), S::kept_track(&record));
             self.next_s += self.dt_s;
         }
     }
@@ -183,7 +207,7 @@ struct Settings {
 /// What the flight leaves behind: the samples, the events, and what the driver must
 /// remember of them.
 struct Log<S: Motion> {
-    recorder: Recorder<S::Record>,
+    recorder: Recorder,
     /// The figures of merit, over every step.
     peaks: Peaks<S>,
     events: Vec<Event>,
@@ -313,7 +337,22 @@ impl<S: Quiet> Run<S> {
         }
         self.at.steps += 1;
         let step = self.stepper.last();
-        let (end, crossing) = self.check_step(plan, &f, step)?;
+        let (end, mut crossing) = self.check_step(plan, &f, step)?;
+        if let Some(exit) = crossing.take_if(|c| passes_by::<S>(c)) {
+            // Off the rail with the same equations: marked where it happens, the step going
+            // on to its end (so that its arithmetic, and the grid's, stay the same).
+            let log = (&mut self.log.recorder, &mut self.log.peaks);
+            self.output.fill((&self.model, &self.phase), &f, step, exit.t_s, log);
+            let record = S::record(&f, exit.t_s, &exit.state);
+            self.log.peaks.sample(&record);
+            self.log.recorder.record(*S::sample(&record), S::kept_track(&record));
+            self.log.event(EventKind::RailExit, self.phase.stage);
+            self.phase.on_rail = false;
+            let plan = Plan { watch: self.watch(), ..*plan };
+            self.plan = Some(plan);
+            crossing = self.check_step(&plan, &f, step)?.1;
+        }
+        let plan = self.plan.unwrap_or(*plan);
         if let Some(crossing) = crossing {
             let log = (&mut self.log.recorder, &mut self.log.peaks);
             self.output.fill((&self.model, &self.phase), &f, step, crossing.t_s, log);
@@ -457,6 +496,7 @@ impl<S: Quiet> Run<S> {
     fn watch(&self) -> Watch {
         match self.deployment() {
             _ if self.phase.held => Watch::OnThePad,
+            _ if self.phase.on_rail => Watch::OnTheRail { length_m: self.model.rail.length_m },
             Some(Deployment::Altitude { altitude_m }) if self.log.apogee_s.is_some() => {
                 Watch::ToDeploy { altitude_m }
             }
@@ -478,6 +518,12 @@ impl<S: Quiet> Run<S> {
     }
 }
 
+/// Whether `crossing` is a rail exit that leaves the equations as they were (see
+/// [`Motion::rail_exit_changes_equations`]).
+fn passes_by<S: Motion>(crossing: &Crossing<S>) -> bool {
+    crossing.kind == Watched::RailExit && !crossing.state.rail_exit_changes_equations()
+}
+
 /// The sample at `t_s` inside `step`, by the method's own solution there. Out of line: the
 /// maximum search calls it from several places, and inlined each time it would copy the
 /// forces into each of them.
@@ -496,5 +542,6 @@ mod tests;
 mod watch;
 
 use budget::{samples_left, Progress};
+pub(crate) use checks::step_unstable;
 use quiet::Quiet;
 use watch::{changes_sign, lands_where_it_is, turns_up, Watch, Watched};

@@ -1,7 +1,7 @@
 //! The figures of merit of a flight: its events' states and the maxima located over every
 //! integration step (`peaks.rs`). Each maximum is over the whole flight and at least 0.
 
-use crate::flight::{Event, EventKind, Sample};
+use crate::flight::{Event, EventKind, Sample, Track};
 use crate::peaks::{Located, Peak};
 
 /// Time, altitude and velocity at one event.
@@ -66,6 +66,68 @@ pub struct Summary {
     pub flight_time_s: Option<f64>,
     /// Speed at landing, m/s.
     pub impact_speed_m_s: Option<f64>,
+    /// When the rocket left the launch rail's end, s (`None` without a rail).
+    pub rail_exit_time_s: Option<f64>,
+    /// Its speed then, m/s.
+    pub rail_exit_speed_m_s: Option<f64>,
+    /// Horizontal distance of the apogee from the pad, m.
+    pub apogee_distance_m: Option<f64>,
+    /// Bearing of the apogee from the pad, degrees clockwise from north (`None` over the pad).
+    pub apogee_bearing_deg: Option<f64>,
+    /// Where it landed: distance east of the pad, m.
+    pub landing_east_m: Option<f64>,
+    /// Distance north of the pad, m.
+    pub landing_north_m: Option<f64>,
+    /// Horizontal distance of the landing from the pad, m.
+    pub landing_distance_m: Option<f64>,
+    /// Bearing of the landing from the pad, degrees clockwise from north (`None` on the pad).
+    pub landing_bearing_deg: Option<f64>,
+    /// Straight horizontal distance from where the parachute opened to where it landed, m.
+    pub drift_m: Option<f64>,
+    /// Largest horizontal distance from the pad, m.
+    pub max_horizontal_distance_m: f64,
+    /// When it was reached, s.
+    pub max_horizontal_distance_time_s: f64,
+    /// Flight-path angle at the first stage's burnout, degrees above the horizontal.
+    pub burnout_path_angle_deg: Option<f64>,
+    /// What a flyer should know before launching this rocket.
+    pub warnings: Vec<Warning>,
+}
+
+/// A launch-field warning about a flight.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Warning {
+    /// It leaves the rail slower than [`SAFE_RAIL_EXIT_SPEED_M_S`].
+    SlowRailExit {
+        /// The rail exit speed, m/s.
+        speed_m_s: f64,
+    },
+    /// It flies in wind with no rail to guide it.
+    NoRailInWind,
+}
+
+/// The common guideline for the least rail exit speed of a stable flight: about 15 m/s
+/// (50 ft/s) (`shared/reference/physics.md` §6; the figure RockSim and OpenRocket users quote
+/// for fins to steer the rocket before the wind turns it).
+pub const SAFE_RAIL_EXIT_SPEED_M_S: f64 = 15.0;
+
+impl std::fmt::Display for Warning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Warning::SlowRailExit { speed_m_s } => write!(
+                f,
+                "It leaves the rail at {} m/s, under the {} m/s a stable flight needs: a longer \
+                 rail or a stronger motor helps. This model turns the rocket into the wind at \
+                 once, so in wind a slow rocket flies differently from what it shows.",
+                crate::format::format_significant(*speed_m_s, 3),
+                crate::format::format_number(SAFE_RAIL_EXIT_SPEED_M_S)
+            ),
+            Warning::NoRailInWind => f.write_str(
+                "There is no launch rail: in wind the rocket turns into the wind from the \
+                 moment it lifts off. Give it a rail (1 m for a model rocket).",
+            ),
+        }
+    }
 }
 
 impl Summary {
@@ -78,6 +140,16 @@ impl Summary {
             self.descent_rate_m_s,
             self.flight_time_s,
             self.impact_speed_m_s,
+            self.rail_exit_time_s,
+            self.rail_exit_speed_m_s,
+            self.apogee_distance_m,
+            self.apogee_bearing_deg,
+            self.landing_east_m,
+            self.landing_north_m,
+            self.landing_distance_m,
+            self.landing_bearing_deg,
+            self.drift_m,
+            self.burnout_path_angle_deg,
         ];
         let always = [
             self.apogee_m,
@@ -91,6 +163,8 @@ impl Summary {
             self.max_mach_time_s,
             self.max_dynamic_pressure_pa,
             self.max_dynamic_pressure_time_s,
+            self.max_horizontal_distance_m,
+            self.max_horizontal_distance_time_s,
         ];
         let burnouts =
             self.stage_burnouts.iter().flat_map(|b| [b.t_s, b.altitude_m, b.velocity_m_s]);
@@ -101,7 +175,8 @@ impl Summary {
     /// highest sample other than at a step end: the apogee is the highest apogee event, or that
     /// sample where it is higher, so that no sample is above the reported apogee.
     pub(crate) fn new(located: &Located, events: &[Event], highest_sample: Peak) -> Summary {
-        let at = |kind| events.iter().find(|e| e.kind == kind).map(|e| e.at);
+        let event = |kind| events.iter().find(|e: &&Event| e.kind == kind);
+        let at = |kind| event(kind).map(|e| e.at);
         let liftoff = at(EventKind::Liftoff);
         let landing = at(EventKind::Landing);
         let burnouts =
@@ -112,6 +187,7 @@ impl Summary {
             .iter()
             .filter(|e| e.kind == EventKind::Apogee)
             .max_by(|a, b| a.at.altitude_m.total_cmp(&b.at.altitude_m));
+        let apogee_track = highest.map(|e| e.track);
         let (apogee_m, apogee_time_s) = match highest {
             Some(e) if e.at.altitude_m.max(0.0) >= highest_sample.value => {
                 (e.at.altitude_m.max(0.0), Some(e.at.t_s))
@@ -135,12 +211,53 @@ impl Summary {
             burnout: stage_burnouts.first().copied(),
             stage_burnouts,
             liftoff_time_s: liftoff.map(|s| s.t_s),
-            deployment_speed_m_s: at(EventKind::Deployment).map(|s| s.velocity_m_s.abs()),
+            deployment_speed_m_s: event(EventKind::Deployment).map(|e| e.track.speed_m_s),
             descent_rate_m_s: None,
             flight_time_s: liftoff.zip(landing).map(|(up, down)| down.t_s - up.t_s),
-            impact_speed_m_s: landing.map(|s| s.velocity_m_s.abs()),
+            impact_speed_m_s: event(EventKind::Landing).map(|e| e.track.speed_m_s),
+            ..Summary::over_the_ground(located, events, apogee_track)
         }
     }
+
+    /// The figures over the ground: the rail exit, where the apogee and the landing are, the
+    /// drift under the parachute, the largest distance, the path's angle at burnout.
+    fn over_the_ground(located: &Located, events: &[Event], apogee: Option<Track>) -> Summary {
+        let track = |kind| events.iter().find(|e: &&Event| e.kind == kind).map(|e| e.track);
+        let rail_exit = events.iter().find(|e| e.kind == EventKind::RailExit);
+        let landing = track(EventKind::Landing);
+        let drift_m = track(EventKind::Deployment).zip(landing).map(|(open, down)| {
+            let moved = Track {
+                east_m: down.east_m - open.east_m,
+                north_m: down.north_m - open.north_m,
+                speed_m_s: 0.0,
+            };
+            moved.distance_m()
+        });
+        let burnout = events.iter().find(|e| e.kind == EventKind::Burnout);
+        Summary {
+            rail_exit_time_s: rail_exit.map(|e| e.at.t_s),
+            rail_exit_speed_m_s: rail_exit.map(|e| e.track.speed_m_s),
+            apogee_distance_m: apogee.map(|t| t.distance_m()),
+            apogee_bearing_deg: apogee.and_then(|t| t.bearing_deg()),
+            landing_east_m: landing.map(|t| t.east_m),
+            landing_north_m: landing.map(|t| t.north_m),
+            landing_distance_m: landing.map(|t| t.distance_m()),
+            landing_bearing_deg: landing.and_then(|t| t.bearing_deg()),
+            drift_m,
+            max_horizontal_distance_m: located.horizontal_distance_m.value,
+            max_horizontal_distance_time_s: located.horizontal_distance_m.t_s,
+            burnout_path_angle_deg: burnout.and_then(|e| path_angle_deg(&e.at, &e.track)),
+            ..Summary::default()
+        }
+    }
+}
+
+/// The angle of the velocity above the horizontal, degrees (`None` at rest).
+fn path_angle_deg(sample: &Sample, track: &Track) -> Option<f64> {
+    let climb_m_s = sample.velocity_m_s;
+    let horizontal_m_s =
+        (track.speed_m_s * track.speed_m_s - climb_m_s * climb_m_s).max(0.0).sqrt();
+    (track.speed_m_s > 0.0).then(|| crate::angles::atan2_deg(climb_m_s, horizontal_m_s))
 }
 
 #[cfg(test)]

@@ -5,9 +5,11 @@
 
 use crate::drag::DragModel;
 use crate::error::{check, Problem, ScenarioError};
+use crate::launch::{Launch, Wind, WindProfile};
 use crate::limits;
 use crate::member::{
-    DragMember, IntegratorMember, Member, MotorMember, ParachuteMember, StageMember,
+    DragMember, IntegratorMember, LaunchMember, Member, MotorMember, ParachuteMember, StageMember,
+    WindMember,
 };
 use crate::recovery::{Deployment, Parachute};
 use crate::scenario::{
@@ -31,6 +33,8 @@ pub(crate) fn check_ranges(scenario: &Scenario) -> Result<(), ScenarioError> {
     if let Some(parachute) = &scenario.parachute {
         check_parachute(parachute)?;
     }
+    check_launch(&scenario.launch)?;
+    check_wind(&scenario.wind)?;
     check_integrator(&scenario.integrator)?;
     check_pinned(&scenario.pinned)
 }
@@ -114,6 +118,25 @@ fn check_parachute(parachute: &Parachute) -> Result<(), ScenarioError> {
             check(member(ParachuteMember::DeployAltitude), altitude_m, limits::DEPLOY_ALTITUDE)
         }
     }
+}
+
+fn check_launch(launch: &Launch) -> Result<(), ScenarioError> {
+    let member = Member::Launch;
+    check(member(LaunchMember::RailLength), launch.rail_length_m, limits::RAIL_LENGTH)?;
+    check(member(LaunchMember::Angle), launch.angle_deg, limits::RAIL_TILT)?;
+    check(member(LaunchMember::Azimuth), launch.azimuth_deg, limits::BEARING)
+}
+
+fn check_wind(wind: &Wind) -> Result<(), ScenarioError> {
+    let member = Member::Wind;
+    check(member(WindMember::Speed), wind.speed_m_s, limits::WIND_SPEED)?;
+    check(member(WindMember::From), wind.from_deg, limits::BEARING)?;
+    if let WindProfile::PowerLaw { reference_height_m, exponent } = wind.profile {
+        let height = member(WindMember::ReferenceHeight);
+        check(height, reference_height_m, limits::WIND_REFERENCE_HEIGHT)?;
+        check(member(WindMember::Exponent), exponent, limits::WIND_EXPONENT)?;
+    }
+    Ok(())
 }
 
 fn check_integrator(settings: &IntegratorSettings) -> Result<(), ScenarioError> {

@@ -26,6 +26,8 @@ struct EventJson {
     acceleration_m_s2: f64,
     mass_kg: f64,
     mach: f64,
+    east_m: f64,
+    north_m: f64,
 }
 
 impl From<&Event> for EventJson {
@@ -40,6 +42,8 @@ impl From<&Event> for EventJson {
             acceleration_m_s2: s.acceleration_m_s2,
             mass_kg: s.mass_kg,
             mach: s.mach,
+            east_m: event.track.east_m,
+            north_m: event.track.north_m,
         }
     }
 }
@@ -69,6 +73,19 @@ struct Report<'a> {
     descent_rate_m_s: Option<f64>,
     flight_time_s: Option<f64>,
     impact_speed_m_s: Option<f64>,
+    rail_exit_speed_m_s: Option<f64>,
+    rail_exit_time_s: Option<f64>,
+    apogee_distance_m: Option<f64>,
+    apogee_bearing_deg: Option<f64>,
+    landing_east_m: Option<f64>,
+    landing_north_m: Option<f64>,
+    landing_distance_m: Option<f64>,
+    landing_bearing_deg: Option<f64>,
+    drift_m: Option<f64>,
+    max_horizontal_distance_m: f64,
+    max_horizontal_distance_time_s: f64,
+    burnout_path_angle_deg: Option<f64>,
+    warnings: Vec<String>,
     sample_count: usize,
     events: Vec<EventJson>,
 }
@@ -100,6 +117,19 @@ pub fn report(source: &str, scenario: &Scenario, flight: &Flight) -> String {
         descent_rate_m_s: s.descent_rate_m_s,
         flight_time_s: s.flight_time_s,
         impact_speed_m_s: s.impact_speed_m_s,
+        rail_exit_speed_m_s: s.rail_exit_speed_m_s,
+        rail_exit_time_s: s.rail_exit_time_s,
+        apogee_distance_m: s.apogee_distance_m,
+        apogee_bearing_deg: s.apogee_bearing_deg,
+        landing_east_m: s.landing_east_m,
+        landing_north_m: s.landing_north_m,
+        landing_distance_m: s.landing_distance_m,
+        landing_bearing_deg: s.landing_bearing_deg,
+        drift_m: s.drift_m,
+        max_horizontal_distance_m: s.max_horizontal_distance_m,
+        max_horizontal_distance_time_s: s.max_horizontal_distance_time_s,
+        burnout_path_angle_deg: s.burnout_path_angle_deg,
+        warnings: s.warnings.iter().map(ToString::to_string).collect(),
         sample_count: flight.samples.len(),
         events: flight.events.iter().map(EventJson::from).collect(),
     };

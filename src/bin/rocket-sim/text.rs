@@ -59,7 +59,51 @@ fn figures(out: &mut String, flight: &Flight) {
     let q_time_s = Some(s.max_dynamic_pressure_time_s);
     line(out, "Max dynamic pressure", at(s.max_dynamic_pressure_pa, "Pa", q_time_s));
     stages_and_recovery(out, flight);
+    over_the_ground(out, flight);
     line(out, "Samples", flight.samples.len().to_string());
+    for warning in &s.warnings {
+        line(out, "Warning", warning.to_string());
+    }
+}
+
+/// Distance and bearing from the pad: "120 m towards 75°", or "over the pad".
+fn place(distance_m: f64, bearing_deg: Option<f64>) -> String {
+    match bearing_deg {
+        Some(bearing_deg) => format!("{} m towards {}°", num(distance_m), num(bearing_deg)),
+        None => "over the pad".to_string(),
+    }
+}
+
+/// The rail exit, and for a flight that leaves the vertical where it goes over the ground.
+fn over_the_ground(out: &mut String, flight: &Flight) {
+    let s = &flight.summary;
+    if let (Some(speed_m_s), Some(t_s)) = (s.rail_exit_speed_m_s, s.rail_exit_time_s) {
+        line(out, "Rail exit", at(speed_m_s, "m/s", Some(t_s)));
+    }
+    if flight.track.is_empty() {
+        return;
+    }
+    if let Some(distance_m) = s.apogee_distance_m {
+        line(out, "Apogee position", place(distance_m, s.apogee_bearing_deg));
+    }
+    if let (Some(east_m), Some(north_m), Some(distance_m)) =
+        (s.landing_east_m, s.landing_north_m, s.landing_distance_m)
+    {
+        let point = format!("{} m east, {} m north", num(east_m), num(north_m));
+        line(
+            out,
+            "Landing point",
+            format!("{point}: {}", place(distance_m, s.landing_bearing_deg)),
+        );
+    }
+    if let Some(drift_m) = s.drift_m {
+        line(out, "Drift", format!("{} (parachute open to landing)", at(drift_m, "m", None)));
+    }
+    let farthest = at(s.max_horizontal_distance_m, "m", Some(s.max_horizontal_distance_time_s));
+    line(out, "Max distance", farthest);
+    if let Some(angle_deg) = s.burnout_path_angle_deg {
+        line(out, "Burnout path angle", format!("{}° above the horizontal", num(angle_deg)));
+    }
 }
 
 /// Each stage's burnout, the parachute, the landing.

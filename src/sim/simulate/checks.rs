@@ -26,9 +26,8 @@ impl<S: Quiet> Run<S> {
         }
         let end = S::record(f, step.t1_s, &step.y1);
         let limit = self.settings.method.stability_limit();
-        let start = step.y0.climb_and_acceleration(&self.at.rate);
         let fixed = !self.settings.method.is_adaptive();
-        if fixed && step_unstable(start, S::sample(&end), step.t1_s - step.t0_s, limit) {
+        if fixed && step.y0.step_unstable(&self.at.rate, &end, step.t1_s - step.t0_s, limit) {
             return Err(self.unstable((step.t0_s, &step.y0), S::sample(&end), limit));
         }
         let crossing = self.earliest_crossing(plan, &OutOfLine(f), step);
@@ -113,7 +112,7 @@ const IMPLAUSIBLE_CHANGE: f64 = 4.0;
 /// acceleration at its ends explains (a step thrown so far that its end is in vacuum, where
 /// there is no drag to show it: a 3.4e27 m "apogee").
 #[inline(always)]
-pub(super) fn step_unstable(
+pub(crate) fn step_unstable(
     (v0_m_s, a0_m_s2): (f64, f64),
     end: &Sample,
     dt_s: f64,

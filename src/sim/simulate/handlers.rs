@@ -1,9 +1,21 @@
 //! What happens at each event, and the recording of samples and events.
 
-use super::{Quiet, Run, Scheduled, Watched};
+use super::{Log, Quiet, Run, Scheduled, Watched};
 use crate::dynamics::MotorPhase;
-use crate::flight::{Event, EventKind, Outcome};
+use crate::flight::{Event, EventKind, Outcome, Track};
+use crate::motion::Motion;
 use crate::recovery::Deployment;
+
+impl<S: Motion> Log<S> {
+    /// Logs an event of `stage` at the last recorded sample.
+    pub(super) fn event(&mut self, kind: EventKind, stage: usize) {
+        if let Some((at, track)) = self.recorder.last() {
+            self.recorder.pin_last();
+            let track = track.unwrap_or_else(|| Track::over_the_pad(&at));
+            self.events.push(Event { kind, stage, at, track });
+        }
+    }
+}
 
 impl<S: Quiet> Run<S> {
     /// Handles a state event at the current state; returns the outcome if the flight is over.
@@ -15,6 +27,14 @@ impl<S: Quiet> Run<S> {
                 self.phase.held = false;
                 self.log(EventKind::Liftoff);
                 self.restart_phase();
+                None
+            }
+            Watched::RailExit => {
+                self.record();
+                self.phase.on_rail = false;
+                self.log(EventKind::RailExit);
+                self.restart_phase();
+                self.record();
                 None
             }
             Watched::Apogee => {
@@ -99,14 +119,15 @@ impl<S: Quiet> Run<S> {
         let knots = propulsion.knots_s().iter().map(|k| ignited_s + k);
         let times = knots.filter(|&t_s| t_s < self.at.t_s).chain([self.at.t_s]);
         let figures = |t_s: f64| {
-            let weight_n = model.mass_kg(phase, t_s) * model.gravity.at(0.0);
+            let weight_n = model.mass_kg(phase, t_s) * model.gravity.at(0.0) * model.rail.cos_tilt;
             (t_s, model.thrust_n(phase, t_s), weight_n)
         };
         let margin = |&(_, thrust_n, weight_n): &(f64, f64, f64)| thrust_n - weight_n;
         let closest = times.map(figures).max_by(|a, b| margin(a).total_cmp(&margin(b)));
         let (at_s, thrust_n, weight_n) = closest.unwrap_or_else(|| figures(self.at.t_s));
         let burnt_out = at_s == self.at.t_s;
-        Outcome::NoLiftoff { thrust_n, weight_n, at_s: (!burnt_out).then_some(at_s) }
+        let along_rail = model.rail.cos_tilt != 1.0;
+        Outcome::NoLiftoff { thrust_n, weight_n, at_s: (!burnt_out).then_some(at_s), along_rail }
     }
 
     fn deploy(&mut self) {
@@ -123,16 +144,18 @@ impl<S: Quiet> Run<S> {
         self.at.rate = S::rate_in(&self.model, &self.phase, self.at.t_s, &self.at.state);
     }
 
-    /// Appends the current state to the time series, unless it is the last sample again (an
-    /// event that changes nothing a sample shows, such as the burnout of a curve that ends at
-    /// zero thrust), and refreshes the cached rate.
+    /// Appends the current state to the time series, unless it shows what the last sample
+    /// shows (an event that changes nothing a sample shows, such as the burnout of a curve
+    /// that ends at zero thrust, or a rail exit without thrust that changes only the
+    /// horizontal acceleration), and refreshes the cached rate.
     pub(super) fn record(&mut self) {
         let f = S::equations(&self.model, &self.phase);
         let record = S::record(&f, self.at.t_s, &self.at.state);
         self.at.rate = S::rate_from(&f, &record);
         self.log.peaks.sample(&record);
-        if self.log.recorder.last() != Some(record) {
-            self.log.recorder.record(record);
+        let shown = (*S::sample(&record), S::kept_track(&record));
+        if self.log.recorder.last() != Some(shown) {
+            self.log.recorder.record(shown.0, shown.1);
         }
     }
 
@@ -141,16 +164,13 @@ impl<S: Quiet> Run<S> {
     pub(super) fn record_step_end(&mut self, end: &S::Record) {
         self.at.rate = S::rate_from(&S::equations(&self.model, &self.phase), end);
         if !self.settings.method.is_adaptive() {
-            self.log.recorder.record(*end);
+            self.log.recorder.record(*S::sample(end), S::kept_track(end));
         }
     }
 
     /// Logs an event at the last recorded sample.
     pub(super) fn log(&mut self, kind: EventKind) {
-        if let Some(last) = self.log.recorder.last() {
-            self.log.recorder.pin_last();
-            self.log.events.push(Event { kind, stage: self.phase.stage, at: *S::sample(&last) });
-        }
+        self.log.event(kind, self.phase.stage);
     }
 
     /// Steady descent speed under the open canopy at the pad, m/s: √(2 m g / (ρ Cd A)).

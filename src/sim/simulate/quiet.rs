@@ -7,9 +7,9 @@
 
 use super::budget::fixed_steps_left;
 use super::checks::step_unstable;
-use super::{Cursor, Plan, Run};
+use super::{Cursor, Plan, Run, Settings};
 use crate::dynamics::{Equations, Model, Phase};
-use crate::flight::Sample;
+use crate::flying::{Flying, FlyingRate};
 use crate::integrator::{euler_step, rk4_step, Integrator};
 use crate::laws::Laws;
 use crate::motion::Motion;
@@ -32,27 +32,87 @@ pub(super) trait Quiet: Motion {
 impl Quiet for State {
     fn take_quiet_steps(run: &mut Run<State>, plan: &Plan) {
         let Run { model, phase, settings, at, log, .. } = run;
-        let recorder = &mut log.recorder;
-        let mut quiet = QuietRun {
-            model,
-            phase,
+        vertical_quiet_steps(
+            (model, phase, settings),
             plan,
-            dt_s: settings.dt_s,
-            stability_limit: settings.method.stability_limit(),
-            recorder,
-            peaks: &mut log.peaks,
-        };
-        let equations = model.equations(phase);
-        // One loop per method and kind of laws, so that no choice is made again at each step.
-        match (settings.method, equations.as_report()) {
-            (Integrator::Euler, Some(report)) => quiet.steps(&report, at, euler_step),
-            (Integrator::Euler, None) => quiet.steps(&equations, at, euler_step),
-            (Integrator::Rk4, Some(report)) => quiet.steps(&report, at, rk4_step),
-            (Integrator::Rk4, None) => quiet.steps(&equations, at, rk4_step),
-            // Its steps are not fixed: all of them go through `advance`.
-            (Integrator::Dopri5, _) => {}
-        }
+            at,
+            (&mut log.recorder, &mut log.peaks),
+        );
     }
+}
+
+/// A vertical flight's quiet steps are the vertical state's own loop, on the vertical state
+/// (moved out of the enum and back around the loop, once per run of steps).
+impl Quiet for Flying {
+    fn take_quiet_steps(run: &mut Run<Flying>, plan: &Plan) {
+        let (Flying::Vertical(state), FlyingRate::Vertical(rate)) = (run.at.state, run.at.rate)
+        else {
+            return;
+        };
+        let Run { model, phase, settings, at: flying, log, .. } = run;
+        let mut at = Cursor {
+            t_s: flying.t_s,
+            state,
+            rate,
+            steps: flying.steps,
+            attempts: flying.attempts,
+            grid: flying.grid,
+        };
+        let not_vertical = State { altitude_m: f64::NAN, velocity_m_s: f64::NAN };
+        let mut peaks = log.peaks.map_states(|y| match y {
+            Flying::Vertical(y) => y,
+            Flying::Spatial(_) => not_vertical,
+        });
+        vertical_quiet_steps(
+            (model, phase, settings),
+            plan,
+            &mut at,
+            (&mut log.recorder, &mut peaks),
+        );
+        log.peaks = peaks.map_states(Flying::Vertical);
+        *flying = Cursor {
+            t_s: at.t_s,
+            state: Flying::Vertical(at.state),
+            rate: FlyingRate::Vertical(at.rate),
+            steps: at.steps,
+            attempts: at.attempts,
+            grid: at.grid,
+        };
+    }
+}
+
+/// Takes a vertical flight's quiet fixed steps from `at` (see [`Quiet::take_quiet_steps`]).
+fn vertical_quiet_steps(
+    (model, phase, settings): (&Model, &Phase, &Settings),
+    plan: &Plan,
+    at: &mut Cursor<State>,
+    (recorder, peaks): (&mut Recorder, &mut Peaks<State>),
+) {
+    let mut quiet = QuietRun {
+        model,
+        phase,
+        plan,
+        dt_s: settings.dt_s,
+        stability_limit: settings.method.stability_limit(),
+        recorder,
+        peaks,
+    };
+    let equations = model.equations(phase);
+    // One loop per method and kind of laws, so that no choice is made again at each step.
+    match (settings.method, equations.as_report()) {
+        (Integrator::Euler, Some(report)) => quiet.steps(&report, at, euler_step),
+        (Integrator::Euler, None) => quiet.steps(&equations, at, euler_step),
+        (Integrator::Rk4, Some(report)) => quiet.steps(&report, at, rk4_step),
+        (Integrator::Rk4, None) => quiet.steps(&equations, at, rk4_step),
+        // Its steps are not fixed: all of them go through `advance`.
+        (Integrator::Dopri5, _) => {}
+    }
+}
+
+/// The flight in three dimensions takes every step through [`Run::advance`]: it is flown only
+/// off the vertical, where the cost of a step is the forces', not the driver's.
+impl Quiet for crate::spatial::Spatial {
+    fn take_quiet_steps(_run: &mut Run<Self>, _plan: &Plan) {}
 }
 
 /// What a run of quiet steps reads and records into.
@@ -63,7 +123,7 @@ struct QuietRun<'a> {
     dt_s: f64,
     /// The method's stability limit (see `drag_unstable`).
     stability_limit: f64,
-    recorder: &'a mut Recorder<Sample>,
+    recorder: &'a mut Recorder,
     peaks: &'a mut Peaks<State>,
 }
 

@@ -137,7 +137,7 @@ fn a_step_from_at_or_just_below_the_pad_and_going_down_lands_where_it_is() {
 fn each_watch_crossed_answers_as_its_events_functions_do() {
     let scenario = Scenario::default();
     let vehicle = Vehicle::resolve(&scenario).expect("the example resolves");
-    let model = Model { vehicle, atmosphere: scenario.atmosphere, gravity: scenario.gravity };
+    let model = Model::new(vehicle, &scenario);
     let airborne = Phase { held: false, ..model.on_the_pad() };
     // Each side of zero and of the parachute's altitude (100 m), by a little and by one ulp,
     // and, as a step's start, the non-finite values a thrown step may reach.
@@ -170,7 +170,7 @@ fn each_watch_crossed_answers_as_its_events_functions_do() {
     let mut heavy = scenario.clone();
     heavy.stages[0].dry_mass_kg = 1600.0;
     let vehicle = Vehicle::resolve(&heavy).expect("the heavy rocket resolves");
-    let held_model = Model { vehicle, atmosphere: heavy.atmosphere, gravity: heavy.gravity };
+    let held_model = Model::new(vehicle, &heavy);
     let held = held_model.on_the_pad();
     let watches = [
         (Watch::Airborne, &model, airborne, vec![0.0]),
@@ -197,4 +197,79 @@ fn each_watch_crossed_answers_as_its_events_functions_do() {
         }
     }
     assert!(crossings > 0 && crossings < tested, "both answers occur");
+}
+
+/// The largest relative difference between two summaries' figures (of every figure both have).
+fn largest_relative_difference(a: &crate::Summary, b: &crate::Summary) -> f64 {
+    let figures = |s: &crate::Summary| {
+        let mut all = vec![
+            s.apogee_m,
+            s.max_speed_m_s,
+            s.max_acceleration_m_s2,
+            s.max_deceleration_m_s2,
+            s.max_mach,
+            s.max_dynamic_pressure_pa,
+        ];
+        all.extend([s.apogee_time_s, s.flight_time_s, s.impact_speed_m_s].into_iter().flatten());
+        all.extend([s.deployment_speed_m_s, s.descent_rate_m_s].into_iter().flatten());
+        all.extend(s.stage_burnouts.iter().flat_map(|b| [b.t_s, b.altitude_m, b.velocity_m_s]));
+        all
+    };
+    let (fa, fb) = (figures(a), figures(b));
+    assert_eq!(fa.len(), fb.len(), "the same figures");
+    fa.iter()
+        .zip(&fb)
+        .map(|(x, y)| (x - y).abs() / x.abs().max(y.abs()).max(1e-300))
+        .fold(0.0, f64::max)
+}
+
+/// The flight in three dimensions, vertical in still air, is the vertical flight: the same
+/// equations in another order of operations (the thrust and drag per kilogram as vectors),
+/// so the same figures to the rounding carried through the flight.
+#[test]
+fn the_flight_in_three_dimensions_reduces_to_the_vertical_one() {
+    use super::fly_as;
+    use crate::spatial::Spatial;
+    let mut largest = [0.0_f64; 3];
+    for text in [
+        include_str!("../../../scenarios/estes-c6-parachute.json"),
+        include_str!("../../../scenarios/two-stage.json"),
+        include_str!("../../../scenarios/transonic-h242.json"),
+        include_str!("../../../scenarios/report-example.json"),
+        include_str!("../../../scenarios/sounding-m1670.json"),
+    ] {
+        for method in Integrator::ALL {
+            for dt_s in [0.1, 0.01] {
+                let mut scenario = example(text);
+                (scenario.integrator.method, scenario.integrator.dt_s) = (method, dt_s);
+                let model = || Model::new(Vehicle::resolve(&scenario).unwrap(), &scenario);
+                let fly = |spatial: bool| {
+                    if spatial {
+                        fly_as::<Spatial>(model(), &scenario, None, Stepping::QuietRuns)
+                    } else {
+                        fly_as::<State>(model(), &scenario, None, Stepping::QuietRuns)
+                    }
+                };
+                let (vertical, spatial) = (fly(false), fly(true));
+                let what = format!("{}, {method:?} at {dt_s} s", scenario.name);
+                let (Ok(vertical), Ok(spatial)) = (vertical, spatial) else { continue };
+                assert_eq!(vertical.events.len(), spatial.events.len(), "{what}");
+                assert!(spatial.track.iter().all(|t| t.east_m == 0.0 && t.north_m == 0.0));
+                let difference = largest_relative_difference(&vertical.summary, &spatial.summary);
+                let index = method as usize;
+                largest[index] = largest[index].max(difference);
+                // Fixed steps: the rounding of each step's arithmetic (a few ulps), carried
+                // through up to tens of thousands of steps and the located maxima's searches
+                // (measured: at most 7.5e-12). Dormand–Prince: its step sizes, chosen from
+                // error estimates whose last bits differ, are not the same, so two flights
+                // agree only to their global errors, which exceed the per-step tolerance
+                // (1e-9) by what accumulates over the steps (measured: at most 2.4e-8, the
+                // sounding rocket's thousands of steps through a Cd–Mach table).
+                let tolerance =
+                    if method.is_adaptive() { 100.0 * scenario.integrator.rtol } else { 1e-10 };
+                assert!(difference < tolerance, "{what}: {difference:e}");
+            }
+        }
+    }
+    eprintln!("largest relative differences (Euler, RK4, Dormand–Prince): {largest:?}");
 }

@@ -9,6 +9,8 @@ use crate::motion::Motion;
 pub(super) enum Watched {
     /// Thrust reaches the weight on the pad.
     Liftoff,
+    /// The rail's end.
+    RailExit,
     /// The velocity turns from up to down.
     Apogee,
     /// Down to the parachute's opening altitude.
@@ -22,6 +24,11 @@ pub(super) enum Watched {
 pub(super) enum Watch {
     /// Held on the pad: liftoff.
     OnThePad,
+    /// On the launch rail of `length_m`: its end, and an apogee and landing if it slides back.
+    OnTheRail {
+        /// The rail's length, m.
+        length_m: f64,
+    },
     /// In the air: apogee and landing.
     Airborne,
     /// In the air after an apogee, the parachute to open on the way down at `altitude_m`:
@@ -37,6 +44,7 @@ impl Watch {
     pub fn events(self) -> &'static [Watched] {
         match self {
             Watch::OnThePad => &[Watched::Liftoff],
+            Watch::OnTheRail { .. } => &[Watched::Apogee, Watched::Landing, Watched::RailExit],
             Watch::Airborne => &[Watched::Apogee, Watched::Landing],
             Watch::ToDeploy { .. } => &[Watched::Apogee, Watched::Landing, Watched::Deployment],
         }
@@ -55,6 +63,10 @@ impl Watch {
     ) -> f64 {
         match (kind, self) {
             (Watched::Liftoff, _) => model.weight_excess_n(phase, t_s),
+            (Watched::RailExit, Watch::OnTheRail { length_m }) => {
+                length_m - y.rail_travel_m(&model.rail)
+            }
+            (Watched::RailExit, _) => f64::INFINITY,
             (Watched::Apogee, _) => y.climb_m_s(),
             (Watched::Deployment, Watch::ToDeploy { altitude_m }) => y.altitude_m() - altitude_m,
             (Watched::Deployment, _) => f64::INFINITY,
@@ -87,6 +99,13 @@ impl Watch {
                 changes_sign(model.weight_excess_n(phase, t0_s), model.weight_excess_n(phase, t1_s))
             }
             Watch::Airborne => airborne(),
+            Watch::OnTheRail { length_m } => {
+                let exits = changes_sign(
+                    length_m - y0.rail_travel_m(&model.rail),
+                    length_m - y1.rail_travel_m(&model.rail),
+                );
+                airborne() | exits
+            }
             Watch::ToDeploy { altitude_m } => {
                 let deploys =
                     changes_sign(y0.altitude_m() - altitude_m, y1.altitude_m() - altitude_m);

@@ -300,6 +300,20 @@ fn check_summary_invariants(flight: &Flight) -> Result<(), TestCaseError> {
         let largest = flight.samples.iter().map(of).fold(0.0, f64::max);
         prop_assert!(value >= largest, "maximum {index}: {value} below a sample's {largest}");
     }
+    // Off the vertical: the speed along the path and the distance from the pad, likewise.
+    prop_assert!(flight.track.is_empty() || flight.track.len() == flight.samples.len());
+    let path = [
+        (summary.max_speed_m_s, flight.track.iter().map(|t| t.speed_m_s).fold(0.0, f64::max)),
+        (
+            summary.max_horizontal_distance_m,
+            flight.track.iter().map(|t| t.distance_m()).fold(0.0, f64::max),
+        ),
+    ];
+    for (value, largest) in path {
+        prop_assert!(value >= largest, "{value} below a sample's {largest}: {summary:?}");
+    }
+    let t_s = summary.max_horizontal_distance_time_s;
+    prop_assert!((0.0..=end_s).contains(&t_s), "the farthest point at {t_s} s of {end_s} s");
     let rose = flight.samples.iter().any(|s| s.altitude_m > 0.0);
     if flight.outcome == Outcome::Landed && rose {
         // A later apogee needs a motor burning since the one before (a thrust curve that

@@ -116,6 +116,8 @@ fn scenario_with<S: Strategy<Value = f64> + Clone + 'static>(
                 atmosphere,
                 gravity,
                 parachute,
+                launch: Default::default(),
+                wind: Default::default(),
                 integrator,
                 pinned: Vec::new(),
                 units: Units::Si,

@@ -190,7 +190,10 @@ fn defect_no_pad_fixed_thrust_below_dry_weight_never_lifts_off() {
         let inputs = Inputs { thrust_n, ..Inputs::default() };
         let flight = simulate(&inputs).expect("valid inputs");
         let weight_n = inputs.dry_mass_kg() * GRAVITY_M_S2;
-        assert_eq!(flight.outcome, Outcome::NoLiftoff { thrust_n, weight_n, at_s: None });
+        assert_eq!(
+            flight.outcome,
+            Outcome::NoLiftoff { thrust_n, weight_n, at_s: None, along_rail: false }
+        );
         let message = flight.outcome.to_string();
         assert!(message.to_lowercase().contains("does not lift off"), "{message}");
         assert!(message.contains(&format_number(thrust_n)), "{message} names the thrust");
@@ -384,7 +387,7 @@ fn regress_no_liftoff_states_the_figures_that_decided() {
     for dry_mass_kg in [1.5, 1.4147, 1.41465] {
         scenario.stages[0].dry_mass_kg = dry_mass_kg;
         let flight = rocket_sim_core::simulate_scenario(&scenario).expect("it flies or stays");
-        let Outcome::NoLiftoff { thrust_n, weight_n, at_s } = flight.outcome else {
+        let Outcome::NoLiftoff { thrust_n, weight_n, at_s, .. } = flight.outcome else {
             panic!("{dry_mass_kg} kg lifted off: {}", flight.outcome);
         };
         assert!(thrust_n < weight_n, "{dry_mass_kg} kg: {}", flight.outcome);

@@ -6,7 +6,9 @@ use rocket_sim_core::atmosphere::AtmosphereModel;
 use rocket_sim_core::drag::DragModel;
 use rocket_sim_core::gravity::GravityModel;
 use rocket_sim_core::recovery::{Deployment, Parachute};
-use rocket_sim_core::{Integrator, IntegratorSettings, MotorSpec, Scenario, Stage};
+use rocket_sim_core::{
+    Integrator, IntegratorSettings, Launch, MotorSpec, Scenario, Stage, Wind, WindProfile,
+};
 
 /// Values that break naive code, for any numeric member: invalid ones (NaN, ±∞, negative),
 /// zeros, and valid but extreme ones (1e-300, the smallest subnormal, 1e300, `f64::MAX`).
@@ -179,6 +181,28 @@ pub fn parachute(nasty: &'static [f64]) -> impl Strategy<Value = Option<Parachut
     prop::option::of(chute)
 }
 
+/// Mostly a vertical rail, sometimes tilted (up to past the accepted 85°).
+pub fn launch(nasty: &'static [f64]) -> impl Strategy<Value = Launch> {
+    let tilted = (number(0.0, 5.0, nasty), number(0.0, 90.0, nasty), number(0.0, 400.0, nasty))
+        .prop_map(|(rail_length_m, angle_deg, azimuth_deg)| Launch {
+            rail_length_m,
+            angle_deg,
+            azimuth_deg,
+        });
+    prop_oneof![2 => Just(Launch::default()), 1 => tilted]
+}
+
+/// Mostly still air, sometimes a constant wind or a power law.
+pub fn wind(nasty: &'static [f64]) -> impl Strategy<Value = Wind> {
+    let law = (number(0.0, 50.0, nasty), number(0.0, 1.0, nasty)).prop_map(
+        |(reference_height_m, exponent)| WindProfile::PowerLaw { reference_height_m, exponent },
+    );
+    let profile = prop_oneof![Just(WindProfile::Constant), law];
+    let windy = (number(0.0, 30.0, nasty), number(0.0, 400.0, nasty), profile)
+        .prop_map(|(speed_m_s, from_deg, profile)| Wind { speed_m_s, from_deg, profile });
+    prop_oneof![2 => Just(Wind::default()), 1 => windy]
+}
+
 pub fn scenario(nasty: &'static [f64]) -> impl Strategy<Value = Scenario> {
     let version = prop_oneof![30 => Just(1u32), 1 => any::<u32>()];
     // Mostly 1 to 3 stages (valid), sometimes none or 4 (too many).
@@ -190,21 +214,27 @@ pub fn scenario(nasty: &'static [f64]) -> impl Strategy<Value = Scenario> {
     let atmosphere = prop::sample::select(AtmosphereModel::ALL.to_vec());
     let gravity = prop::sample::select(GravityModel::ALL.to_vec());
     let models = (drag(nasty), atmosphere, gravity, parachute(nasty), integrator(nasty));
-    (version, stages, number(0.0, 1.0, nasty), models).prop_map(
-        |(version, stages, area_m2, (drag, atmosphere, gravity, parachute, integrator))| Scenario {
-            version,
-            description: String::new(),
-            name: String::new(),
-            stages,
-            area_m2,
-            drag,
-            atmosphere,
-            gravity,
-            parachute,
-            integrator,
-            pinned: Vec::new(),
-            units: Default::default(),
-            dispersion: None,
+    let field = (launch(nasty), wind(nasty));
+    (version, stages, number(0.0, 1.0, nasty), models, field).prop_map(
+        |(version, stages, area_m2, models, (launch, wind))| {
+            let (drag, atmosphere, gravity, parachute, integrator) = models;
+            Scenario {
+                version,
+                description: String::new(),
+                name: String::new(),
+                stages,
+                area_m2,
+                drag,
+                atmosphere,
+                gravity,
+                parachute,
+                launch,
+                wind,
+                integrator,
+                pinned: Vec::new(),
+                units: Default::default(),
+                dispersion: None,
+            }
         },
     )
 }
@@ -251,16 +281,40 @@ pub fn valid_scenario() -> impl Strategy<Value = Scenario> {
     );
     let air = prop::sample::select(AtmosphereModel::ALL.to_vec());
     let gravity = prop::sample::select(GravityModel::ALL.to_vec());
-    (stages, 0.0f64..0.5, 0.0f64..1.0, air, gravity, chute, integrator).prop_map(
-        |(stages, area_m2, cd, atmosphere, gravity, parachute, integrator)| Scenario {
-            stages,
-            area_m2,
-            drag: DragModel::Constant { cd },
-            atmosphere,
-            gravity,
-            parachute,
-            integrator,
-            ..Scenario::default()
+    let field = (valid_launch(), valid_wind());
+    (stages, 0.0f64..0.5, 0.0f64..1.0, air, gravity, chute, integrator, field).prop_map(
+        |(stages, area_m2, cd, atmosphere, gravity, parachute, integrator, (launch, wind))| {
+            Scenario {
+                stages,
+                area_m2,
+                drag: DragModel::Constant { cd },
+                atmosphere,
+                gravity,
+                parachute,
+                launch,
+                wind,
+                integrator,
+                ..Scenario::default()
+            }
         },
     )
+}
+
+/// A rail of any accepted length, tilt and bearing, a third of the time vertical.
+fn valid_launch() -> impl Strategy<Value = Launch> {
+    let tilted = (0.0f64..10.0, 0.0f64..85.0, 0.0f64..360.0).prop_map(
+        |(rail_length_m, angle_deg, azimuth_deg)| Launch { rail_length_m, angle_deg, azimuth_deg },
+    );
+    prop_oneof![1 => (0.0f64..10.0).prop_map(|rail_length_m| Launch { rail_length_m, ..Launch::default() }), 2 => tilted]
+}
+
+/// Any accepted wind, a third of the time none.
+fn valid_wind() -> impl Strategy<Value = Wind> {
+    let law = (1.0f64..100.0, 0.0f64..1.0).prop_map(|(reference_height_m, exponent)| {
+        WindProfile::PowerLaw { reference_height_m, exponent }
+    });
+    let profile = prop_oneof![Just(WindProfile::Constant), law];
+    let windy = (0.0f64..30.0, 0.0f64..360.0, profile)
+        .prop_map(|(speed_m_s, from_deg, profile)| Wind { speed_m_s, from_deg, profile });
+    prop_oneof![1 => Just(Wind::default()), 2 => windy]
 }

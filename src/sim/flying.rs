@@ -1,0 +1,253 @@
+//! The motion the driver flies: the vertical flight or the flight in three dimensions, chosen
+//! per flight. One driver serves both, dispatching at its leaves (a state's arithmetic, a
+//! phase's equations) rather than being compiled once for each: a second copy of the driver
+//! cost the page's bundle 15 KB gzipped. The vertical flight's arithmetic is the vertical
+//! model's own, operation for operation, so its flights keep their bits; its hot loop runs
+//! on the vertical state itself (`simulate/quiet.rs`).
+
+use crate::dopri5::{ErrorNorm, Tolerance};
+use crate::dynamics::{Equations, Model, Phase};
+use crate::flight::{Sample, Track};
+use crate::launch::Rail;
+use crate::laws::AnyLaws;
+use crate::motion::Motion;
+use crate::ode::{OdeState, System};
+use crate::spatial::{Spatial, SpatialEquations, SpatialRate, SpatialRecord};
+use crate::state::{Rate, State};
+
+/// A flight's state, of either kind.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Flying {
+    Vertical(State),
+    Spatial(Spatial),
+}
+
+/// Its rate of change.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum FlyingRate {
+    Vertical(Rate),
+    Spatial(SpatialRate),
+}
+
+/// What it records at an instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum FlyingRecord {
+    Vertical(Sample),
+    Spatial(SpatialRecord),
+}
+
+/// Its equations in one phase.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum FlyingEquations<'m> {
+    Vertical(Equations<AnyLaws<'m>>),
+    Spatial(SpatialEquations<'m>),
+}
+
+/// A state and a rate of different kinds never meet (each phase's equations are of the
+/// flight's kind); if they did, the state would not be a number, and the flight refused as
+/// diverged rather than the mistake hidden.
+const NOT_A_STATE: Flying =
+    Flying::Vertical(State { altitude_m: f64::NAN, velocity_m_s: f64::NAN });
+
+impl Default for Flying {
+    fn default() -> Self {
+        Flying::Vertical(State::default())
+    }
+}
+
+impl Default for FlyingRate {
+    fn default() -> Self {
+        FlyingRate::Vertical(Rate::default())
+    }
+}
+
+impl OdeState for Flying {
+    type Rate = FlyingRate;
+
+    #[inline(always)]
+    fn advanced(&self, dt_s: f64, rate: &FlyingRate) -> Flying {
+        match (self, rate) {
+            (Flying::Vertical(y), FlyingRate::Vertical(r)) => Flying::Vertical(y.advanced(dt_s, r)),
+            (Flying::Spatial(y), FlyingRate::Spatial(r)) => Flying::Spatial(y.advanced(dt_s, r)),
+            _ => NOT_A_STATE,
+        }
+    }
+
+    fn is_finite(&self) -> bool {
+        match self {
+            Flying::Vertical(y) => y.is_finite(),
+            Flying::Spatial(y) => y.is_finite(),
+        }
+    }
+}
+
+impl ErrorNorm for Flying {
+    const ZERO: Flying = Flying::Vertical(State::ZERO);
+
+    fn zero(&self) -> Flying {
+        match self {
+            Flying::Vertical(_) => Flying::Vertical(State::ZERO),
+            Flying::Spatial(_) => Flying::Spatial(Spatial::ZERO),
+        }
+    }
+
+    fn error_norm(&self, y_new: &Flying, error: &Flying, tolerance: &Tolerance) -> f64 {
+        match (self, y_new, error) {
+            (Flying::Vertical(y), Flying::Vertical(y1), Flying::Vertical(e)) => {
+                y.error_norm(y1, e, tolerance)
+            }
+            (Flying::Spatial(y), Flying::Spatial(y1), Flying::Spatial(e)) => {
+                y.error_norm(y1, e, tolerance)
+            }
+            _ => f64::NAN,
+        }
+    }
+}
+
+impl System<Flying> for FlyingEquations<'_> {
+    #[inline(always)]
+    fn rate(&self, t_s: f64, y: &Flying) -> FlyingRate {
+        match (self, y) {
+            (FlyingEquations::Vertical(f), Flying::Vertical(y)) => {
+                FlyingRate::Vertical(f.rate(t_s, y))
+            }
+            (FlyingEquations::Spatial(f), Flying::Spatial(y)) => {
+                FlyingRate::Spatial(f.rate(t_s, y))
+            }
+            // A NaN rate: see `NOT_A_STATE`.
+            (FlyingEquations::Vertical(_), _) | (FlyingEquations::Spatial(_), _) => {
+                FlyingRate::Vertical(Rate { climb_m_s: f64::NAN, acceleration_m_s2: f64::NAN })
+            }
+        }
+    }
+}
+
+/// `$body` with `$y` bound to the vertical or the spatial state inside `$state`.
+macro_rules! either {
+    ($state:expr, $y:ident => $body:expr) => {
+        match $state {
+            Flying::Vertical($y) => $body,
+            Flying::Spatial($y) => $body,
+        }
+    };
+}
+
+impl Motion for Flying {
+    type Record = FlyingRecord;
+    type Equations<'m> = FlyingEquations<'m>;
+    const FOLLOWED: usize = Spatial::FOLLOWED;
+
+    fn on_the_pad(model: &Model) -> Flying {
+        if model.vertical {
+            Flying::Vertical(State::default())
+        } else {
+            Flying::Spatial(Spatial::default())
+        }
+    }
+
+    fn rail_exit_changes_equations(&self) -> bool {
+        either!(self, y => y.rail_exit_changes_equations())
+    }
+
+    #[inline(always)]
+    fn altitude_m(&self) -> f64 {
+        either!(self, y => y.altitude_m())
+    }
+
+    #[inline(always)]
+    fn climb_m_s(&self) -> f64 {
+        either!(self, y => y.climb_m_s())
+    }
+
+    fn rail_travel_m(&self, rail: &Rail) -> f64 {
+        either!(self, y => y.rail_travel_m(rail))
+    }
+
+    fn at_apogee(self) -> Flying {
+        match self {
+            Flying::Vertical(y) => Flying::Vertical(y.at_apogee()),
+            Flying::Spatial(y) => Flying::Spatial(y.at_apogee()),
+        }
+    }
+
+    fn on_the_ground(self) -> Flying {
+        match self {
+            Flying::Vertical(y) => Flying::Vertical(y.on_the_ground()),
+            Flying::Spatial(y) => Flying::Spatial(y.on_the_ground()),
+        }
+    }
+
+    fn step_unstable(&self, rate: &FlyingRate, end: &FlyingRecord, dt_s: f64, limit: f64) -> bool {
+        match (self, rate, end) {
+            (Flying::Vertical(y), FlyingRate::Vertical(r), FlyingRecord::Vertical(e)) => {
+                y.step_unstable(r, e, dt_s, limit)
+            }
+            (Flying::Spatial(y), FlyingRate::Spatial(r), FlyingRecord::Spatial(e)) => {
+                y.step_unstable(r, e, dt_s, limit)
+            }
+            _ => true,
+        }
+    }
+
+    #[inline(always)]
+    fn equations<'m>(model: &'m Model, phase: &Phase) -> FlyingEquations<'m> {
+        if model.vertical {
+            FlyingEquations::Vertical(State::equations(model, phase))
+        } else {
+            FlyingEquations::Spatial(Spatial::equations(model, phase))
+        }
+    }
+
+    fn record(f: &FlyingEquations<'_>, t_s: f64, y: &Flying) -> FlyingRecord {
+        match (f, y) {
+            (FlyingEquations::Vertical(f), Flying::Vertical(y)) => {
+                FlyingRecord::Vertical(State::record(f, t_s, y))
+            }
+            (FlyingEquations::Spatial(f), Flying::Spatial(y)) => {
+                FlyingRecord::Spatial(Spatial::record(f, t_s, y))
+            }
+            _ => FlyingRecord::Vertical(Sample { t_s, altitude_m: f64::NAN, ..Sample::default() }),
+        }
+    }
+
+    fn record_in(model: &Model, phase: &Phase, t_s: f64, y: &Flying) -> FlyingRecord {
+        Self::record(&Self::equations(model, phase), t_s, y)
+    }
+
+    fn rate_in(model: &Model, phase: &Phase, t_s: f64, y: &Flying) -> FlyingRate {
+        Self::equations(model, phase).rate(t_s, y)
+    }
+
+    fn rate_from(f: &FlyingEquations<'_>, record: &FlyingRecord) -> FlyingRate {
+        match (f, record) {
+            (FlyingEquations::Vertical(f), FlyingRecord::Vertical(r)) => {
+                FlyingRate::Vertical(State::rate_from(f, r))
+            }
+            (FlyingEquations::Spatial(f), FlyingRecord::Spatial(r)) => {
+                FlyingRate::Spatial(Spatial::rate_from(f, r))
+            }
+            _ => FlyingRate::Vertical(Rate { climb_m_s: f64::NAN, acceleration_m_s2: f64::NAN }),
+        }
+    }
+
+    fn sample(record: &FlyingRecord) -> &Sample {
+        match record {
+            FlyingRecord::Vertical(r) => State::sample(r),
+            FlyingRecord::Spatial(r) => Spatial::sample(r),
+        }
+    }
+
+    fn followed(record: &FlyingRecord) -> [f64; 6] {
+        match record {
+            FlyingRecord::Vertical(r) => State::followed(r),
+            FlyingRecord::Spatial(r) => Spatial::followed(r),
+        }
+    }
+
+    fn kept_track(record: &FlyingRecord) -> Option<Track> {
+        match record {
+            FlyingRecord::Vertical(r) => State::kept_track(r),
+            FlyingRecord::Spatial(r) => Spatial::kept_track(r),
+        }
+    }
+}
