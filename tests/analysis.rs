@@ -58,6 +58,9 @@ fn a_vacuum_dispersion_agrees_with_the_rocket_equation_within_its_confidence_bou
         mass_pct: 0.0,
         cd_pct: 0.0,
         chute_cd_pct: 0.0,
+        wind_speed_pct: 0.0,
+        wind_direction_deg: 0.0,
+        tilt_deg: 0.0,
     };
     let spec = DispersionSpec { uncertainties: only_thrust, flights: 2000, seed: 2026 };
     let mut collected = Collected::default();

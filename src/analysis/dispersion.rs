@@ -1,6 +1,7 @@
-//! Dispersion: how sure are we of the apogee? Many flights of the scenario, each with its
-//! thrust, burn time, mass and drag coefficients drawn at random around their values, and the
-//! spread of their apogees and flight times.
+//! Dispersion: how sure are we of the apogee, and where will it land? Many flights of the
+//! scenario, each with its thrust, burn time, mass, drag coefficients, wind and rail tilt
+//! drawn at random around their values, and the spread of their apogees, flight times and
+//! landing points.
 //!
 //! Each uncertainty is one standard deviation in percent of a normal distribution, cut at
 //! three standard deviations so that no draw is unphysical (a 5 % thrust uncertainty varies
@@ -8,6 +9,7 @@
 //! and `i` (PCG-64 MCG, O'Neill 2014, `rand_pcg`), so the same seed and count give the same
 //! numbers however the flights are split: in chunks in the page, across cores natively.
 
+use super::landing::landing_spread;
 use super::stats::{histogram, share_within, Stats};
 use crate::sim::drag::DragModel;
 use crate::sim::limits;
@@ -43,13 +45,23 @@ pub struct Uncertainties {
     pub cd_pct: f64,
     /// The parachute's drag coefficient.
     pub chute_cd_pct: f64,
+    /// The wind's speed, percent.
+    pub wind_speed_pct: f64,
+    /// The wind's direction, degrees (not percent).
+    pub wind_direction_deg: f64,
+    /// The rail's tilt, degrees (not percent): drawn about the set tilt, towards its bearing
+    /// (a vertical rail leans whichever way its draw and a second one say).
+    pub tilt_deg: f64,
 }
 
 impl Default for Uncertainties {
     /// Spreads a model-rocket builder would expect: motors vary by a few percent from one to
     /// the next (NFPA 1125 allows ±20 % of total impulse, but one batch varies far less), a
     /// build's mass by a couple of percent, drag coefficients estimated from tables by 5 to
-    /// 10 %.
+    /// 10 %; the wind, forecast or read off a hand anemometer, by a fifth in speed and 15° in
+    /// direction over the minutes of a flight (gusts are larger, and shorter). The rail's tilt
+    /// not at all until asked: a rocket slow off a short rail (or with none) turns over at a
+    /// degree's tilt, which would then be most of what the spread shows.
     fn default() -> Self {
         Uncertainties {
             thrust_pct: 3.0,
@@ -57,6 +69,9 @@ impl Default for Uncertainties {
             mass_pct: 2.0,
             cd_pct: 5.0,
             chute_cd_pct: 10.0,
+            wind_speed_pct: 20.0,
+            wind_direction_deg: 15.0,
+            tilt_deg: 0.0,
         }
     }
 }
@@ -78,13 +93,16 @@ impl Default for DispersionSpec {
     }
 }
 
-/// What one dispersed flight gave: apogee and flight time, or nothing if it was refused.
+/// What one dispersed flight gave: apogee, flight time and landing point, or nothing if it
+/// was refused.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Dispersed {
     /// Apogee, m.
     pub apogee_m: f64,
     /// Flight time, s (`None` if it never lifted off).
     pub flight_time_s: Option<f64>,
+    /// Where it landed (east, north of the pad), m (`None` if it never lifted off).
+    pub landing_m: Option<[f64; 2]>,
 }
 
 /// A factor 1 + σ·z for one standard deviation of `pct` percent, z standard normal cut at
@@ -92,6 +110,13 @@ pub struct Dispersed {
 fn factor(rng: &mut Pcg64Mcg, pct: f64) -> f64 {
     let z: f64 = StandardNormal.sample(rng);
     1.0 + pct / 100.0 * z.clamp(-CUT_SIGMAS, CUT_SIGMAS)
+}
+
+/// A draw of one standard deviation of `sigma` (in the quantity's unit), cut at
+/// [`CUT_SIGMAS`].
+fn offset(rng: &mut Pcg64Mcg, sigma: f64) -> f64 {
+    let z: f64 = StandardNormal.sample(rng);
+    sigma * z.clamp(-CUT_SIGMAS, CUT_SIGMAS)
 }
 
 /// The generator of flight `index` of the dispersion seeded by `seed`.
@@ -139,6 +164,31 @@ pub fn perturbed(scenario: &Scenario, spec: &DispersionSpec, index: u64) -> Scen
     if let Some(chute) = &mut flight.parachute {
         chute.cd *= chute_cd;
     }
+    // Then the launch field's, after the first five (so that a dispersion without them draws
+    // what it always drew); each changes the flight only if its uncertainty is set.
+    let (wind_speed, wind_turn_deg, tilt_change_deg, lean) = (
+        factor(&mut rng, u.wind_speed_pct),
+        offset(&mut rng, u.wind_direction_deg),
+        offset(&mut rng, u.tilt_deg),
+        offset(&mut rng, 180.0 / CUT_SIGMAS),
+    );
+    flight.wind.speed_m_s *= wind_speed;
+    if u.wind_direction_deg > 0.0 {
+        flight.wind.from_deg = (flight.wind.from_deg + wind_turn_deg).rem_euclid(360.0);
+    }
+    if u.tilt_deg > 0.0 {
+        let launch = &mut flight.launch;
+        if launch.angle_deg == 0.0 {
+            // Upright, the rail leans any way: a bearing drawn over the whole circle.
+            launch.azimuth_deg = (180.0 + lean).rem_euclid(360.0);
+        }
+        let tilt_deg = launch.angle_deg + tilt_change_deg;
+        // Past the vertical, it leans the other way.
+        if tilt_deg < 0.0 {
+            launch.azimuth_deg = (launch.azimuth_deg + 180.0).rem_euclid(360.0);
+        }
+        launch.angle_deg = tilt_deg.abs().min(limits::RAIL_TILT.max);
+    }
     flight
 }
 
@@ -165,7 +215,8 @@ pub fn fly(
 pub fn fly_one(scenario: &Scenario, spec: &DispersionSpec, index: usize) -> Option<Dispersed> {
     let flight = perturbed(scenario, spec, index as u64);
     let summary = simulate_scenario_keeping(&flight, Some(KEPT_SAMPLES)).ok()?.summary;
-    Some(Dispersed { apogee_m: summary.apogee_m, flight_time_s: summary.flight_time_s })
+    let landing_m = summary.landing_east_m.zip(summary.landing_north_m).map(|(e, n)| [e, n]);
+    Some(Dispersed { apogee_m: summary.apogee_m, flight_time_s: summary.flight_time_s, landing_m })
 }
 
 /// The apogees and flight times of the flights that flew, and how many were refused.
@@ -175,6 +226,8 @@ pub struct Collected {
     pub apogees_m: Vec<f64>,
     /// Flight times, s, of the flights that landed.
     pub flight_times_s: Vec<f64>,
+    /// Landing points (east, north), m, of the flights that landed.
+    pub landings_m: Vec<[f64; 2]>,
     /// Flights refused (a draw that made the scenario invalid or unstable).
     pub refused: usize,
 }
@@ -187,6 +240,7 @@ impl Collected {
                 Some(d) => {
                     self.apogees_m.push(d.apogee_m);
                     self.flight_times_s.extend(d.flight_time_s);
+                    self.landings_m.extend(d.landing_m);
                 }
                 None => self.refused += 1,
             }
@@ -213,9 +267,13 @@ pub fn spec_of(record: &DispersionRecord) -> Result<DispersionSpec, ScenarioErro
     ] {
         check(member(m), value, limits::UNCERTAINTY)?;
     }
+    check(member(M::WindSpeedPct), record.wind_speed_pct, limits::UNCERTAINTY)?;
+    check(member(M::WindDirection), record.wind_direction_deg, limits::DIRECTION_UNCERTAINTY)?;
+    check(member(M::Tilt), record.tilt_deg, limits::TILT_UNCERTAINTY)?;
     check(member(M::Flights), f64::from(record.flights), limits::DISPERSION_FLIGHTS)?;
     check(member(M::TargetApogee), record.target_apogee_m, limits::TARGET)?;
     check(member(M::Tolerance), record.tolerance_m, limits::TARGET)?;
+    check(member(M::FieldRadius), record.field_radius_m, limits::TARGET)?;
     Ok(DispersionSpec {
         uncertainties: Uncertainties {
             thrust_pct: record.thrust_pct,
@@ -223,6 +281,9 @@ pub fn spec_of(record: &DispersionRecord) -> Result<DispersionSpec, ScenarioErro
             mass_pct: record.mass_pct,
             cd_pct: record.cd_pct,
             chute_cd_pct: record.chute_cd_pct,
+            wind_speed_pct: record.wind_speed_pct,
+            wind_direction_deg: record.wind_direction_deg,
+            tilt_deg: record.tilt_deg,
         },
         flights: record.flights as usize,
         seed: record.seed,
@@ -242,10 +303,14 @@ pub fn record_of(
         mass_pct: u.mass_pct,
         cd_pct: u.cd_pct,
         chute_cd_pct: u.chute_cd_pct,
+        wind_speed_pct: u.wind_speed_pct,
+        wind_direction_deg: u.wind_direction_deg,
+        tilt_deg: u.tilt_deg,
         flights: spec.flights.min(u32::MAX as usize) as u32,
         seed: spec.seed,
         target_apogee_m,
         tolerance_m,
+        field_radius_m: 0.0,
         result: None,
     }
 }
@@ -297,6 +362,7 @@ pub fn outcome_of(
         flight_time_s: spread(&collected.flight_times_s),
         share_within_target: target
             .map(|t| share_within(&collected.apogees_m, t, record.tolerance_m)),
+        landing: landing_spread(&collected.landings_m, record.field_radius_m),
     })
 }
 
@@ -367,6 +433,9 @@ mod tests {
             mass_pct: 0.0,
             cd_pct: 0.0,
             chute_cd_pct: 0.0,
+            wind_speed_pct: 0.0,
+            wind_direction_deg: 0.0,
+            tilt_deg: 0.0,
         };
         let own = crate::sim::simulate_scenario(&c6).unwrap().summary.apogee_m;
         let still = DispersionSpec { uncertainties: only(0.0, 0.0), flights: 3, seed: 1 };
@@ -391,6 +460,52 @@ mod tests {
     }
 
     #[test]
+    fn the_launch_fields_uncertainties_spread_the_landings_and_leave_old_records_alone() {
+        let c6 = crate::presets::preset("estes-c6-parachute").unwrap().scenario.clone();
+        let windy = Scenario {
+            wind: crate::sim::Wind { speed_m_s: 4.0, from_deg: 270.0, ..Default::default() },
+            launch: crate::sim::Launch { rail_length_m: 1.0, ..Default::default() },
+            ..c6.clone()
+        };
+        let mut spec = DispersionSpec { flights: 60, ..DispersionSpec::default() };
+        spec.uncertainties.tilt_deg = 1.0;
+        let mut collected = Collected::default();
+        collected.add(&fly(&windy, &spec, 0..60));
+        let spread = landing_spread(&collected.landings_m, 400.0).expect("they spread");
+        // A west wind carries them east; the wind's speed, direction and the rail's tilt
+        // scatter them around that.
+        assert!(spread.mean_east_m > 50.0 && spread.ellipse_major_m > 5.0, "{spread:?}");
+        assert!(spread.share_in_ellipse > 0.8, "{spread:?}");
+        // An old record, without them: the flights it always flew (the first five draws).
+        let old = Uncertainties {
+            wind_speed_pct: 0.0,
+            wind_direction_deg: 0.0,
+            tilt_deg: 0.0,
+            ..spec.uncertainties
+        };
+        let old_spec = DispersionSpec { uncertainties: old, ..spec };
+        for i in 0..5 {
+            let drawn = perturbed(&c6, &old_spec, i);
+            assert_eq!((drawn.launch, drawn.wind), (c6.launch, c6.wind), "flight {i}");
+        }
+        let record = record_of(&spec, 0.0, 10.0);
+        let text = serde_json::to_string(&DispersionRecord {
+            wind_speed_pct: 0.0,
+            wind_direction_deg: 0.0,
+            tilt_deg: 0.0,
+            ..record.clone()
+        })
+        .unwrap();
+        let without: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let mut object = without.as_object().unwrap().clone();
+        for key in ["wind_speed_pct", "wind_direction_deg", "tilt_deg", "field_radius_m"] {
+            object.remove(key);
+        }
+        let read: DispersionRecord = serde_json::from_value(object.into()).unwrap();
+        assert_eq!(spec_of(&read).unwrap().uncertainties, old);
+    }
+
+    #[test]
     fn no_uncertainty_gives_the_scenarios_own_flight_every_time() {
         let scenario = Scenario::default();
         let zero = Uncertainties {
@@ -399,6 +514,9 @@ mod tests {
             mass_pct: 0.0,
             cd_pct: 0.0,
             chute_cd_pct: 0.0,
+            wind_speed_pct: 0.0,
+            wind_direction_deg: 0.0,
+            tilt_deg: 0.0,
         };
         let spec = DispersionSpec { uncertainties: zero, flights: 5, seed: 9 };
         let apogee = crate::sim::simulate_scenario(&scenario).unwrap().summary.apogee_m;

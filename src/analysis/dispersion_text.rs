@@ -3,7 +3,9 @@
 
 use super::dispersion::DispersionSpec;
 use super::stats::Stats;
-use crate::sim::{format_number, DispersionOutcome, DispersionRecord, Spread, Units};
+use crate::sim::{
+    format_number, DispersionOutcome, DispersionRecord, LandingSpread, Spread, Units,
+};
 use crate::units::Dimension;
 
 impl From<&Spread> for Stats {
@@ -41,6 +43,32 @@ pub fn within_line(tolerance_m: f64, target_m: f64, share: f64, units: Units) ->
     )
 }
 
+/// Where the flights landed, in `units`: "Landing: mean 312 m east and 4 m north of the pad;
+/// 95 % ellipse 180 × 40 m, its long axis along 84°, holds 95.2 % of the landings; farthest
+/// 520 m.", and the share within the field if one was set.
+pub fn landing_lines(spread: &LandingSpread, field_radius_m: f64, units: Units) -> Vec<String> {
+    let length = |value: f64| Dimension::Length.format(value, units);
+    let mut lines = vec![format!(
+        "Landing: mean {} east and {} north of the pad; 95 % ellipse {} × {}, its long axis \
+         along {}°, holds {} % of the landings; farthest {}.",
+        length(spread.mean_east_m),
+        length(spread.mean_north_m),
+        format_number(Dimension::Length.shown(spread.ellipse_major_m, units)),
+        length(spread.ellipse_minor_m),
+        format_number(spread.ellipse_bearing_deg.round()),
+        format_number(100.0 * spread.share_in_ellipse),
+        length(spread.farthest_m),
+    )];
+    if let Some(share) = spread.share_within_field {
+        lines.push(format!(
+            "Within {} of the pad: {} % of the landings.",
+            length(field_radius_m),
+            format_number(100.0 * share)
+        ));
+    }
+    lines
+}
+
 /// The page's summary of `outcome`, run with `settings`, in `units`: the run (with how fast it
 /// went in this browser), the apogee's and the flight time's spread, the share within the
 /// target.
@@ -69,6 +97,9 @@ pub fn page_summary(
     ];
     if let Some(share) = outcome.share_within_target {
         lines.push(within_line(settings.tolerance_m, settings.target_apogee_m, share, units));
+    }
+    if let Some(landing) = &outcome.landing {
+        lines.extend(landing_lines(landing, settings.field_radius_m, units));
     }
     lines
 }

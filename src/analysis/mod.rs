@@ -1,5 +1,6 @@
 //! Teaching tools on top of the core: what-if sweeps of one input ([`sweep`]), Monte Carlo
-//! dispersion ([`dispersion`]) and its result in words ([`dispersion_text`]), the error of the
+//! dispersion ([`dispersion`]), where its flights land ([`landing`]) and its result in words
+//! ([`dispersion_text`]), the error of the
 //! chosen integrator and time step ([`accuracy`]), and the report's own program beside the
 //! model ([`report`]). Pure Rust, the same natively (the command line, on all cores) and in
 //! the page.
@@ -7,6 +8,7 @@
 pub mod accuracy;
 pub mod dispersion;
 pub mod dispersion_text;
+pub mod landing;
 pub mod report;
 pub mod stats;
 pub mod sweep;

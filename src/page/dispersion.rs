@@ -4,6 +4,7 @@
 
 use super::dispersion_run::LastRun;
 use crate::analysis::dispersion::{record_of, DispersionSpec};
+use crate::analysis::landing::landing_spread;
 use crate::analysis::stats::share_within;
 use crate::controls::in_shown_units;
 use crate::sim::member::{DispersionMember, Member};
@@ -27,6 +28,12 @@ pub enum Setting {
     Cd,
     /// The parachute's drag coefficient's uncertainty, percent.
     ChuteCd,
+    /// The wind speed's uncertainty, percent.
+    WindSpeed,
+    /// The wind direction's uncertainty, degrees.
+    WindDirection,
+    /// The rail tilt's uncertainty, degrees.
+    Tilt,
     /// How many flights.
     Flights,
     /// The seed.
@@ -35,13 +42,18 @@ pub enum Setting {
     Target,
     /// The tolerance around the target.
     Tolerance,
+    /// The field's radius: the share of the landings within it (0: none).
+    FieldRadius,
 }
 
 impl Setting {
-    /// The uncertainties, in the order of the panel's first row.
+    /// The rocket's uncertainties, in the order of the panel's first row.
     pub const UNCERTAINTIES: [Setting; 5] =
         [Setting::Thrust, Setting::BurnTime, Setting::Mass, Setting::Cd, Setting::ChuteCd];
-    /// The run's settings, in the order of the panel's second row.
+    /// The launch field's uncertainties and the field's size, the panel's second row.
+    pub const FIELD: [Setting; 4] =
+        [Setting::WindSpeed, Setting::WindDirection, Setting::Tilt, Setting::FieldRadius];
+    /// The run's settings, in the order of the panel's third row.
     pub const RUN: [Setting; 4] =
         [Setting::Flights, Setting::Seed, Setting::Target, Setting::Tolerance];
 
@@ -53,6 +65,10 @@ impl Setting {
             Setting::Mass => "Dry mass ± ",
             Setting::Cd => "Drag coefficient ± ",
             Setting::ChuteCd => "Parachute Cd ± ",
+            Setting::WindSpeed => "Wind speed ± ",
+            Setting::WindDirection => "Wind direction ± ",
+            Setting::Tilt => "Rail tilt ± ",
+            Setting::FieldRadius => "Field radius ",
             Setting::Flights => "Flights ",
             Setting::Seed => "Seed ",
             Setting::Target => "Target apogee ",
@@ -76,6 +92,10 @@ impl Setting {
             Setting::Mass => "dispersion-mass",
             Setting::Cd => "dispersion-cd",
             Setting::ChuteCd => "dispersion-chute-cd",
+            Setting::WindSpeed => "dispersion-wind-speed",
+            Setting::WindDirection => "dispersion-wind-direction",
+            Setting::Tilt => "dispersion-tilt",
+            Setting::FieldRadius => "dispersion-field-radius",
             Setting::Flights => "dispersion-flights",
             Setting::Seed => "dispersion-seed",
             Setting::Target => "dispersion-target",
@@ -86,7 +106,7 @@ impl Setting {
     /// What kind of quantity it is (the target and tolerance are lengths).
     pub fn dimension(self) -> Dimension {
         match self {
-            Setting::Target | Setting::Tolerance => Dimension::Length,
+            Setting::Target | Setting::Tolerance | Setting::FieldRadius => Dimension::Length,
             _ => Dimension::Dimensionless,
         }
     }
@@ -95,7 +115,10 @@ impl Setting {
     pub fn unit(self, units: Units) -> &'static str {
         match self {
             Setting::Flights | Setting::Seed => "",
-            Setting::Target | Setting::Tolerance => self.dimension().unit(units),
+            Setting::WindDirection | Setting::Tilt => "°",
+            Setting::Target | Setting::Tolerance | Setting::FieldRadius => {
+                self.dimension().unit(units)
+            }
             _ => "%",
         }
     }
@@ -108,6 +131,10 @@ impl Setting {
             Setting::Mass => record.mass_pct,
             Setting::Cd => record.cd_pct,
             Setting::ChuteCd => record.chute_cd_pct,
+            Setting::WindSpeed => record.wind_speed_pct,
+            Setting::WindDirection => record.wind_direction_deg,
+            Setting::Tilt => record.tilt_deg,
+            Setting::FieldRadius => record.field_radius_m,
             Setting::Flights => f64::from(record.flights),
             Setting::Seed => record.seed as f64,
             Setting::Target => record.target_apogee_m,
@@ -124,6 +151,10 @@ impl Setting {
             Setting::Mass => record.mass_pct = value,
             Setting::Cd => record.cd_pct = value,
             Setting::ChuteCd => record.chute_cd_pct = value,
+            Setting::WindSpeed => record.wind_speed_pct = value,
+            Setting::WindDirection => record.wind_direction_deg = value,
+            Setting::Tilt => record.tilt_deg = value,
+            Setting::FieldRadius => record.field_radius_m = value,
             Setting::Flights => {
                 record.flights = value.round().clamp(0.0, f64::from(u32::MAX)) as u32;
             }
@@ -137,9 +168,9 @@ impl Setting {
         }
     }
 
-    /// Whether it only changes how a result is read (the target), not the flights.
+    /// Whether it only changes how a result is read (the target, the field), not the flights.
     pub fn only_reads_the_result(self) -> bool {
-        matches!(self, Setting::Target | Setting::Tolerance)
+        matches!(self, Setting::Target | Setting::Tolerance | Setting::FieldRadius)
     }
 
     /// The setting of a dispersion's member.
@@ -150,6 +181,10 @@ impl Setting {
             DispersionMember::MassPct => Setting::Mass,
             DispersionMember::CdPct => Setting::Cd,
             DispersionMember::ChuteCdPct => Setting::ChuteCd,
+            DispersionMember::WindSpeedPct => Setting::WindSpeed,
+            DispersionMember::WindDirection => Setting::WindDirection,
+            DispersionMember::Tilt => Setting::Tilt,
+            DispersionMember::FieldRadius => Setting::FieldRadius,
             DispersionMember::Flights => Setting::Flights,
             DispersionMember::TargetApogee => Setting::Target,
             DispersionMember::Tolerance => Setting::Tolerance,
@@ -171,14 +206,13 @@ impl Setting {
             record.result = None;
             return;
         }
-        let apogees = last
-            .filter(|run| run.rocket == *rocket && same_flights(&run.settings, record))
-            .map(|run| &run.apogees_m);
+        let run = last.filter(|run| run.rocket == *rocket && same_flights(&run.settings, record));
         let target = (record.target_apogee_m > 0.0).then_some(record.target_apogee_m);
-        let tolerance_m = record.tolerance_m;
+        let (tolerance_m, field_radius_m) = (record.tolerance_m, record.field_radius_m);
         if let Some(result) = record.result.as_mut() {
             result.share_within_target =
-                apogees.and_then(|v| target.map(|t| share_within(v, t, tolerance_m)));
+                run.and_then(|run| target.map(|t| share_within(&run.apogees_m, t, tolerance_m)));
+            result.landing = run.and_then(|run| landing_spread(&run.landings_m, field_radius_m));
         }
     }
 }
@@ -194,11 +228,13 @@ pub fn default_record() -> DispersionRecord {
     record_of(&DispersionSpec::default(), 0.0, 10.0)
 }
 
-/// Whether two records fly the same flights (all but target, tolerance and result equal).
+/// Whether two records fly the same flights (all but target, tolerance, field and result
+/// equal).
 pub fn same_flights(a: &DispersionRecord, b: &DispersionRecord) -> bool {
     let strip = |r: &DispersionRecord| DispersionRecord {
         target_apogee_m: 0.0,
         tolerance_m: 0.0,
+        field_radius_m: 0.0,
         result: None,
         ..r.clone()
     };

@@ -17,6 +17,8 @@ pub struct LastRun {
     pub settings: DispersionRecord,
     /// The apogees of the flights that flew, m.
     pub apogees_m: Vec<f64>,
+    /// Where the flights that landed landed (east, north), m.
+    pub landings_m: Vec<[f64; 2]>,
 }
 
 /// Keeps `outcome` of `run` in `scenario`'s record, only if neither the rocket nor the
@@ -98,7 +100,8 @@ pub(crate) mod tests {
         collected.add(&fly(&rocket, &spec, 0..spec.flights));
         let outcome = outcome_of(&collected, &settings, 0.1);
         let record = DispersionRecord { result: outcome, ..settings.clone() };
-        (LastRun { rocket, settings, apogees_m: collected.apogees_m }, record)
+        let (apogees_m, landings_m) = (collected.apogees_m, collected.landings_m);
+        (LastRun { rocket, settings, apogees_m, landings_m }, record)
     }
 
     #[test]

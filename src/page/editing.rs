@@ -109,6 +109,7 @@ mod tests {
             apogee_m: spread,
             flight_time_s: None,
             share_within_target: None,
+            landing: None,
         };
         let record = record_of(&DispersionSpec::default(), 0.0, 10.0);
         let dispersion = Some(DispersionRecord { result: Some(outcome), ..record });

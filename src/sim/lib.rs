@@ -60,8 +60,8 @@ pub use member::Member;
 pub use ode::{OdeState, System};
 pub use read::ReadError;
 pub use scenario::{
-    DispersionOutcome, DispersionRecord, IntegratorSettings, MotorSpec, Scenario, Spread, Stage,
-    Units, MAX_PINNED,
+    DispersionOutcome, DispersionRecord, IntegratorSettings, LandingSpread, MotorSpec, Scenario,
+    Spread, Stage, Units, MAX_PINNED,
 };
 pub use simulate::{simulate, simulate_scenario, simulate_scenario_keeping};
 pub use summary::{EventState, Summary, Warning, SAFE_RAIL_EXIT_SPEED_M_S};

@@ -110,6 +110,12 @@ pub const WIND_EXPONENT: Range = Range::closed(0.0, 1.0, "");
 /// A dispersion's uncertainty, one standard deviation: up to 30 % (cut at three, a draw is then
 /// at most 90 % off, and still positive).
 pub const UNCERTAINTY: Range = Range::closed(0.0, 30.0, "%");
+/// A dispersion's uncertainty of the wind's direction, one standard deviation: up to 90°
+/// (a wind that veers by a quarter turn; three of them, cut, turn it right round).
+pub const DIRECTION_UNCERTAINTY: Range = Range::closed(0.0, 90.0, "°");
+/// A dispersion's uncertainty of the rail's tilt: up to 10° (a rail set up by eye is within a
+/// few degrees of its mark).
+pub const TILT_UNCERTAINTY: Range = Range::closed(0.0, 10.0, "°");
 /// A dispersion's number of flights: up to a million (about a minute natively on two cores).
 pub const DISPERSION_FLIGHTS: Range = Range::closed(1.0, 1e6, "");
 /// A dispersion's target apogee and its tolerance: up to 10 000 km.

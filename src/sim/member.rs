@@ -47,6 +47,14 @@ pub enum DispersionMember {
     CdPct,
     /// `chute_cd_pct`.
     ChuteCdPct,
+    /// `wind_speed_pct`.
+    WindSpeedPct,
+    /// `wind_direction_deg`.
+    WindDirection,
+    /// `tilt_deg`.
+    Tilt,
+    /// `field_radius_m`.
+    FieldRadius,
     /// `flights`.
     Flights,
     /// `target_apogee_m`.
@@ -190,6 +198,10 @@ impl fmt::Display for DispersionMember {
             DispersionMember::MassPct => "mass_pct",
             DispersionMember::CdPct => "cd_pct",
             DispersionMember::ChuteCdPct => "chute_cd_pct",
+            DispersionMember::WindSpeedPct => "wind_speed_pct",
+            DispersionMember::WindDirection => "wind_direction_deg",
+            DispersionMember::Tilt => "tilt_deg",
+            DispersionMember::FieldRadius => "field_radius_m",
             DispersionMember::Flights => "flights",
             DispersionMember::TargetApogee => "target_apogee_m",
             DispersionMember::Tolerance => "tolerance_m",

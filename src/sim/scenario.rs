@@ -112,6 +112,15 @@ pub struct DispersionRecord {
     pub cd_pct: f64,
     /// Parachute drag coefficient uncertainty, percent.
     pub chute_cd_pct: f64,
+    /// Wind speed uncertainty, percent (0 when omitted).
+    #[serde(default)]
+    pub wind_speed_pct: f64,
+    /// Wind direction uncertainty, degrees (0 when omitted).
+    #[serde(default)]
+    pub wind_direction_deg: f64,
+    /// Rail tilt uncertainty, degrees (0 when omitted).
+    #[serde(default)]
+    pub tilt_deg: f64,
     /// How many flights.
     pub flights: u32,
     /// The seed.
@@ -122,6 +131,9 @@ pub struct DispersionRecord {
     /// The tolerance around the target, m.
     #[serde(default)]
     pub tolerance_m: f64,
+    /// A distance from the pad, m: the share of the landings within it (0: none).
+    #[serde(default)]
+    pub field_radius_m: f64,
     /// The result of these settings for this scenario, once run (dropped when the rocket
     /// changes).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -144,6 +156,34 @@ pub struct DispersionOutcome {
     /// The share of the flights within the tolerance of the target apogee, if one was set.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub share_within_target: Option<f64>,
+    /// Where the flights landed, if they spread over the ground.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub landing: Option<LandingSpread>,
+}
+
+/// Where a dispersion's flights landed (see `analysis/landing.rs`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LandingSpread {
+    /// How many landed.
+    pub count: u32,
+    /// The mean landing point: east of the pad, m.
+    pub mean_east_m: f64,
+    /// North of the pad, m.
+    pub mean_north_m: f64,
+    /// The semi-major axis of the ellipse that holds 95 % of a normal spread, m.
+    pub ellipse_major_m: f64,
+    /// Its semi-minor axis, m.
+    pub ellipse_minor_m: f64,
+    /// The bearing of its major axis, degrees clockwise from north, 0 to 180.
+    pub ellipse_bearing_deg: f64,
+    /// The share of the landings inside it.
+    pub share_in_ellipse: f64,
+    /// The farthest landing from the pad, m.
+    pub farthest_m: f64,
+    /// The share within the field's radius of the pad, if one was set.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub share_within_field: Option<f64>,
 }
 
 /// The spread of one quantity over a dispersion's flights.

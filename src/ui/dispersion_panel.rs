@@ -137,8 +137,8 @@ pub fn DispersionPanel() -> impl IntoView {
             if outcome.is_none() {
                 problem.set(Some(all_refused(collected.flights())));
             }
-            let run =
-                LastRun { rocket: (*scenario).clone(), settings, apogees_m: collected.apogees_m };
+            let (apogees_m, landings_m) = (collected.apogees_m, collected.landings_m);
+            let run = LastRun { rocket: (*scenario).clone(), settings, apogees_m, landings_m };
             state.scenario.update(|s| keep_result(s, &run, outcome));
             last_run.set_value(Some(run));
         });
@@ -178,6 +178,7 @@ pub fn DispersionPanel() -> impl IntoView {
         view! {
             <p class="hint">"Each uncertainty is one standard deviation, in percent, of a normal spread cut at three; a thrust curve is scaled in thrust and stretched in time. The settings and the last result are kept with the rocket (saved, stored and shared); a change of the rocket clears the result."</p>
             <div class="tool-settings">{setting_boxes(&Setting::UNCERTAINTIES)}</div>
+            <div class="tool-settings">{setting_boxes(&Setting::FIELD)}</div>
             <div class="tool-settings">{setting_boxes(&Setting::RUN)}</div>
             <p class="field-error" data-testid="dispersion-problem" hidden=move || problem.get().is_none()>{problem}</p>
             <div class="progress-row">

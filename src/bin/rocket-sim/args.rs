@@ -122,6 +122,18 @@ pub struct DispersionArgs {
     /// Parachute drag coefficient uncertainty, percent.
     #[arg(long, default_value_t = 10.0, value_parser = finite)]
     pub chute_cd_pct: f64,
+    /// Wind speed uncertainty, percent.
+    #[arg(long, default_value_t = 20.0, value_parser = finite)]
+    pub wind_speed_pct: f64,
+    /// Wind direction uncertainty, one standard deviation in degrees.
+    #[arg(long, default_value_t = 15.0, value_parser = finite)]
+    pub wind_direction_deg: f64,
+    /// Rail tilt uncertainty, one standard deviation in degrees.
+    #[arg(long, default_value_t = 0.0, value_parser = finite)]
+    pub tilt_deg: f64,
+    /// A field's radius, m: prints the share of the landings within it of the pad.
+    #[arg(long, value_parser = finite)]
+    pub field_radius: Option<f64>,
     /// A target apogee, m: prints the share of flights within the tolerance of it.
     #[arg(long, value_parser = finite)]
     pub target: Option<f64>,
@@ -144,8 +156,8 @@ pub fn is_std_stream(path: &std::path::Path) -> bool {
 /// What parsing gave: a command to run, or text to print and exit 0 (help, version).
 #[derive(Debug)]
 pub enum Parsed {
-    /// Run this.
-    Run(Cli),
+    /// Run this (boxed: a command line is large beside a text).
+    Run(Box<Cli>),
     /// Print this to stdout and exit 0.
     Print(String),
 }
@@ -155,7 +167,7 @@ pub enum Parsed {
 pub fn parse(args: impl IntoIterator<Item = OsString>) -> Result<Parsed, String> {
     let program = std::iter::once(OsString::from("rocket-sim"));
     match Cli::try_parse_from(program.chain(args)) {
-        Ok(cli) => check(cli).map(Parsed::Run),
+        Ok(cli) => check(cli).map(|cli| Parsed::Run(Box::new(cli))),
         Err(error) => match error.kind() {
             clap::error::ErrorKind::DisplayHelp | clap::error::ErrorKind::DisplayVersion => {
                 Ok(Parsed::Print(error.to_string()))
@@ -233,7 +245,7 @@ mod tests {
 
     fn cli(args: &[&str]) -> Cli {
         match parse_strs(args) {
-            Ok(Parsed::Run(cli)) => cli,
+            Ok(Parsed::Run(cli)) => *cli,
             other => panic!("{args:?}: {other:?}"),
         }
     }

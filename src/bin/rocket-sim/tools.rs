@@ -5,11 +5,12 @@ use super::args::{is_std_stream, DispersionArgs, Output, SweepArgs};
 use super::input;
 use rayon::prelude::*;
 use rocket_sim::analysis::dispersion::{self, Collected, DispersionSpec};
-use rocket_sim::analysis::dispersion_text::{command_line_text, Within};
+use rocket_sim::analysis::dispersion_text::{command_line_text, landing_lines, Within};
+use rocket_sim::analysis::landing::landing_spread;
 use rocket_sim::analysis::stats::{share_within, Stats};
 use rocket_sim::analysis::sweep::{self, Sweep, SweepAccuracy, SweepInput, SweepSpec};
 use rocket_sim::compare::ComparedFigure;
-use rocket_sim::sim::{format_with_unit, DispersionRecord, Scenario};
+use rocket_sim::sim::{format_with_unit, DispersionRecord, Scenario, Units};
 use serde_json::{json, Value};
 
 /// What a tool prints: text or JSON for stdout, and CSV for `--csv`.
@@ -183,10 +184,14 @@ pub fn run_dispersion(args: &DispersionArgs, scenario: &Scenario) -> Result<Repo
         mass_pct: args.mass_pct,
         cd_pct: args.cd_pct,
         chute_cd_pct: args.chute_cd_pct,
+        wind_speed_pct: args.wind_speed_pct,
+        wind_direction_deg: args.wind_direction_deg,
+        tilt_deg: args.tilt_deg,
         flights: args.flights.min(u64::from(u32::MAX)) as u32,
         seed: args.seed,
         target_apogee_m: args.target.unwrap_or(0.0),
         tolerance_m: args.tolerance,
+        field_radius_m: args.field_radius.unwrap_or(0.0),
         result: None,
     };
     let spec = dispersion::spec_of(&record).map_err(|e| e.to_string())?;
@@ -196,24 +201,29 @@ pub fn run_dispersion(args: &DispersionArgs, scenario: &Scenario) -> Result<Repo
         .collect();
     let mut collected = Collected::default();
     collected.add(&results);
-    let mut csv = String::from("flight,apogee_m,flight_time_s\n");
+    let mut csv = String::from("flight,apogee_m,flight_time_s,landing_east_m,landing_north_m\n");
+    let text = |value: Option<f64>| value.map_or(String::new(), |v| v.to_string());
     for (i, result) in results.iter().enumerate() {
         match result {
             Some(d) => csv.push_str(&format!(
-                "{i},{},{}\n",
+                "{i},{},{},{},{}\n",
                 d.apogee_m,
-                d.flight_time_s.map_or(String::new(), |t| t.to_string())
+                text(d.flight_time_s),
+                text(d.landing_m.map(|p| p[0])),
+                text(d.landing_m.map(|p| p[1]))
             )),
-            None => csv.push_str(&format!("{i},,\n")),
+            None => csv.push_str(&format!("{i},,,,\n")),
         }
     }
-    Ok(dispersion_report(&spec, &collected, args.target.map(|t| (t, args.tolerance)), csv))
+    let target = args.target.map(|t| (t, args.tolerance));
+    Ok(dispersion_report(&spec, &collected, target, record.field_radius_m, csv))
 }
 
 fn dispersion_report(
     spec: &DispersionSpec,
     collected: &Collected,
     target: Option<(f64, f64)>,
+    field_radius_m: f64,
     csv: String,
 ) -> Report {
     let apogee = Stats::of(&collected.apogees_m);
@@ -224,7 +234,13 @@ fn dispersion_report(
         tolerance_m,
         share,
     });
-    let text = command_line_text(spec, collected.refused, apogee.as_ref(), time.as_ref(), within);
+    let mut text =
+        command_line_text(spec, collected.refused, apogee.as_ref(), time.as_ref(), within);
+    let landing = landing_spread(&collected.landings_m, field_radius_m);
+    for line in landing.iter().flat_map(|l| landing_lines(l, field_radius_m, Units::Si)) {
+        text.push_str(&line);
+        text.push('\n');
+    }
     let stats_json = |s: Option<Stats>| {
         s.map(|s| json!({ "mean": s.mean, "std_dev": s.std_dev, "p5": s.p5, "p95": s.p95, "min": s.min, "max": s.max, "count": s.count }))
     };
@@ -233,10 +249,12 @@ fn dispersion_report(
         "flights": spec.flights,
         "seed": spec.seed,
         "refused": collected.refused,
-        "uncertainties_pct": { "thrust": u.thrust_pct, "burn_time": u.burn_time_pct, "mass": u.mass_pct, "cd": u.cd_pct, "chute_cd": u.chute_cd_pct },
+        "uncertainties_pct": { "thrust": u.thrust_pct, "burn_time": u.burn_time_pct, "mass": u.mass_pct, "cd": u.cd_pct, "chute_cd": u.chute_cd_pct, "wind_speed": u.wind_speed_pct },
+        "uncertainties_deg": { "wind_direction": u.wind_direction_deg, "tilt": u.tilt_deg },
         "apogee_m": stats_json(apogee),
         "flight_time_s": stats_json(time),
         "target": target.map(|(t, tol)| json!({ "apogee_m": t, "tolerance_m": tol, "share": share })),
+        "landing": landing,
     });
     Report { text, json, csv }
 }
