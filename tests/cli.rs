@@ -424,7 +424,38 @@ fn a_dispersion_is_reproducible_for_a_seed_and_writes_every_flight() {
     assert!(share > 0.3 && share < 1.0, "{share}");
     let csv = stdout(&run(&["dispersion", "--flights", "50", "--csv", "-", &report]));
     assert_eq!(csv.lines().count(), 51);
-    assert!(csv.starts_with("flight,apogee_m,flight_time_s\n"));
+    assert!(csv.starts_with("flight,apogee_m,flight_time_s,landing_east_m,landing_north_m\n"));
+    // Straight up in still air, every flight lands on the pad.
+    assert!(csv.lines().skip(1).all(|row| row.ends_with(",0,0")), "{csv}");
+}
+
+/// In wind, the dispersion's flights land apart: each row has its landing point, and the
+/// report gives the ellipse and the share within the field.
+#[test]
+fn a_windy_dispersion_writes_each_landing_point_and_the_field_it_needs() {
+    let text = std::fs::read_to_string(example("estes-c6-parachute.json")).unwrap();
+    let mut scenario: serde_json::Value = serde_json::from_str(&text).unwrap();
+    scenario["launch"] =
+        serde_json::json!({"rail_length_m": 1.0, "angle_deg": 0.0, "azimuth_deg": 0.0});
+    scenario["wind"] =
+        serde_json::json!({"speed_m_s": 5.0, "from_deg": 270.0, "profile": "constant"});
+    let path = std::env::temp_dir().join(format!("windy-{}.json", std::process::id()));
+    std::fs::write(&path, scenario.to_string()).unwrap();
+    let path = path.to_string_lossy().into_owned();
+    let csv = stdout(&run(&["dispersion", "--flights", "40", "--csv", "-", &path]));
+    let easts: Vec<f64> =
+        csv.lines().skip(1).map(|row| row.split(',').nth(3).unwrap().parse().unwrap()).collect();
+    assert_eq!(easts.len(), 40);
+    assert!(easts.iter().all(|&e| e > 0.0), "a west wind carries every flight east: {easts:?}");
+    let json =
+        stdout(&run(&["dispersion", "--flights", "40", "--field-radius", "300", "--json", &path]));
+    let json: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let landing = &json["landing"];
+    assert_eq!(landing["count"], 40);
+    assert!(landing["ellipse_major_m"].as_f64().unwrap() > 0.0, "{landing}");
+    let share = landing["share_within_field"].as_f64().unwrap();
+    assert!((0.0..=1.0).contains(&share), "{landing}");
+    let _ = std::fs::remove_file(&path);
 }
 
 /// A tool asked to vary what the rocket does not have, or given a number that is not one, is
