@@ -10,6 +10,7 @@
 use crate::controls::field::tidy;
 use crate::controls::Field;
 use crate::sim::drag::DragModel;
+use crate::sim::launch::WindProfile;
 use crate::sim::limits;
 use crate::sim::recovery::{Deployment, Parachute};
 use crate::sim::scenario::MAX_STAGES;
@@ -87,6 +88,12 @@ pub fn default_parachute(mass_kg: f64) -> Parachute {
 /// removes it.
 pub fn set_parachute(scenario: &mut Scenario, on: bool) {
     scenario.parachute = on.then(|| default_parachute(scenario.liftoff_mass_kg()));
+}
+
+/// Makes the wind grow with height by the open-ground power law, or keeps it the same at
+/// every height.
+pub fn set_wind_grows(scenario: &mut Scenario, grows: bool) {
+    scenario.wind.profile = if grows { WindProfile::OPEN_GROUND } else { WindProfile::Constant };
 }
 
 /// How the parachute opens.

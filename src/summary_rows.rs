@@ -7,7 +7,7 @@ use crate::sim::{
     distinct_figures, format_number, format_significant, no_liftoff_weight, no_liftoff_when,
     MotorSpec, Outcome, Scenario, Summary, Units,
 };
-use crate::units::Dimension;
+use crate::units::{compass_point, Dimension};
 
 /// One row of the summary.
 #[derive(Clone, Debug, PartialEq)]
@@ -107,6 +107,7 @@ pub fn summary_rows(summary: &Summary, units: Units) -> Vec<SummaryRow> {
             with_unit(summary.descent_rate_m_s, Dimension::Speed),
         ));
     }
+    rows.extend(launch_field_rows(summary, units));
     for (stage, burnout) in summary.stage_burnouts.iter().enumerate().skip(1) {
         let altitude = Dimension::Length.format(burnout.altitude_m, units);
         let value = format!("{} s, {altitude}", format_number(burnout.t_s));
@@ -126,6 +127,96 @@ fn stage_label(stage: usize) -> &'static str {
         2 => "Stage 3 burnout",
         _ => "Stage burnout",
     }
+}
+
+/// "120 m towards 75° (E)", or "over the pad".
+fn place(distance_m: f64, bearing_deg: Option<f64>, units: Units) -> String {
+    match bearing_deg {
+        Some(bearing_deg) => format!(
+            "{} towards {}° ({})",
+            Dimension::Length.format(distance_m, units),
+            format_number(bearing_deg.round()),
+            compass_point(bearing_deg)
+        ),
+        None => "over the pad".to_string(),
+    }
+}
+
+/// The launch field's rows: the rail exit (with a rail), and where the flight went over the
+/// ground (for a flight that left the vertical).
+fn launch_field_rows(summary: &Summary, units: Units) -> Vec<SummaryRow> {
+    let mut rows = Vec::new();
+    if let (Some(speed_m_s), Some(t_s)) = (summary.rail_exit_speed_m_s, summary.rail_exit_time_s) {
+        rows.push(SummaryRow {
+            id: "rail-exit-speed",
+            label: "Rail exit speed",
+            value: format!(
+                "{} at {}\u{a0}s",
+                Dimension::Speed.format(speed_m_s, units),
+                format_number(t_s)
+            ),
+            exact: Some(speed_m_s),
+        });
+    }
+    let off_the_vertical = summary.max_horizontal_distance_m > 0.0;
+    if !off_the_vertical {
+        return rows;
+    }
+    let row = |id, label, value| SummaryRow { id, label, value, exact: None };
+    if let Some(distance_m) = summary.apogee_distance_m {
+        rows.push(row(
+            "apogee-position",
+            "Apogee over the ground",
+            place(distance_m, summary.apogee_bearing_deg, units),
+        ));
+    }
+    if let (Some(east_m), Some(north_m), Some(distance_m)) =
+        (summary.landing_east_m, summary.landing_north_m, summary.landing_distance_m)
+    {
+        rows.push(SummaryRow {
+            exact: Some(distance_m),
+            ..row(
+                "landing-distance",
+                "Landing point",
+                place(distance_m, summary.landing_bearing_deg, units),
+            )
+        });
+        let length = |value: f64| Dimension::Length.format(value, units);
+        rows.push(SummaryRow {
+            exact: Some(east_m),
+            ..row("landing-east", "Landing, east of the pad", length(east_m))
+        });
+        rows.push(SummaryRow {
+            exact: Some(north_m),
+            ..row("landing-north", "Landing, north of the pad", length(north_m))
+        });
+    }
+    if let Some(drift_m) = summary.drift_m {
+        rows.push(row(
+            "drift",
+            "Drift under the parachute",
+            Dimension::Length.format(drift_m, units),
+        ));
+    }
+    rows.push(row(
+        "max-distance",
+        "Farthest from the pad",
+        format!(
+            "{} at {}\u{a0}s",
+            Dimension::Length.format(summary.max_horizontal_distance_m, units),
+            format_number(summary.max_horizontal_distance_time_s)
+        ),
+    ));
+    if let Some(angle_deg) = summary.burnout_path_angle_deg {
+        let value = format!("{}° above the horizontal", format_significant(angle_deg, 3));
+        rows.push(row("burnout-path-angle", "Path angle at burnout", value));
+    }
+    rows
+}
+
+/// The launch field's warnings about the flight, in words.
+pub fn summary_warnings(summary: &Summary) -> Vec<String> {
+    summary.warnings.iter().map(ToString::to_string).collect()
 }
 
 /// The flight's outcome in words, in `units`: "Does not lift off: thrust 899.2 lbf is less than
@@ -181,6 +272,29 @@ pub fn models_line(scenario: &Scenario, units: Units) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_flight_off_the_vertical_shows_where_it_went_and_a_vertical_one_does_not() {
+        let mut scenario = crate::presets::preset("estes-c6-parachute").unwrap().scenario.clone();
+        let vertical = crate::sim::simulate_scenario(&scenario).unwrap().summary;
+        let ids = |summary: &Summary| -> Vec<&str> {
+            summary_rows(summary, Units::Si).iter().map(|r| r.id).collect()
+        };
+        assert!(!ids(&vertical).contains(&"landing-distance"), "{:?}", ids(&vertical));
+        scenario.launch =
+            crate::sim::Launch { rail_length_m: 1.0, angle_deg: 10.0, azimuth_deg: 90.0 };
+        scenario.wind.speed_m_s = 3.0;
+        scenario.wind.from_deg = 270.0;
+        let tilted = crate::sim::simulate_scenario(&scenario).unwrap().summary;
+        let rows = summary_rows(&tilted, Units::Si);
+        let find = |id| rows.iter().find(|r| r.id == id).unwrap_or_else(|| panic!("no {id}"));
+        assert_eq!(find("landing-east").exact, tilted.landing_east_m);
+        assert_eq!(find("rail-exit-speed").exact, tilted.rail_exit_speed_m_s);
+        assert!(find("landing-distance").value.ends_with("(E)"), "{:?}", find("landing-distance"));
+        assert!(find("apogee-position").value.contains("towards"));
+        let us = summary_rows(&tilted, Units::UsCustomary);
+        assert!(us.iter().any(|r| r.id == "landing-east" && r.value.ends_with(" ft")));
+    }
     use crate::sim::{simulate, Inputs};
 
     #[test]

@@ -44,6 +44,8 @@ pub enum Dimension {
     Pressure,
     /// Impulse: N·s or lbf·s.
     Impulse,
+    /// An angle or a bearing: degrees in both systems.
+    Angle,
 }
 
 impl Dimension {
@@ -61,6 +63,7 @@ impl Dimension {
             Dimension::Area => ("m²", "in²"),
             Dimension::Pressure => ("Pa", "lbf/ft²"),
             Dimension::Impulse => ("N·s", "lbf·s"),
+            Dimension::Angle => ("°", "°"),
         };
         match units {
             Units::Si => si,
@@ -74,7 +77,7 @@ impl Dimension {
             return 1.0;
         }
         match self {
-            Dimension::Dimensionless | Dimension::Time => 1.0,
+            Dimension::Dimensionless | Dimension::Time | Dimension::Angle => 1.0,
             Dimension::Length | Dimension::Speed | Dimension::Acceleration => FOOT_M,
             Dimension::Force | Dimension::Impulse => POUND_FORCE_N,
             Dimension::Mass | Dimension::MassFlow => POUND_KG,
@@ -105,6 +108,13 @@ impl Dimension {
     }
 }
 
+/// The compass point nearest `bearing_deg` (degrees clockwise from north): "N", "NE", … "NW".
+pub fn compass_point(bearing_deg: f64) -> &'static str {
+    const POINTS: [&str; 8] = ["N", "NE", "E", "SE", "S", "SW", "W", "NW"];
+    let eighth = (bearing_deg.rem_euclid(360.0) / 45.0).round() as usize % 8;
+    POINTS[eighth]
+}
+
 /// The units' name for a select: "SI" or "US customary".
 pub fn units_label(units: Units) -> &'static str {
     match units {
@@ -117,7 +127,7 @@ pub fn units_label(units: Units) -> &'static str {
 mod tests {
     use super::*;
 
-    const ALL: [Dimension; 11] = [
+    const ALL: [Dimension; 12] = [
         Dimension::Dimensionless,
         Dimension::Time,
         Dimension::Length,
@@ -129,7 +139,15 @@ mod tests {
         Dimension::Area,
         Dimension::Pressure,
         Dimension::Impulse,
+        Dimension::Angle,
     ];
+
+    #[test]
+    fn bearings_name_their_nearest_compass_point() {
+        let named: Vec<&str> =
+            [0.0, 22.4, 22.6, 90.0, 180.0, 270.0, 337.6, 360.0, -45.0].map(compass_point).to_vec();
+        assert_eq!(named, ["N", "N", "NE", "E", "S", "W", "N", "N", "NW"]);
+    }
 
     #[test]
     fn si_is_shown_as_it_is() {

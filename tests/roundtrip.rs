@@ -14,8 +14,8 @@ use rocket_sim::share::{from_fragment, from_stored, to_fragment, to_stored};
 use rocket_sim::sim::drag::DragModel;
 use rocket_sim::sim::recovery::{Deployment, Parachute};
 use rocket_sim::sim::{
-    simulate_scenario, EventKind, Integrator, IntegratorSettings, MotorSpec, Outcome, Scenario,
-    Stage,
+    simulate_scenario, EventKind, Integrator, IntegratorSettings, Launch, MotorSpec, Outcome,
+    Scenario, Stage, Wind, WindProfile,
 };
 use std::path::{Path, PathBuf};
 
@@ -62,6 +62,9 @@ fn generated() -> Vec<(&'static str, Scenario)> {
     let mut transonic = model_rocket(builtin("F50T"));
     (transonic.drag, transonic.stages[0].dry_mass_kg) = (table, 0.15);
     let with_chute = |deploy| Scenario { parachute: chute(deploy), ..model_rocket(builtin("C6")) };
+    let mut tilted_windy = with_chute(Deployment::Burnout { delay_s: 5.0 });
+    tilted_windy.launch = Launch { rail_length_m: 1.0, angle_deg: 8.0, azimuth_deg: 300.0 };
+    tilted_windy.wind = Wind { speed_m_s: 4.5, from_deg: 250.0, profile: WindProfile::OPEN_GROUND };
     let with_method = |method, rtol, atol| {
         let mut scenario = model_rocket(builtin("C6"));
         scenario.integrator = IntegratorSettings { method, dt_s: 0.02, rtol, atol };
@@ -77,6 +80,7 @@ fn generated() -> Vec<(&'static str, Scenario)> {
         ("integrator-euler", with_method(Integrator::Euler, 1e-9, 1e-9)),
         ("integrator-rk4", with_method(Integrator::Rk4, 1e-9, 1e-9)),
         ("integrator-dopri5", with_method(Integrator::Dopri5, 1e-7, 1e-8)),
+        ("tilted-windy", tilted_windy),
     ]
 }
 

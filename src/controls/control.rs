@@ -5,7 +5,8 @@
 use super::field::Field;
 use crate::sim::limits::Range;
 use crate::sim::member::{
-    DragMember, IntegratorMember, Member, MotorMember, ParachuteMember, StageMember,
+    DragMember, IntegratorMember, LaunchMember, Member, MotorMember, ParachuteMember, StageMember,
+    WindMember,
 };
 use crate::sim::recovery::Deployment;
 use crate::sim::{MotorSpec, Problem, Scenario, ScenarioError, Units};
@@ -42,6 +43,16 @@ pub enum ControlId {
     RelativeTolerance,
     /// Dormand–Prince's absolute tolerance.
     AbsoluteTolerance,
+    /// The launch rail's length.
+    RailLength,
+    /// The rail's tilt from the vertical.
+    RailTilt,
+    /// The bearing the rail is tilted towards.
+    RailAzimuth,
+    /// The wind's speed.
+    WindSpeed,
+    /// The bearing the wind blows from.
+    WindFrom,
 }
 
 impl ControlId {
@@ -64,6 +75,11 @@ impl ControlId {
             ControlId::ChuteDeploy => "Parachute opening".to_string(),
             ControlId::RelativeTolerance => "Relative tolerance".to_string(),
             ControlId::AbsoluteTolerance => "Absolute tolerance".to_string(),
+            ControlId::RailLength => "Launch rail length".to_string(),
+            ControlId::RailTilt => "Rail tilt from vertical".to_string(),
+            ControlId::RailAzimuth => "Tilted towards".to_string(),
+            ControlId::WindSpeed => "Wind speed".to_string(),
+            ControlId::WindFrom => "Wind from".to_string(),
         }
     }
 
@@ -88,7 +104,9 @@ impl ControlId {
             ControlId::StageDelay(_) => Dimension::Time,
             ControlId::StageThrust(_) => Dimension::Force,
             ControlId::StageBurnRate(_) => Dimension::MassFlow,
-            ControlId::ChuteDiameter => Dimension::Length,
+            ControlId::ChuteDiameter | ControlId::RailLength => Dimension::Length,
+            ControlId::RailTilt | ControlId::RailAzimuth | ControlId::WindFrom => Dimension::Angle,
+            ControlId::WindSpeed => Dimension::Speed,
             ControlId::ChuteDeploy => match scenario.parachute.map(|p| p.deploy) {
                 Some(Deployment::Altitude { .. }) => Dimension::Length,
                 _ => Dimension::Time,
@@ -128,6 +146,11 @@ impl ControlId {
             }),
             ControlId::RelativeTolerance => Some(scenario.integrator.rtol),
             ControlId::AbsoluteTolerance => Some(scenario.integrator.atol),
+            ControlId::RailLength => Some(scenario.launch.rail_length_m),
+            ControlId::RailTilt => Some(scenario.launch.angle_deg),
+            ControlId::RailAzimuth => Some(scenario.launch.azimuth_deg),
+            ControlId::WindSpeed => Some(scenario.wind.speed_m_s),
+            ControlId::WindFrom => Some(scenario.wind.from_deg),
             ControlId::Motor(_) | ControlId::Stages | ControlId::Drag => None,
         }
     }
@@ -158,6 +181,11 @@ impl ControlId {
             }),
             ControlId::RelativeTolerance => Some(&mut scenario.integrator.rtol),
             ControlId::AbsoluteTolerance => Some(&mut scenario.integrator.atol),
+            ControlId::RailLength => Some(&mut scenario.launch.rail_length_m),
+            ControlId::RailTilt => Some(&mut scenario.launch.angle_deg),
+            ControlId::RailAzimuth => Some(&mut scenario.launch.azimuth_deg),
+            ControlId::WindSpeed => Some(&mut scenario.wind.speed_m_s),
+            ControlId::WindFrom => Some(&mut scenario.wind.from_deg),
             ControlId::Field(_) | ControlId::Motor(_) | ControlId::Stages | ControlId::Drag => None,
         }
     }
@@ -295,8 +323,12 @@ pub fn member_owner(member: Member) -> Option<ControlId> {
         | Member::Pinned
         | Member::PinnedFlight(_)
         | Member::Dispersion(_)
-        | Member::Launch(_)
-        | Member::Wind(_) => return None,
+        | Member::Wind(WindMember::ReferenceHeight | WindMember::Exponent) => return None,
+        Member::Launch(LaunchMember::RailLength) => ControlId::RailLength,
+        Member::Launch(LaunchMember::Angle) => ControlId::RailTilt,
+        Member::Launch(LaunchMember::Azimuth) => ControlId::RailAzimuth,
+        Member::Wind(WindMember::Speed) => ControlId::WindSpeed,
+        Member::Wind(WindMember::From) => ControlId::WindFrom,
         Member::Stages => ControlId::Stages,
         Member::Stage(0, StageMember::DryMass) => ControlId::Field(Field::InitialMass),
         Member::Stage(0, StageMember::Motor(MotorMember::Thrust)) => {

@@ -3,6 +3,7 @@
 
 use super::choice_select::ChoiceSelect;
 use super::labeled_number::LabeledNumber;
+use super::launch_controls::LaunchControls;
 use super::motor_picker::MotorPicker;
 use super::parachute_controls::ParachuteControls;
 use super::scenario_io::ScenarioIo;
@@ -36,6 +37,7 @@ pub fn AdvancedPanel() -> impl IntoView {
             <MotorPicker index=0 />
             <StagesEditor />
             <ParachuteControls />
+            <LaunchControls />
             <fieldset class="control tolerances">
                 <legend>"Dormand\u{2013}Prince tolerances"</legend>
                 <LabeledNumber control=ControlId::RelativeTolerance label="Relative " />

@@ -20,6 +20,7 @@ mod help;
 mod integrator_select;
 mod key_figures;
 mod labeled_number;
+mod launch_controls;
 mod lift_advice;
 mod motor_picker;
 mod number_box;

@@ -2,7 +2,7 @@
 
 use crate::page::pinned::SharedFlight;
 use crate::sim::{Outcome, Units};
-use crate::summary_rows::{outcome_text, summary_rows};
+use crate::summary_rows::{outcome_text, summary_rows, summary_warnings};
 use leptos::prelude::*;
 
 /// The summary of `flight`, with the outcome and a note when it is not the current inputs'.
@@ -56,6 +56,17 @@ pub fn SummaryPanel(
                 }}
             </p>
             <dl class="figures">{rows}</dl>
+            <ul class="warnings" data-testid="summary-warnings">
+                {move || {
+                    flight
+                        .get()
+                        .map(|f| summary_warnings(&f.flight.summary))
+                        .unwrap_or_default()
+                        .into_iter()
+                        .map(|warning| view! { <li class="warning">{warning}</li> })
+                        .collect_view()
+                }}
+            </ul>
         </section>
     }
 }

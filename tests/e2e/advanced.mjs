@@ -153,7 +153,8 @@ export async function advanced(page) {
     const reference = await referenceFlightMs(page);
     const limitMs = Math.max(1000, 100 * reference);
     const measured = [];
-    for (const file of ["budget-fixed-step.json", "budget-adaptive.json", "budget-adaptive-us1976.json"]) {
+    const budgets = ["budget-fixed-step", "budget-adaptive", "budget-adaptive-us1976"];
+    for (const file of budgets.flatMap((name) => [`${name}.json`, `${name}-windy.json`])) {
       await page.evaluate(() => delete document.documentElement.dataset.simulateMs);
       await page.getByTestId("load-scenario").setInputFiles(resolve(directory, file));
       await page.waitForFunction((f) => document.querySelector('[data-testid="scenario-status"]').innerText.includes(f), file);
@@ -202,6 +203,33 @@ export async function advanced(page) {
     assert(saved.stages.length === 2 && saved.stages[1].ignition_delay_s === 0.2, JSON.stringify(saved.stages));
     await page.getByTestId("initial-mass-number").fill("0.05");
     await page.waitForFunction(() => /upper stages/.test(document.querySelector('[data-testid="initial-mass-error"]').innerText));
+    await page.getByTestId("reset").click();
+    await apogeeIs(page, "40 070 m");
+  });
+
+  await check("advanced: the launch rail and the wind tilt the flight, name their bearings, and refuse an impossible tilt beside its box", async () => {
+    await page.getByTestId("reset").click();
+    await apogeeIs(page, "40 070 m");
+    if (!(await page.locator("details.advanced").evaluate((d) => d.open))) await page.locator("details.advanced > summary").click();
+    assert((await page.getByTestId("summary-landing-east").count()) === 0, "a vertical flight in still air has no landing point");
+    const type = async (id, value) => {
+      await page.getByTestId(id).fill(value);
+      await page.getByTestId(id).blur();
+    };
+    await type("launch-rail-length", "2");
+    await type("rail-tilt-from-vertical", "10");
+    await type("tilted-towards", "90");
+    await type("wind-speed", "5");
+    await type("wind-from", "270");
+    await page.waitForFunction(() => document.querySelector('[data-testid="summary-landing-east"]') !== null);
+    assert((await text(page, "rail-compass")) === "(E)" && (await text(page, "wind-compass")) === "(W)", "compass points");
+    const east = Number(await page.getByTestId("summary-landing-east").getAttribute("data-value"));
+    assert(east > 1000, `tilted east in a west wind it lands east: ${east} m`);
+    assert(/m\/s at/.test(await text(page, "summary-rail-exit-speed")), await text(page, "summary-rail-exit-speed"));
+    await type("rail-tilt-from-vertical", "86");
+    await page.waitForFunction(() => /85/.test(document.querySelector('[data-testid="rail-tilt-from-vertical-error"]').innerText));
+    const message = await text(page, "rail-tilt-from-vertical-error");
+    assert(/Rail tilt from vertical: must be between 0 and 85 °, not 86 °/.test(message), message);
     await page.getByTestId("reset").click();
     await apogeeIs(page, "40 070 m");
   });

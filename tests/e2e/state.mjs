@@ -22,6 +22,15 @@ async function assertSameFlight(page, root, file, what) {
   const shown = { apogee: await exact(page, "apogee"), flight: await exact(page, "flight-time") };
   assert(agree(shown.apogee, expected.apogee_m, SAME_FLIGHT), `${what}: apogee ${shown.apogee} against ${expected.apogee_m}`);
   assert(agree(shown.flight, expected.flight_time_s, SAME_FLIGHT), `${what}: flight time ${shown.flight} against ${expected.flight_time_s}`);
+  // Off the vertical, the landing point too.
+  if (expected.max_horizontal_distance_m > 0) {
+    for (const [id, member] of [["landing-east", "landing_east_m"], ["landing-north", "landing_north_m"], ["landing-distance", "landing_distance_m"]]) {
+      const value = await exact(page, id);
+      assert(agree(value, expected[member], SAME_FLIGHT), `${what}: ${member} ${value} against ${expected[member]}`);
+    }
+  } else {
+    assert((await page.getByTestId("summary-landing-east").count()) === 0, `${what}: a landing point for a vertical flight`);
+  }
 }
 
 /** A fresh browser context (nothing stored) with its own page, console errors collected. */

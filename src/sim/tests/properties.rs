@@ -56,19 +56,40 @@ fn worst_case_reference() -> Scenario {
     }
 }
 
-/// The time each case may take: measured once per process.
+/// The same flight tilted into a wind growing with height: the flight in three dimensions,
+/// whose every step goes through the driver (no quiet loop) and evaluates the wind's power law.
+fn worst_case_reference_off_the_vertical() -> Scenario {
+    Scenario {
+        launch: rocket_sim_core::Launch { rail_length_m: 1.0, angle_deg: 5.0, azimuth_deg: 45.0 },
+        wind: rocket_sim_core::Wind {
+            speed_m_s: 8.0,
+            from_deg: 225.0,
+            profile: rocket_sim_core::WindProfile::OPEN_GROUND,
+        },
+        ..worst_case_reference()
+    }
+}
+
+/// The time each case may take: measured once per process, the slower of the two references.
 fn budget() -> Duration {
     static BUDGET: OnceLock<Duration> = OnceLock::new();
     *BUDGET.get_or_init(|| {
-        let start = Instant::now();
-        let result = simulate_scenario(&worst_case_reference());
-        let reference = start.elapsed();
-        assert!(
-            matches!(&result, Err(e) if matches!(e.problem, Problem::TooManySteps { .. })),
-            "{result:?}"
+        let timed = |scenario: &Scenario| {
+            let start = Instant::now();
+            let result = simulate_scenario(scenario);
+            let reference = start.elapsed();
+            assert!(
+                matches!(&result, Err(e) if matches!(e.problem, Problem::TooManySteps { .. })),
+                "{result:?}"
+            );
+            reference
+        };
+        let vertical = timed(&worst_case_reference());
+        let tilted = timed(&worst_case_reference_off_the_vertical());
+        eprintln!(
+            "worst-case references (MAX_STEPS steps): {vertical:?} vertical, {tilted:?} tilted"
         );
-        eprintln!("worst-case reference (MAX_STEPS steps): {reference:?}");
-        CASE_BUDGET.max(reference * REFERENCE_FACTOR)
+        CASE_BUDGET.max(vertical.max(tilted) * REFERENCE_FACTOR)
     })
 }
 
