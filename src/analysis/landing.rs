@@ -8,6 +8,7 @@
 //! freedom (Wilks, *Statistical Methods in the Atmospheric Sciences*, 3rd ed., §11.3). How many
 //! landings it really holds is counted too: for a spread that is not normal the two differ.
 
+use crate::sim::angles::{atan2_deg, sin_cos_deg};
 use crate::sim::LandingSpread;
 
 /// k of the 95 % ellipse: −2 ln 0.05.
@@ -31,8 +32,17 @@ pub fn landing_spread(landings: &[[f64; 2]], field_radius_m: f64) -> Option<Land
     let half_sum = 0.5 * (see + snn);
     let radius = (0.25 * (see - snn) * (see - snn) + sen * sen).sqrt();
     let (major, minor) = (half_sum + radius, (half_sum - radius).max(0.0));
-    let angle_rad = 0.5 * libm::atan2(2.0 * sen, see - snn);
-    let (sin, cos) = (libm::sin(angle_rad), libm::cos(angle_rad));
+    // The major axis's direction: an eigenvector of the major eigenvalue, (sen, major − see),
+    // or along east or north when the spread has no correlation.
+    let (ax, ay) = if sen != 0.0 {
+        (sen, major - see)
+    } else if see >= snn {
+        (1.0, 0.0)
+    } else {
+        (0.0, 1.0)
+    };
+    let length = (ax * ax + ay * ay).sqrt();
+    let (cos, sin) = (ax / length, ay / length);
     let inside = centred()
         .filter(|&(e, n)| {
             let (along, across) = (e * cos + n * sin, -e * sin + n * cos);
@@ -51,7 +61,7 @@ pub fn landing_spread(landings: &[[f64; 2]], field_radius_m: f64) -> Option<Land
         landings.iter().filter(|&&[e, n]| (e * e + n * n).sqrt() <= field_radius_m).count();
     let farthest_m = landings.iter().map(|&[e, n]| (e * e + n * n).sqrt()).fold(0.0, f64::max);
     // The bearing of the major axis, clockwise from north, folded into [0, 180).
-    let bearing_deg = (90.0 - angle_rad.to_degrees()).rem_euclid(180.0);
+    let bearing_deg = atan2_deg(cos, sin).rem_euclid(180.0);
     Some(LandingSpread {
         count: landings.len() as u32,
         mean_east_m,
@@ -67,13 +77,12 @@ pub fn landing_spread(landings: &[[f64; 2]], field_radius_m: f64) -> Option<Land
 
 /// The ellipse's outline: `points` points (east, north), m, around it.
 pub fn ellipse_outline(spread: &LandingSpread, points: usize) -> Vec<(f64, f64)> {
-    let angle_rad = (90.0 - spread.ellipse_bearing_deg).to_radians();
-    let (sin, cos) = (libm::sin(angle_rad), libm::cos(angle_rad));
+    // The major axis's direction (east, north): the sine and cosine of its bearing.
+    let (cos, sin) = sin_cos_deg(spread.ellipse_bearing_deg);
     (0..=points)
         .map(|i| {
-            let t = std::f64::consts::TAU * i as f64 / points as f64;
-            let (a, b) =
-                (spread.ellipse_major_m * libm::cos(t), spread.ellipse_minor_m * libm::sin(t));
+            let (s, c) = sin_cos_deg(360.0 * i as f64 / points as f64);
+            let (a, b) = (spread.ellipse_major_m * c, spread.ellipse_minor_m * s);
             (spread.mean_east_m + a * cos - b * sin, spread.mean_north_m + a * sin + b * cos)
         })
         .collect()

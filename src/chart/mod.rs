@@ -8,6 +8,7 @@
 mod analysis;
 mod describe;
 mod draw;
+mod ground;
 mod labels;
 mod markers;
 mod report;
@@ -21,6 +22,7 @@ pub use describe::{describe, table_rows, TableRow};
 pub use draw::{
     draw_chart, line_css, text_scale_for_width, ChartLine, ChartStyle, Drawn, LineLook, PlotFrame,
 };
+pub use ground::{draw_side_view, draw_top_view, GroundFlight, TopMarks};
 pub use labels::{place_labels, Label, LabelSpace, Labels};
 pub use markers::{markers, Marker, MarkerKind};
 pub use report::{draw_report, report_height_css, ReportContent, ReportFlight};

@@ -8,7 +8,7 @@
 /// turn and a remainder of at most 45°, whose sine and cosine are their Taylor series to the term below
 /// 1e-17 (x¹⁹/19! and x¹⁸/18! at π/4: Abramowitz & Stegun 4.3.65–66); the quarter turn then
 /// swaps and signs them exactly.
-pub(crate) fn sin_cos_deg(degrees: f64) -> (f64, f64) {
+pub fn sin_cos_deg(degrees: f64) -> (f64, f64) {
     let quarter = (degrees / 90.0).round();
     let x = (degrees - 90.0 * quarter).to_radians();
     let x2 = x * x;
@@ -31,7 +31,7 @@ pub(crate) fn sin_cos_deg(degrees: f64) -> (f64, f64) {
 
 /// The angle of (x, y) from the x axis towards the y axis, degrees in (−180, 180], by
 /// libm's `atan2` (the same bits on every platform).
-pub(crate) fn atan2_deg(y: f64, x: f64) -> f64 {
+pub fn atan2_deg(y: f64, x: f64) -> f64 {
     libm::atan2(y, x).to_degrees()
 }
 

@@ -73,6 +73,11 @@ impl Wind {
         *self == Wind::default()
     }
 
+    /// The wind's velocity (east, north) at height `altitude_m`, m/s.
+    pub fn velocity_at(&self, altitude_m: f64) -> [f64; 2] {
+        self.field().velocity_at(altitude_m)
+    }
+
     /// The wind as the equations use it.
     pub(crate) fn field(&self) -> WindField {
         let (sin_from, cos_from) = sin_cos_deg(self.from_deg);

@@ -7,6 +7,7 @@
 //! with its defects fixed: drag opposes velocity, the rocket rests on the pad until thrust
 //! exceeds weight, and liftoff, burnout, apogee and landing are events located in time.
 
+pub mod angles;
 pub mod atmosphere;
 pub mod dopri5;
 pub mod drag;
@@ -20,7 +21,6 @@ pub mod recovery;
 pub mod report_algorithm;
 pub mod scenario;
 
-mod angles;
 mod constants;
 mod dynamics;
 mod error;

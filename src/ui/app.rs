@@ -9,6 +9,7 @@ use super::display_options::DisplayOptions;
 use super::events_table::EventsTable;
 use super::example_picker::ExamplePicker;
 use super::field_control::FieldControl;
+use super::ground_views::GroundViews;
 use super::help::AboutModel;
 use super::integrator_select::IntegratorSelect;
 use super::key_figures::KeyFigures;
@@ -117,6 +118,7 @@ pub fn Page() -> impl IntoView {
                         <ResultActions />
                     </div>
                     <PinnedLegend />
+                    <GroundViews />
                 </div>
                 <div class="results-main">
                     <div class="charts">{charts}</div>

@@ -140,6 +140,7 @@ pub fn DispersionPanel() -> impl IntoView {
             let (apogees_m, landings_m) = (collected.apogees_m, collected.landings_m);
             let run = LastRun { rocket: (*scenario).clone(), settings, apogees_m, landings_m };
             state.scenario.update(|s| keep_result(s, &run, outcome));
+            state.last_dispersion.set(Some(std::sync::Arc::new(run.clone())));
             last_run.set_value(Some(run));
         });
     };

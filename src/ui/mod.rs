@@ -16,6 +16,7 @@ mod events_table;
 mod example_picker;
 mod field_control;
 mod files;
+mod ground_views;
 mod help;
 mod integrator_select;
 mod key_figures;

@@ -5,6 +5,7 @@ use super::clock::now_ms;
 use crate::analysis::report::report_run;
 use crate::chart::Quantity;
 use crate::controls::{message_at, owner, parse_number, ControlId, Drafts, NumberError};
+use crate::page::dispersion_run::LastRun;
 use crate::page::editing::{edited, stale_draft, with_rocket, DragShape};
 use crate::page::pinned::{pinned_flights, same_list, PinnedFlight, SharedFlight};
 use crate::sim::report_algorithm::ReportRun;
@@ -88,6 +89,8 @@ pub struct AppState {
     pub show_report: RwSignal<bool>,
     /// That run, while shown and the rocket is of the report's kind.
     pub report_run: Memo<Option<Arc<ReportRun>>>,
+    /// The last dispersion run (its rocket, settings, apogees and landings), for the top view.
+    pub last_dispersion: RwSignal<Option<Arc<LastRun>>>,
 }
 
 impl AppState {
@@ -146,6 +149,7 @@ impl AppState {
             flow_open: RwSignal::new(false),
             show_report,
             report_run,
+            last_dispersion: RwSignal::new(None),
         }
     }
 

@@ -1,0 +1,98 @@
+//! The side and top views of a flight off the vertical (the current one and the pinned ones),
+//! with the last dispersion's landings on the top view; shown only when a flight leaves the
+//! vertical.
+
+use super::state::AppState;
+use super::tool_canvas::ToolCanvas;
+use crate::analysis::landing::{ellipse_outline, landing_spread};
+use crate::chart::{draw_side_view, draw_top_view, GroundFlight, LineLook, TopMarks};
+use crate::sim::{Flight, Units};
+use crate::units::Dimension;
+use leptos::prelude::*;
+use std::sync::Arc;
+
+/// Points around the ellipse.
+const ELLIPSE_POINTS: usize = 72;
+
+/// The side and top views.
+#[component]
+pub fn GroundViews() -> impl IntoView {
+    let state = expect_context::<AppState>();
+    // The flights drawn: the current one first, then every pinned one that flew.
+    let flights = Memo::new(move |_| {
+        let mut all: Vec<(Arc<Flight>, LineLook)> = Vec::new();
+        if let Some(shown) = state.shown.get() {
+            all.push((shown.flight.clone(), LineLook::Current));
+        }
+        for pinned in state.pinned.get() {
+            if let Ok(shared) = &pinned.flight {
+                all.push((shared.flight.clone(), LineLook::Pinned(pinned.look)));
+            }
+        }
+        all
+    });
+    let off_the_vertical =
+        Memo::new(move |_| flights.with(|all| all.iter().any(|(f, _)| !f.track.is_empty())));
+    let side = move |area: &_, style: &_| {
+        let all = flights.get();
+        let drawn: Vec<GroundFlight> =
+            all.iter().map(|(flight, look)| GroundFlight { flight, look: *look }).collect();
+        draw_side_view(area, &drawn, style).map_err(|e| e.to_string())
+    };
+    let top = move |area: &_, style: &_| {
+        let all = flights.get();
+        let drawn: Vec<GroundFlight> =
+            all.iter().map(|(flight, look)| GroundFlight { flight, look: *look }).collect();
+        let scenario = state.scenario.get();
+        let wind = scenario.wind;
+        // Where it blows at 10 m, an anemometer's height.
+        let wind_m_s = (!wind.is_calm()).then(|| wind.velocity_at(10.0));
+        // The last dispersion's landings, if they are of this rocket.
+        let landings: Vec<[f64; 2]> = state
+            .last_dispersion
+            .get()
+            .filter(|run| run.rocket == scenario.to_pin())
+            .map(|run| run.landings_m.clone())
+            .unwrap_or_default();
+        let ellipse = landing_spread(&landings, 0.0)
+            .map(|s| ellipse_outline(&s, ELLIPSE_POINTS))
+            .unwrap_or_default();
+        let marks = TopMarks { wind_m_s, landings_m: &landings, ellipse_m: &ellipse };
+        draw_top_view(area, &drawn, &marks, style).map_err(|e| e.to_string())
+    };
+    let describe = move |view: &str| {
+        let units = state.units.get();
+        let summary = state.shown.get().map(|f| f.flight.summary.clone()).unwrap_or_default();
+        describe_view(view, &summary, units)
+    };
+    view! {
+        <Show when=move || off_the_vertical.get()>
+            <section class="ground-views" data-testid="ground-views" aria-label="Where it goes">
+                <h2>"Where it goes"</h2>
+                <ToolCanvas test_id="side-view" label=Signal::derive(move || describe("side")) paint=side />
+                <ToolCanvas test_id="top-view" label=Signal::derive(move || describe("top")) paint=top />
+            </section>
+        </Show>
+    }
+}
+
+/// The views in words, for screen readers.
+fn describe_view(view: &str, summary: &crate::sim::Summary, units: Units) -> String {
+    let length = |m: f64| Dimension::Length.format(m, units);
+    match view {
+        "side" => format!(
+            "Side view: altitude against distance from the pad. The apogee, {}, is {} from the pad; the farthest point is {} away.",
+            length(summary.apogee_m),
+            length(summary.apogee_distance_m.unwrap_or(0.0)),
+            length(summary.max_horizontal_distance_m)
+        ),
+        _ => match (summary.landing_east_m, summary.landing_north_m) {
+            (Some(east), Some(north)) => format!(
+                "Top view, north up: the ground track from the pad to the landing point, {} east and {} north of the pad.",
+                length(east),
+                length(north)
+            ),
+            _ => "Top view, north up: the ground track from the pad.".to_string(),
+        },
+    }
+}
