@@ -111,7 +111,7 @@ impl Dimension {
 /// The compass point nearest `bearing_deg` (degrees clockwise from north): "N", "NE", … "NW".
 pub fn compass_point(bearing_deg: f64) -> &'static str {
     const POINTS: [&str; 8] = ["N", "NE", "E", "SE", "S", "SW", "W", "NW"];
-    let eighth = (bearing_deg.rem_euclid(360.0) / 45.0).round() as usize % 8;
+    let eighth = (crate::sim::angles::bearing_deg(bearing_deg) / 45.0).round() as usize % 8;
     POINTS[eighth]
 }
 

@@ -11,6 +11,7 @@
 
 use super::landing::landing_spread;
 use super::stats::{histogram, share_within, Stats};
+use crate::sim::angles::bearing_deg;
 use crate::sim::drag::DragModel;
 use crate::sim::limits;
 use crate::sim::member::{DispersionMember, Member};
@@ -174,18 +175,18 @@ pub fn perturbed(scenario: &Scenario, spec: &DispersionSpec, index: u64) -> Scen
     );
     flight.wind.speed_m_s *= wind_speed;
     if u.wind_direction_deg > 0.0 {
-        flight.wind.from_deg = (flight.wind.from_deg + wind_turn_deg).rem_euclid(360.0);
+        flight.wind.from_deg = bearing_deg(flight.wind.from_deg + wind_turn_deg);
     }
     if u.tilt_deg > 0.0 {
         let launch = &mut flight.launch;
         if launch.angle_deg == 0.0 {
             // Upright, the rail leans any way: a bearing drawn over the whole circle.
-            launch.azimuth_deg = (180.0 + lean).rem_euclid(360.0);
+            launch.azimuth_deg = bearing_deg(180.0 + lean);
         }
         let tilt_deg = launch.angle_deg + tilt_change_deg;
         // Past the vertical, it leans the other way.
         if tilt_deg < 0.0 {
-            launch.azimuth_deg = (launch.azimuth_deg + 180.0).rem_euclid(360.0);
+            launch.azimuth_deg = bearing_deg(launch.azimuth_deg + 180.0);
         }
         launch.angle_deg = tilt_deg.abs().min(limits::RAIL_TILT.max);
     }

@@ -61,7 +61,14 @@ pub fn landing_spread(landings: &[[f64; 2]], field_radius_m: f64) -> Option<Land
         landings.iter().filter(|&&[e, n]| (e * e + n * n).sqrt() <= field_radius_m).count();
     let farthest_m = landings.iter().map(|&[e, n]| (e * e + n * n).sqrt()).fold(0.0, f64::max);
     // The bearing of the major axis, clockwise from north, folded into [0, 180).
-    let bearing_deg = atan2_deg(cos, sin).rem_euclid(180.0);
+    let bearing = atan2_deg(cos, sin);
+    let bearing_deg = if bearing < 0.0 {
+        bearing + 180.0
+    } else if bearing >= 180.0 {
+        bearing - 180.0
+    } else {
+        bearing
+    };
     Some(LandingSpread {
         count: landings.len() as u32,
         mean_east_m,

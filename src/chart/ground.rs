@@ -270,17 +270,23 @@ pub fn draw_top_view<DB: DrawingBackend>(
         }
     }
     if let Some(wind) = marks.wind_m_s.filter(|w| w[0] != 0.0 || w[1] != 0.0) {
-        draw_wind_arrow(&chart, wind, (e_range, n_range), style)?;
+        let landing = flights
+            .iter()
+            .find(|f| f.look == LineLook::Current)
+            .and_then(|f| f.flight.event(EventKind::Landing))
+            .map_or((0.0, 0.0), |e| (shown(e.track.east_m), shown(e.track.north_m)));
+        draw_wind_arrow(&chart, wind, (e_range, n_range), landing, style)?;
     }
     area.present()
 }
 
-/// The wind's arrow in the view's top right corner, pointing where the wind blows, with its
-/// speed.
+/// The wind's arrow in the corner of the view farthest from `avoid` (the landing point),
+/// pointing where the wind blows, with its speed under it.
 fn draw_wind_arrow<DB: DrawingBackend, X, Y>(
     chart: &ChartContext<DB, Cartesian2d<X, Y>>,
     wind_m_s: [f64; 2],
     (e, n): (Range<f64>, Range<f64>),
+    avoid: (f64, f64),
     style: &ChartStyle,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>
 where
@@ -289,9 +295,18 @@ where
 {
     let speed = (wind_m_s[0] * wind_m_s[0] + wind_m_s[1] * wind_m_s[1]).sqrt();
     let (ux, uy) = (wind_m_s[0] / speed, wind_m_s[1] / speed);
-    // A tenth of the view long, around a point in from the top right corner.
-    let length = 0.1 * (e.end - e.start).min(n.end - n.start);
-    let centre = (e.end - 1.2 * length, n.end - 1.2 * length);
+    // An eighth of the view long, its middle in from a corner.
+    let length = 0.125 * (e.end - e.start).min(n.end - n.start);
+    let inset = 1.1 * length;
+    let corners = [
+        (e.start + inset, n.end - inset),
+        (e.end - inset, n.end - inset),
+        (e.start + inset, n.start + 1.6 * inset),
+        (e.end - inset, n.start + 1.6 * inset),
+    ];
+    let away = |c: &(f64, f64)| (c.0 - avoid.0).powi(2) + (c.1 - avoid.1).powi(2);
+    let centre =
+        corners.into_iter().max_by(|a, b| away(a).total_cmp(&away(b))).unwrap_or(corners[0]);
     let tail = (centre.0 - ux * length / 2.0, centre.1 - uy * length / 2.0);
     let head = (centre.0 + ux * length / 2.0, centre.1 + uy * length / 2.0);
     // Barbs 0.5 rad either side of the shaft: cos 0.5 and sin 0.5.
@@ -308,7 +323,8 @@ where
     plot.draw(&PathElement::new(vec![barb(1.0), head, barb(-1.0)], stroke))?;
     let label = format!("Wind {}", Dimension::Speed.format(speed, style.units));
     let font = (FONT, px(style, 12.0 * style.text_scale)).into_font().color(&INK);
-    plot.draw(&Text::new(label, (tail.0 - 0.4 * length, tail.1 - 0.5 * length), font))?;
+    let below = (centre.0 - 0.9 * length, centre.1 - 0.75 * length);
+    plot.draw(&Text::new(label, below, font))?;
     Ok(())
 }
 

@@ -29,6 +29,18 @@ pub fn sin_cos_deg(degrees: f64) -> (f64, f64) {
     }
 }
 
+/// `degrees` as a bearing in [0, 360) (without `rem_euclid`, whose `fmod` costs the page's
+/// bundle a kilobyte).
+pub fn bearing_deg(degrees: f64) -> f64 {
+    let turned = degrees - 360.0 * (degrees / 360.0).floor();
+    // A rounding can leave 360 itself (for −1e-17): that is north.
+    if turned >= 360.0 {
+        0.0
+    } else {
+        turned
+    }
+}
+
 /// The angle of (x, y) from the x axis towards the y axis, degrees in (−180, 180], by
 /// libm's `atan2` (the same bits on every platform).
 pub fn atan2_deg(y: f64, x: f64) -> f64 {
@@ -58,6 +70,16 @@ mod tests {
             let ulps = |a: f64, b: f64| (a - b).abs() / f64::EPSILON;
             assert!(ulps(sin, s) <= 4.0 && ulps(cos, c) <= 4.0, "{degrees}°: {sin} {s} {cos} {c}");
         }
+    }
+
+    #[test]
+    fn bearings_are_folded_into_one_turn() {
+        for (degrees, bearing) in
+            [(0.0, 0.0), (360.0, 0.0), (-90.0, 270.0), (725.0, 5.0), (-1e-17, 0.0)]
+        {
+            assert_eq!(bearing_deg(degrees), bearing, "{degrees}");
+        }
+        assert_eq!(bearing_deg(359.5), 359.5);
     }
 
     #[test]

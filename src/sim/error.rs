@@ -3,7 +3,6 @@
 //! fix it. Every message is written once, here; the command line prints
 //! `member: problem`, the page shows the problem beside the control that owns the member.
 
-use crate::constants::{MAX_ADAPTIVE_ATTEMPTS, MAX_STEPS};
 use crate::dopri5::StepError;
 use crate::format::{format_duration, format_number};
 use crate::limits::Range;
@@ -156,18 +155,22 @@ pub enum Problem {
         previous: f64,
     },
     /// The flight needs more integration steps or samples than one simulation may take.
-    #[error("time step {} s is too small: this flight needs more than {} steps (stopped at t = {} s); use a larger time step", format_number(*dt_s), format_number(MAX_STEPS as f64), format_number(*stopped_at_s))]
+    #[error("time step {} s is too small: this flight needs more than {} steps (stopped at t = {} s); use a larger time step", format_number(*dt_s), format_number(*steps as f64), format_number(*stopped_at_s))]
     TooManySteps {
         /// Time step (or output interval) given, s.
         dt_s: f64,
         /// Simulated time reached when the budget ran out, s.
         stopped_at_s: f64,
+        /// The budget: [`crate::MAX_STEPS`], or its share for a flight off the vertical.
+        steps: usize,
     },
     /// The adaptive integrator needs more steps than one simulation may take.
-    #[error("this flight needs more than {} adaptive steps, tried ones included (stopped at t = {} s): it is too long or too stiff; use less drag area, more mass or a looser tolerance", format_number(MAX_ADAPTIVE_ATTEMPTS as f64), format_number(*stopped_at_s))]
+    #[error("this flight needs more than {} adaptive steps, tried ones included (stopped at t = {} s): it is too long or too stiff; use less drag area, more mass or a looser tolerance", format_number(*attempts as f64), format_number(*stopped_at_s))]
     TooLong {
         /// Simulated time reached when the budget ran out, s.
         stopped_at_s: f64,
+        /// The budget: [`crate::MAX_ADAPTIVE_ATTEMPTS`], or its share for a flight off the vertical.
+        attempts: usize,
     },
     /// The fixed step is beyond the method's stability limit for the drag: each step would
     /// overcorrect the speed, and the integration oscillate or blow up.

@@ -78,7 +78,7 @@ pub fn Page() -> impl IntoView {
             <div>
                 <h1>"Rocket flight simulator"</h1>
                 <p class="tagline">
-                    "A rocket flying straight up under thrust, drag and its weight: move a slider or type a value and the flight is simulated again."
+                    "A rocket flying under thrust, drag and its weight, straight up or from a tilted rail into wind: move a slider or type a value and the flight is simulated again."
                 </p>
             </div>
             <DisplayOptions />

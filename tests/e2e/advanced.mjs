@@ -219,12 +219,23 @@ export async function advanced(page) {
     await type("launch-rail-length", "2");
     await type("rail-tilt-from-vertical", "10");
     await type("tilted-towards", "90");
+    await page.waitForFunction(() => document.querySelector('[data-testid="summary-landing-east"]') !== null);
+    const landingEast = async () => Number(await page.getByTestId("summary-landing-east").getAttribute("data-value"));
+    const still = await landingEast();
+    assert(still > 1000, `tilted east in still air it lands east: ${still} m`);
     await type("wind-speed", "5");
     await type("wind-from", "270");
-    await page.waitForFunction(() => document.querySelector('[data-testid="summary-landing-east"]') !== null);
+    await page.waitForFunction((before) => Number(document.querySelector('[data-testid="summary-landing-east"]').dataset.value) !== before, still);
     assert((await text(page, "rail-compass")) === "(E)" && (await text(page, "wind-compass")) === "(W)", "compass points");
-    const east = Number(await page.getByTestId("summary-landing-east").getAttribute("data-value"));
-    assert(east > 1000, `tilted east in a west wind it lands east: ${east} m`);
+    const windy = await landingEast();
+    // A rocket without a parachute turns into the wind (weathercocks): it lands upwind of
+    // where it would in still air.
+    assert(windy < still, `into a west wind it lands west of ${still} m: ${windy} m`);
+    for (const view of ["side-view", "top-view"]) {
+      await page.getByTestId(view).waitFor();
+      const label = await page.getByTestId(view).getAttribute("aria-label");
+      assert(/view/.test(label), `${view}: ${label}`);
+    }
     assert(/m\/s at/.test(await text(page, "summary-rail-exit-speed")), await text(page, "summary-rail-exit-speed"));
     await type("rail-tilt-from-vertical", "86");
     await page.waitForFunction(() => /85/.test(document.querySelector('[data-testid="rail-tilt-from-vertical-error"]').innerText));

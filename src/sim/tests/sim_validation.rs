@@ -256,10 +256,10 @@ fn rejects_time_step_needing_more_than_max_steps_in_bounded_time() {
         let elapsed = started.elapsed();
         let what = format!("dt {dt_s:e} s");
         assert_eq!(error.member, Member::Integrator(IntegratorMember::TimeStep), "{what}");
-        let Problem::TooManySteps { dt_s: reported, stopped_at_s } = error.problem else {
+        let Problem::TooManySteps { dt_s: reported, stopped_at_s, steps } = error.problem else {
             panic!("{what}: {error:?}");
         };
-        assert_eq!(reported, dt_s);
+        assert_eq!((reported, steps), (dt_s, MAX_STEPS));
         // Within a step of the budget: the first sample, at t = 0, counts among the samples.
         let budget_s = MAX_STEPS as f64 * dt_s;
         common::assert_close(stopped_at_s, budget_s, common::Tol::Abs(1.5 * dt_s), "stopped at");
