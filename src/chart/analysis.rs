@@ -350,7 +350,7 @@ type Cartesian<'a, DB> = ChartContext<
     Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
 >;
 
-fn cartesian<'a, DB: DrawingBackend>(
+pub(super) fn cartesian<'a, DB: DrawingBackend>(
     area: &'a DrawingArea<DB, Shift>,
     x: Range<f64>,
     y: Range<f64>,
@@ -364,7 +364,7 @@ fn cartesian<'a, DB: DrawingBackend>(
         .build_cartesian_2d(x, y)
 }
 
-fn mesh<DB: DrawingBackend>(
+pub(super) fn mesh<DB: DrawingBackend>(
     chart: &mut Cartesian<DB>,
     x_desc: &str,
     y_desc: &str,

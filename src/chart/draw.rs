@@ -195,7 +195,7 @@ pub fn draw_chart<DB: DrawingBackend>(
         .bold_line_style(GRID_COLOR.mix(0.9))
         .axis_style(AXIS_COLOR)
         .x_desc("Time (s)")
-        .y_desc(quantity.heading(style.units))
+        .y_desc(quantity.heading_of(flight, style.units))
         .label_style(label_font.clone())
         .axis_desc_style(label_font)
         .x_label_formatter(&|t| format_number(*t))

@@ -3,8 +3,9 @@
 //! apogee, the landing point, the wind's arrow, and a dispersion's landings with their 95 %
 //! ellipse). Generic over the backend, as the other charts.
 
-use super::draw::{ChartStyle, LineLook, APOGEE_COLOR, AXIS_COLOR, FONT, GRID_COLOR, INK};
-use crate::sim::{format_number, EventKind, Flight, Track, Units};
+use super::analysis::{cartesian, mesh};
+use super::draw::{ChartStyle, LineLook, APOGEE_COLOR, FONT, INK};
+use crate::sim::{EventKind, Flight, Track, Units};
 use crate::units::Dimension;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -101,11 +102,6 @@ where
     Ok(())
 }
 
-/// The axis titles' and labels' font.
-fn axis_font(style: &ChartStyle) -> TextStyle<'static> {
-    (FONT, px(style, 13.0 * style.text_scale)).into_font().color(&AXIS_COLOR)
-}
-
 fn title(label: &str, units: Units) -> String {
     format!("{label} ({})", Dimension::Length.unit(units))
 }
@@ -133,26 +129,9 @@ pub fn draw_side_view<DB: DrawingBackend>(
     let y_hi = all.map(|p| p.1).fold(0.0, f64::max);
     let x_range = padded(0.0, x_hi);
     let y_range = 0.0..padded(0.0, y_hi).end;
-    let mut chart = ChartBuilder::on(area)
-        .margin(px(style, 8.0) as i32)
-        .margin_right(px(style, 16.0) as i32)
-        .x_label_area_size(px(style, 36.0 * style.text_scale) as i32)
-        .y_label_area_size(px(style, 74.0 * style.text_scale) as i32)
-        .build_cartesian_2d(x_range.start.max(0.0)..x_range.end, y_range)?;
-    chart
-        .configure_mesh()
-        .light_line_style(GRID_COLOR)
-        .bold_line_style(GRID_COLOR.mix(0.9))
-        .axis_style(AXIS_COLOR)
-        .x_desc(title("Distance from the pad", units))
-        .y_desc(title("Altitude", units))
-        .label_style(axis_font(style))
-        .axis_desc_style(axis_font(style))
-        .x_label_formatter(&|v| format_number(*v))
-        .y_label_formatter(&|v| format_number(*v))
-        .x_labels(6)
-        .y_labels(5)
-        .draw()?;
+    let mut chart = cartesian(area, x_range.start.max(0.0)..x_range.end, y_range, style)?;
+    let (x_desc, y_desc) = (title("Distance from the pad", units), title("Altitude", units));
+    mesh(&mut chart, &x_desc, &y_desc, style)?;
     // Pinned flights first, the current one on top.
     for (flight, points) in flights.iter().zip(paths).rev() {
         draw_line(&mut chart, points, flight.look, style)?;
@@ -208,30 +187,14 @@ pub fn draw_top_view<DB: DrawingBackend>(
     extent.extend(marks.landings_m.iter().map(|&[e, n]| (shown(e), shown(n))));
     extent.extend(marks.ellipse_m.iter().map(|&(e, n)| (shown(e), shown(n))));
     let (width, height) = area.dim_in_pixel();
+    // The plot's size: what the label areas and margins (as `cartesian` sets them) leave.
     let (left, bottom) = (px(style, 74.0 * style.text_scale), px(style, 36.0 * style.text_scale));
     let plot_w = f64::from(width) - left - px(style, 24.0);
     let plot_h = f64::from(height) - bottom - px(style, 16.0);
     let (e_range, n_range) = square_ranges(&extent, plot_w, plot_h);
-    let mut chart = ChartBuilder::on(area)
-        .margin(px(style, 8.0) as i32)
-        .margin_right(px(style, 16.0) as i32)
-        .x_label_area_size(bottom as i32)
-        .y_label_area_size(left as i32)
-        .build_cartesian_2d(e_range.clone(), n_range.clone())?;
-    chart
-        .configure_mesh()
-        .light_line_style(GRID_COLOR)
-        .bold_line_style(GRID_COLOR.mix(0.9))
-        .axis_style(AXIS_COLOR)
-        .x_desc(title("East of the pad", units))
-        .y_desc(title("North of the pad", units))
-        .label_style(axis_font(style))
-        .axis_desc_style(axis_font(style))
-        .x_label_formatter(&|v| format_number(*v))
-        .y_label_formatter(&|v| format_number(*v))
-        .x_labels(6)
-        .y_labels(5)
-        .draw()?;
+    let mut chart = cartesian(area, e_range.clone(), n_range.clone(), style)?;
+    let (x_desc, y_desc) = (title("East of the pad", units), title("North of the pad", units));
+    mesh(&mut chart, &x_desc, &y_desc, style)?;
     let dot = px(style, 2.0) as i32;
     let spread = SPREAD_COLOR.mix(0.6).filled();
     let landings =

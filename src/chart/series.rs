@@ -67,6 +67,18 @@ impl Quantity {
         }
     }
 
+    /// The chart's heading for `flight`: off the vertical the velocity and the acceleration
+    /// are their vertical components ("Vertical velocity (m/s)"), as the samples hold them.
+    pub fn heading_of(self, flight: &Flight, units: Units) -> String {
+        let vertical_part =
+            !flight.track.is_empty() && matches!(self, Quantity::Velocity | Quantity::Acceleration);
+        match vertical_part {
+            // ASCII only: Unicode lower-casing would cost the bundle its tables.
+            true => format!("Vertical {}", self.heading(units).to_ascii_lowercase()),
+            false => self.heading(units),
+        }
+    }
+
     /// A short stable identifier (for element ids and test hooks).
     pub fn id(self) -> &'static str {
         match self {
@@ -217,6 +229,19 @@ impl Column {
 mod tests {
     use super::*;
     use crate::sim::{simulate, Inputs};
+
+    #[test]
+    fn off_the_vertical_the_velocity_and_acceleration_charts_say_they_are_vertical() {
+        let vertical = simulate(&Inputs::default()).unwrap();
+        assert_eq!(Quantity::Velocity.heading_of(&vertical, Units::Si), "Velocity (m/s)");
+        let mut scenario = crate::sim::Scenario::default();
+        scenario.launch.angle_deg = 5.0;
+        let tilted = crate::sim::simulate_scenario(&scenario).unwrap();
+        assert_eq!(Quantity::Velocity.heading_of(&tilted, Units::Si), "Vertical velocity (m/s)");
+        let acceleration = Quantity::Acceleration.heading_of(&tilted, Units::UsCustomary);
+        assert_eq!(acceleration, "Vertical acceleration (ft/s²)");
+        assert_eq!(Quantity::Altitude.heading_of(&tilted, Units::Si), "Altitude (m)");
+    }
 
     #[test]
     fn values_between_samples_are_interpolated_and_none_outside() {

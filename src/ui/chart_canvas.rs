@@ -114,7 +114,13 @@ pub fn ChartCanvas(
         flight
             .with(|f| f.as_ref().map(|f| describe(&f.flight, quantity, state.units.get(), pinned)))
     };
-    let heading = move || quantity.heading(state.units.get());
+    let heading = move || {
+        let units = state.units.get();
+        flight.with(|f| match f {
+            Some(f) => quantity.heading_of(&f.flight, units),
+            None => quantity.heading(units),
+        })
+    };
     view! {
         <figure class="chart">
             <figcaption>
