@@ -172,6 +172,8 @@ pub enum ComparedFigure {
     FlightTime,
     /// Speed at landing.
     ImpactSpeed,
+    /// Distance of the landing from the pad (a sweep's figure; not a column of the table).
+    LandingDistance,
 }
 
 impl ComparedFigure {
@@ -192,13 +194,14 @@ impl ComparedFigure {
             ComparedFigure::MaxSpeed => "Max speed",
             ComparedFigure::FlightTime => "Flight time",
             ComparedFigure::ImpactSpeed => "Impact speed",
+            ComparedFigure::LandingDistance => "Landing distance",
         }
     }
 
     /// The figure's dimension.
     pub fn dimension(self) -> Dimension {
         match self {
-            ComparedFigure::Apogee => Dimension::Length,
+            ComparedFigure::Apogee | ComparedFigure::LandingDistance => Dimension::Length,
             ComparedFigure::ApogeeTime | ComparedFigure::FlightTime => Dimension::Time,
             ComparedFigure::MaxSpeed | ComparedFigure::ImpactSpeed => Dimension::Speed,
         }
@@ -212,6 +215,7 @@ impl ComparedFigure {
             ComparedFigure::MaxSpeed => Some(summary.max_speed_m_s),
             ComparedFigure::FlightTime => summary.flight_time_s,
             ComparedFigure::ImpactSpeed => summary.impact_speed_m_s,
+            ComparedFigure::LandingDistance => summary.landing_distance_m,
         }
     }
 

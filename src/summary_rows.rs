@@ -4,8 +4,8 @@
 
 use crate::sim::drag::DragModel;
 use crate::sim::{
-    distinct_figures, format_number, format_significant, no_liftoff_weight, no_liftoff_when,
-    MotorSpec, Outcome, Scenario, Summary, Units,
+    distinct_figures, format_number, format_significant, no_liftoff_sentence, MotorSpec, Outcome,
+    Scenario, Summary, Units,
 };
 use crate::units::{compass_point, Dimension};
 
@@ -223,15 +223,14 @@ pub fn summary_warnings(summary: &Summary) -> Vec<String> {
 /// its weight 1 102 lbf, even with all its fuel burnt".
 pub fn outcome_text(outcome: &Outcome, units: Units) -> String {
     match outcome {
-        Outcome::NoLiftoff { thrust_n, weight_n, at_s, along_rail } => {
+        Outcome::NoLiftoff { thrust_n, weight_n, at_s, compared } => {
             let force = Dimension::Force;
             let written = |si, digits| {
                 let shown = format_significant(force.shown(si, units), digits);
                 format!("{shown} {}", force.unit(units))
             };
             let [thrust, weight] = distinct_figures([*thrust_n, *weight_n], &written);
-            let (when, compared) = (no_liftoff_when(*at_s), no_liftoff_weight(*along_rail));
-            format!("Does not lift off: thrust {thrust} is less than {compared} {weight}{when}")
+            no_liftoff_sentence(&thrust, &weight, *compared, *at_s)
         }
         other => other.to_string(),
     }
@@ -320,7 +319,7 @@ mod tests {
             thrust_n: 4_000.0,
             weight_n: 4_905.0,
             at_s: None,
-            along_rail: false,
+            compared: crate::sim::Compared::Weight,
         };
         assert_eq!(outcome_text(&outcome, Units::Si), outcome.to_string());
         let us = outcome_text(&outcome, Units::UsCustomary);

@@ -30,11 +30,15 @@ pub enum SweepInput {
     ChuteDiameter,
     /// The second stage's ignition delay.
     StageDelay,
+    /// The launch rail's tilt from the vertical.
+    RailTilt,
+    /// The wind's speed.
+    WindSpeed,
 }
 
 impl SweepInput {
     /// Every input a sweep can vary, in the page's order.
-    pub const ALL: [SweepInput; 9] = [
+    pub const ALL: [SweepInput; 11] = [
         SweepInput::Field(Field::InitialMass),
         SweepInput::Field(Field::FuelMass),
         SweepInput::Field(Field::Thrust),
@@ -44,6 +48,8 @@ impl SweepInput {
         SweepInput::Field(Field::TimeStep),
         SweepInput::ChuteDiameter,
         SweepInput::StageDelay,
+        SweepInput::RailTilt,
+        SweepInput::WindSpeed,
     ];
 
     /// The control that sets it.
@@ -52,6 +58,8 @@ impl SweepInput {
             SweepInput::Field(field) => ControlId::Field(field),
             SweepInput::ChuteDiameter => ControlId::ChuteDiameter,
             SweepInput::StageDelay => ControlId::StageDelay(1),
+            SweepInput::RailTilt => ControlId::RailTilt,
+            SweepInput::WindSpeed => ControlId::WindSpeed,
         }
     }
 
@@ -78,9 +86,17 @@ impl SweepInput {
 
     /// A sensible span around `value`: half to one and a half times it (a tenth to ten times
     /// for the time step, within its limits), or 0 to 1 for a value of 0 (a Cd of 0, no
-    /// delay).
+    /// delay); the rail's tilt from 0 to 80°, the wind from none to twice its speed (at
+    /// least 10 m/s).
     pub fn default_range(self, value: f64) -> (f64, f64) {
         let step = crate::sim::limits::TIME_STEP;
+        match self {
+            // Which tilt goes farthest: from the vertical to 80°.
+            SweepInput::RailTilt => return (0.0, 80.0),
+            // Still air to a strong wind, or twice the wind set.
+            SweepInput::WindSpeed => return (0.0, (2.0 * value).max(10.0)),
+            _ => {}
+        }
         match (self.logarithmic(), value) {
             (true, v) => ((v / 10.0).max(step.min), (v * 10.0).min(step.max)),
             (false, v) if v > 0.0 => (0.5 * v, 1.5 * v),
@@ -293,6 +309,33 @@ pub fn check_against(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_sweep_of_the_tilt_finds_the_farthest_landing_near_45_degrees_in_vacuum() {
+        // A short hard burn in vacuum (no drag), from no rail.
+        let stage = crate::sim::Stage {
+            dry_mass_kg: 1.0,
+            motor: crate::sim::MotorSpec::Constant {
+                thrust_n: 400.0,
+                fuel_mass_kg: 0.1,
+                burn_rate_kg_s: 0.4,
+            },
+            ignition_delay_s: 0.0,
+        };
+        let mut scenario = Scenario { stages: vec![stage], area_m2: 0.0, ..Scenario::default() };
+        scenario.launch.azimuth_deg = 90.0;
+        scenario.integrator.dt_s = 0.01;
+        let input = SweepInput::RailTilt;
+        assert_eq!(input.id(), "rail-tilt-from-vertical");
+        let (from, to) = input.default_range_in(&scenario).unwrap();
+        let spec = SweepSpec { input, from, to, points: 17, accuracy: SweepAccuracy::AsScenario };
+        let swept = sweep(&scenario, &spec);
+        let (best_deg, _) = swept.best(ComparedFigure::LandingDistance).unwrap();
+        assert!((best_deg - 45.0).abs() <= 5.0, "the farthest tilt is {best_deg}°");
+        // The current value (vertical) lands on the pad.
+        assert_eq!(swept.curve(ComparedFigure::LandingDistance)[0], (0.0, 0.0));
+        assert_eq!(SweepInput::WindSpeed.default_range(0.0), (0.0, 10.0));
+    }
     use crate::sim::simulate_scenario;
 
     fn thrust_sweep(accuracy: SweepAccuracy) -> SweepSpec {

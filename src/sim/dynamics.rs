@@ -168,6 +168,7 @@ impl Model {
             held: phase.held,
             carried_mass_kg: phase.carried_mass_kg,
             cos_tilt: self.rail.cos_tilt,
+            on_a_rail: self.rail.length_m > 0.0,
             laws,
         }
     }
@@ -210,8 +211,11 @@ pub(crate) struct Equations<L> {
     pub held: bool,
     /// Mass of the attached stages other than the active motor, kg.
     pub carried_mass_kg: f64,
-    /// cos θ of the rail's tilt: the share of the weight the thrust must exceed on the pad.
+    /// cos θ of the rail's tilt: on a rail, the share of the weight the thrust must exceed on
+    /// the pad; with none, the share of the thrust that must exceed the weight.
     cos_tilt: f64,
+    /// Whether a rail guides the rocket off the pad (a length above 0).
+    on_a_rail: bool,
     pub laws: L,
 }
 
@@ -220,7 +224,7 @@ impl<'a> Equations<AnyLaws<'a>> {
     pub fn as_report(&self) -> Option<Equations<ReportLaws>> {
         let laws = self.laws.as_report()?;
         let (held, carried_mass_kg, cos_tilt) = (self.held, self.carried_mass_kg, self.cos_tilt);
-        Some(Equations { held, carried_mass_kg, cos_tilt, laws })
+        Some(Equations { held, carried_mass_kg, cos_tilt, on_a_rail: self.on_a_rail, laws })
     }
 }
 
@@ -236,13 +240,18 @@ impl<L: Laws> Equations<L> {
         self.carried_mass_kg + self.motor_at(t_s).1
     }
 
-    /// The weight's share along the rail minus thrust at the pad, N (for a vertical rail,
-    /// cos θ = 1 exactly, the whole weight).
+    /// What the pad holds back, N: on a rail, the weight's share along it less the thrust;
+    /// with none (nothing guides the rocket), the weight less the thrust's upward part. For a
+    /// vertical launch, cos θ = 1 exactly: the weight less the thrust.
     #[inline(always)]
     fn weight_excess_n(&self, t_s: f64) -> f64 {
         let (thrust_n, motor_mass_kg) = self.motor_at(t_s);
         let weight_n = (self.carried_mass_kg + motor_mass_kg) * self.laws.gravity_m_s2(0.0);
-        weight_n * self.cos_tilt - thrust_n
+        if self.on_a_rail {
+            weight_n * self.cos_tilt - thrust_n
+        } else {
+            weight_n - thrust_n * self.cos_tilt
+        }
     }
 
     /// Forces and acceleration at `(t_s, state)`.

@@ -156,8 +156,8 @@ pub enum Outcome {
         weight_n: f64,
         /// That instant, s: `None` at burnout, with all the fuel burnt.
         at_s: Option<f64>,
-        /// Whether the rail is tilted (so that the weight is its share along the rail).
-        along_rail: bool,
+        /// What the two figures are.
+        compared: Compared,
     },
     /// There was no fuel, so no thrust.
     NoFuel,
@@ -167,27 +167,47 @@ impl fmt::Display for Outcome {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Outcome::Landed => write!(f, "Flew and landed"),
-            Outcome::NoLiftoff { thrust_n, weight_n, at_s, along_rail } => {
+            Outcome::NoLiftoff { thrust_n, weight_n, at_s, compared } => {
                 let newtons = |value, digits| format!("{} N", format_significant(value, digits));
                 let [thrust, weight] = distinct_figures([*thrust_n, *weight_n], &newtons);
-                let (when, compared) = (no_liftoff_when(*at_s), no_liftoff_weight(*along_rail));
-                write!(
-                    f,
-                    "Does not lift off: thrust {thrust} is less than {compared} {weight}{when}"
-                )
+                f.write_str(&no_liftoff_sentence(&thrust, &weight, *compared, *at_s))
             }
             Outcome::NoFuel => write!(f, "Does not lift off: there is no fuel to burn"),
         }
     }
 }
 
-/// What [`Outcome::NoLiftoff`] compares the thrust with: "its weight", or on a tilted rail
-/// "its weight along the rail".
-pub fn no_liftoff_weight(along_rail: bool) -> &'static str {
-    if along_rail {
-        "its weight along the rail"
-    } else {
-        "its weight"
+/// What a rocket that does not lift off compares.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Compared {
+    /// Its thrust and its weight (a vertical launch).
+    Weight,
+    /// Its thrust and its weight's share along a tilted rail, m g cos θ.
+    WeightAlongRail,
+    /// The upward part of its thrust, T cos θ, and its weight: tilted with no rail, nothing
+    /// guides it, so it leaves the pad only once it can climb.
+    UpwardThrust,
+}
+
+/// "Does not lift off: thrust 4 000 N is less than its weight 4 905 N, even with all its fuel
+/// burnt", with the figures as written and what they compare.
+pub fn no_liftoff_sentence(
+    thrust: &str,
+    weight: &str,
+    compared: Compared,
+    at_s: Option<f64>,
+) -> String {
+    let when = no_liftoff_when(at_s);
+    match compared {
+        Compared::Weight => {
+            format!("Does not lift off: thrust {thrust} is less than its weight {weight}{when}")
+        }
+        Compared::WeightAlongRail => format!(
+            "Does not lift off: thrust {thrust} is less than its weight along the rail {weight}{when}"
+        ),
+        Compared::UpwardThrust => format!(
+            "Does not lift off: with no rail, the upward part of its thrust {thrust} is less than its weight {weight}{when}"
+        ),
     }
 }
 

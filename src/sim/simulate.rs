@@ -94,8 +94,8 @@ fn warnings(scenario: &Scenario, summary: &Summary) -> Vec<Warning> {
         Some(speed_m_s) if speed_m_s < SAFE_RAIL_EXIT_SPEED_M_S => {
             warnings.push(Warning::SlowRailExit { speed_m_s });
         }
-        None if scenario.launch.rail_length_m == 0.0 && !scenario.wind.is_calm() => {
-            warnings.push(Warning::NoRailInWind);
+        None if scenario.launch.rail_length_m == 0.0 && !scenario.flies_vertically() => {
+            warnings.push(Warning::NoRail);
         }
         _ => {}
     }

@@ -102,8 +102,8 @@ pub enum Warning {
         /// The rail exit speed, m/s.
         speed_m_s: f64,
     },
-    /// It flies in wind with no rail to guide it.
-    NoRailInWind,
+    /// It flies tilted or in wind with no rail to guide it.
+    NoRail,
 }
 
 /// The common guideline for the least rail exit speed of a stable flight: about 15 m/s
@@ -122,9 +122,10 @@ impl std::fmt::Display for Warning {
                 crate::format::format_significant(*speed_m_s, 3),
                 crate::format::format_number(SAFE_RAIL_EXIT_SPEED_M_S)
             ),
-            Warning::NoRailInWind => f.write_str(
-                "There is no launch rail: in wind the rocket turns into the wind from the \
-                 moment it lifts off. Give it a rail (1 m for a model rocket).",
+            Warning::NoRail => f.write_str(
+                "There is no launch rail: tilted or in wind, nothing guides the rocket as it \
+                 lifts off, and unless its thrust is several times its weight it turns over or \
+                 into the wind at once. Give it a rail (1 m for a model rocket).",
             ),
         }
     }

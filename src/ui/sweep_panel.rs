@@ -25,8 +25,12 @@ use plotters::prelude::DrawingArea;
 const SWEEP_BUDGET_MS: f64 = 12.0;
 
 /// The second figures a sweep can show under the apogee.
-const SECOND_FIGURES: [ComparedFigure; 3] =
-    [ComparedFigure::MaxSpeed, ComparedFigure::FlightTime, ComparedFigure::ImpactSpeed];
+const SECOND_FIGURES: [ComparedFigure; 4] = [
+    ComparedFigure::MaxSpeed,
+    ComparedFigure::FlightTime,
+    ComparedFigure::ImpactSpeed,
+    ComparedFigure::LandingDistance,
+];
 
 /// A sweep's result: its points and how close its way of flying is to the full flight.
 #[derive(Clone, Debug, PartialEq)]

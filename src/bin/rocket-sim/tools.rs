@@ -56,6 +56,8 @@ pub fn sweep_spec(args: &SweepArgs, scenario: &Scenario) -> Result<SweepSpec, St
             SweepInput::ChuteDiameter => "it has no parachute",
             SweepInput::StageDelay => "it has no second stage",
             SweepInput::Field(_) => "its motor is a thrust curve, which sets it",
+            // Every rocket has a rail and a wind (of length and speed 0 at the least).
+            SweepInput::RailTilt | SweepInput::WindSpeed => "",
         };
         return Err(format!("--input {}: this rocket has no {name} to vary: {why}", args.input));
     };
@@ -82,6 +84,7 @@ fn sweep_report(swept: &Sweep, scenario: &Scenario) -> Report {
         ComparedFigure::MaxSpeed,
         ComparedFigure::FlightTime,
         ComparedFigure::ImpactSpeed,
+        ComparedFigure::LandingDistance,
     ];
     let column = |f: ComparedFigure| match f {
         ComparedFigure::Apogee => "apogee_m",
@@ -89,6 +92,7 @@ fn sweep_report(swept: &Sweep, scenario: &Scenario) -> Report {
         ComparedFigure::FlightTime => "flight_time_s",
         ComparedFigure::ImpactSpeed => "impact_speed_m_s",
         ComparedFigure::ApogeeTime => "apogee_time_s",
+        ComparedFigure::LandingDistance => "landing_distance_m",
     };
     let value_column = format!("{}{}", input.id().replace('-', "_"), unit_suffix(unit));
     let mut csv = format!("{value_column},{},refused\n", figures.map(column).join(","));
@@ -171,6 +175,7 @@ fn sweep_report(swept: &Sweep, scenario: &Scenario) -> Report {
 fn unit_suffix(unit: &str) -> String {
     match unit {
         "" => String::new(),
+        "°" => "_deg".to_string(),
         unit => format!("_{}", unit.replace('/', "_").replace('²', "2").to_ascii_lowercase()),
     }
 }

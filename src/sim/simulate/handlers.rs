@@ -2,7 +2,7 @@
 
 use super::{Log, Quiet, Run, Scheduled, Watched};
 use crate::dynamics::MotorPhase;
-use crate::flight::{Event, EventKind, Outcome, Track};
+use crate::flight::{Compared, Event, EventKind, Outcome, Track};
 use crate::motion::Motion;
 use crate::recovery::Deployment;
 
@@ -118,16 +118,25 @@ impl<S: Quiet> Run<S> {
         };
         let knots = propulsion.knots_s().iter().map(|k| ignited_s + k);
         let times = knots.filter(|&t_s| t_s < self.at.t_s).chain([self.at.t_s]);
+        let compared = match model.rail.cos_tilt {
+            1.0 => Compared::Weight,
+            _ if model.rail.length_m > 0.0 => Compared::WeightAlongRail,
+            _ => Compared::UpwardThrust,
+        };
+        // What the pad's hold compares (`Model::weight_excess_n`).
         let figures = |t_s: f64| {
-            let weight_n = model.mass_kg(phase, t_s) * model.gravity.at(0.0) * model.rail.cos_tilt;
-            (t_s, model.thrust_n(phase, t_s), weight_n)
+            let (weight_n, thrust_n) =
+                (model.mass_kg(phase, t_s) * model.gravity.at(0.0), model.thrust_n(phase, t_s));
+            match compared {
+                Compared::UpwardThrust => (t_s, thrust_n * model.rail.cos_tilt, weight_n),
+                _ => (t_s, thrust_n, weight_n * model.rail.cos_tilt),
+            }
         };
         let margin = |&(_, thrust_n, weight_n): &(f64, f64, f64)| thrust_n - weight_n;
         let closest = times.map(figures).max_by(|a, b| margin(a).total_cmp(&margin(b)));
         let (at_s, thrust_n, weight_n) = closest.unwrap_or_else(|| figures(self.at.t_s));
         let burnt_out = at_s == self.at.t_s;
-        let along_rail = model.rail.cos_tilt != 1.0;
-        Outcome::NoLiftoff { thrust_n, weight_n, at_s: (!burnt_out).then_some(at_s), along_rail }
+        Outcome::NoLiftoff { thrust_n, weight_n, at_s: (!burnt_out).then_some(at_s), compared }
     }
 
     fn deploy(&mut self) {

@@ -10,7 +10,7 @@ mod common;
 
 use common::*;
 use rocket_sim_core::{
-    format_number, simulate, EventKind, Inputs, Integrator, Outcome, Sample, GRAVITY_M_S2,
+    format_number, simulate, Compared, EventKind, Inputs, Integrator, Outcome, Sample, GRAVITY_M_S2,
 };
 
 /// Report example, RK4, dt = 0.1 s. Pinned to ten significant figures.
@@ -192,7 +192,7 @@ fn defect_no_pad_fixed_thrust_below_dry_weight_never_lifts_off() {
         let weight_n = inputs.dry_mass_kg() * GRAVITY_M_S2;
         assert_eq!(
             flight.outcome,
-            Outcome::NoLiftoff { thrust_n, weight_n, at_s: None, along_rail: false }
+            Outcome::NoLiftoff { thrust_n, weight_n, at_s: None, compared: Compared::Weight }
         );
         let message = flight.outcome.to_string();
         assert!(message.to_lowercase().contains("does not lift off"), "{message}");

@@ -11,8 +11,8 @@ use common::*;
 use rocket_sim_core::atmosphere::AtmosphereModel;
 use rocket_sim_core::recovery::{Deployment, Parachute};
 use rocket_sim_core::{
-    simulate_scenario, EventKind, Flight, Integrator, Launch, Member, Outcome, Scenario, Wind,
-    WindProfile, GRAVITY_M_S2,
+    simulate_scenario, Compared, EventKind, Flight, Integrator, Launch, Member, Outcome, Scenario,
+    Wind, WindProfile, GRAVITY_M_S2,
 };
 
 fn fly(scenario: &Scenario) -> Flight {
@@ -317,10 +317,10 @@ fn a_rail_tilted_until_the_thrust_cannot_push_the_weight_along_it_keeps_the_rock
         settings(Integrator::Rk4, 0.01),
     );
     let flight = simulate_scenario(&launched(rocket.clone(), 1.0, 40.0, 0.0)).unwrap();
-    let Outcome::NoLiftoff { thrust_n, weight_n, along_rail, at_s } = flight.outcome else {
+    let Outcome::NoLiftoff { thrust_n, weight_n, compared, at_s } = flight.outcome else {
         panic!("lifted off: {}", flight.outcome);
     };
-    assert!(along_rail && thrust_n < weight_n);
+    assert!(compared == Compared::WeightAlongRail && thrust_n < weight_n);
     // Closest at burnout, with all the fuel burnt.
     assert_eq!(at_s, None);
     let expected_n = 1.0 * GRAVITY_M_S2 * 40.0_f64.to_radians().cos();
@@ -333,6 +333,28 @@ fn a_rail_tilted_until_the_thrust_cannot_push_the_weight_along_it_keeps_the_rock
     let steep = fly(&launched(rocket, 1.0, 60.0, 0.0));
     assert!(steep.summary.is_finite());
     assert!(steep.summary.landing_north_m.unwrap() > 0.0, "it lands towards the rail's lean");
+}
+
+#[test]
+fn with_no_rail_a_tilted_rocket_lifts_off_only_once_it_can_climb() {
+    // 60 N on 1.5 kg, four times its weight, tilted 10°: it climbs, with a warning that a
+    // rail would guide it.
+    let rocket = single(
+        stage(1.0, constant_motor(60.0, 0.5, 0.1)),
+        0.5,
+        0.01,
+        settings(Integrator::Rk4, 0.01),
+    );
+    let flight = fly(&launched(rocket.clone(), 0.0, 10.0, 0.0));
+    assert!(flight.summary.apogee_m > 10.0, "it climbs: {}", flight.summary.apogee_m);
+    assert!(flight.summary.warnings.contains(&rocket_sim_core::Warning::NoRail));
+    // 15 N on 2.5 kg: its upward part (14.8 N) never exceeds the weight (19.6 N at burnout):
+    // held, saying why.
+    let heavy = Scenario { stages: vec![stage(2.0, constant_motor(15.0, 0.5, 0.1))], ..rocket };
+    let held = simulate_scenario(&launched(heavy, 0.0, 10.0, 0.0)).unwrap();
+    let Outcome::NoLiftoff { compared, .. } = held.outcome else { panic!("{}", held.outcome) };
+    assert_eq!(compared, Compared::UpwardThrust);
+    assert!(held.outcome.to_string().contains("upward part of its thrust"), "{}", held.outcome);
 }
 
 #[test]
