@@ -205,5 +205,52 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
     await other.waitForFunction(() => document.querySelector("[data-testid=accuracy-verdict]").innerText.includes("does not lift off"), null, { timeout: 10000 });
     await fresh.close();
   });
+  await check("tools: a pinned tilted flight is drawn in both views, and a dispersion's landings and their ellipse on the top view", async () => {
+    await page.getByTestId("reset").click();
+    if (!(await page.locator("details.advanced").evaluate((d) => d.open))) await page.locator("details.advanced > summary").click();
+    await page.getByTestId("load-scenario").setInputFiles(resolve(root, "target/roundtrip-scenarios/tilted-windy.json"));
+    await page.waitForFunction(() => document.querySelector('[data-testid="scenario-status"]').innerText.includes("tilted-windy"));
+    await page.getByTestId("top-view").waitFor();
+    // Pixels of a colour (within a few levels: lines are antialiased) on a view's canvas.
+    const pixels = (id, [r, g, b]) =>
+      page.locator(`[data-testid=${id}]`).evaluate((canvas, [r, g, b]) => {
+        const { data } = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height);
+        let count = 0;
+        for (let i = 0; i < data.length; i += 4) {
+          if (Math.abs(data[i] - r) < 12 && Math.abs(data[i + 1] - g) < 12 && Math.abs(data[i + 2] - b) < 12) count++;
+        }
+        return count;
+      }, [r, g, b]);
+    const until = async (what, test) => {
+      for (let i = 0; i < 100; i++) {
+        if (await test()) return;
+        await page.waitForTimeout(100);
+      }
+      throw new Error(`timed out: ${what}`);
+    };
+    // The first pinned look's vermillion (chart/draw.rs, PINNED_LOOKS).
+    const pinnedLook = [213, 94, 0];
+    assert((await pixels("top-view", pinnedLook)) === 0, "no pinned flight yet");
+    await page.getByTestId("pin").click();
+    await page.getByTestId("rail-tilt-from-vertical").fill("20");
+    await page.getByTestId("rail-tilt-from-vertical").blur();
+    for (const view of ["side-view", "top-view"]) {
+      await until(`the pinned flight in the ${view}`, async () => (await pixels(view, pinnedLook)) > 20);
+    }
+    // The landings' outline colour (chart/ground.rs, SPREAD_COLOR).
+    const spread = [100, 116, 139];
+    const before = await pixels("top-view", spread);
+    if (!(await page.getByTestId("dispersion-tool").evaluate((d) => d.open))) await open(page, "dispersion-tool");
+    await page.getByTestId("dispersion-flights").fill("60");
+    await page.getByTestId("dispersion-flights").blur();
+    await page.getByTestId("dispersion-run").click();
+    await page.waitForFunction(() => /60 flights/.test(document.querySelector("[data-testid=dispersion-stats]").innerText), null, { timeout: 60000 });
+    const stats = await text(page, "dispersion-stats");
+    assert(/Landing: mean .* 95 % ellipse/.test(stats), stats);
+    await until("the landings and their ellipse on the top view", async () => (await pixels("top-view", spread)) > before + 50);
+    await page.getByTestId("clear-pins").click();
+    await page.getByTestId("reset").click();
+  });
+
   await page.close();
 }
