@@ -333,7 +333,7 @@ pub fn draw_error_curves<DB: DrawingBackend>(
     area.present()
 }
 
-fn px(style: &ChartStyle, css: f64) -> f64 {
+pub(super) fn px(style: &ChartStyle, css: f64) -> f64 {
     (css * style.pixel_ratio).round().max(1.0)
 }
 

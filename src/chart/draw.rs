@@ -148,17 +148,23 @@ pub(super) const FONT: &str = "sans-serif";
 /// Text that is not an axis's: titles, marks.
 pub(super) const INK: RGBColor = RGBColor(15, 23, 42);
 
+/// The colour of a line and its dash pattern (dash, gap; CSS px), none for a solid line.
+pub(super) fn look_style(look: LineLook) -> (RGBColor, Option<(f64, f64)>) {
+    match look {
+        LineLook::Current => (LINE_COLOR, None),
+        LineLook::Pinned(index) => {
+            let (color, on, off) = PINNED_LOOKS[index % MAX_PINNED];
+            (color, Some((on, off)))
+        }
+        LineLook::Report => (REPORT_LOOK.0, Some((REPORT_LOOK.1, REPORT_LOOK.2))),
+    }
+}
+
 /// The colour and dash pattern of a line as CSS would write them ("#1d4ed8", "12 5"; empty
 /// for a solid line), for a legend drawn beside the chart.
 pub fn line_css(look: LineLook) -> (String, String) {
-    let (color, dash) = match look {
-        LineLook::Current => (LINE_COLOR, String::new()),
-        LineLook::Pinned(index) => {
-            let (color, on, off) = PINNED_LOOKS[index % MAX_PINNED];
-            (color, format!("{on} {off}"))
-        }
-        LineLook::Report => (REPORT_LOOK.0, format!("{} {}", REPORT_LOOK.1, REPORT_LOOK.2)),
-    };
+    let (color, dash) = look_style(look);
+    let dash = dash.map_or_else(String::new, |(on, off)| format!("{on} {off}"));
     (format!("#{:02x}{:02x}{:02x}", color.0, color.1, color.2), dash)
 }
 
@@ -210,17 +216,13 @@ pub fn draw_chart<DB: DrawingBackend>(
     let pinned = lines.iter().filter(|l| l.look != LineLook::Current);
     for line in pinned.chain(lines.iter().filter(|l| l.look == LineLook::Current)) {
         let points = line.points.iter().map(shown);
-        match line.look {
-            LineLook::Current => {
-                let stroke = LINE_COLOR.stroke_width(px(2.0) as u32);
+        let (color, dash) = look_style(line.look);
+        let stroke = color.stroke_width(px(2.0) as u32);
+        match dash {
+            None => {
                 chart.draw_series(LineSeries::new(points, stroke))?;
             }
-            LineLook::Pinned(_) | LineLook::Report => {
-                let (color, on, off) = match line.look {
-                    LineLook::Pinned(index) => PINNED_LOOKS[index % MAX_PINNED],
-                    _ => REPORT_LOOK,
-                };
-                let stroke = color.stroke_width(px(2.0) as u32);
+            Some((on, off)) => {
                 let (on, off) = (px(on) as u32, px(off) as u32);
                 chart.draw_series(DashedLineSeries::new(points, on, off, stroke))?;
             }

@@ -3,8 +3,8 @@
 //! apogee, the landing point, the wind's arrow, and a dispersion's landings with their 95 %
 //! ellipse). Generic over the backend, as the other charts.
 
-use super::analysis::{cartesian, mesh};
-use super::draw::{ChartStyle, LineLook, APOGEE_COLOR, FONT, INK};
+use super::analysis::{cartesian, mesh, px};
+use super::draw::{look_style, ChartStyle, LineLook, APOGEE_COLOR, FONT, INK};
 use crate::sim::{EventKind, Flight, Track, Units};
 use crate::units::Dimension;
 use plotters::coord::Shift;
@@ -53,19 +53,6 @@ fn path(flight: &Flight) -> Vec<(f64, f64, f64)> {
     points
 }
 
-/// The look's colour and its dash pattern (dash, gap; CSS px), none for a solid line.
-fn look_of(look: LineLook) -> (RGBColor, Option<(f64, f64)>) {
-    let (css, dash) = super::draw::line_css(look);
-    let hex = |i: usize| u8::from_str_radix(&css[i..i + 2], 16).unwrap_or(0);
-    let color = RGBColor(hex(1), hex(3), hex(5));
-    let mut parts = dash.split(' ').filter_map(|p| p.parse::<f64>().ok());
-    (color, parts.next().zip(parts.next()))
-}
-
-fn px(style: &ChartStyle, css: f64) -> f64 {
-    (css * style.pixel_ratio).round().max(1.0)
-}
-
 /// `lo..hi` with 8 % room on each side (a span of 10 m around the middle if empty).
 fn padded(lo: f64, hi: f64) -> Range<f64> {
     if !(lo.is_finite() && hi.is_finite()) || hi - lo < 1e-9 {
@@ -87,7 +74,7 @@ where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    let (color, dash) = look_of(look);
+    let (color, dash) = look_style(look);
     let width = if look == LineLook::Current { 2.5 } else { 2.0 };
     let stroke = color.stroke_width(px(style, width) as u32);
     match dash {

@@ -7,7 +7,7 @@
 
 use crate::atmosphere::{Air, AtmosphereModel};
 use crate::drag::{self, DragModel};
-use crate::flight::{Sample, Track};
+use crate::flight::{Compared, Sample, Track};
 use crate::gravity::GravityModel;
 use crate::launch::{Rail, WindField};
 use crate::laws::{AnyLaws, DragLaw, Laws, MotorLaw, ReportLaws};
@@ -80,6 +80,17 @@ impl Model {
             rail: scenario.launch.rail(),
             wind: scenario.wind.field(),
             vertical: scenario.flies_vertically(),
+        }
+    }
+
+    /// What holds the rocket on the pad until the thrust overcomes it: its weight (a vertical
+    /// launch), its weight's share along a tilted rail, or, tilted with no rail to guide it,
+    /// the weight against the thrust's upward part.
+    pub fn pad_hold(&self) -> Compared {
+        match self.rail.cos_tilt {
+            1.0 => Compared::Weight,
+            _ if self.rail.length_m > 0.0 => Compared::WeightAlongRail,
+            _ => Compared::UpwardThrust,
         }
     }
 
@@ -168,7 +179,7 @@ impl Model {
             held: phase.held,
             carried_mass_kg: phase.carried_mass_kg,
             cos_tilt: self.rail.cos_tilt,
-            on_a_rail: self.rail.length_m > 0.0,
+            pad_hold: self.pad_hold(),
             laws,
         }
     }
@@ -214,8 +225,8 @@ pub(crate) struct Equations<L> {
     /// cos θ of the rail's tilt: on a rail, the share of the weight the thrust must exceed on
     /// the pad; with none, the share of the thrust that must exceed the weight.
     cos_tilt: f64,
-    /// Whether a rail guides the rocket off the pad (a length above 0).
-    on_a_rail: bool,
+    /// What the pad's hold compares ([`Model::pad_hold`]).
+    pad_hold: Compared,
     pub laws: L,
 }
 
@@ -224,7 +235,7 @@ impl<'a> Equations<AnyLaws<'a>> {
     pub fn as_report(&self) -> Option<Equations<ReportLaws>> {
         let laws = self.laws.as_report()?;
         let (held, carried_mass_kg, cos_tilt) = (self.held, self.carried_mass_kg, self.cos_tilt);
-        Some(Equations { held, carried_mass_kg, cos_tilt, on_a_rail: self.on_a_rail, laws })
+        Some(Equations { held, carried_mass_kg, cos_tilt, pad_hold: self.pad_hold, laws })
     }
 }
 
@@ -247,10 +258,9 @@ impl<L: Laws> Equations<L> {
     fn weight_excess_n(&self, t_s: f64) -> f64 {
         let (thrust_n, motor_mass_kg) = self.motor_at(t_s);
         let weight_n = (self.carried_mass_kg + motor_mass_kg) * self.laws.gravity_m_s2(0.0);
-        if self.on_a_rail {
-            weight_n * self.cos_tilt - thrust_n
-        } else {
-            weight_n - thrust_n * self.cos_tilt
+        match self.pad_hold {
+            Compared::UpwardThrust => weight_n - thrust_n * self.cos_tilt,
+            Compared::Weight | Compared::WeightAlongRail => weight_n * self.cos_tilt - thrust_n,
         }
     }
 

@@ -48,6 +48,9 @@ pub(crate) enum FlyingEquations<'m> {
 /// diverged rather than the mistake hidden.
 const NOT_A_STATE: Flying =
     Flying::Vertical(State { altitude_m: f64::NAN, velocity_m_s: f64::NAN });
+/// The rate of such a meeting, likewise.
+const NOT_A_RATE: FlyingRate =
+    FlyingRate::Vertical(Rate { climb_m_s: f64::NAN, acceleration_m_s2: f64::NAN });
 
 impl Default for Flying {
     fn default() -> Self {
@@ -115,9 +118,7 @@ impl System<Flying> for FlyingEquations<'_> {
                 FlyingRate::Spatial(f.rate(t_s, y))
             }
             // A NaN rate: see `NOT_A_STATE`.
-            (FlyingEquations::Vertical(_), _) | (FlyingEquations::Spatial(_), _) => {
-                FlyingRate::Vertical(Rate { climb_m_s: f64::NAN, acceleration_m_s2: f64::NAN })
-            }
+            (FlyingEquations::Vertical(_), _) | (FlyingEquations::Spatial(_), _) => NOT_A_RATE,
         }
     }
 }
@@ -226,7 +227,7 @@ impl Motion for Flying {
             (FlyingEquations::Spatial(f), FlyingRecord::Spatial(r)) => {
                 FlyingRate::Spatial(Spatial::rate_from(f, r))
             }
-            _ => FlyingRate::Vertical(Rate { climb_m_s: f64::NAN, acceleration_m_s2: f64::NAN }),
+            _ => NOT_A_RATE,
         }
     }
 

@@ -542,6 +542,6 @@ mod tests;
 mod watch;
 
 use budget::{samples_left, Progress};
-pub(crate) use checks::step_unstable;
+pub(crate) use checks::{step_unstable, IMPLAUSIBLE_CHANGE};
 use quiet::Quiet;
 use watch::{changes_sign, lands_where_it_is, turns_up, Watch, Watched};

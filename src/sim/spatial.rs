@@ -14,6 +14,7 @@ use crate::launch::{Rail, WindField};
 use crate::laws::{AnyLaws, Laws};
 use crate::motion::Motion;
 use crate::ode::{OdeState, System};
+use crate::simulate::IMPLAUSIBLE_CHANGE;
 
 /// East, north, up.
 type Vector = [f64; 3];
@@ -197,10 +198,6 @@ impl System<Spatial> for SpatialEquations<'_> {
         SpatialRate { velocity_m_s: y.velocity_m_s, acceleration_m_s2 }
     }
 }
-
-/// How many times the largest acceleration at its ends a step may change the velocity by (as
-/// in the vertical model's `step_unstable`).
-const IMPLAUSIBLE_CHANGE: f64 = 4.0;
 
 impl Motion for Spatial {
     type Record = SpatialRecord;

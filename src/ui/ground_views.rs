@@ -33,32 +33,35 @@ pub fn GroundViews() -> impl IntoView {
     });
     let off_the_vertical =
         Memo::new(move |_| flights.with(|all| all.iter().any(|(f, _)| !f.track.is_empty())));
-    let side = move |area: &_, style: &_| {
-        let all = flights.get();
-        let drawn: Vec<GroundFlight> =
-            all.iter().map(|(flight, look)| GroundFlight { flight, look: *look }).collect();
-        draw_side_view(area, &drawn, style).map_err(|e| e.to_string())
-    };
-    let top = move |area: &_, style: &_| {
-        let all = flights.get();
-        let drawn: Vec<GroundFlight> =
-            all.iter().map(|(flight, look)| GroundFlight { flight, look: *look }).collect();
-        let scenario = state.scenario.get();
-        let wind = scenario.wind;
-        // Where it blows at 10 m, an anemometer's height.
-        let wind_m_s = (!wind.is_calm()).then(|| wind.velocity_at(10.0));
-        // The last dispersion's landings, if they are of this rocket.
-        let landings: Vec<[f64; 2]> = state
-            .last_dispersion
-            .get()
-            .filter(|run| run.rocket == scenario.to_pin())
-            .map(|run| run.landings_m.clone())
-            .unwrap_or_default();
+    // The last dispersion's landings and their ellipse, if they are of this rocket: worked out
+    // when the run or the rocket changes, not at every drawing.
+    let spread = Memo::new(move |_| {
+        let landings: Vec<[f64; 2]> = state.flight_inputs.with(|(rocket, _)| {
+            state.last_dispersion.with(|run| {
+                run.as_ref()
+                    .filter(|run| run.rocket == *rocket)
+                    .map(|run| run.landings_m.clone())
+                    .unwrap_or_default()
+            })
+        });
         let ellipse = landing_spread(&landings, 0.0)
             .map(|s| ellipse_outline(&s, ELLIPSE_POINTS))
             .unwrap_or_default();
-        let marks = TopMarks { wind_m_s, landings_m: &landings, ellipse_m: &ellipse };
-        draw_top_view(area, &drawn, &marks, style).map_err(|e| e.to_string())
+        Arc::new((landings, ellipse))
+    });
+    let side = move |area: &_, style: &_| {
+        let all = flights.get();
+        draw_side_view(area, &drawn(&all), style).map_err(|e| e.to_string())
+    };
+    let top = move |area: &_, style: &_| {
+        let all = flights.get();
+        let wind = state.flight_inputs.with(|(rocket, _)| rocket.wind);
+        // Where it blows at 10 m, an anemometer's height.
+        let wind_m_s = (!wind.is_calm()).then(|| wind.velocity_at(10.0));
+        let spread = spread.get();
+        let (landings, ellipse) = (&spread.0, &spread.1);
+        let marks = TopMarks { wind_m_s, landings_m: landings, ellipse_m: ellipse };
+        draw_top_view(area, &drawn(&all), &marks, style).map_err(|e| e.to_string())
     };
     let describe = move |view: &str| {
         let units = state.units.get();
@@ -74,6 +77,11 @@ pub fn GroundViews() -> impl IntoView {
             </section>
         </Show>
     }
+}
+
+/// The flights as the views take them.
+fn drawn(all: &[(Arc<Flight>, LineLook)]) -> Vec<GroundFlight<'_>> {
+    all.iter().map(|(flight, look)| GroundFlight { flight, look: *look }).collect()
 }
 
 /// The views in words, for screen readers.

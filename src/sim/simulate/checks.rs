@@ -105,7 +105,7 @@ const STABILITY_MARGIN: f64 = 0.5;
 /// How many times the largest acceleration at its ends a step may change the velocity by:
 /// between step ends the acceleration is smooth, and for a step of an exact solution the
 /// ratio is at most about 1 (for drag alone, v' = −c v², 1/3 at Euler's stability limit).
-const IMPLAUSIBLE_CHANGE: f64 = 4.0;
+pub(crate) const IMPLAUSIBLE_CHANGE: f64 = 4.0;
 
 /// Whether a fixed step of `dt_s` from `(v0, a0)` to `end` is unstable: beyond the drag's
 /// stability limit at its end ([`drag_unstable`]), or with a change of velocity no

@@ -118,12 +118,7 @@ impl<S: Quiet> Run<S> {
         };
         let knots = propulsion.knots_s().iter().map(|k| ignited_s + k);
         let times = knots.filter(|&t_s| t_s < self.at.t_s).chain([self.at.t_s]);
-        let compared = match model.rail.cos_tilt {
-            1.0 => Compared::Weight,
-            _ if model.rail.length_m > 0.0 => Compared::WeightAlongRail,
-            _ => Compared::UpwardThrust,
-        };
-        // What the pad's hold compares (`Model::weight_excess_n`).
+        let compared = model.pad_hold();
         let figures = |t_s: f64| {
             let (weight_n, thrust_n) =
                 (model.mass_kg(phase, t_s) * model.gravity.at(0.0), model.thrust_n(phase, t_s));
