@@ -1,7 +1,8 @@
 //! The scenario in a link and in the browser's storage.
 //!
 //! A link's fragment holds `s=` and the scenario as compact JSON (members at their defaults
-//! left out), deflated (RFC 1951, `miniz_oxide`) and base64url-encoded without padding
+//! left out), deflated (RFC 1951: in the page by the browser's `CompressionStream`, natively by
+//! `miniz_oxide`; either reads the other's) and base64url-encoded without padding
 //! (RFC 4648 §5, `base64`): URL-safe, so the fragment needs no escaping. The stored entry is
 //! the scenario's JSON, which carries its version. Both read back to the same scenario.
 
@@ -16,7 +17,7 @@ pub const FRAGMENT_PREFIX: &str = "s=";
 
 /// Largest scenario a link may inflate to, bytes: far more than any scenario with an `.eng`
 /// motor, small enough that an edited link cannot make the page inflate a bomb.
-const MAX_INFLATED_BYTES: usize = 4 * 1024 * 1024;
+pub const MAX_INFLATED_BYTES: usize = 4 * 1024 * 1024;
 
 /// Why a link or a stored entry does not hold a scenario.
 #[derive(Clone, Debug, PartialEq, Error)]
@@ -32,22 +33,43 @@ pub enum ShareError {
     NotAScenario(String),
 }
 
-/// The link fragment (without `#`) holding `scenario`.
-pub fn to_fragment(scenario: &Scenario) -> String {
-    let json = compact_json(scenario);
-    let deflated = miniz_oxide::deflate::compress_to_vec(json.as_bytes(), 10);
+/// The bytes a link deflates: `scenario` as compact JSON without its default members.
+pub fn link_json(scenario: &Scenario) -> Vec<u8> {
+    compact_json(scenario).into_bytes()
+}
+
+/// The link fragment (without `#`) holding the deflated [`link_json`] of a scenario.
+pub fn fragment_of_deflated(deflated: &[u8]) -> String {
     format!("{FRAGMENT_PREFIX}{}", URL_SAFE_NO_PAD.encode(deflated))
 }
 
-/// The scenario in a link fragment (with or without its `#`).
-pub fn from_fragment(fragment: &str) -> Result<Scenario, ShareError> {
+/// The deflated bytes in a link fragment (with or without its `#`).
+pub fn deflated_of_fragment(fragment: &str) -> Result<Vec<u8>, ShareError> {
     let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
     let code = fragment.strip_prefix(FRAGMENT_PREFIX).ok_or(ShareError::NoScenario)?;
-    let deflated = URL_SAFE_NO_PAD.decode(code.trim()).map_err(|_| ShareError::Damaged)?;
-    let json = miniz_oxide::inflate::decompress_to_vec_with_limit(&deflated, MAX_INFLATED_BYTES)
-        .map_err(|_| ShareError::Damaged)?;
+    URL_SAFE_NO_PAD.decode(code.trim()).map_err(|_| ShareError::Damaged)
+}
+
+/// The scenario in a link's inflated bytes.
+pub fn scenario_of_inflated(json: Vec<u8>) -> Result<Scenario, ShareError> {
     let text = String::from_utf8(json).map_err(|_| ShareError::Damaged)?;
     from_stored(&text)
+}
+
+/// The link fragment (without `#`) holding `scenario`, deflated here (`miniz_oxide`). The page
+/// deflates in the browser instead (`CompressionStream`), which writes the same format.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn to_fragment(scenario: &Scenario) -> String {
+    fragment_of_deflated(&miniz_oxide::deflate::compress_to_vec(&link_json(scenario), 10))
+}
+
+/// The scenario in a link fragment (with or without its `#`), inflated here (`miniz_oxide`).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn from_fragment(fragment: &str) -> Result<Scenario, ShareError> {
+    let deflated = deflated_of_fragment(fragment)?;
+    let json = miniz_oxide::inflate::decompress_to_vec_with_limit(&deflated, MAX_INFLATED_BYTES)
+        .map_err(|_| ShareError::Damaged)?;
+    scenario_of_inflated(json)
 }
 
 /// The text stored for `scenario`: its JSON.
@@ -195,7 +217,7 @@ fn without_layout(json: &str) -> String {
     compact
 }
 
-#[cfg(test)]
+#[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
     use crate::sim::{MotorSpec, Stage};
@@ -298,5 +320,22 @@ mod tests {
         let v2 = to_stored(&Scenario { version: 2, ..Scenario::default() });
         let message = from_stored(&v2).unwrap_err().to_string();
         assert!(message.contains("version: must be 1") && message.contains("not 2"), "{message}");
+    }
+
+    /// A scenario with a tilted rail, wind and a parachute, as a file holds it.
+    fn windy_scenario() -> Scenario {
+        Scenario::from_json(include_str!("../tests/scenarios/budget-fixed-step-windy.json"))
+            .unwrap()
+    }
+
+    #[test]
+    fn links_written_here_and_by_chromium_read_the_same() {
+        // The page's browser test reads the first in Chromium; the second is what Chromium 156's
+        // CompressionStream wrote for the same scenario (tests/web.rs logs it).
+        let native = include_str!("../tests/links/windy-miniz.txt").trim();
+        assert_eq!(to_fragment(&windy_scenario()), native, "rewrite tests/links/windy-miniz.txt");
+        let chromium = include_str!("../tests/links/windy-chromium.txt").trim();
+        assert_ne!(chromium, native, "the two compressors' bytes differ");
+        assert_eq!(from_fragment(chromium), Ok(windy_scenario()));
     }
 }

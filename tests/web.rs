@@ -8,7 +8,7 @@ use leptos::prelude::*;
 use rocket_sim::controls::{ControlId, Field, Slider};
 use rocket_sim::sim::Scenario;
 use rocket_sim::ui::{AppState, Page};
-use wasm_bindgen::JsCast;
+use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::{wasm_bindgen_test, wasm_bindgen_test_configure};
 use web_sys::{
     CanvasRenderingContext2d, Element, HtmlCanvasElement, HtmlInputElement, HtmlSelectElement,
@@ -383,4 +383,66 @@ async fn us_units_change_what_is_shown_and_typed_but_not_the_scenario() {
     assert!(text_of(&root, "summary-apogee").ends_with(" m"));
     let thrust: HtmlInputElement = by_test_id(&root, "thrust-number");
     assert_eq!(thrust.value(), "22 241.1");
+}
+
+/// A scenario with a tilted rail, wind and a parachute, as a file holds it.
+fn windy_scenario() -> Scenario {
+    Scenario::from_json(include_str!("scenarios/budget-fixed-step-windy.json")).unwrap()
+}
+
+#[wasm_bindgen_test]
+async fn links_deflated_by_the_browser_read_back_in_the_browser() {
+    use rocket_sim::ui::link::{from_fragment, to_fragment};
+    for scenario in [Scenario::default(), windy_scenario()] {
+        let fragment = to_fragment(&scenario).await;
+        assert_eq!(from_fragment(&fragment).await, Ok(scenario.clone()), "{fragment}");
+        assert_eq!(from_fragment(&format!("#{fragment}")).await, Ok(scenario));
+    }
+    // The report's example in a short link, as natively (share.rs's tests).
+    let fragment = to_fragment(&Scenario::default()).await;
+    assert!(fragment.len() < 160, "{} characters: {fragment}", fragment.len());
+    web_sys::console::log_1(
+        &format!("the windy scenario's link: {}", to_fragment(&windy_scenario()).await).into(),
+    );
+}
+
+#[wasm_bindgen_test]
+async fn a_link_deflated_natively_reads_in_the_browser() {
+    // Written by `rocket_sim::share::to_fragment` (miniz_oxide); share.rs's native tests check
+    // that it still writes exactly this.
+    let native = include_str!("links/windy-miniz.txt").trim();
+    assert_eq!(rocket_sim::ui::link::from_fragment(native).await, Ok(windy_scenario()));
+}
+
+#[wasm_bindgen_test]
+async fn cut_edited_and_bomb_links_are_refused_in_the_browser() {
+    use rocket_sim::share::{fragment_of_deflated, ShareError};
+    use rocket_sim::ui::link::{from_fragment, to_fragment};
+    let fragment = to_fragment(&Scenario::default()).await;
+    let cut = &fragment[..fragment.len() / 2];
+    assert_eq!(from_fragment(cut).await, Err(ShareError::Damaged));
+    assert_eq!(from_fragment("s=abc$def").await, Err(ShareError::Damaged));
+    assert_eq!(from_fragment("s=AAAA").await, Err(ShareError::Damaged));
+    assert_eq!(from_fragment("section-2").await, Err(ShareError::NoScenario));
+    // 5 MiB of spaces deflate to a few kilobytes; inflating stops at the 4 MiB limit.
+    let spaces = rocket_sim::share::link_json(&Scenario::default())
+        .into_iter()
+        .chain(std::iter::repeat_n(b' ', 5 * 1024 * 1024))
+        .collect::<Vec<u8>>();
+    let bomb = fragment_of_deflated(&deflate_in_the_browser(&spaces).await);
+    assert!(bomb.len() < 16 * 1024, "{} characters", bomb.len());
+    assert_eq!(from_fragment(&bomb).await, Err(ShareError::Damaged));
+}
+
+/// `bytes` deflated (raw) by the browser's `CompressionStream`, through JavaScript.
+async fn deflate_in_the_browser(bytes: &[u8]) -> Vec<u8> {
+    let deflate = js_sys::Function::new_with_args(
+        "bytes",
+        "return new Response(new Blob([bytes]).stream()\
+           .pipeThrough(new CompressionStream('deflate-raw'))).arrayBuffer()",
+    );
+    let array = js_sys::Uint8Array::from(bytes);
+    let promise: js_sys::Promise = deflate.call1(&JsValue::NULL, &array).unwrap().unchecked_into();
+    let buffer = wasm_bindgen_futures::JsFuture::from(promise).await.unwrap();
+    js_sys::Uint8Array::new(&buffer).to_vec()
 }

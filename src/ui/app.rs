@@ -14,7 +14,7 @@ use super::help::AboutModel;
 use super::integrator_select::IntegratorSelect;
 use super::key_figures::KeyFigures;
 use super::lift_advice::LiftAdvice;
-use super::persistence::{keep, restore};
+use super::persistence::{keep, Restored};
 use super::report_panel::ReportPanel;
 use super::result_actions::ResultActions;
 use super::samples_table::SamplesTable;
@@ -31,8 +31,7 @@ use leptos::prelude::*;
 /// The simulator, starting from the link's scenario, the one this browser stored, or the
 /// report's example, and keeping every change.
 #[component]
-pub fn App() -> impl IntoView {
-    let restored = restore();
+pub fn App(restored: Restored) -> impl IntoView {
     let state = AppState::new(restored.scenario);
     state.notice.set(restored.notice);
     provide_context(state);

@@ -23,6 +23,7 @@ mod key_figures;
 mod labeled_number;
 mod launch_controls;
 mod lift_advice;
+pub mod link;
 mod motor_picker;
 mod number_box;
 mod panic_banner;
@@ -45,12 +46,18 @@ mod unfolded;
 
 pub use app::{App, Page};
 pub use canvas_backend::Canvas2dBackend;
+pub use persistence::Restored;
 pub use state::AppState;
 
 /// Starts the app in the page: installs the panic banner, removes the loading notice and
 /// mounts [`App`] to `<body>`.
 pub fn start() {
     panic_banner::install();
-    panic_banner::remove_loading_notice();
-    leptos::mount::mount_to_body(App);
+    // A link's rocket is inflated by the browser, asynchronously: the page mounts once it is
+    // read (the loading notice stays until then).
+    wasm_bindgen_futures::spawn_local(async {
+        let restored = persistence::restore().await;
+        panic_banner::remove_loading_notice();
+        leptos::mount::mount_to_body(move || leptos::view! { <App restored=restored /> });
+    });
 }

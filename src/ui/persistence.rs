@@ -13,10 +13,12 @@
 //! browsers' limits on how often it may be called: Safari refuses more than 100 calls in 30 s).
 
 use super::clock;
+use super::link::{from_fragment, to_fragment};
 use super::state::AppState;
-use crate::share::{from_fragment, from_stored, to_fragment, to_stored, FRAGMENT_PREFIX};
+use crate::share::{from_stored, to_stored, FRAGMENT_PREFIX};
 use crate::sim::Scenario;
 use leptos::prelude::*;
+use std::cell::Cell;
 use std::time::Duration;
 use wasm_bindgen::JsCast;
 
@@ -62,14 +64,14 @@ fn is_reload() -> bool {
 
 /// The scenario the page starts from: this tab's on a reload, the link's, what this browser
 /// stored, or the report's example.
-pub fn restore() -> Restored {
+pub async fn restore() -> Restored {
     let tab = is_reload().then(|| stored_in(tab_storage())).flatten();
     if let Some(Ok(scenario)) = tab.map(|text| from_stored(&text)) {
         return Restored { scenario, notice: None };
     }
     let hash = fragment();
     if hash.trim_start_matches('#').starts_with(FRAGMENT_PREFIX) {
-        return match from_fragment(&hash) {
+        return match from_fragment(&hash).await {
             Ok(scenario) => Restored { scenario, notice: None },
             Err(error) => Restored {
                 scenario: Scenario::default(),
@@ -87,37 +89,58 @@ pub fn restore() -> Restored {
     }
 }
 
-/// Replaces the address's fragment with `scenario`'s, without a new history entry.
-fn write_address(scenario: &Scenario) {
-    let Some(window) = web_sys::window() else { return };
-    let url = format!("#{}", to_fragment(scenario));
-    if window.location().hash().ok().as_deref() == Some(url.as_str()) {
-        return;
+thread_local! {
+    /// How many times the address has been asked for: the link deflates in the background,
+    /// and only the latest request may write the address.
+    static ADDRESS_REQUESTS: Cell<u64> = const { Cell::new(0) };
+}
+
+/// Replaces the address's fragment with `scenario`'s, without a new history entry, and
+/// returns that fragment (without `#`); an earlier request still deflating then leaves the
+/// address alone.
+async fn write_address(scenario: Scenario) -> String {
+    let request = ADDRESS_REQUESTS.with(|n| {
+        n.set(n.get() + 1);
+        n.get()
+    });
+    let fragment = to_fragment(&scenario).await;
+    let Some(window) = web_sys::window() else { return fragment };
+    let url = format!("#{fragment}");
+    let latest = ADDRESS_REQUESTS.with(Cell::get) == request;
+    if latest && window.location().hash().ok().as_deref() != Some(url.as_str()) {
+        if let Ok(history) = window.history() {
+            let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
+        }
     }
-    if let Ok(history) = window.history() {
-        let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
-    }
+    fragment
+}
+
+/// Puts `state`'s scenario in the address, in the background.
+fn update_address(state: AppState) {
+    let scenario = state.scenario.get_untracked();
+    leptos::task::spawn_local(async move {
+        write_address(scenario).await;
+    });
 }
 
 /// The link to the current scenario (and the address brought up to date): built from the
 /// page's address rather than read back, in case the browser refused the update.
-pub fn current_link(state: AppState) -> String {
-    state.scenario.with_untracked(write_address);
+pub async fn current_link(state: AppState) -> String {
+    let fragment = write_address(state.scenario.get_untracked()).await;
     let Some(location) = web_sys::window().map(|w| w.location()) else { return String::new() };
     let part = |p: Result<String, wasm_bindgen::JsValue>| p.unwrap_or_default();
     let (origin, path, query) =
         (part(location.origin()), part(location.pathname()), part(location.search()));
-    let fragment = state.scenario.with_untracked(to_fragment);
     format!("{origin}{path}{query}#{fragment}")
 }
 
-/// Stores `scenario` for this tab and this browser and puts it in the address.
-fn save(scenario: &Scenario) {
-    let text = to_stored(scenario);
+/// Stores `state`'s scenario for this tab and this browser and puts it in the address.
+fn save(state: AppState) {
+    let text = state.scenario.with_untracked(to_stored);
     for storage in [tab_storage(), storage()].into_iter().flatten() {
         let _ = storage.set_item(STORAGE_KEY, &text);
     }
-    write_address(scenario);
+    update_address(state);
 }
 
 /// Keeps the scenario stored and in the address from now on, and follows a link pasted into
@@ -127,15 +150,13 @@ pub fn keep(state: AppState) {
     // (a damaged link must not overwrite this browser's rocket with the report's example).
     // After the first frame's charts (a task queued from the frame's callbacks runs after its
     // drawing): forming the link would otherwise delay the first chart.
-    request_animation_frame(move || {
-        set_timeout(move || state.scenario.with_untracked(write_address), Duration::ZERO)
-    });
+    request_animation_frame(move || set_timeout(move || update_address(state), Duration::ZERO));
     let pending = StoredValue::new(None::<TimeoutHandle>);
     let flush = move || {
         if let Some(handle) = pending.get_value() {
             handle.clear();
             pending.set_value(None);
-            state.scenario.with_untracked(save);
+            save(state);
         }
     };
     Effect::new(move |first: Option<()>| {
@@ -148,13 +169,15 @@ pub fn keep(state: AppState) {
         }
         let later = move || {
             pending.set_value(None);
-            state.scenario.with_untracked(save);
+            save(state);
         };
         pending.set_value(set_timeout_with_handle(later, SAVE_DELAY).ok());
     });
     let on_hide = window_event_listener(leptos::ev::pagehide, move |_| flush());
     let on_hidden = window_event_listener(leptos::ev::visibilitychange, move |_| flush());
-    let on_link = window_event_listener(leptos::ev::hashchange, move |_| follow_link(state));
+    let on_link = window_event_listener(leptos::ev::hashchange, move |_| {
+        leptos::task::spawn_local(follow_link(state));
+    });
     on_cleanup(move || {
         on_hide.remove();
         on_hidden.remove();
@@ -163,12 +186,9 @@ pub fn keep(state: AppState) {
 }
 
 /// Shows the rocket of a link pasted into the open page's address bar.
-fn follow_link(state: AppState) {
-    let hash = fragment();
-    if state.scenario.with_untracked(|s| format!("#{}", to_fragment(s))) == hash {
-        return;
-    }
-    match from_fragment(&hash) {
+async fn follow_link(state: AppState) {
+    match from_fragment(&fragment()).await {
+        Ok(scenario) if state.scenario.with_untracked(|s| *s == scenario) => {}
         Ok(scenario) => {
             state.notice.set(None);
             state.replace(scenario);

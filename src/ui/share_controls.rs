@@ -22,9 +22,9 @@ pub fn ShareControls() -> impl IntoView {
     let status = RwSignal::new(String::new());
     let shown_link = RwSignal::new(None::<String>);
     let copy = move |_| {
-        let link = current_link(state);
         let clipboard = clipboard();
         leptos::task::spawn_local(async move {
+            let link = current_link(state).await;
             let copied = match clipboard {
                 Some(clipboard) => JsFuture::from(clipboard.write_text(&link)).await.is_ok(),
                 None => false,
