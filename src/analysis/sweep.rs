@@ -238,17 +238,16 @@ pub fn sweep_until(
     mut out_of_time: impl FnMut() -> bool,
 ) -> Sweep {
     let values = spec.values();
-    let mut flown: Vec<(usize, SweepPoint)> = Vec::with_capacity(values.len());
+    // Each point in its value's slot, so that the flown ones come out in the values' order
+    // without a sort (a sort of these points would be one more sorting algorithm's code).
+    let mut slots: Vec<Option<SweepPoint>> = (0..values.len()).map(|_| None).collect();
     for i in coarse_first(values.len()) {
         if out_of_time() {
             break;
         }
-        flown.push((i, fly_point(scenario, spec, values[i])));
+        slots[i] = Some(fly_point(scenario, spec, values[i]));
     }
-    // The indices are distinct, so an unstable sort gives the same order (and the page then
-    // needs only one sorting algorithm's code).
-    flown.sort_unstable_by_key(|(i, _)| *i);
-    Sweep { spec: *spec, points: flown.into_iter().map(|(_, p)| p).collect() }
+    Sweep { spec: *spec, points: slots.into_iter().flatten().collect() }
 }
 
 impl Sweep {

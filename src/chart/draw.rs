@@ -144,7 +144,9 @@ const Y_LABEL_AREA_PX: f64 = 74.0;
 const X_LABEL_AREA_PX: f64 = 36.0;
 pub(super) const GRID_COLOR: RGBColor = RGBColor(226, 232, 240);
 pub(super) const AXIS_COLOR: RGBColor = RGBColor(71, 85, 105);
-pub(super) const FONT: &str = "sans-serif";
+/// The charts' typeface: named by plotters' enum, not by the text "sans-serif", which plotters
+/// would lower-case with the Unicode tables (11 KB of the bundle) to recognise it.
+pub(super) const FONT: FontFamily<'static> = FontFamily::SansSerif;
 /// Text that is not an axis's: titles, marks.
 pub(super) const INK: RGBColor = RGBColor(15, 23, 42);
 

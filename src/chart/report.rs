@@ -69,12 +69,12 @@ pub fn draw_report<DB: DrawingBackend>(
     let (width, _) = area.dim_in_pixel();
     let column = |count: usize| (f64::from(width) - 2.0 * px(PADDING_PX)) / count as f64;
     let ink = INK;
-    let title_font = ("sans-serif", text_px(20.0)).into_font().color(&ink);
+    let title_font = (FontFamily::SansSerif, text_px(20.0)).into_font().color(&ink);
     let at = |x: f64, y: f64| (x.round() as i32, y.round() as i32);
     let mut y = px(PADDING_PX);
     area.draw(&Text::new(content.title.clone(), at(px(PADDING_PX), y), title_font))?;
     y += px(TITLE_PX);
-    let figure_font = ("sans-serif", text_px(13.0)).into_font().color(&ink);
+    let figure_font = (FontFamily::SansSerif, text_px(13.0)).into_font().color(&ink);
     for (i, (label, value)) in content.figures.iter().enumerate() {
         let x = px(PADDING_PX) + (i % FIGURE_COLUMNS) as f64 * column(FIGURE_COLUMNS);
         let row_y = y + (i / FIGURE_COLUMNS) as f64 * px(FIGURE_ROW_PX);
@@ -129,7 +129,7 @@ fn draw_legend_entry<DB: DrawingBackend>(
         _ => area.draw(&PathElement::new(segment, stroke))?,
     }
     let font =
-        ("sans-serif", (13.0 * style.text_scale * style.pixel_ratio)).into_font().color(&BLACK);
+        (FontFamily::SansSerif, (13.0 * style.text_scale * style.pixel_ratio)).into_font().color(&BLACK);
     area.draw(&Text::new(flight.name.to_string(), (x + px(44.0), y - px(8.0)), font))?;
     Ok(())
 }

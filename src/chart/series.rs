@@ -170,8 +170,8 @@ pub fn thinned_pairs(points: &[(f64, f64)], max_points: usize) -> Vec<(f64, f64)
         let slice = &points[start..end];
         let low = (0..slice.len()).min_by(|&a, &b| slice[a].1.total_cmp(&slice[b].1)).unwrap_or(0);
         let high = (0..slice.len()).max_by(|&a, &b| slice[a].1.total_cmp(&slice[b].1)).unwrap_or(0);
-        let mut picks = [0, low, high, slice.len() - 1];
-        picks.sort_unstable();
+        // The first and the last bound the extremes: only these two need ordering.
+        let picks = [0, low.min(high), low.max(high), slice.len() - 1];
         let mut previous = None;
         for i in picks {
             if previous != Some(i) {
@@ -213,8 +213,9 @@ impl Column {
 
     /// Pushes the kept samples in time order, each once.
     fn push_to(&self, points: &mut Vec<(f64, f64)>, quantity: Quantity, samples: &[Sample]) {
-        let mut kept = [self.first, self.low, self.high, self.last];
-        kept.sort_unstable();
+        // The first and the last bound the extremes: only these two need ordering.
+        let kept =
+            [self.first, self.low.min(self.high), self.low.max(self.high), self.last];
         let mut previous = None;
         for i in kept {
             if previous != Some(i) {
