@@ -7,20 +7,16 @@ use leptos::prelude::*;
 /// A select of `options` (`(id, label)` pairs) showing `get(scenario)` and applying
 /// `set(scenario, id)` when another is chosen.
 #[component]
-pub fn ChoiceSelect<G, S>(
+pub fn ChoiceSelect(
     /// The visible label; also the element id and test id, lower-cased.
     label: &'static str,
     /// `(id, label)` of each option.
     options: Vec<(&'static str, &'static str)>,
-    /// The id of the current choice.
-    get: G,
+    /// The id of the current choice (a function, not a closure: one select's code for all).
+    get: fn(&Scenario) -> &'static str,
     /// Applies the option with this id.
-    set: S,
-) -> impl IntoView
-where
-    G: Fn(&Scenario) -> &'static str + Copy + Send + Sync + 'static,
-    S: Fn(&mut Scenario, &str) + Copy + Send + Sync + 'static,
-{
+    set: fn(&mut Scenario, &str),
+) -> impl IntoView {
     let state = expect_context::<AppState>();
     let id = label.to_ascii_lowercase();
     let current = Memo::new(move |_| state.scenario.with(get));

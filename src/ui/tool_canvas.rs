@@ -11,6 +11,12 @@ use leptos::html::Canvas;
 use leptos::prelude::*;
 use plotters::coord::Shift;
 use plotters::prelude::{DrawingArea, IntoDrawingArea};
+use std::sync::Arc;
+
+/// What draws a tool's chart; what it reads is tracked.
+type Painter = Arc<
+    dyn Fn(&DrawingArea<Canvas2dBackend, Shift>, &ChartStyle) -> Result<(), String> + Send + Sync,
+>;
 
 /// A canvas painted by `paint`, described by `label` to screen readers.
 #[component]
@@ -29,6 +35,12 @@ where
         + Sync
         + 'static,
 {
+    // One canvas's code for every tool: compiled once for each painter, it cost the bundle
+    // kilobytes.
+    painted_canvas(test_id, label, Arc::new(paint))
+}
+
+fn painted_canvas(test_id: &'static str, label: Signal<String>, paint: Painter) -> impl IntoView {
     let state = expect_context::<AppState>();
     let canvas_ref = NodeRef::<Canvas>::new();
     let size = observe_size(canvas_ref);
