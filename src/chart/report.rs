@@ -128,8 +128,9 @@ fn draw_legend_entry<DB: DrawingBackend>(
         ))?,
         _ => area.draw(&PathElement::new(segment, stroke))?,
     }
-    let font =
-        (FontFamily::SansSerif, (13.0 * style.text_scale * style.pixel_ratio)).into_font().color(&BLACK);
+    let font = (FontFamily::SansSerif, (13.0 * style.text_scale * style.pixel_ratio))
+        .into_font()
+        .color(&BLACK);
     area.draw(&Text::new(flight.name.to_string(), (x + px(44.0), y - px(8.0)), font))?;
     Ok(())
 }

@@ -214,8 +214,7 @@ impl Column {
     /// Pushes the kept samples in time order, each once.
     fn push_to(&self, points: &mut Vec<(f64, f64)>, quantity: Quantity, samples: &[Sample]) {
         // The first and the last bound the extremes: only these two need ordering.
-        let kept =
-            [self.first, self.low.min(self.high), self.low.max(self.high), self.last];
+        let kept = [self.first, self.low.min(self.high), self.low.max(self.high), self.last];
         let mut previous = None;
         for i in kept {
             if previous != Some(i) {

@@ -82,8 +82,10 @@ if (LOADS > 0) await firstChart();
 async function moveLatencies(page, moves, warmup) {
   return page.evaluate(async ([moves, warmup, selector]) => {
     const slider = document.querySelector('[data-testid="thrust-slider"]');
-    // Everything that redraws on a move: the three charts, and the sweep's chart when open.
-    const canvases = [...document.querySelectorAll(`${selector}, [data-testid=sweep-chart]`)];
+    // Everything that redraws on a move: the three charts, the sweep's chart when open, and
+    // the side and top views when the flight is off the vertical.
+    const others = "[data-testid=sweep-chart], [data-testid=side-view], [data-testid=top-view]";
+    const canvases = [...document.querySelectorAll(`${selector}, ${others}`)];
     const counts = () => canvases.map((c) => Number(c.dataset.renderCount));
     const yieldToTasks = () => new Promise((r) => setTimeout(r, 0));
     const result = [];
@@ -104,7 +106,7 @@ async function moveLatencies(page, moves, warmup) {
       }
       if (i < warmup) continue;
       result.push(Math.max(...canvases.map((c) => Number(c.dataset.renderedAt))) - t0);
-      simulate.push(Number(canvases[0].dataset.simulateMs));
+      simulate.push(Number(document.querySelector(selector).dataset.simulateMs));
     }
     return { latencies: result, simulate };
   }, [moves, warmup, REPORT_CHARTS]);
@@ -150,6 +152,20 @@ async function pinFlights(count) {
   await page.getByTestId("thrust-number").blur();
 }
 
+/** Tilts a 20 m rail 5° into a 5 m/s west wind (the report's rocket leaves it at 20 m/s), or
+ * puts the rocket back upright in still air: the side and top views are shown for the former. */
+async function launchField(windy) {
+  const advanced = page.locator("details.advanced");
+  if (!(await advanced.evaluate((d) => d.open))) await advanced.locator("> summary").click();
+  const values = windy ? ["20", "5", "270", "5", "270"] : ["0", "0", "0", "0", "0"];
+  const ids = ["launch-rail-length", "rail-tilt-from-vertical", "tilted-towards", "wind-speed", "wind-from"];
+  for (const [i, id] of ids.entries()) {
+    await page.getByTestId(id).fill(values[i]);
+    await page.getByTestId(id).blur();
+  }
+  if (windy) await page.getByTestId("top-view").waitFor();
+}
+
 /** Opens or closes the What if… area (its sweep of 101 flights then follows every move). */
 async function sweepOpen(open) {
   const details = page.getByTestId("sweep-tool");
@@ -158,17 +174,24 @@ async function sweepOpen(open) {
 
 console.log(`| what is open (after ${WARMUP} moves not measured) | time step (s) | moves | median | p95 | max | core median | core p95 |`);
 console.log("|---|---|---|---|---|---|---|---|");
-// DTS=0.1 measures the default step only; SETUPS=plain,pins5,sweep picks what is open.
-for (const setup of (process.env.SETUPS ?? "plain,pins5,sweep").split(","))
+// DTS=0.1 measures the default step only; SETUPS=plain,pins5,sweep,windy picks what is open.
+for (const setup of (process.env.SETUPS ?? "plain,pins5,sweep,windy").split(","))
 for (const dt of (process.env.DTS ?? "0.1,0.001").split(",")) {
   const pins = setup === "pins5" ? 5 : 0;
   await pinFlights(pins);
   await sweepOpen(setup === "sweep");
+  if (setup === "windy") await launchField(true);
   await page.getByTestId("time-step-number").fill(dt);
   await page.waitForTimeout(500);
-  const shown = { plain: "charts only", pins5: "5 pinned flights", sweep: "What if… (101 flights)" }[setup];
+  const shown = {
+    plain: "charts only",
+    pins5: "5 pinned flights",
+    sweep: "What if… (101 flights)",
+    windy: "tilted 5°, 5 m/s wind, both views",
+  }[setup];
   const coreMedian = report(shown, dt, `redraw_${setup}_${dt}`, await moveLatencies(page, MOVES, WARMUP));
   note(`page_core_${setup}_${dt}_median_ms`, coreMedian);
+  if (setup === "windy") await launchField(false);
 }
 if (WARMUP > 0) await firstMoves();
 await browser.close();
