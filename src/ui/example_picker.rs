@@ -1,7 +1,7 @@
 //! The example rockets: a select of the files in `scenarios/`, with the chosen one's
 //! description. The select shows the example the scenario is (names and descriptions aside),
 //! or "Your rocket" once anything differs, without the example's name and description
-//! ([`shown_texts`]).
+//! ([`shown_texts`]). An example may open the What if… tool on an input.
 
 use super::state::AppState;
 use crate::presets::{matching, preset, presets, shown_texts};
@@ -34,6 +34,9 @@ pub fn ExamplePicker() -> impl IntoView {
     let on_change = move |ev: leptos::ev::Event| {
         if let Some(p) = preset(&event_target_value(&ev)) {
             state.replace_rocket(&p.scenario);
+            if let Some(input) = p.what_if {
+                state.what_if.open_on(input, &p.scenario);
+            }
         }
     };
     view! {

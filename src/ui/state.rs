@@ -2,6 +2,7 @@
 //! text of number boxes while they are being typed in, and the simulation derived from them.
 
 use super::clock::now_ms;
+use super::sweep_panel::WhatIf;
 use crate::analysis::report::report_run;
 use crate::chart::Quantity;
 use crate::controls::{message_at, owner, parse_number, ControlId, Drafts, NumberError};
@@ -91,6 +92,9 @@ pub struct AppState {
     pub report_run: Memo<Option<Arc<ReportRun>>>,
     /// The last dispersion run (its rocket, settings, apogees and landings), for the top view.
     pub last_dispersion: RwSignal<Option<Arc<LastRun>>>,
+    /// The What if… tool's state: open or not, the input it sweeps and its span (an example
+    /// rocket can open it on an input).
+    pub what_if: WhatIf,
 }
 
 impl AppState {
@@ -150,6 +154,7 @@ impl AppState {
             show_report,
             report_run,
             last_dispersion: RwSignal::new(None),
+            what_if: WhatIf::new(),
         }
     }
 

@@ -101,18 +101,50 @@ fn accuracy_text(swept: &Swept) -> String {
     )
 }
 
+/// The tool's state, kept in [`AppState`] so that choosing an example can open it.
+#[derive(Clone, Copy)]
+pub struct WhatIf {
+    /// Whether its area is open.
+    open: RwSignal<bool>,
+    /// The input swept.
+    input: RwSignal<SweepInput>,
+    /// The span swept, SI (`None`: the input's default span).
+    range: RwSignal<Option<(f64, f64)>>,
+}
+
+impl WhatIf {
+    /// Closed, on the fuel mass.
+    pub fn new() -> WhatIf {
+        WhatIf {
+            open: RwSignal::new(false),
+            input: RwSignal::new(SweepInput::Field(crate::controls::Field::FuelMass)),
+            range: RwSignal::new(None),
+        }
+    }
+
+    /// Sweeps `chosen` over its default span for `scenario`. The span is fixed when the area
+    /// opens or an input is chosen, so that moving the swept input's own slider moves the
+    /// marker along the curve rather than the window with it.
+    fn choose(&self, chosen: SweepInput, scenario: &Scenario) {
+        self.range.set(chosen.default_range_in(scenario));
+        self.input.set(chosen);
+    }
+
+    /// Opens the area on `chosen`, over its default span for `scenario` (an example's sweep).
+    pub fn open_on(&self, chosen: SweepInput, scenario: &Scenario) {
+        self.choose(chosen, &scenario.to_pin());
+        self.open.set(true);
+    }
+}
+
 /// The folded area.
 #[component]
 pub fn SweepPanel() -> impl IntoView {
     let state = expect_context::<AppState>();
-    let open = RwSignal::new(false);
-    let input = RwSignal::new(SweepInput::Field(crate::controls::Field::FuelMass));
+    let WhatIf { open, input, range } = state.what_if;
     let second = RwSignal::new(ComparedFigure::MaxSpeed);
-    let range = RwSignal::new(None::<(f64, f64)>);
-    // The span is fixed when the area opens or an input is chosen, so that moving the swept
-    // input's own slider moves the marker along the curve rather than the window with it.
     let fix_window = move |chosen: SweepInput| {
-        range.set(state.flight_inputs.with_untracked(|(s, _)| chosen.default_range_in(s)));
+        state.flight_inputs.with_untracked(|(s, _)| state.what_if.choose(chosen, s));
     };
     let result = Memo::new(move |_| {
         if !open.get() {
@@ -198,7 +230,6 @@ pub fn SweepPanel() -> impl IntoView {
                         on:change=move |ev| {
                             if let Some(chosen) = SweepInput::from_id(&event_target_value(&ev)) {
                                 fix_window(chosen);
-                                input.set(chosen);
                             }
                         }>
                         {choices}
@@ -233,7 +264,7 @@ pub fn SweepPanel() -> impl IntoView {
         }
     };
     view! {
-        <details class="tool sweep-tool" data-testid="sweep-tool" on:toggle=move |ev| {
+        <details class="tool sweep-tool" data-testid="sweep-tool" prop:open=open on:toggle=move |ev| {
             let is_open = unfolded.toggled(&ev, content);
             if is_open { fix_window(input.get_untracked()); }
             open.set(is_open);
