@@ -1,9 +1,10 @@
 //! Words for what a chart shows, for a screen reader ("Altitude against time: apogee
-//! 40 070 m at 130.2 s"), and the flight's samples thinned to a table a person can read.
+//! 40 070 m at 130.2 s"; off the vertical with where it goes over the ground), and the
+//! flight's samples thinned to a table a person can read.
 
 use super::series::Quantity;
-use crate::sim::{format_number, Event, Flight, Sample, Units};
-use crate::units::Dimension;
+use crate::sim::{format_number, Event, Flight, Sample, Summary, Units};
+use crate::units::{compass_point, Dimension};
 
 /// A sentence saying what the chart of `quantity` shows for `flight`: its extremes with
 /// their times, in `units`, and how many pinned flights are drawn beside it.
@@ -59,7 +60,80 @@ pub fn describe(flight: &Flight, quantity: Quantity, units: Units, pinned: usize
         1 => ", beside 1 pinned flight".to_string(),
         n => format!(", beside {n} pinned flights"),
     };
-    format!("{} against time: {facts}{beside}", quantity.title())
+    let (title, ground) = match flight.track.is_empty() {
+        true => (quantity.title().to_string(), String::new()),
+        false => (off_vertical_title(quantity), over_the_ground(quantity, summary, units)),
+    };
+    format!("{title} against time: {facts}{ground}{beside}")
+}
+
+/// The chart's title off the vertical: the components it shows, and the second line.
+fn off_vertical_title(quantity: Quantity) -> String {
+    match quantity {
+        Quantity::Velocity => "Vertical velocity and speed along the path".to_string(),
+        Quantity::Acceleration => "Vertical acceleration".to_string(),
+        _ => quantity.title().to_string(),
+    }
+}
+
+/// What a flight off the vertical adds to the altitude chart's words: where the apogee and
+/// the landing are from the pad.
+fn over_the_ground(quantity: Quantity, summary: &Summary, units: Units) -> String {
+    if quantity != Quantity::Altitude {
+        return String::new();
+    }
+    let mut words = String::new();
+    if let Some(distance_m) = summary.apogee_distance_m {
+        let place = place(distance_m, summary.apogee_bearing_deg, units);
+        words.push_str(&format!(", {place} from the pad"));
+    }
+    if let Some(distance_m) = summary.landing_distance_m {
+        let place = place(distance_m, summary.landing_bearing_deg, units);
+        words.push_str(&format!(", landing {place} from the pad"));
+    }
+    words
+}
+
+/// "120 m towards 75° (E)", or "0 m" over the pad.
+fn place(distance_m: f64, bearing_deg: Option<f64>, units: Units) -> String {
+    let distance = Dimension::Length.format(distance_m, units);
+    match bearing_deg {
+        Some(b) => {
+            format!("{distance} towards {}° ({})", format_number(b.round()), compass_point(b))
+        }
+        None => distance,
+    }
+}
+
+/// The side and top views.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GroundView {
+    /// Altitude against the distance from the pad.
+    Side,
+    /// The ground track, north up.
+    Top,
+}
+
+/// A sentence saying what `view` of a flight off the vertical shows, for a screen reader.
+pub fn describe_view(view: GroundView, summary: &Summary, units: Units) -> String {
+    let length = |m: f64| Dimension::Length.format(m, units);
+    match view {
+        GroundView::Side => format!(
+            "Side view: altitude against distance from the pad. The apogee, {}, is {} from the pad; the farthest point is {} away.",
+            length(summary.apogee_m),
+            place(summary.apogee_distance_m.unwrap_or(0.0), summary.apogee_bearing_deg, units),
+            length(summary.max_horizontal_distance_m)
+        ),
+        GroundView::Top => match (summary.landing_east_m, summary.landing_north_m) {
+            (Some(east), Some(north)) => format!(
+                "Top view, north up: the ground track from the pad to the landing point, {} east and {} north of the pad, {} from it.",
+                length(east),
+                length(north),
+                place(summary.landing_distance_m.unwrap_or(0.0), summary.landing_bearing_deg, units)
+            ),
+            _ => "Top view, north up: the ground track from the pad.".to_string(),
+        },
+    }
 }
 
 /// One row of the samples table: a sample, and the events logged at it.
@@ -105,6 +179,33 @@ mod tests {
         assert!(velocity.contains("ft/s") && velocity.ends_with("beside 2 pinned flights"));
         let stays = simulate(&Inputs { thrust_n: 100.0, ..Inputs::default() }).unwrap();
         assert!(describe(&stays, Quantity::Altitude, Units::Si, 0).contains("stays on the pad"));
+    }
+
+    #[test]
+    fn off_the_vertical_the_words_say_where_it_goes_and_vertical_flights_read_as_before() {
+        let vertical = simulate(&Inputs::default()).unwrap();
+        let words = describe(&vertical, Quantity::Altitude, Units::Si, 0);
+        assert!(!words.contains("from the pad") && !words.contains("towards"), "{words}");
+        let velocity = describe(&vertical, Quantity::Velocity, Units::Si, 0);
+        assert!(velocity.starts_with("Velocity against time: max speed "), "{velocity}");
+        let tilted = crate::chart::series::tests::tilted_launch();
+        let s = &tilted.summary;
+        let altitude = describe(&tilted, Quantity::Altitude, Units::Si, 1);
+        let landing = format!(
+            "landing {} m towards 90° (E) from the pad",
+            format_number(s.landing_distance_m.unwrap())
+        );
+        assert!(altitude.contains(&landing), "{altitude}");
+        assert!(altitude.ends_with("beside 1 pinned flight"), "{altitude}");
+        let velocity = describe(&tilted, Quantity::Velocity, Units::Si, 0);
+        assert!(velocity.starts_with("Vertical velocity and speed along the path against time"));
+        let top = describe_view(GroundView::Top, s, Units::UsCustomary);
+        assert!(
+            top.contains(" ft east and ") && top.contains("ft towards 90° (E) from it"),
+            "{top}"
+        );
+        let side = describe_view(GroundView::Side, s, Units::Si);
+        assert!(side.contains("towards 90° (E) from the pad"), "{side}");
     }
 
     #[test]

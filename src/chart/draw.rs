@@ -35,6 +35,9 @@ pub enum LineLook {
     Pinned(usize),
     /// What the original report's program computes for the same inputs.
     Report,
+    /// The current flight's speed along its path, beside its vertical velocity (a flight off
+    /// the vertical).
+    PathSpeed,
 }
 
 /// One line of a chart: SI points (thinned: see [`super::thinned_points`]) and its look.
@@ -106,6 +109,9 @@ pub fn text_scale_for_width(css_width: f64) -> f64 {
 pub(super) const LINE_COLOR: RGBColor = RGBColor(29, 78, 216);
 /// The report's program: dark brown, long dashes with short gaps, unlike every pinned look.
 const REPORT_LOOK: (RGBColor, f64, f64) = (RGBColor(120, 53, 15), 18.0, 3.0);
+/// The speed along the path: Okabe–Ito's sky blue, which no pinned look uses, a lighter kin
+/// of the current flight's blue, in short dashes.
+const PATH_SPEED_LOOK: (RGBColor, f64, f64) = (RGBColor(86, 180, 233), 6.0, 2.0);
 /// Pinned flights' colours and dash patterns (dash, gap; CSS px): the Okabe–Ito palette for
 /// colour-blind readers (Okabe & Ito 2008, "Color Universal Design"), vermillion, bluish
 /// green, reddish purple, orange and black, each with its own dashes so that a grey print
@@ -157,6 +163,7 @@ pub(super) fn look_style(look: LineLook) -> (RGBColor, Option<(f64, f64)>) {
             (color, Some((on, off)))
         }
         LineLook::Report => (REPORT_LOOK.0, Some((REPORT_LOOK.1, REPORT_LOOK.2))),
+        LineLook::PathSpeed => (PATH_SPEED_LOOK.0, Some((PATH_SPEED_LOOK.1, PATH_SPEED_LOOK.2))),
     }
 }
 
@@ -170,7 +177,7 @@ pub fn line_css(look: LineLook) -> (String, String) {
 
 /// Draws `quantity` against time on `area`: axes titled with their units (in
 /// `style.units`), grid, every line of `lines` (pinned flights first, the current one on
-/// top), and a dashed marker at every event of `flight` (the current flight) and at its
+/// top, over its speed along the path), and a dashed marker at every event of `flight` (the current flight) and at its
 /// maximum dynamic pressure ([`markers`]), labelled in rows that do not overlap. The axes fit
 /// every line.
 pub fn draw_chart<DB: DrawingBackend>(
@@ -201,7 +208,7 @@ pub fn draw_chart<DB: DrawingBackend>(
         .bold_line_style(GRID_COLOR.mix(0.9))
         .axis_style(AXIS_COLOR)
         .x_desc("Time (s)")
-        .y_desc(quantity.heading_of(flight, style.units))
+        .y_desc(quantity.axis_title_of(flight, style.units))
         .label_style(label_font.clone())
         .axis_desc_style(label_font)
         .x_label_formatter(&|t| format_number(*t))
@@ -450,6 +457,35 @@ mod tests {
         let svg = svg_of(&flight, Quantity::Altitude);
         assert!(svg.contains("Altitude (m)"));
         assert!(!svg.contains("Apogee"));
+    }
+
+    #[test]
+    fn the_speed_along_the_path_has_its_own_look_on_a_velocity_chart_off_the_vertical() {
+        let others =
+            (0..MAX_PINNED).map(LineLook::Pinned).chain([LineLook::Current, LineLook::Report]);
+        let (speed_color, speed_dash) = line_css(LineLook::PathSpeed);
+        assert!(others.map(|look| line_css(look).0).all(|c| c != speed_color), "{speed_color}");
+        assert!(!speed_dash.is_empty(), "dashed, unlike the current flight's line");
+        let svg = |flight: &Flight| {
+            let current = thinned_points(flight, Quantity::Velocity, 2000);
+            let speed = crate::chart::path_speed_points(flight, Quantity::Velocity, 2000);
+            let mut lines = vec![ChartLine { points: &current, look: LineLook::Current }];
+            if let Some(points) = &speed {
+                lines.insert(0, ChartLine { points, look: LineLook::PathSpeed });
+            }
+            let mut svg = String::new();
+            let area = SVGBackend::with_string(&mut svg, (640, 320)).into_drawing_area();
+            draw_chart(&area, flight, &lines, Quantity::Velocity, &ChartStyle::default()).unwrap();
+            drop(area);
+            svg
+        };
+        let tilted = svg(&crate::chart::series::tests::tilted_launch());
+        assert!(tilted.contains(&speed_color.to_uppercase()), "no speed line");
+        assert!(tilted.contains("Velocity and speed (m/s)"), "the axis names both");
+        let vertical = svg(&simulate(&Inputs::default()).unwrap());
+        assert!(
+            !vertical.contains(&speed_color.to_uppercase()) && vertical.contains("Velocity (m/s)")
+        );
     }
 
     #[test]

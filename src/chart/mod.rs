@@ -18,7 +18,7 @@ pub use analysis::{
     draw_error_curves, draw_histogram, draw_sweep, ErrorCurves, HistogramData, SweepAxis,
     SweepCurve,
 };
-pub use describe::{describe, table_rows, TableRow};
+pub use describe::{describe, describe_view, table_rows, GroundView, TableRow};
 pub use draw::{
     draw_chart, line_css, text_scale_for_width, ChartLine, ChartStyle, Drawn, LineLook, PlotFrame,
 };
@@ -26,7 +26,9 @@ pub use ground::{draw_side_view, draw_top_view, GroundFlight, TopMarks};
 pub use labels::{place_labels, Label, LabelSpace, Labels};
 pub use markers::{markers, Marker, MarkerKind};
 pub use report::{draw_report, report_height_css, ReportContent, ReportFlight};
-pub use series::{thinned_pairs, thinned_points, value_at, Quantity};
+pub use series::{
+    path_speed_points, thinned_pairs, thinned_points, track_value_at, value_at, Quantity,
+};
 
 #[cfg(test)]
 mod label_tests;

@@ -1,9 +1,12 @@
 //! The whole result as one picture for a lab report: a title, the summary's figures, the
-//! legend of the flights drawn, and the report's three charts under each other. Generic over
-//! the backend: a canvas for "Download PNG" in the page, SVG in tests.
+//! legend of the flights drawn, and the report's three charts under each other; for a flight
+//! off the vertical its speed along the path on the velocity chart (in the legend too) and the
+//! side and top views beside each other under the charts. Generic over the backend: a canvas
+//! for "Download PNG" in the page, SVG in tests.
 
 use super::draw::{draw_chart, line_css, ChartLine, ChartStyle, LineLook, INK};
-use super::series::{thinned_points, Quantity};
+use super::ground::{draw_side_view, draw_top_view, GroundFlight, TopMarks};
+use super::series::{path_speed_points, thinned_points, Quantity};
 use crate::sim::Flight;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
@@ -42,18 +45,46 @@ pub struct ReportContent<'a> {
     pub current: ReportFlight<'a>,
     /// The pinned flights drawn beside it.
     pub pinned: Vec<ReportFlight<'a>>,
+    /// The wind's velocity at the pad's height (east, north), m/s: the top view's arrow.
+    pub wind_m_s: Option<[f64; 2]>,
+}
+
+/// The legend's name of the current flight's speed along its path.
+const PATH_SPEED_NAME: &str = "Current flight: speed along the path";
+
+impl ReportContent<'_> {
+    /// The current flight's, then the pinned ones'.
+    fn flights(&self) -> Vec<&ReportFlight<'_>> {
+        std::iter::once(&self.current).chain(&self.pinned).collect()
+    }
+
+    /// Whether a flight drawn leaves the vertical: then the picture has the side and top views.
+    fn has_views(&self) -> bool {
+        self.flights().iter().any(|f| !f.flight.track.is_empty())
+    }
+
+    /// The legend's entries: each flight's, and the current one's speed along its path.
+    fn legend(&self) -> Vec<ReportFlight<'_>> {
+        let mut entries: Vec<ReportFlight> = self.flights().into_iter().copied().collect();
+        if Quantity::Velocity.with_path_speed(self.current.flight) {
+            let (flight, look) = (self.current.flight, LineLook::PathSpeed);
+            entries.insert(1, ReportFlight { flight, look, name: PATH_SPEED_NAME });
+        }
+        entries
+    }
 }
 
 /// The picture's height in CSS px (its width is the caller's): what the backend must be,
 /// times the pixel ratio.
 pub fn report_height_css(content: &ReportContent) -> f64 {
     let figure_rows = content.figures.len().div_ceil(FIGURE_COLUMNS) as f64;
-    let legend_rows = (content.pinned.len() + 1).div_ceil(LEGEND_COLUMNS) as f64;
+    let legend_rows = content.legend().len().div_ceil(LEGEND_COLUMNS) as f64;
+    let chart_rows = if content.has_views() { 4.0 } else { 3.0 };
     2.0 * PADDING_PX
         + TITLE_PX
         + figure_rows * FIGURE_ROW_PX
         + legend_rows * LEGEND_ROW_PX
-        + 3.0 * CHART_PX
+        + chart_rows * CHART_PX
 }
 
 /// Draws the picture of `content` on `area` (sized by [`report_height_css`] times the pixel
@@ -82,26 +113,59 @@ pub fn draw_report<DB: DrawingBackend>(
         area.draw(&Text::new(text, at(x, row_y), figure_font.clone()))?;
     }
     y += content.figures.len().div_ceil(FIGURE_COLUMNS) as f64 * px(FIGURE_ROW_PX);
-    let flights: Vec<&ReportFlight> =
-        std::iter::once(&content.current).chain(&content.pinned).collect();
-    for (i, flight) in flights.iter().enumerate() {
+    let legend = content.legend();
+    for (i, flight) in legend.iter().enumerate() {
         let x = px(PADDING_PX) + (i % LEGEND_COLUMNS) as f64 * column(LEGEND_COLUMNS);
         let row_y = y + (i / LEGEND_COLUMNS) as f64 * px(LEGEND_ROW_PX);
         draw_legend_entry(area, flight, at(x, row_y + px(8.0)), style)?;
     }
-    y += (flights.len()).div_ceil(LEGEND_COLUMNS) as f64 * px(LEGEND_ROW_PX);
+    y += legend.len().div_ceil(LEGEND_COLUMNS) as f64 * px(LEGEND_ROW_PX);
     let (_, charts) = area.split_vertically(y.round() as u32);
-    let max_points = 2 * width as usize;
-    for (quantity, chart_area) in Quantity::REPORT.into_iter().zip(charts.split_evenly((3, 1))) {
-        let points: Vec<Vec<(f64, f64)>> =
-            flights.iter().map(|f| thinned_points(f.flight, quantity, max_points)).collect();
-        let lines: Vec<ChartLine> = points
-            .iter()
-            .zip(&flights)
-            .map(|(points, f)| ChartLine { points, look: f.look })
-            .collect();
-        draw_chart(&chart_area, content.current.flight, &lines, quantity, style)?;
+    let rows = if content.has_views() { 4 } else { 3 };
+    let areas = charts.split_evenly((rows, 1));
+    for (quantity, chart_area) in Quantity::REPORT.into_iter().zip(&areas) {
+        draw_report_chart(chart_area, content, quantity, style)?;
     }
+    if let Some(views) = areas.get(3) {
+        draw_views(views, content, style)?;
+    }
+    Ok(())
+}
+
+/// One of the report's charts: every flight's line of `quantity`, the current flight's speed
+/// along its path on the velocity chart.
+fn draw_report_chart<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    content: &ReportContent,
+    quantity: Quantity,
+    style: &ChartStyle,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let max_points = 2 * area.dim_in_pixel().0 as usize;
+    let flights = content.flights();
+    let points: Vec<Vec<(f64, f64)>> =
+        flights.iter().map(|f| thinned_points(f.flight, quantity, max_points)).collect();
+    let mut lines: Vec<ChartLine> =
+        points.iter().zip(&flights).map(|(points, f)| ChartLine { points, look: f.look }).collect();
+    let path_speed = path_speed_points(content.current.flight, quantity, max_points);
+    if let Some(points) = &path_speed {
+        lines.push(ChartLine { points, look: LineLook::PathSpeed });
+    }
+    draw_chart(area, content.current.flight, &lines, quantity, style)?;
+    Ok(())
+}
+
+/// The side view and the top view beside each other.
+fn draw_views<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    content: &ReportContent,
+    style: &ChartStyle,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let flights: Vec<GroundFlight> =
+        content.flights().iter().map(|f| GroundFlight { flight: f.flight, look: f.look }).collect();
+    let (side, top) = area.split_horizontally(area.dim_in_pixel().0 / 2);
+    draw_side_view(&side, &flights, style)?;
+    let marks = TopMarks { wind_m_s: content.wind_m_s, ..TopMarks::default() };
+    draw_top_view(&top, &flights, &marks, style)?;
     Ok(())
 }
 
@@ -159,6 +223,7 @@ mod tests {
                 look: LineLook::Pinned(0),
                 name: "Thrust 15 000 N",
             }],
+            wind_m_s: None,
         };
         let height = report_height_css(&content);
         assert_eq!(height, 32.0 + 30.0 + 22.0 + 26.0 + 900.0);
@@ -181,6 +246,36 @@ mod tests {
                 svg.contains(&quantity.heading(crate::sim::Units::Si)),
                 "no {quantity:?} chart"
             );
+        }
+        assert!(!svg.contains("East of the pad") && !svg.contains(PATH_SPEED_NAME), "vertical");
+    }
+
+    #[test]
+    fn a_flight_off_the_vertical_adds_its_speed_along_the_path_and_the_two_views() {
+        let tilted = crate::chart::series::tests::tilted_launch();
+        let content = ReportContent {
+            title: "Rocket flight".into(),
+            figures: vec![("Landing point".into(), "1 km".into())],
+            current: ReportFlight { flight: &tilted, look: LineLook::Current, name: "Current" },
+            pinned: Vec::new(),
+            wind_m_s: Some([3.0, 0.0]),
+        };
+        // Two legend entries in one row; a fourth row of charts: the views.
+        assert_eq!(report_height_css(&content), 32.0 + 30.0 + 22.0 + 26.0 + 1200.0);
+        let mut svg = String::new();
+        {
+            let backend = SVGBackend::with_string(&mut svg, (1000, 1310));
+            draw_report(&backend.into_drawing_area(), &content, &ChartStyle::default()).unwrap();
+        }
+        let speed_color = line_css(LineLook::PathSpeed).0.to_uppercase();
+        for text in [
+            PATH_SPEED_NAME,
+            "Velocity and speed (m/s)",
+            "Distance from the pad",
+            "East of the pad",
+            &speed_color,
+        ] {
+            assert!(svg.contains(text), "no {text:?}");
         }
     }
 }

@@ -1,6 +1,6 @@
 //! The points of one chart: a quantity against time, thinned to at most a few points per pixel.
 
-use crate::sim::{Flight, Sample, Units};
+use crate::sim::{Flight, Sample, Track, Units};
 use crate::units::Dimension;
 
 /// A quantity plotted against time.
@@ -67,15 +67,42 @@ impl Quantity {
         }
     }
 
+    /// Whether the chart of `flight` draws its speed along the path as a second line: the
+    /// velocity chart of a flight off the vertical, whose samples hold the vertical component.
+    pub fn with_path_speed(self, flight: &Flight) -> bool {
+        self == Quantity::Velocity && !flight.track.is_empty()
+    }
+
     /// The chart's heading for `flight`: off the vertical the velocity and the acceleration
-    /// are their vertical components ("Vertical velocity (m/s)"), as the samples hold them.
+    /// are their vertical components ("Vertical velocity (m/s)"), as the samples hold them,
+    /// and the velocity chart names its second line, the speed along the path.
     pub fn heading_of(self, flight: &Flight, units: Units) -> String {
+        if self.with_path_speed(flight) {
+            let [vertical, along] = Quantity::two_line_heading(units);
+            return format!("{vertical} {along}");
+        }
         let vertical_part =
             !flight.track.is_empty() && matches!(self, Quantity::Velocity | Quantity::Acceleration);
         match vertical_part {
             // ASCII only: Unicode lower-casing would cost the bundle its tables.
             true => format!("Vertical {}", self.heading(units).to_ascii_lowercase()),
             false => self.heading(units),
+        }
+    }
+
+    /// The velocity chart's heading off the vertical in two parts, the one line's name each,
+    /// for a caption that puts each line's look before its part.
+    pub fn two_line_heading(units: Units) -> [String; 2] {
+        let unit = Quantity::Velocity.unit(units);
+        ["Vertical velocity and".to_string(), format!("speed along the path ({unit})")]
+    }
+
+    /// The value axis's title for `flight`: its heading, short where the chart has two lines
+    /// ("Velocity and speed (m/s)"), which the caption's legend names.
+    pub fn axis_title_of(self, flight: &Flight, units: Units) -> String {
+        match self.with_path_speed(flight) {
+            true => format!("Velocity and speed ({})", self.unit(units)),
+            false => self.heading_of(flight, units),
         }
     }
 
@@ -105,18 +132,43 @@ impl Quantity {
 /// The value of `quantity` in `flight` at `t_s`, SI: linear between the samples on either
 /// side (the later value at an event's jump), `None` outside the flight.
 pub fn value_at(flight: &Flight, quantity: Quantity, t_s: f64) -> Option<f64> {
+    interpolated(&flight.samples, t_s, |i| quantity.of(&flight.samples[i]))
+}
+
+/// `figure` of `flight`'s track at `t_s`, SI, interpolated as [`value_at`]: of a vertical
+/// flight, which has no track, its track over the pad ([`Track::over_the_pad`]).
+pub fn track_value_at(flight: &Flight, figure: fn(&Track) -> f64, t_s: f64) -> Option<f64> {
     let samples = &flight.samples;
+    match flight.track.len() == samples.len() {
+        true => interpolated(samples, t_s, |i| figure(&flight.track[i])),
+        false => interpolated(samples, t_s, |i| figure(&Track::over_the_pad(&samples[i]))),
+    }
+}
+
+/// The value `of` sample index at `t_s`: linear between the samples on either side.
+fn interpolated(samples: &[Sample], t_s: f64, of: impl Fn(usize) -> f64) -> Option<f64> {
     let (first, last) = (samples.first()?, samples.last()?);
     if !(first.t_s..=last.t_s).contains(&t_s) {
         return None;
     }
     let after = samples.partition_point(|s| s.t_s <= t_s);
     if after == samples.len() {
-        return Some(quantity.of(last));
+        return Some(of(samples.len() - 1));
     }
     let (a, b) = (&samples[after - 1], &samples[after]);
     let fraction = (t_s - a.t_s) / (b.t_s - a.t_s);
-    Some(quantity.of(a) + fraction * (quantity.of(b) - quantity.of(a)))
+    Some(of(after - 1) + fraction * (of(after) - of(after - 1)))
+}
+
+/// The (time, speed along the path) points of `flight` for the chart of `quantity`, thinned
+/// as [`thinned_points`]: `None` unless that chart draws the speed ([`Quantity::with_path_speed`]).
+pub fn path_speed_points(
+    flight: &Flight,
+    quantity: Quantity,
+    max_points: usize,
+) -> Option<Vec<(f64, f64)>> {
+    let drawn = quantity.with_path_speed(flight) && flight.track.len() == flight.samples.len();
+    drawn.then(|| thinned_by(&flight.samples, max_points, |i| flight.track[i].speed_m_s))
 }
 
 /// The (time, value) points of `quantity` in `flight`, at most about `max_points` of them.
@@ -128,27 +180,35 @@ pub fn value_at(flight: &Flight, quantity: Quantity, t_s: f64) -> Option<f64> {
 /// the full one. One pass over the samples, since this runs for each chart on every slider
 /// tick.
 pub fn thinned_points(flight: &Flight, quantity: Quantity, max_points: usize) -> Vec<(f64, f64)> {
-    let samples = &flight.samples;
+    thinned_by(&flight.samples, max_points, |i| quantity.of(&flight.samples[i]))
+}
+
+/// The (time, `value` of sample index) points of `samples`, thinned as [`thinned_points`].
+fn thinned_by(
+    samples: &[Sample],
+    max_points: usize,
+    value: impl Fn(usize) -> f64,
+) -> Vec<(f64, f64)> {
     if samples.len() <= max_points.max(4) {
-        return samples.iter().map(|s| (s.t_s, quantity.of(s))).collect();
+        return samples.iter().enumerate().map(|(i, s)| (s.t_s, value(i))).collect();
     }
     let columns = (max_points / 4).max(1);
     let t_start_s = samples[0].t_s;
     let column_s = (samples[samples.len() - 1].t_s - t_start_s) / columns as f64;
     let mut points = Vec::with_capacity(4 * columns + 4);
-    let mut column = Column::at(0, quantity, samples);
+    let mut column = Column::at(0, value(0));
     let mut column_end_s = t_start_s + column_s;
     for (i, sample) in samples.iter().enumerate().skip(1) {
         if sample.t_s >= column_end_s {
-            column.push_to(&mut points, quantity, samples);
-            column = Column::at(i, quantity, samples);
+            column.push_to(&mut points, samples, &value);
+            column = Column::at(i, value(i));
             let index = ((sample.t_s - t_start_s) / column_s).floor();
             column_end_s = t_start_s + (index + 1.0) * column_s;
             continue;
         }
-        column.include(i, quantity.of(sample));
+        column.include(i, value(i));
     }
-    column.push_to(&mut points, quantity, samples);
+    column.push_to(&mut points, samples, &value);
     points
 }
 
@@ -196,8 +256,7 @@ struct Column {
 }
 
 impl Column {
-    fn at(i: usize, quantity: Quantity, samples: &[Sample]) -> Column {
-        let value = quantity.of(&samples[i]);
+    fn at(i: usize, value: f64) -> Column {
         Column { first: i, low: i, high: i, last: i, low_value: value, high_value: value }
     }
 
@@ -212,13 +271,18 @@ impl Column {
     }
 
     /// Pushes the kept samples in time order, each once.
-    fn push_to(&self, points: &mut Vec<(f64, f64)>, quantity: Quantity, samples: &[Sample]) {
+    fn push_to(
+        &self,
+        points: &mut Vec<(f64, f64)>,
+        samples: &[Sample],
+        value: impl Fn(usize) -> f64,
+    ) {
         let mut kept = [self.first, self.low, self.high, self.last];
         kept.sort_unstable();
         let mut previous = None;
         for i in kept {
             if previous != Some(i) {
-                points.push((samples[i].t_s, quantity.of(&samples[i])));
+                points.push((samples[i].t_s, value(i)));
             }
             previous = Some(i);
         }
@@ -226,9 +290,15 @@ impl Column {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::sim::{simulate, Inputs};
+
+    /// The tilted launch example's flight: a model rocket from a rod tilted 30° east.
+    pub(crate) fn tilted_launch() -> Flight {
+        let example = &crate::presets::preset("tilted-launch").unwrap().scenario;
+        crate::sim::simulate_scenario(example).unwrap()
+    }
 
     #[test]
     fn off_the_vertical_the_velocity_and_acceleration_charts_say_they_are_vertical() {
@@ -237,10 +307,56 @@ mod tests {
         let mut scenario = crate::sim::Scenario::default();
         scenario.launch.angle_deg = 5.0;
         let tilted = crate::sim::simulate_scenario(&scenario).unwrap();
-        assert_eq!(Quantity::Velocity.heading_of(&tilted, Units::Si), "Vertical velocity (m/s)");
+        let velocity = Quantity::Velocity.heading_of(&tilted, Units::Si);
+        assert_eq!(velocity, "Vertical velocity and speed along the path (m/s)");
+        assert_eq!(
+            Quantity::Velocity.axis_title_of(&tilted, Units::Si),
+            "Velocity and speed (m/s)"
+        );
+        assert_eq!(Quantity::Velocity.axis_title_of(&vertical, Units::Si), "Velocity (m/s)");
         let acceleration = Quantity::Acceleration.heading_of(&tilted, Units::UsCustomary);
         assert_eq!(acceleration, "Vertical acceleration (ft/s²)");
         assert_eq!(Quantity::Altitude.heading_of(&tilted, Units::Si), "Altitude (m)");
+    }
+
+    #[test]
+    fn the_speed_along_the_path_is_drawn_on_the_velocity_chart_of_a_flight_off_the_vertical() {
+        let vertical = simulate(&Inputs::default()).unwrap();
+        for quantity in Quantity::ALL {
+            assert_eq!(path_speed_points(&vertical, quantity, 2000), None, "{quantity:?}");
+        }
+        let tilted = tilted_launch();
+        assert_eq!(path_speed_points(&tilted, Quantity::Altitude, 2000), None);
+        let thinned = path_speed_points(&tilted, Quantity::Velocity, 2000).unwrap();
+        assert!(thinned.len() <= 2000 && thinned.len() > 1000, "{}", thinned.len());
+        // Every sample kept: the speed is at least the vertical component's size.
+        let speed = path_speed_points(&tilted, Quantity::Velocity, usize::MAX).unwrap();
+        assert_eq!(speed.len(), tilted.samples.len());
+        let vertical_part = thinned_points(&tilted, Quantity::Velocity, usize::MAX);
+        for (&(t, v), &(t2, speed)) in vertical_part.iter().zip(&speed) {
+            assert!(t == t2 && speed >= v.abs() - 1e-9, "{t}: {speed} against {v}");
+        }
+        let top = speed.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+        let top_vertical = vertical_part.iter().map(|p| p.1.abs()).fold(f64::MIN, f64::max);
+        assert!(top > 1.05 * top_vertical, "{top} against {top_vertical}");
+    }
+
+    #[test]
+    fn track_figures_are_interpolated_and_a_vertical_flight_stays_over_the_pad() {
+        let vertical = simulate(&Inputs::default()).unwrap();
+        let a = vertical.samples[10];
+        let distance = |t: &Track| t.distance_m();
+        assert_eq!(track_value_at(&vertical, distance, a.t_s), Some(0.0));
+        let speed = track_value_at(&vertical, |t| t.speed_m_s, a.t_s);
+        assert_eq!(speed, Some(a.velocity_m_s.abs()));
+        let tilted = tilted_launch();
+        let (i, j) = (tilted.samples.len() / 2, tilted.samples.len() / 2 + 1);
+        let middle = 0.5 * (tilted.samples[i].t_s + tilted.samples[j].t_s);
+        let between = track_value_at(&tilted, distance, middle).unwrap();
+        let expected = 0.5 * (tilted.track[i].distance_m() + tilted.track[j].distance_m());
+        assert!((between - expected).abs() < 1e-9 * expected && expected > 100.0, "{between}");
+        let end = tilted.samples.last().unwrap().t_s;
+        assert_eq!(track_value_at(&tilted, distance, end + 1.0), None);
     }
 
     #[test]

@@ -9,6 +9,7 @@
 //!   [`dispersion_run`]: when a run's result still stands, its histograms.
 //! - [`accuracy`]: what "Is the time step small enough?" measures and says.
 //! - [`lift_advice`]: what a motor too weak for the rocket can lift, and its example rocket.
+//! - [`readout`]: the charts' readout's columns, with the horizontal figures off the vertical.
 
 pub mod accuracy;
 pub mod dispersion;
@@ -16,3 +17,4 @@ pub mod dispersion_run;
 pub mod editing;
 pub mod lift_advice;
 pub mod pinned;
+pub mod readout;

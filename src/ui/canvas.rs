@@ -4,8 +4,8 @@
 use super::canvas_backend::Canvas2dBackend;
 use super::clock::now_ms;
 use crate::chart::{
-    draw_chart, text_scale_for_width, thinned_pairs, thinned_points, ChartLine, ChartStyle,
-    LineLook, PlotFrame, Quantity,
+    draw_chart, path_speed_points, text_scale_for_width, thinned_pairs, thinned_points, ChartLine,
+    ChartStyle, LineLook, PlotFrame, Quantity,
 };
 use crate::page::pinned::{PinnedFlight, SharedFlight};
 use crate::sim::report_algorithm::{ReportRun, ReportSample};
@@ -82,6 +82,10 @@ pub fn draw_on_canvas(
         pinned.iter().map(|(i, points)| ChartLine { points, look: LineLook::Pinned(*i) }).collect();
     if let Some(points) = &report {
         lines.push(ChartLine { points, look: LineLook::Report });
+    }
+    let path_speed = path_speed_points(&flight.flight, quantity, max_points);
+    if let Some(points) = &path_speed {
+        lines.push(ChartLine { points, look: LineLook::PathSpeed });
     }
     lines.push(ChartLine { points: &current, look: LineLook::Current });
     let drawn =

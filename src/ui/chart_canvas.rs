@@ -3,12 +3,13 @@
 //! touch) and the arrow keys move.
 
 use super::canvas::{draw_on_canvas, Overlay};
+use super::comparison::swatch;
 use super::help::{Help, Term};
 use super::panic_banner;
 use super::readout::Readout;
 use super::resize::observe_size;
 use super::state::{AppState, Cursor};
-use crate::chart::{describe, PlotFrame, Quantity};
+use crate::chart::{describe, LineLook, PlotFrame, Quantity};
 use crate::page::pinned::SharedFlight;
 use leptos::ev::{KeyboardEvent, PointerEvent};
 use leptos::html::Canvas;
@@ -121,10 +122,25 @@ pub fn ChartCanvas(
             None => quantity.heading(units),
         })
     };
+    // The velocity chart off the vertical: each line's look before its part of the heading.
+    let two_lines =
+        move || flight.with(|f| f.as_ref().is_some_and(|f| quantity.with_path_speed(&f.flight)));
+    let caption = move || match two_lines() {
+        true => {
+            let [vertical, along] = Quantity::two_line_heading(state.units.get());
+            view! {
+                <span class="caption-legend" data-testid="velocity-legend">
+                    {swatch(LineLook::Current)}" "{vertical}" "{swatch(LineLook::PathSpeed)}" "{along}
+                </span>
+            }
+            .into_any()
+        }
+        false => heading().into_any(),
+    };
     view! {
         <figure class="chart">
             <figcaption>
-                {heading}
+                {caption}
                 {match quantity {
                     Quantity::Mach => Some(view! { <Help term=Term::Mach /> }),
                     Quantity::DynamicPressure => Some(view! { <Help term=Term::DynamicPressure /> }),

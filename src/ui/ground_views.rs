@@ -2,12 +2,14 @@
 //! with the last dispersion's landings on the top view; shown only when a flight leaves the
 //! vertical.
 
+use super::result_actions::wind_at_anemometer;
 use super::state::AppState;
 use super::tool_canvas::ToolCanvas;
 use crate::analysis::landing::{ellipse_outline, landing_spread};
-use crate::chart::{draw_side_view, draw_top_view, GroundFlight, LineLook, TopMarks};
-use crate::sim::{Flight, Units};
-use crate::units::Dimension;
+use crate::chart::{
+    describe_view, draw_side_view, draw_top_view, GroundFlight, GroundView, LineLook, TopMarks,
+};
+use crate::sim::Flight;
 use leptos::prelude::*;
 use std::sync::Arc;
 
@@ -55,15 +57,13 @@ pub fn GroundViews() -> impl IntoView {
     };
     let top = move |area: &_, style: &_| {
         let all = flights.get();
-        let wind = state.flight_inputs.with(|(rocket, _)| rocket.wind);
-        // Where it blows at 10 m, an anemometer's height.
-        let wind_m_s = (!wind.is_calm()).then(|| wind.velocity_at(10.0));
+        let wind_m_s = state.flight_inputs.with(|(rocket, _)| wind_at_anemometer(&rocket.wind));
         let spread = spread.get();
         let (landings, ellipse) = (&spread.0, &spread.1);
         let marks = TopMarks { wind_m_s, landings_m: landings, ellipse_m: ellipse };
         draw_top_view(area, &drawn(&all), &marks, style).map_err(|e| e.to_string())
     };
-    let describe = move |view: &str| {
+    let describe = move |view: GroundView| {
         let units = state.units.get();
         let summary = state.shown.get().map(|f| f.flight.summary.clone()).unwrap_or_default();
         describe_view(view, &summary, units)
@@ -72,8 +72,8 @@ pub fn GroundViews() -> impl IntoView {
         <Show when=move || off_the_vertical.get()>
             <section class="ground-views" data-testid="ground-views" aria-label="Where it goes">
                 <h2>"Where it goes"</h2>
-                <ToolCanvas test_id="side-view" label=Signal::derive(move || describe("side")) paint=side />
-                <ToolCanvas test_id="top-view" label=Signal::derive(move || describe("top")) paint=top />
+                <ToolCanvas test_id="side-view" label=Signal::derive(move || describe(GroundView::Side)) paint=side />
+                <ToolCanvas test_id="top-view" label=Signal::derive(move || describe(GroundView::Top)) paint=top />
             </section>
         </Show>
     }
@@ -82,25 +82,4 @@ pub fn GroundViews() -> impl IntoView {
 /// The flights as the views take them.
 fn drawn(all: &[(Arc<Flight>, LineLook)]) -> Vec<GroundFlight<'_>> {
     all.iter().map(|(flight, look)| GroundFlight { flight, look: *look }).collect()
-}
-
-/// The views in words, for screen readers.
-fn describe_view(view: &str, summary: &crate::sim::Summary, units: Units) -> String {
-    let length = |m: f64| Dimension::Length.format(m, units);
-    match view {
-        "side" => format!(
-            "Side view: altitude against distance from the pad. The apogee, {}, is {} from the pad; the farthest point is {} away.",
-            length(summary.apogee_m),
-            length(summary.apogee_distance_m.unwrap_or(0.0)),
-            length(summary.max_horizontal_distance_m)
-        ),
-        _ => match (summary.landing_east_m, summary.landing_north_m) {
-            (Some(east), Some(north)) => format!(
-                "Top view, north up: the ground track from the pad to the landing point, {} east and {} north of the pad.",
-                length(east),
-                length(north)
-            ),
-            _ => "Top view, north up: the ground track from the pad.".to_string(),
-        },
-    }
 }

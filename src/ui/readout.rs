@@ -1,34 +1,15 @@
 //! The readout of the charts' crosshair: at the time the pointer or the arrow keys chose,
 //! each flight's altitude, velocity and acceleration (and Mach number and dynamic pressure
-//! while their charts are open), with units. It floats over the chart pointed at, in the
+//! while their charts are open; the speed along the path and the distance from the pad off
+//! the vertical: [`columns`]), with units. It floats over the chart pointed at, in the
 //! half of the plot away from the crosshair, so that nothing moves under the pointer.
 
 use super::state::AppState;
-use crate::chart::{value_at, PlotFrame, Quantity};
+use crate::chart::{PlotFrame, Quantity};
 use crate::compare::legend_name;
-use crate::page::pinned::SharedFlight;
-use crate::sim::{format_number, Units};
+use crate::page::readout::{cells, columns};
+use crate::sim::format_number;
 use leptos::prelude::*;
-
-/// The quantities the readout shows.
-fn shown_quantities(flow_open: bool) -> Vec<Quantity> {
-    if flow_open {
-        Quantity::ALL.to_vec()
-    } else {
-        Quantity::REPORT.to_vec()
-    }
-}
-
-/// The cells of one flight at `t_s`: each quantity with its unit, "ended" after its end.
-fn cells(flight: &SharedFlight, quantities: &[Quantity], t_s: f64, units: Units) -> Vec<String> {
-    quantities
-        .iter()
-        .map(|&q| match value_at(&flight.flight, q, t_s) {
-            Some(value) => q.dimension().format(value, units),
-            None => "ended".to_string(),
-        })
-        .collect()
-}
 
 /// The readout over `chart`, hidden unless that chart is pointed at or focused.
 #[component]
@@ -40,12 +21,20 @@ pub fn Readout(
 ) -> impl IntoView {
     let state = expect_context::<AppState>();
     let here = Memo::new(move |_| state.cursor.get().filter(|c| c.chart == chart).map(|c| c.t_s));
-    let quantities = move || shown_quantities(state.flow_open.get());
+    // Whether a flight shown leaves the vertical (the current one or a pinned one).
+    let off_the_vertical = Memo::new(move |_| {
+        let current = state.shown.with(|s| s.as_ref().is_some_and(|s| !s.flight.track.is_empty()));
+        current
+            || state.pinned.with(|pinned| {
+                pinned.iter().any(|p| p.flight.as_ref().is_ok_and(|f| !f.flight.track.is_empty()))
+            })
+    });
+    let quantities = move || columns(state.flow_open.get(), off_the_vertical.get());
     let headings = move || {
-        let units = state.units.get();
+        let (units, off) = (state.units.get(), off_the_vertical.get());
         quantities()
             .into_iter()
-            .map(|q| view! { <th scope="col">{q.heading(units)}</th> })
+            .map(|c| view! { <th scope="col">{c.heading(off, units)}</th> })
             .collect_view()
     };
     let rows = move || {
@@ -54,14 +43,15 @@ pub fn Readout(
         let quantities = quantities();
         let mut rows = Vec::new();
         if let Some(current) = state.shown.get() {
-            rows.push(("Current flight".to_string(), cells(&current, &quantities, t_s, units)));
+            let values = cells(&current.flight, &quantities, t_s, units);
+            rows.push(("Current flight".to_string(), values));
         }
         state.pinned.with(|pinned| {
             state.scenario.with(|scenario| {
                 for p in pinned {
                     if let Ok(flight) = &p.flight {
                         let name = legend_name(scenario, &p.scenario, units);
-                        rows.push((name, cells(flight, &quantities, t_s, units)));
+                        rows.push((name, cells(&flight.flight, &quantities, t_s, units)));
                     }
                 }
             })

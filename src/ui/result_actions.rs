@@ -27,6 +27,12 @@ fn csv_text(state: AppState) -> Result<String, String> {
     crate::csv::to_string(&flight, scenario.units)
 }
 
+/// The wind's velocity (east, north) where an anemometer measures it, 10 m up; `None` in
+/// still air.
+pub fn wind_at_anemometer(wind: &crate::sim::Wind) -> Option<[f64; 2]> {
+    (!wind.is_calm()).then(|| wind.velocity_at(10.0))
+}
+
 /// The picture of the current and pinned flights as a PNG data URL.
 fn picture(state: AppState) -> Result<String, String> {
     let shown = state.shown.get_untracked().ok_or("no flight to draw")?;
@@ -55,6 +61,7 @@ fn picture(state: AppState) -> Result<String, String> {
             name: "Current flight",
         },
         pinned: flights.collect(),
+        wind_m_s: wind_at_anemometer(&scenario.wind),
     };
     let window = web_sys::window().ok_or("no window")?;
     let pixel_ratio = window.device_pixel_ratio().clamp(1.0, 4.0);
