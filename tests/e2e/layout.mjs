@@ -76,4 +76,38 @@ export async function layout(browser, page, url, screenshots, consoleErrors) {
     await hidpi.screenshot({ path: `${screenshots}/app-laptop-1366x768@2x.png` });
     await hidpi.close();
   });
+
+  await check("a flight off the vertical at 1366×768: the model rocket in a breeze draws its side and top views wholly in the first screen beside the three charts, its velocity chart with the speed along the path named in the caption; 1920×1080 too", async () => {
+    const windy = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+    windy.on("pageerror", (error) => consoleErrors.push(String(error)));
+    await windy.goto(url);
+    await waitForRenders(windy, 1);
+    await windy.getByTestId("examples").selectOption("model-rocket-breeze");
+    await windy.waitForFunction(() => document.querySelector("[data-testid=chart-velocity]")?.dataset.lines === "2");
+    for (const [width, height] of [[1366, 768], [1920, 1080]]) {
+      await windy.setViewportSize({ width, height });
+      await windy.evaluate(() => window.scrollTo(0, 0));
+      await windy.waitForTimeout(300);
+      for (const view of ["side-view", "top-view"]) {
+        await windy.waitForFunction((id) => Number(document.querySelector(`[data-testid=${id}]`)?.dataset.renderCount ?? 0) >= 1, view);
+        const box = await windy.getByTestId(view).boundingBox();
+        assert(box && box.height >= 120 && box.y >= 0 && box.y + box.height <= height, `${width}×${height}: ${view} at ${JSON.stringify(box)}`);
+      }
+      const bottoms = await windy.evaluate((selector) =>
+        [...document.querySelectorAll(selector)].map((c) => Math.ceil(c.getBoundingClientRect().bottom)), REPORT_CHARTS);
+      assert(bottoms.every((b) => b <= height), `${width}×${height}: charts end at ${bottoms} px`);
+      const overflow = await windy.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+      assert(overflow <= 0, `${width}×${height}: ${overflow} px of horizontal scroll`);
+    }
+    await windy.setViewportSize({ width: 1366, height: 768 });
+    const legend = await windy.getByTestId("velocity-legend").innerText();
+    assert(/Vertical velocity and\s+speed along the path \(m\/s\)/.test(legend), legend);
+    const label = await windy.getByTestId("chart-velocity").getAttribute("aria-label");
+    assert(/^Vertical velocity and speed along the path against time/.test(label), label);
+    // The summary's figures scroll in their box: the last of them is reachable there.
+    const scrolls = await windy.locator(".summary .figures").evaluate((box) => box.scrollHeight > box.clientHeight);
+    assert(scrolls, "the figures do not scroll in their box");
+    await windy.screenshot({ path: `${screenshots}/app-windy-laptop-1366x768.png` });
+    await windy.close();
+  });
 }

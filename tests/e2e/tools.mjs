@@ -30,6 +30,22 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
   await page.goto(url);
   await waitForRenders(page, 1);
 
+  await check("the tilted launch example opens What if… on the rail's tilt and draws its sweep", async () => {
+    const tilted = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+    tilted.on("pageerror", (error) => consoleErrors.push(String(error)));
+    await tilted.goto(url);
+    await waitForRenders(tilted, 1);
+    assert(!(await tilted.getByTestId("sweep-tool").evaluate((d) => d.open)), "open before");
+    await tilted.getByTestId("examples").selectOption("tilted-launch");
+    await tilted.waitForFunction(() => document.querySelector("[data-testid=sweep-tool]").open);
+    await tilted.getByTestId("sweep-chart").waitFor();
+    assert((await tilted.getByTestId("sweep-input").inputValue()) === "rail-tilt-from-vertical", await tilted.getByTestId("sweep-input").inputValue());
+    assert((await tilted.getByTestId("sweep-from").inputValue()) === "0" && (await tilted.getByTestId("sweep-to").inputValue()) === "80", "the tilt's span");
+    await tilted.waitForFunction(() => Number(document.querySelector("[data-testid=sweep-chart]").dataset.renderCount ?? 0) >= 1);
+    assert(/Apogee is highest at rail tilt from vertical/i.test(await text(tilted, "sweep-best")), await text(tilted, "sweep-best"));
+    await tilted.close();
+  });
+
   await check("folded areas are built when first opened, and kept when closed", async () => {
     const built = () =>
       page.evaluate(() =>
