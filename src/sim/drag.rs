@@ -1,5 +1,7 @@
 //! Drag coefficient models: constant, or a piecewise-linear table against Mach number.
 
+use crate::tagged::{read_once, required, Tagged};
+use serde::de::{Deserializer, MapAccess, Visitor};
 use serde::{Deserialize, Serialize};
 
 /// Drag area of the rocket and its open parachute, m²: Cd·A + Cd_p·A_p. Drag areas of bodies
@@ -11,8 +13,8 @@ pub(crate) fn drag_area_m2(cd: f64, area_m2: f64, chute_drag_area_m2: f64) -> f6
 }
 
 /// The rocket's drag coefficient (referred to the cross-sectional area).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum DragModel {
     /// The same Cd at every speed (the report).
     Constant {
@@ -24,6 +26,39 @@ pub enum DragModel {
         /// `(Mach, Cd)` pairs with increasing Mach numbers.
         points: Vec<(f64, f64)>,
     },
+}
+
+impl<'de> Deserialize<'de> for DragModel {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_map(DragVisitor)
+    }
+}
+
+struct DragVisitor;
+
+impl<'de> Visitor<'de> for DragVisitor {
+    type Value = DragModel;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a drag model (an object with its kind)")
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<DragModel, A::Error> {
+        let (mut tagged, mut cd, mut points) = (Tagged::new("kind"), None, None);
+        while let Some(key) = map.next_key::<String>()? {
+            match key.as_str() {
+                "cd" => read_once(&mut map, &mut cd, "cd")?,
+                "points" => read_once(&mut map, &mut points, "points")?,
+                _ => tagged.read_other(&mut map, key)?,
+            }
+        }
+        let given = [("cd", cd.is_some()), ("points", points.is_some())];
+        let kinds = &["constant", "mach_table"];
+        Ok(match tagged.kind(kinds, &[&["cd"], &["points"]], &given)? {
+            0 => DragModel::Constant { cd: required(cd, "cd")? },
+            _ => DragModel::MachTable { points: required(points, "points")? },
+        })
+    }
 }
 
 impl Default for DragModel {

@@ -41,6 +41,7 @@ mod spatial;
 mod state;
 mod stepper;
 mod summary;
+mod tagged;
 mod validate;
 mod vehicle;
 

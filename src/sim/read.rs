@@ -130,7 +130,15 @@ pub(crate) fn from_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T,
     if text.as_bytes().get(start) != Some(&b'{') {
         return Err(ReadError::NotAScenario);
     }
-    let value = serde_json::from_str(text).map_err(|error| located(text, error))?;
+    let value = serde_json::from_str(text).map_err(|error| {
+        // A list where a tagged object belongs (a motor, a drag model, a deployment) is refused
+        // by its reader; said as for any other object, naming the member.
+        let list = error.to_string().starts_with("invalid type: sequence");
+        match first_unread_problem(text) {
+            Some(problem @ ReadError::List { .. }) if list => problem,
+            _ => located(text, error),
+        }
+    })?;
     match first_unread_problem(text) {
         Some(error) => Err(error),
         None => Ok(value),

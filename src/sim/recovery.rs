@@ -4,12 +4,14 @@
 //! Recovery Systems Design Manual*, NWC TP 6575, 1991, §5: drag area of a canopy). The canopy
 //! opens at once (no inflation time): a simplification, stated in docs/architecture.md.
 
+use crate::tagged::{read_once, required, Tagged};
+use serde::de::{Deserializer, MapAccess, Visitor};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// When the parachute opens.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "at", rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(tag = "at", rename_all = "snake_case")]
 pub enum Deployment {
     /// `delay_s` seconds after the last stage's burnout, as a motor's ejection charge does.
     Burnout {
@@ -27,6 +29,41 @@ pub enum Deployment {
         /// Deployment altitude above the pad, m (> 0).
         altitude_m: f64,
     },
+}
+
+impl<'de> Deserialize<'de> for Deployment {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_map(DeploymentVisitor)
+    }
+}
+
+struct DeploymentVisitor;
+
+impl<'de> Visitor<'de> for DeploymentVisitor {
+    type Value = Deployment;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a deployment (an object with its \"at\")")
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Deployment, A::Error> {
+        let (mut tagged, mut delay, mut altitude) = (Tagged::new("at"), None, None);
+        while let Some(key) = map.next_key::<String>()? {
+            match key.as_str() {
+                "delay_s" => read_once(&mut map, &mut delay, "delay_s")?,
+                "altitude_m" => read_once(&mut map, &mut altitude, "altitude_m")?,
+                _ => tagged.read_other(&mut map, key)?,
+            }
+        }
+        let given = [("delay_s", delay.is_some()), ("altitude_m", altitude.is_some())];
+        let kinds = &["burnout", "apogee", "altitude"];
+        let members: [&'static [&'static str]; 3] = [&["delay_s"], &["delay_s"], &["altitude_m"]];
+        Ok(match tagged.kind(kinds, &members, &given)? {
+            0 => Deployment::Burnout { delay_s: required(delay, "delay_s")? },
+            1 => Deployment::Apogee { delay_s: required(delay, "delay_s")? },
+            _ => Deployment::Altitude { altitude_m: required(altitude, "altitude_m")? },
+        })
+    }
 }
 
 /// A parachute.

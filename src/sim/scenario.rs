@@ -14,7 +14,9 @@ use crate::integrator::Integrator;
 use crate::launch::{Launch, Wind};
 use crate::read::ReadError;
 use crate::recovery::Parachute;
+use crate::tagged::{read_once, required, Tagged};
 use crate::vehicle::Vehicle;
+use serde::de::{Deserializer, MapAccess, Visitor};
 use serde::{Deserialize, Serialize};
 
 /// The scenario format version this program reads and writes.
@@ -224,8 +226,8 @@ pub struct Stage {
 }
 
 /// A motor: the report's constant thrust and burn rate, or a thrust curve.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum MotorSpec {
     /// Constant thrust while the fuel lasts, burnt at a constant rate (the report).
     Constant {
@@ -249,6 +251,62 @@ pub enum MotorSpec {
         #[serde(default, skip_serializing_if = "Option::is_none")]
         motor: Option<String>,
     },
+}
+
+impl<'de> Deserialize<'de> for MotorSpec {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        deserializer.deserialize_map(MotorVisitor)
+    }
+}
+
+struct MotorVisitor;
+
+impl<'de> Visitor<'de> for MotorVisitor {
+    type Value = MotorSpec;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a motor (an object with its kind)")
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<MotorSpec, A::Error> {
+        let mut tagged = Tagged::new("kind");
+        let (mut thrust_n, mut fuel_mass_kg, mut burn_rate_kg_s) = (None, None, None);
+        let (mut name, mut file_text, mut motor) = (None, None, None::<Option<String>>);
+        while let Some(key) = map.next_key::<String>()? {
+            match key.as_str() {
+                "thrust_n" => read_once(&mut map, &mut thrust_n, "thrust_n")?,
+                "fuel_mass_kg" => read_once(&mut map, &mut fuel_mass_kg, "fuel_mass_kg")?,
+                "burn_rate_kg_s" => read_once(&mut map, &mut burn_rate_kg_s, "burn_rate_kg_s")?,
+                "name" => read_once(&mut map, &mut name, "name")?,
+                "file_text" => read_once(&mut map, &mut file_text, "file_text")?,
+                "motor" => read_once(&mut map, &mut motor, "motor")?,
+                _ => tagged.read_other(&mut map, key)?,
+            }
+        }
+        let given = [
+            ("thrust_n", thrust_n.is_some()),
+            ("fuel_mass_kg", fuel_mass_kg.is_some()),
+            ("burn_rate_kg_s", burn_rate_kg_s.is_some()),
+            ("name", name.is_some()),
+            ("file_text", file_text.is_some()),
+            ("motor", motor.is_some()),
+        ];
+        let kinds = &["constant", "builtin", "eng"];
+        let members: [&'static [&'static str]; 3] =
+            [&["thrust_n", "fuel_mass_kg", "burn_rate_kg_s"], &["name"], &["file_text", "motor"]];
+        Ok(match tagged.kind(kinds, &members, &given)? {
+            0 => MotorSpec::Constant {
+                thrust_n: required(thrust_n, "thrust_n")?,
+                fuel_mass_kg: required(fuel_mass_kg, "fuel_mass_kg")?,
+                burn_rate_kg_s: required(burn_rate_kg_s, "burn_rate_kg_s")?,
+            },
+            1 => MotorSpec::Builtin { name: required(name, "name")? },
+            _ => MotorSpec::Eng {
+                file_text: required(file_text, "file_text")?,
+                motor: motor.flatten(),
+            },
+        })
+    }
 }
 
 /// The integrator and its parameters.
