@@ -79,6 +79,15 @@ impl SweepInput {
         self.control().read(scenario)
     }
 
+    /// The figure a sweep of this input is asked about beside the apogee: where it lands for
+    /// the launch field's tilt and wind ("which tilt goes farthest?"), the top speed otherwise.
+    pub fn asked_figure(self) -> ComparedFigure {
+        match self {
+            SweepInput::RailTilt | SweepInput::WindSpeed => ComparedFigure::LandingDistance,
+            _ => ComparedFigure::MaxSpeed,
+        }
+    }
+
     /// Whether the values are spread on a log scale (the time step spans decades).
     pub fn logarithmic(self) -> bool {
         self == SweepInput::Field(Field::TimeStep)

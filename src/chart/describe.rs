@@ -108,7 +108,7 @@ fn place(distance_m: f64, bearing_deg: Option<f64>, units: Units) -> String {
 /// The side and top views.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum GroundView {
-    /// Altitude against the distance from the pad.
+    /// Altitude against the distance from the pad along the line to the landing point.
     Side,
     /// The ground track, north up.
     Top,
@@ -119,7 +119,7 @@ pub fn describe_view(view: GroundView, summary: &Summary, units: Units) -> Strin
     let length = |m: f64| Dimension::Length.format(m, units);
     match view {
         GroundView::Side => format!(
-            "Side view: altitude against distance from the pad. The apogee, {}, is {} from the pad; the farthest point is {} away.",
+            "Side view: altitude against the distance from the pad along the line to the landing point. The apogee, {}, is {} from the pad; the farthest point is {} away.",
             length(summary.apogee_m),
             place(summary.apogee_distance_m.unwrap_or(0.0), summary.apogee_bearing_deg, units),
             length(summary.max_horizontal_distance_m)

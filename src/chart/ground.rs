@@ -93,7 +93,22 @@ fn title(label: &str, units: Units) -> String {
     format!("{label} ({})", Dimension::Length.unit(units))
 }
 
-/// Draws the side view: each flight's altitude against its horizontal distance from the pad.
+/// The horizontal line the side view looks across, as the (east, north) unit vector of its
+/// positive direction: from the pad towards where `flight` lands, or (landing on the pad) its
+/// apogee; east if it never leaves the pad. Distances along it keep their sign, so that a
+/// rocket that weathercocks upwind and drifts back past the pad is drawn doing so.
+fn side_axis(flight: Option<&Flight>) -> [f64; 2] {
+    let away = |kind| {
+        flight.and_then(|f| f.event(kind)).map(|e| e.track).filter(|t| t.distance_m() > 1e-9)
+    };
+    match away(EventKind::Landing).or_else(|| away(EventKind::Apogee)) {
+        Some(track) => [track.east_m / track.distance_m(), track.north_m / track.distance_m()],
+        None => [1.0, 0.0],
+    }
+}
+
+/// Draws the side view: each flight's altitude against its distance from the pad along the
+/// current flight's line from the pad to its landing point ([`side_axis`]).
 pub fn draw_side_view<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     flights: &[GroundFlight],
@@ -102,37 +117,29 @@ pub fn draw_side_view<DB: DrawingBackend>(
     area.fill(&WHITE)?;
     let units = style.units;
     let shown = |m: f64| Dimension::Length.shown(m, units);
+    let current = flights.iter().find(|f| f.look == LineLook::Current);
+    let [ux, uy] = side_axis(current.map(|f| f.flight));
+    let along = |east_m: f64, north_m: f64| shown(east_m * ux + north_m * uy);
     let paths: Vec<Vec<(f64, f64)>> = flights
         .iter()
-        .map(|f| {
-            path(f.flight)
-                .iter()
-                .map(|&(e, n, z)| (shown((e * e + n * n).sqrt()), shown(z)))
-                .collect()
-        })
+        .map(|f| path(f.flight).iter().map(|&(e, n, z)| (along(e, n), shown(z))).collect())
         .collect();
     let all = paths.iter().flatten();
-    let x_hi = all.clone().map(|p| p.0).fold(0.0, f64::max);
+    let (x_lo, x_hi) = all.clone().fold((0.0, 0.0), |(lo, hi), p| (p.0.min(lo), p.0.max(hi)));
     let y_hi = all.map(|p| p.1).fold(0.0, f64::max);
-    let x_range = padded(0.0, x_hi);
     let y_range = 0.0..padded(0.0, y_hi).end;
-    let mut chart = cartesian(area, x_range.start.max(0.0)..x_range.end, y_range, style)?;
-    let (x_desc, y_desc) = (title("Distance from the pad", units), title("Altitude", units));
-    mesh(&mut chart, &x_desc, &y_desc, style)?;
+    let mut chart = cartesian(area, padded(x_lo, x_hi), y_range, style)?;
+    let towards = crate::units::compass_point(libm::atan2(ux, uy).to_degrees());
+    let x_desc = title(&format!("Distance from the pad towards {towards}"), units);
+    mesh(&mut chart, &x_desc, &title("Altitude", units), style)?;
     // Pinned flights first, the current one on top.
     for (flight, points) in flights.iter().zip(paths).rev() {
         draw_line(&mut chart, points, flight.look, style)?;
     }
-    if let Some(current) = flights.iter().find(|f| f.look == LineLook::Current) {
-        let apogee = current.flight.event(EventKind::Apogee);
-        if let Some(event) = apogee {
-            let at = (shown(event.track.distance_m()), shown(event.at.altitude_m));
-            chart.draw_series(std::iter::once(Circle::new(
-                at,
-                px(style, 5.0) as i32,
-                APOGEE_COLOR.filled(),
-            )))?;
-        }
+    if let Some(event) = current.and_then(|f| f.flight.event(EventKind::Apogee)) {
+        let at = (along(event.track.east_m, event.track.north_m), shown(event.at.altitude_m));
+        let dot = Circle::new(at, px(style, 5.0) as i32, APOGEE_COLOR.filled());
+        chart.draw_series(std::iter::once(dot))?;
     }
     area.present()
 }
@@ -292,6 +299,22 @@ mod tests {
     }
 
     #[test]
+    fn the_side_view_looks_across_the_landing_line_keeping_the_side_of_the_pad() {
+        // Weathercocked into a west wind, the breeze's model rocket climbs west of the pad and
+        // drifts back past it to land east: its apogee is at a negative distance.
+        let breeze = crate::presets::preset("model-rocket-breeze").unwrap().scenario.clone();
+        let flight = simulate_scenario(&breeze).unwrap();
+        let [ux, uy] = side_axis(Some(&flight));
+        assert!((ux - 1.0).abs() < 1e-9 && uy.abs() < 1e-9, "towards the east: {ux} {uy}");
+        let apogee = flight.event(EventKind::Apogee).unwrap().track;
+        assert!(apogee.east_m * ux + apogee.north_m * uy < -10.0, "{apogee:?}");
+        // A flight that never leaves the pad looks across towards the east.
+        assert_eq!(side_axis(None), [1.0, 0.0]);
+        let vertical = simulate_scenario(&Scenario::default()).unwrap();
+        assert_eq!(side_axis(Some(&vertical)), [1.0, 0.0]);
+    }
+
+    #[test]
     fn a_top_view_keeps_a_metre_the_same_length_across_and_up() {
         let (e, n) = square_ranges(&[(0.0, 0.0), (500.0, 40.0)], 400.0, 200.0);
         let (per_px_e, per_px_n) = ((e.end - e.start) / 400.0, (n.end - n.start) / 200.0);
@@ -313,7 +336,9 @@ mod tests {
             &ChartStyle::default(),
         )
         .unwrap();
-        assert!(side.contains("Distance from the pad (m)") && side.contains("Altitude (m)"));
+        assert!(
+            side.contains("Distance from the pad towards E (m)") && side.contains("Altitude (m)")
+        );
         let marks = TopMarks {
             wind_m_s: Some([4.0, 0.0]),
             landings_m: &[[300.0, 10.0], [320.0, -20.0]],

@@ -62,17 +62,27 @@ fn run(
 }
 
 /// "Apogee is highest at fuel mass 750 kg (64 235 m)".
-fn best_text(swept: &Swept, units: Units) -> String {
+fn best_text(swept: &Swept, second: ComparedFigure, units: Units) -> String {
     let input = swept.sweep.spec.input;
     let dimension = input.control().dimension(&Scenario::default());
-    match swept.sweep.best(ComparedFigure::Apogee) {
-        Some((value, apogee)) => format!(
-            "Apogee is highest at {} {} ({}).",
-            input.control().label().to_ascii_lowercase(),
-            dimension.format(value, units),
-            ComparedFigure::Apogee.dimension().format(apogee, units)
-        ),
-        None => "No flight of the sweep flew.".to_string(),
+    let at = |figure: ComparedFigure, words: &str| {
+        swept.sweep.best(figure).map(|(value, best)| {
+            format!(
+                "{words} at {} {} ({}).",
+                input.control().label().to_ascii_lowercase(),
+                dimension.format(value, units),
+                figure.dimension().format(best, units)
+            )
+        })
+    };
+    let Some(apogee) = at(ComparedFigure::Apogee, "Apogee is highest") else {
+        return "No flight of the sweep flew.".to_string();
+    };
+    match second {
+        ComparedFigure::LandingDistance => {
+            format!("{apogee} {}", at(second, "It lands farthest").unwrap_or_default())
+        }
+        _ => apogee,
     }
 }
 
@@ -110,6 +120,8 @@ pub struct WhatIf {
     input: RwSignal<SweepInput>,
     /// The span swept, SI (`None`: the input's default span).
     range: RwSignal<Option<(f64, f64)>>,
+    /// The figure shown under the apogee.
+    second: RwSignal<ComparedFigure>,
 }
 
 impl WhatIf {
@@ -119,6 +131,7 @@ impl WhatIf {
             open: RwSignal::new(false),
             input: RwSignal::new(SweepInput::Field(crate::controls::Field::FuelMass)),
             range: RwSignal::new(None),
+            second: RwSignal::new(ComparedFigure::MaxSpeed),
         }
     }
 
@@ -128,6 +141,7 @@ impl WhatIf {
     fn choose(&self, chosen: SweepInput, scenario: &Scenario) {
         self.range.set(chosen.default_range_in(scenario));
         self.input.set(chosen);
+        self.second.set(chosen.asked_figure());
     }
 
     /// Opens the area on `chosen`, over its default span for `scenario` (an example's sweep).
@@ -141,8 +155,7 @@ impl WhatIf {
 #[component]
 pub fn SweepPanel() -> impl IntoView {
     let state = expect_context::<AppState>();
-    let WhatIf { open, input, range } = state.what_if;
-    let second = RwSignal::new(ComparedFigure::MaxSpeed);
+    let WhatIf { open, input, range, second } = state.what_if;
     let fix_window = move |chosen: SweepInput| {
         state.flight_inputs.with_untracked(|(s, _)| state.what_if.choose(chosen, s));
     };
@@ -212,7 +225,8 @@ pub fn SweepPanel() -> impl IntoView {
         };
         draw_sweep(area, &curves, &axis, style).map_err(|e| e.to_string())
     };
-    let best = move || result.with(|r| r.as_ref().map(|r| best_text(r, state.units.get())));
+    let best =
+        move || result.with(|r| r.as_ref().map(|r| best_text(r, second.get(), state.units.get())));
     let accuracy = move || result.with(|r| r.as_ref().map(accuracy_text));
     let label = Signal::derive(move || {
         format!(
@@ -246,7 +260,7 @@ pub fn SweepPanel() -> impl IntoView {
                     <span class="unit">{unit}</span>
                 </label>
                 <label>" and show "
-                    <select data-testid="sweep-second" on:change=move |ev| {
+                    <select data-testid="sweep-second" prop:value=move || second.get().label() on:change=move |ev| {
                         let chosen = event_target_value(&ev);
                         if let Some(f) = SECOND_FIGURES.into_iter().find(|f| f.label() == chosen) { second.set(f); }
                     }>

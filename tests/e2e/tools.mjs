@@ -42,7 +42,13 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
     assert((await tilted.getByTestId("sweep-input").inputValue()) === "rail-tilt-from-vertical", await tilted.getByTestId("sweep-input").inputValue());
     assert((await tilted.getByTestId("sweep-from").inputValue()) === "0" && (await tilted.getByTestId("sweep-to").inputValue()) === "80", "the tilt's span");
     await tilted.waitForFunction(() => Number(document.querySelector("[data-testid=sweep-chart]").dataset.renderCount ?? 0) >= 1);
-    assert(/Apogee is highest at rail tilt from vertical/i.test(await text(tilted, "sweep-best")), await text(tilted, "sweep-best"));
+    // "Which tilt goes farthest?": the landing distance is shown and its best tilt said.
+    assert((await tilted.getByTestId("sweep-second").inputValue()) === "Landing distance", await tilted.getByTestId("sweep-second").inputValue());
+    const verdict = await text(tilted, "sweep-best");
+    assert(/Apogee is highest at rail tilt from vertical/i.test(verdict) && /It lands farthest at rail tilt from vertical \d+ ?°/.test(verdict), verdict);
+    // Another input (the first, the initial mass) asks about the top speed again.
+    await tilted.getByTestId("sweep-input").selectOption({ index: 0 });
+    await tilted.waitForFunction(() => document.querySelector("[data-testid=sweep-second]").value === "Max speed");
     await tilted.close();
   });
 
