@@ -19,6 +19,8 @@ pub fn format_number(value: f64) -> String {
 pub fn format_with_unit(value: f64, unit: &str) -> String {
     match unit {
         "" => format_number(value),
+        // The SI Brochure (9th ed., §5.4.3): a space before every unit but the degree of angle.
+        "°" => format!("{}°", format_number(value)),
         unit => format!("{} {unit}", format_number(value)),
     }
 }

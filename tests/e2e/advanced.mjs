@@ -240,7 +240,7 @@ export async function advanced(page) {
     await type("rail-tilt-from-vertical", "86");
     await page.waitForFunction(() => /85/.test(document.querySelector('[data-testid="rail-tilt-from-vertical-error"]').innerText));
     const message = await text(page, "rail-tilt-from-vertical-error");
-    assert(/Rail tilt from vertical: must be between 0 and 85 °, not 86 °/.test(message), message);
+    assert(/Rail tilt from vertical: must be between 0 and 85°, not 86°/.test(message), message);
     await page.getByTestId("reset").click();
     await apogeeIs(page, "40 070 m");
   });

@@ -45,7 +45,7 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
     // "Which tilt goes farthest?": the landing distance is shown and its best tilt said.
     assert((await tilted.getByTestId("sweep-second").inputValue()) === "Landing distance", await tilted.getByTestId("sweep-second").inputValue());
     const verdict = await text(tilted, "sweep-best");
-    assert(/Apogee is highest at rail tilt from vertical/i.test(verdict) && /It lands farthest at rail tilt from vertical \d+ ?°/.test(verdict), verdict);
+    assert(/Apogee is highest at rail tilt from vertical/i.test(verdict) && /It lands farthest at rail tilt from vertical [\d.]+°/.test(verdict), verdict);
     // Another input (the first, the initial mass) asks about the top speed again.
     await tilted.getByTestId("sweep-input").selectOption({ index: 0 });
     await tilted.waitForFunction(() => document.querySelector("[data-testid=sweep-second]").value === "Max speed");
