@@ -9,6 +9,7 @@
 
 pub mod angles;
 pub mod atmosphere;
+pub mod barrowman;
 pub mod dopri5;
 pub mod drag;
 pub mod gravity;
