@@ -115,6 +115,18 @@ pub fn compass_point(bearing_deg: f64) -> &'static str {
     POINTS[eighth]
 }
 
+/// The bearing of a compass point of the 16-wind rose typed as text ("N", "ene", "SW"),
+/// degrees clockwise from north, or `None` for any other text.
+pub fn bearing_of_compass_point(text: &str) -> Option<f64> {
+    const POINTS: [&str; 16] = [
+        "N", "NNE", "NE", "ENE", "E", "ESE", "SE", "SSE", "S", "SSW", "SW", "WSW", "W", "WNW",
+        "NW", "NNW",
+    ];
+    let text = text.trim();
+    let index = POINTS.iter().position(|p| p.eq_ignore_ascii_case(text))?;
+    Some(22.5 * index as f64)
+}
+
 /// The units' name for a select: "SI" or "US customary".
 pub fn units_label(units: Units) -> &'static str {
     match units {
@@ -141,6 +153,22 @@ mod tests {
         Dimension::Impulse,
         Dimension::Angle,
     ];
+
+    #[test]
+    fn compass_points_typed_are_their_bearings() {
+        let typed =
+            ["N", "nne", " NE ", "E", "SSW", "sw", "W", "NNW"].map(bearing_of_compass_point);
+        let expected = [0.0, 22.5, 45.0, 90.0, 202.5, 225.0, 270.0, 337.5].map(Some);
+        assert_eq!(typed, expected);
+        for other in ["", "NEE", "north", "45", "N E"] {
+            assert_eq!(bearing_of_compass_point(other), None, "{other:?}");
+        }
+        // Each of the eight points the page names reads back as its bearing.
+        for bearing in (0..8).map(|i| 45.0 * f64::from(i)) {
+            let named = compass_point(bearing);
+            assert_eq!(bearing_of_compass_point(named), Some(bearing), "{named}");
+        }
+    }
 
     #[test]
     fn bearings_name_their_nearest_compass_point() {

@@ -108,7 +108,7 @@ fn side_axis(flight: Option<&Flight>) -> [f64; 2] {
 }
 
 /// Draws the side view: each flight's altitude against its distance from the pad along the
-/// current flight's line from the pad to its landing point ([`side_axis`]).
+/// current flight's line from the pad to its landing point (`side_axis`).
 pub fn draw_side_view<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     flights: &[GroundFlight],

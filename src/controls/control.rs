@@ -3,6 +3,7 @@
 //! owner, and an error no control owns in the general error area.
 
 use super::field::Field;
+use super::number::{parse_number, NumberError};
 use crate::sim::limits::Range;
 use crate::sim::member::{
     DragMember, IntegratorMember, LaunchMember, Member, MotorMember, ParachuteMember, StageMember,
@@ -112,6 +113,16 @@ impl ControlId {
                 _ => Dimension::Time,
             },
             _ => Dimension::Dimensionless,
+        }
+    }
+
+    /// `text` typed into this control's box, as a number in its `unit`: a bearing may also be
+    /// typed as a compass point ("SW" is 225°).
+    pub fn parse(self, text: &str, unit: &str) -> Result<f64, NumberError> {
+        let bearing = matches!(self, ControlId::RailAzimuth | ControlId::WindFrom);
+        match bearing.then(|| crate::units::bearing_of_compass_point(text)).flatten() {
+            Some(degrees) => Ok(degrees),
+            None => parse_number(text, unit),
         }
     }
 

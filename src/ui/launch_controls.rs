@@ -45,7 +45,7 @@ pub fn LaunchControls() -> impl IntoView {
                 </label>
             </div>
             <p class="help-note">
-                "Bearings are degrees clockwise from north (90 is east). The wind is named by where it comes from: a wind from 270 blows towards the east. The rocket turns into the wind at once off the rail, as a very stable rocket does; a real one turns more slowly, so a slow rail exit in a strong wind flies differently."
+                "Bearings are degrees clockwise from north (90 is east), or a compass point typed as such (SW). The wind is named by where it comes from: a wind from 270 blows towards the east. The rocket turns into the wind at once off the rail, as a very stable rocket does; a real one turns more slowly, so a slow rail exit in a strong wind flies differently."
             </p>
         </fieldset>
     }

@@ -37,7 +37,7 @@ pub fn NumberBox(
         let shown =
             || current.map(|v| format_for_box(dimension().shown(v, units))).unwrap_or_default();
         match state.drafts.with(|d| d.get(control).map(str::to_string)) {
-            Some(text) => match (parse_number(&text, unit.get()), current) {
+            Some(text) => match (control.parse(&text, unit.get()), current) {
                 (Ok(typed), Some(now)) if !same_value(dimension().to_si(typed, units), now) => {
                     shown()
                 }
@@ -51,7 +51,7 @@ pub fn NumberBox(
     let unit_now = move || state.scenario.with_untracked(|s| control.unit(s));
     let on_input = move |ev: leptos::ev::Event| {
         let text = event_target_value(&ev);
-        let parsed = parse_number(&text, unit_now());
+        let parsed = control.parse(&text, unit_now());
         state.drafts.update(|d| d.insert(control, text));
         let units = state.scenario.with_untracked(|s| s.units);
         // The number the box shows for the current value, as typed back: in US units it is
@@ -68,7 +68,7 @@ pub fn NumberBox(
     };
     // Leaving the box (or Enter) shows the value as the page writes numbers, if it parses.
     let on_change = move |ev: leptos::ev::Event| {
-        if parse_number(&event_target_value(&ev), unit_now()).is_ok() {
+        if control.parse(&event_target_value(&ev), unit_now()).is_ok() {
             state.forget_draft(control);
         }
     };

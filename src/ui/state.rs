@@ -5,7 +5,7 @@ use super::clock::now_ms;
 use super::sweep_panel::WhatIf;
 use crate::analysis::report::report_run;
 use crate::chart::Quantity;
-use crate::controls::{message_at, owner, parse_number, ControlId, Drafts, NumberError};
+use crate::controls::{message_at, owner, ControlId, Drafts, NumberError};
 use crate::page::dispersion_run::LastRun;
 use crate::page::editing::{edited, stale_draft, with_rocket, DragShape};
 use crate::page::pinned::{pinned_flights, same_list, PinnedFlight, SharedFlight};
@@ -276,7 +276,7 @@ impl AppState {
         // The unit changes only with the parachute's opening mode, which clears no draft: not
         // tracked, so that a slider tick does not re-parse every box's text.
         let unit = self.scenario.with_untracked(|s| control.unit(s));
-        self.drafts.with(|d| d.get(control).map(|text| parse_number(text, unit)))
+        self.drafts.with(|d| d.get(control).map(|text| control.parse(text, unit)))
     }
 
     /// The scenario's error if `control` owns it (tracks the state).
@@ -304,7 +304,7 @@ impl AppState {
     pub fn stale_reason(&self) -> Option<String> {
         let unit_of = |control: ControlId| self.scenario.with_untracked(|s| control.unit(s));
         let unparsed = self.drafts.with(|drafts| {
-            drafts.first_where(|control, text| parse_number(text, unit_of(control)).is_err())
+            drafts.first_where(|control, text| control.parse(text, unit_of(control)).is_err())
         });
         if let Some(control) = unparsed {
             return Some(control.label());

@@ -227,6 +227,12 @@ export async function advanced(page) {
     await type("wind-from", "270");
     await page.waitForFunction((before) => Number(document.querySelector('[data-testid="summary-landing-east"]').dataset.value) !== before, still);
     assert((await text(page, "rail-compass")) === "(E)" && (await text(page, "wind-compass")) === "(W)", "compass points");
+    // A bearing may be typed as a compass point: "sw" is 225°, shown as degrees once left.
+    await type("wind-from", "sw");
+    await page.waitForFunction(() => document.querySelector('[data-testid="wind-compass"]').innerText === "(SW)");
+    assert((await page.getByTestId("wind-from").inputValue()) === "225", await page.getByTestId("wind-from").inputValue());
+    await type("wind-from", "270");
+    await page.waitForFunction(() => document.querySelector('[data-testid="wind-compass"]').innerText === "(W)");
     const windy = await landingEast();
     // A rocket without a parachute turns into the wind (weathercocks): it lands upwind of
     // where it would in still air.
