@@ -81,9 +81,13 @@ impl Quantity {
             let [vertical, along] = Quantity::two_line_heading(units);
             return format!("{vertical} {along}");
         }
-        let vertical_part =
-            !flight.track.is_empty() && matches!(self, Quantity::Velocity | Quantity::Acceleration);
-        match vertical_part {
+        self.heading_off_the_vertical(!flight.track.is_empty(), units)
+    }
+
+    /// The heading of the chart or column of this quantity: off the vertical the velocity
+    /// and the acceleration are their vertical components ("Vertical velocity (m/s)").
+    pub fn heading_off_the_vertical(self, off_the_vertical: bool, units: Units) -> String {
+        match off_the_vertical && matches!(self, Quantity::Velocity | Quantity::Acceleration) {
             // ASCII only: Unicode lower-casing would cost the bundle its tables.
             true => format!("Vertical {}", self.heading(units).to_ascii_lowercase()),
             false => self.heading(units),

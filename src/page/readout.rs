@@ -35,12 +35,7 @@ impl Column {
     pub fn heading(self, off_the_vertical: bool, units: Units) -> String {
         let with_unit = |title: &str| format!("{title} ({})", self.dimension().unit(units));
         match self {
-            Column::Chart(q @ (Quantity::Velocity | Quantity::Acceleration))
-                if off_the_vertical =>
-            {
-                format!("Vertical {}", q.heading(units).to_ascii_lowercase())
-            }
-            Column::Chart(q) => q.heading(units),
+            Column::Chart(q) => q.heading_off_the_vertical(off_the_vertical, units),
             Column::PathSpeed => with_unit("Speed along the path"),
             Column::Distance => with_unit("Distance from the pad"),
         }

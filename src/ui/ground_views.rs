@@ -33,8 +33,6 @@ pub fn GroundViews() -> impl IntoView {
         }
         all
     });
-    let off_the_vertical =
-        Memo::new(move |_| flights.with(|all| all.iter().any(|(f, _)| !f.track.is_empty())));
     // The last dispersion's landings and their ellipse, if they are of this rocket: worked out
     // when the run or the rocket changes, not at every drawing.
     let spread = Memo::new(move |_| {
@@ -69,7 +67,7 @@ pub fn GroundViews() -> impl IntoView {
         describe_view(view, &summary, units)
     };
     view! {
-        <Show when=move || off_the_vertical.get()>
+        <Show when=move || state.off_the_vertical.get()>
             <section class="ground-views" data-testid="ground-views" aria-label="Where it goes">
                 <h2>"Where it goes"</h2>
                 <ToolCanvas test_id="side-view" label=Signal::derive(move || describe(GroundView::Side)) paint=side />

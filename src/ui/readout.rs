@@ -21,14 +21,7 @@ pub fn Readout(
 ) -> impl IntoView {
     let state = expect_context::<AppState>();
     let here = Memo::new(move |_| state.cursor.get().filter(|c| c.chart == chart).map(|c| c.t_s));
-    // Whether a flight shown leaves the vertical (the current one or a pinned one).
-    let off_the_vertical = Memo::new(move |_| {
-        let current = state.shown.with(|s| s.as_ref().is_some_and(|s| !s.flight.track.is_empty()));
-        current
-            || state.pinned.with(|pinned| {
-                pinned.iter().any(|p| p.flight.as_ref().is_ok_and(|f| !f.flight.track.is_empty()))
-            })
-    });
+    let off_the_vertical = state.off_the_vertical;
     let quantities = move || columns(state.flow_open.get(), off_the_vertical.get());
     let headings = move || {
         let (units, off) = (state.units.get(), off_the_vertical.get());

@@ -80,6 +80,9 @@ pub struct AppState {
     pub pinned: Memo<Vec<PinnedFlight>>,
     /// The units the page shows.
     pub units: Memo<Units>,
+    /// Whether a flight on show (the current one or a pinned one) leaves the vertical: the
+    /// side and top views are shown and the readout adds the horizontal figures.
+    pub off_the_vertical: Memo<bool>,
     /// Where the charts' crosshair and readout are (`None`: no readout).
     pub cursor: RwSignal<Option<Cursor>>,
     /// Larger text on the charts and the summary, for the back row.
@@ -137,6 +140,11 @@ impl AppState {
             }
             flight_inputs.with(|(flight, _)| report_run(flight)).map(Arc::new)
         });
+        let off_the_vertical = Memo::new(move |_| {
+            let leaves = |f: &SharedFlight| !f.flight.track.is_empty();
+            shown.with(|s| s.as_ref().is_some_and(leaves))
+                || pinned.with(|pinned| pinned.iter().any(|p| p.flight.as_ref().is_ok_and(leaves)))
+        });
         AppState {
             scenario,
             drafts: RwSignal::new(Drafts::new()),
@@ -148,6 +156,7 @@ impl AppState {
             shown,
             pinned,
             units: Memo::new(move |_| scenario.with(|s| s.units)),
+            off_the_vertical,
             cursor: RwSignal::new(None),
             large_text: RwSignal::new(false),
             flow_open: RwSignal::new(false),
