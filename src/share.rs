@@ -28,6 +28,9 @@ pub enum ShareError {
     /// Not base64url text, or bytes that do not inflate: the link was cut or edited.
     #[error("it was cut short or edited; copy the whole link again")]
     Damaged,
+    /// The browser cannot inflate links (it has no `DecompressionStream`).
+    #[error("this browser is too old to open shared links (they need one from 2023 or later)")]
+    Unsupported,
     /// The text is not a scenario of this version.
     #[error("it is not a rocket this page can read ({0})")]
     NotAScenario(String),
@@ -41,6 +44,26 @@ pub fn link_json(scenario: &Scenario) -> Vec<u8> {
 /// The link fragment (without `#`) holding the deflated [`link_json`] of a scenario.
 pub fn fragment_of_deflated(deflated: &[u8]) -> String {
     format!("{FRAGMENT_PREFIX}{}", URL_SAFE_NO_PAD.encode(deflated))
+}
+
+/// `bytes` as deflate's stored (uncompressed) blocks, RFC 1951 §3.2.4: a stream every
+/// inflater reads, for a browser that has no compressor of its own (before 2023).
+pub fn stored_deflate(bytes: &[u8]) -> Vec<u8> {
+    let mut blocks: Vec<&[u8]> = bytes.chunks(usize::from(u16::MAX)).collect();
+    if blocks.is_empty() {
+        blocks.push(&[]);
+    }
+    let last = blocks.len() - 1;
+    let mut out = Vec::with_capacity(bytes.len() + 5 * blocks.len());
+    for (i, block) in blocks.into_iter().enumerate() {
+        // Each block at most u16::MAX bytes long, so its length fits.
+        let length = block.len() as u16;
+        out.push(u8::from(i == last));
+        out.extend(length.to_le_bytes());
+        out.extend((!length).to_le_bytes());
+        out.extend(block);
+    }
+    out
 }
 
 /// The deflated bytes in a link fragment (with or without its `#`).
@@ -326,6 +349,19 @@ mod tests {
     fn windy_scenario() -> Scenario {
         Scenario::from_json(include_str!("../tests/scenarios/budget-fixed-step-windy.json"))
             .unwrap()
+    }
+
+    #[test]
+    fn stored_blocks_inflate_back() {
+        let long: Vec<u8> = (0..150_000u32).map(|i| (i % 251) as u8).collect();
+        for bytes in [&b""[..], b"{\"a\":1}", &long] {
+            let stored = stored_deflate(bytes);
+            let inflated = miniz_oxide::inflate::decompress_to_vec(&stored).unwrap();
+            assert_eq!(inflated, bytes);
+        }
+        // The default scenario's link made so reads as the scenario.
+        let link = fragment_of_deflated(&stored_deflate(&link_json(&Scenario::default())));
+        assert_eq!(from_fragment(&link), Ok(Scenario::default()));
     }
 
     #[test]

@@ -412,6 +412,30 @@ async fn a_link_deflated_natively_reads_in_the_browser() {
     // that it still writes exactly this.
     let native = include_str!("links/windy-miniz.txt").trim();
     assert_eq!(rocket_sim::ui::link::from_fragment(native).await, Ok(windy_scenario()));
+    // What a browser without a compressor writes: stored blocks.
+    use rocket_sim::share::{fragment_of_deflated, link_json, stored_deflate};
+    let stored = fragment_of_deflated(&stored_deflate(&link_json(&windy_scenario())));
+    assert_eq!(rocket_sim::ui::link::from_fragment(&stored).await, Ok(windy_scenario()));
+}
+
+#[wasm_bindgen_test]
+async fn a_browser_without_the_streams_writes_stored_links_and_says_it_cannot_open_them() {
+    use rocket_sim::share::ShareError;
+    use rocket_sim::ui::link::{from_fragment, to_fragment};
+    let window = web_sys::window().unwrap();
+    let hidden = ["CompressionStream", "DecompressionStream"]
+        .map(|name| (name, js_sys::Reflect::get(&window, &name.into()).unwrap()));
+    for (name, _) in &hidden {
+        js_sys::Reflect::delete_property(&window, &(*name).into()).unwrap();
+    }
+    let fragment = to_fragment(&windy_scenario()).await;
+    let opened = from_fragment(&fragment).await;
+    for (name, value) in &hidden {
+        js_sys::Reflect::set(&window, &(*name).into(), value).unwrap();
+    }
+    assert_eq!(opened, Err(ShareError::Unsupported));
+    // Its link opens where the streams are.
+    assert_eq!(from_fragment(&fragment).await, Ok(windy_scenario()));
 }
 
 #[wasm_bindgen_test]

@@ -3,8 +3,8 @@
 //! that the page carries no compressor of its own. The link's text is [`crate::share`]'s.
 
 use crate::share::{
-    deflated_of_fragment, fragment_of_deflated, link_json, scenario_of_inflated, ShareError,
-    MAX_INFLATED_BYTES,
+    deflated_of_fragment, fragment_of_deflated, link_json, scenario_of_inflated, stored_deflate,
+    ShareError, MAX_INFLATED_BYTES,
 };
 use crate::sim::Scenario;
 use js_sys::{Array, Uint8Array};
@@ -37,18 +37,18 @@ extern "C" {
 pub async fn to_fragment(scenario: &Scenario) -> String {
     let json = link_json(scenario);
     let deflated = match CompressionStream::new(FORMAT) {
-        Ok(transform) => transformed(&json, transform.unchecked_ref(), usize::MAX).await,
-        Err(error) => Err(error),
+        Ok(transform) => transformed(&json, transform.unchecked_ref(), usize::MAX).await.ok(),
+        Err(_) => None,
     };
-    // A browser without the standard (older than 2023) gets a link it cannot shorten; the
-    // compressor never fails on bytes in memory.
-    fragment_of_deflated(&deflated.unwrap_or_default())
+    // A browser without the standard (before 2023) writes the JSON as stored blocks: a longer
+    // link that every browser with the standard opens.
+    fragment_of_deflated(&deflated.unwrap_or_else(|| stored_deflate(&json)))
 }
 
 /// The scenario in a link fragment (with or without its `#`).
 pub async fn from_fragment(fragment: &str) -> Result<Scenario, ShareError> {
     let deflated = deflated_of_fragment(fragment)?;
-    let transform = DecompressionStream::new(FORMAT).map_err(|_| ShareError::Damaged)?;
+    let transform = DecompressionStream::new(FORMAT).map_err(|_| ShareError::Unsupported)?;
     let json = transformed(&deflated, transform.unchecked_ref(), MAX_INFLATED_BYTES)
         .await
         .map_err(|_| ShareError::Damaged)?;
