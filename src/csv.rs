@@ -47,6 +47,10 @@ const TRACK_NAMES: [&str; 3] = ["east_m", "north_m", "speed_m_s"];
 /// Their dimensions.
 const TRACK_DIMENSIONS: [Dimension; 3] = [Dimension::Length, Dimension::Length, Dimension::Speed];
 
+/// The attitude's columns, for a rocket with a shape: its angle of attack and its axis (a unit
+/// vector east, north, up), the same in both systems of units.
+const ATTITUDE_NAMES: [&str; 4] = ["angle_of_attack_deg", "axis_east", "axis_north", "axis_up"];
+
 /// The track's column names in `units`.
 fn track_names(units: Units) -> [&'static str; 3] {
     match units {
@@ -67,10 +71,9 @@ pub fn to_string(flight: &Flight, units: Units) -> Result<String, String> {
 /// (1e-300, not three hundred digits). A flight with a value that is not finite is refused
 /// before anything is written.
 pub fn write(out: &mut impl Write, flight: &Flight, units: Units) -> io::Result<()> {
-    let track_finite = flight
-        .track
-        .iter()
-        .all(|t| [t.east_m, t.north_m, t.speed_m_s].iter().all(|v| v.is_finite()));
+    let track_finite = flight.track.iter().all(|t| {
+        [t.east_m, t.north_m, t.speed_m_s, t.angle_of_attack_deg].iter().all(|v| v.is_finite())
+    });
     let bad_sample = flight.samples.iter().find(|s| !s.values().iter().all(|v| v.is_finite()));
     if let Some(sample) = bad_sample.or(flight.samples.first().filter(|_| !track_finite)) {
         let message =
@@ -83,6 +86,11 @@ pub fn write(out: &mut impl Write, flight: &Flight, units: Units) -> io::Result<
     let tracked = !flight.track.is_empty();
     if tracked {
         names.extend(track_names(units).map(String::from));
+    }
+    // A rocket with a shape turns at its own rate: its attitude too.
+    let turning = tracked && flight.summary.max_angle_of_attack_deg.is_some();
+    if turning {
+        names.extend(ATTITUDE_NAMES.map(String::from));
     }
     writeln!(out, "{},event", names.join(","))?;
     let mut events = flight.events.iter().peekable();
@@ -98,6 +106,13 @@ pub fn write(out: &mut impl Write, flight: &Flight, units: Units) -> io::Result<
             for (value, dimension) in values.into_iter().zip(TRACK_DIMENSIONS) {
                 row.push(b',');
                 push_number(&mut row, &mut digits, dimension.shown(value, units));
+            }
+            if turning {
+                let [east, north, up] = track.axis;
+                for value in [track.angle_of_attack_deg, east, north, up] {
+                    row.push(b',');
+                    push_number(&mut row, &mut digits, value);
+                }
             }
         }
         // Each event is a copy of the sample recorded when it was logged, and both lists are in

@@ -46,6 +46,8 @@ pub enum Dimension {
     Impulse,
     /// An angle or a bearing: degrees in both systems.
     Angle,
+    /// A moment of inertia: kg m² or lb ft².
+    Inertia,
 }
 
 impl Dimension {
@@ -64,6 +66,7 @@ impl Dimension {
             Dimension::Pressure => ("Pa", "lbf/ft²"),
             Dimension::Impulse => ("N·s", "lbf·s"),
             Dimension::Angle => ("°", "°"),
+            Dimension::Inertia => ("kg m²", "lb ft²"),
         };
         match units {
             Units::Si => si,
@@ -83,6 +86,7 @@ impl Dimension {
             Dimension::Mass | Dimension::MassFlow => POUND_KG,
             Dimension::Area => SQUARE_INCH_M2,
             Dimension::Pressure => POUND_FORCE_N / (FOOT_M * FOOT_M),
+            Dimension::Inertia => POUND_KG * FOOT_M * FOOT_M,
         }
     }
 
@@ -139,7 +143,7 @@ pub fn units_label(units: Units) -> &'static str {
 mod tests {
     use super::*;
 
-    const ALL: [Dimension; 12] = [
+    const ALL: [Dimension; 13] = [
         Dimension::Dimensionless,
         Dimension::Time,
         Dimension::Length,
@@ -152,6 +156,7 @@ mod tests {
         Dimension::Pressure,
         Dimension::Impulse,
         Dimension::Angle,
+        Dimension::Inertia,
     ];
 
     #[test]

@@ -11,7 +11,8 @@ use common::full_scenario;
 use rocket_sim::controls::{error_message, owner, shown_problem, ControlId, Field};
 use rocket_sim::edits;
 use rocket_sim::sim::drag::DragModel;
-use rocket_sim::sim::member::{IntegratorMember, MotorMember, StageMember};
+use rocket_sim::sim::member::{IntegratorMember, MotorMember, RocketMember, StageMember};
+use rocket_sim::sim::shape::RocketShape;
 use rocket_sim::sim::{
     simulate_scenario, Integrator, Member, MotorSpec, Problem, Scenario, ScenarioError, Stage,
     Units,
@@ -41,13 +42,21 @@ fn variant(problem: &Problem) -> &'static str {
         Problem::Unstable { .. } => "Unstable",
         Problem::TooManyPinned { .. } => "TooManyPinned",
         Problem::NestedPinned => "NestedPinned",
+        Problem::SwingsTooFast { .. } => "SwingsTooFast",
+        Problem::FinCount { .. } => "FinCount",
+        Problem::NoseTooLong { .. } => "NoseTooLong",
+        Problem::FinsOnNose { .. } => "FinsOnNose",
+        Problem::FinsPastBody { .. } => "FinsPastBody",
+        Problem::CgOutsideBody { .. } => "CgOutsideBody",
+        Problem::ShapeNeedsArea => "ShapeNeedsArea",
+        Problem::ShapeOneStage { .. } => "ShapeOneStage",
     }
 }
 
 /// Every variant but `Diverged`: a guard behind the stability check (`Unstable`), which
 /// refuses every unstable step found here first (without that check the same stiff
 /// rocket would diverge).
-const VARIANTS: usize = 18;
+const VARIANTS: usize = 26;
 
 /// One case: what is broken, the control changed last, and the control that must show it.
 struct Case {
@@ -80,6 +89,12 @@ fn stiff(scenario: &mut Scenario) {
     };
     (scenario.area_m2, scenario.drag) = (100.0, DragModel::Constant { cd: 5.0 });
     scenario.parachute = None;
+}
+
+/// The scenario made physics.md §7's reference rocket, with `edit` made to its shape.
+fn shaped(scenario: &mut Scenario, edit: fn(&mut RocketShape)) {
+    *scenario = common::scenarios::reference_rocket(0.0);
+    edit(scenario.rocket.as_mut().unwrap());
 }
 
 fn cases() -> Vec<Case> {
@@ -263,6 +278,73 @@ fn cases() -> Vec<Case> {
             None,
         ),
         case(
+            "fin count",
+            |s| shaped(s, |r| r.fins.count = 2),
+            None,
+            Member::Rocket(RocketMember::FinCount),
+            Some(ControlId::Shape(RocketMember::FinCount)),
+        ),
+        case(
+            "nose past the end",
+            |s| shaped(s, |r| r.nose.length_m = 3.0),
+            None,
+            Member::Rocket(RocketMember::NoseLength),
+            Some(ControlId::Shape(RocketMember::NoseLength)),
+        ),
+        case(
+            "fins on the nose",
+            |s| shaped(s, |r| r.fins.position_m = 0.1),
+            None,
+            Member::Rocket(RocketMember::FinPosition),
+            Some(ControlId::Shape(RocketMember::FinPosition)),
+        ),
+        case(
+            "fins past the end",
+            |s| shaped(s, |r| r.fins.root_chord_m = 1.0),
+            None,
+            Member::Rocket(RocketMember::FinPosition),
+            Some(ControlId::Shape(RocketMember::FinPosition)),
+        ),
+        case(
+            "CG outside the body",
+            |s| shaped(s, |r| r.cg_m = 2.6),
+            None,
+            Member::Rocket(RocketMember::Cg),
+            Some(ControlId::Shape(RocketMember::Cg)),
+        ),
+        case(
+            "shape without a cross-section",
+            |s| {
+                shaped(s, |_| {});
+                s.area_m2 = 0.0;
+            },
+            None,
+            Member::Area,
+            field(Field::Area),
+        ),
+        case(
+            "shape on two stages",
+            |s| {
+                shaped(s, |_| {});
+                s.stages.push(s.stages[0].clone());
+                s.stages[1].ignition_delay_s = 1.0;
+            },
+            None,
+            Member::Stages,
+            Some(ControlId::Stages),
+        ),
+        case(
+            "swing too fast for the step",
+            |s| {
+                shaped(s, |_| {});
+                s.wind.speed_m_s = 5.0;
+                (s.integrator.method, s.integrator.dt_s) = (Integrator::Rk4, 0.2);
+            },
+            None,
+            Member::Integrator(IntegratorMember::TimeStep),
+            field(Field::TimeStep),
+        ),
+        case(
             "unstable step",
             |s| {
                 stiff(s);
@@ -394,4 +476,42 @@ fn a_message_away_from_its_control_names_the_control_not_the_member() {
     lit_late.stages[0].ignition_delay_s = 1.0;
     let error = error_of(&lit_late).expect("a first stage lit late is refused");
     assert_eq!(error_message(&error, None, &lit_late, lit_late.units), error.to_string());
+}
+
+/// Every number control of the rocket's shape owns the errors of the values it writes, and
+/// reads back what it wrote.
+#[test]
+fn every_shape_control_owns_the_errors_of_the_values_it_writes() {
+    let scenario = common::scenarios::reference_rocket(0.0);
+    let members = [
+        RocketMember::Length,
+        RocketMember::NoseLength,
+        RocketMember::RootChord,
+        RocketMember::TipChord,
+        RocketMember::Span,
+        RocketMember::Sweep,
+        RocketMember::FinPosition,
+        RocketMember::Cg,
+        RocketMember::CgBurnout,
+        RocketMember::Inertia,
+        RocketMember::InertiaBurnout,
+    ];
+    for control in members.map(ControlId::Shape) {
+        let current =
+            control.read(&scenario).unwrap_or_else(|| panic!("{control:?} reads nothing"));
+        for value in [-1.0, 1e12, f64::NAN] {
+            let mut changed = scenario.clone();
+            control.write(&mut changed, value);
+            let owned = changed.validate().map_err(|e| owner(&e, Some(control))).err();
+            assert_eq!(
+                owned,
+                Some(Some(control)),
+                "{control:?} = {value}: {:?}",
+                changed.validate()
+            );
+        }
+        let mut same = scenario.clone();
+        control.write(&mut same, current);
+        assert_eq!(control.read(&same), Some(current), "{control:?} reads back");
+    }
 }

@@ -4,10 +4,11 @@
 
 use super::field::Field;
 use super::number::{parse_number, NumberError};
+use super::shape::{read_shape, shape_label, write_shape};
 use crate::sim::limits::Range;
 use crate::sim::member::{
-    DragMember, IntegratorMember, LaunchMember, Member, MotorMember, ParachuteMember, StageMember,
-    WindMember,
+    DragMember, IntegratorMember, LaunchMember, Member, MotorMember, ParachuteMember, RocketMember,
+    StageMember, WindMember,
 };
 use crate::sim::recovery::Deployment;
 use crate::sim::{MotorSpec, Problem, Scenario, ScenarioError, Units};
@@ -54,6 +55,10 @@ pub enum ControlId {
     WindSpeed,
     /// The bearing the wind blows from.
     WindFrom,
+    /// A number of the rocket's shape (the fin count is chosen from a list).
+    Shape(RocketMember),
+    /// The nose's profile (chosen from a list).
+    NoseShape,
 }
 
 impl ControlId {
@@ -81,6 +86,8 @@ impl ControlId {
             ControlId::RailAzimuth => "Tilted towards".to_string(),
             ControlId::WindSpeed => "Wind speed".to_string(),
             ControlId::WindFrom => "Wind from".to_string(),
+            ControlId::Shape(member) => shape_label(member).to_string(),
+            ControlId::NoseShape => "Nose shape".to_string(),
         }
     }
 
@@ -108,6 +115,11 @@ impl ControlId {
             ControlId::ChuteDiameter | ControlId::RailLength => Dimension::Length,
             ControlId::RailTilt | ControlId::RailAzimuth | ControlId::WindFrom => Dimension::Angle,
             ControlId::WindSpeed => Dimension::Speed,
+            ControlId::Shape(RocketMember::FinCount) => Dimension::Dimensionless,
+            ControlId::Shape(RocketMember::Inertia | RocketMember::InertiaBurnout) => {
+                Dimension::Inertia
+            }
+            ControlId::Shape(_) => Dimension::Length,
             ControlId::ChuteDeploy => match scenario.parachute.map(|p| p.deploy) {
                 Some(Deployment::Altitude { .. }) => Dimension::Length,
                 _ => Dimension::Time,
@@ -162,14 +174,19 @@ impl ControlId {
             ControlId::RailAzimuth => Some(scenario.launch.azimuth_deg),
             ControlId::WindSpeed => Some(scenario.wind.speed_m_s),
             ControlId::WindFrom => Some(scenario.wind.from_deg),
-            ControlId::Motor(_) | ControlId::Stages | ControlId::Drag => None,
+            ControlId::Shape(member) => read_shape(scenario, member),
+            ControlId::Motor(_) | ControlId::Stages | ControlId::Drag | ControlId::NoseShape => {
+                None
+            }
         }
     }
 
     /// Sets a number control's value in `scenario` (nothing if it does not apply).
     pub fn write(self, scenario: &mut Scenario, value: f64) {
-        if let ControlId::Field(field) = self {
-            return field.write(scenario, value);
+        match self {
+            ControlId::Field(field) => return field.write(scenario, value),
+            ControlId::Shape(member) => return write_shape(scenario, member, value),
+            _ => {}
         }
         if let Some(slot) = self.slot(scenario) {
             *slot = value;
@@ -197,7 +214,12 @@ impl ControlId {
             ControlId::RailAzimuth => Some(&mut scenario.launch.azimuth_deg),
             ControlId::WindSpeed => Some(&mut scenario.wind.speed_m_s),
             ControlId::WindFrom => Some(&mut scenario.wind.from_deg),
-            ControlId::Field(_) | ControlId::Motor(_) | ControlId::Stages | ControlId::Drag => None,
+            ControlId::Field(_)
+            | ControlId::Motor(_)
+            | ControlId::Stages
+            | ControlId::Drag
+            | ControlId::Shape(_)
+            | ControlId::NoseShape => None,
         }
     }
 }
@@ -374,5 +396,6 @@ pub fn member_owner(member: Member) -> Option<ControlId> {
         Member::Integrator(IntegratorMember::TimeStep) => ControlId::Field(Field::TimeStep),
         Member::Integrator(IntegratorMember::RelativeTolerance) => ControlId::RelativeTolerance,
         Member::Integrator(IntegratorMember::AbsoluteTolerance) => ControlId::AbsoluteTolerance,
+        Member::Rocket(member) => ControlId::Shape(member),
     })
 }

@@ -7,6 +7,7 @@ pub mod control;
 pub mod drafts;
 pub mod field;
 pub mod number;
+pub mod shape;
 pub mod slider;
 
 pub use control::{

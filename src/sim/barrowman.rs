@@ -8,8 +8,11 @@
 //! (Mach 0) values, as the margin is usually quoted; the body tube's own lift is neglected, as
 //! Barrowman does.
 
+use serde::{Deserialize, Serialize};
+
 /// The nose's profile.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum NoseShape {
     /// A cone.
     Cone,
@@ -35,7 +38,8 @@ impl NoseShape {
 }
 
 /// A nose of the body's diameter.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Nose {
     /// Its profile.
     pub shape: NoseShape,
@@ -48,7 +52,8 @@ pub struct Nose {
 pub const NOSE_CN_ALPHA_PER_RAD: f64 = 2.0;
 
 /// A set of identical trapezoidal fins around the body.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Fins {
     /// How many (0, or 3 to 8).
     pub count: u32,

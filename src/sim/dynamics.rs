@@ -65,8 +65,8 @@ pub(crate) struct Model {
     pub rail: Rail,
     /// The wind.
     pub wind: WindField,
-    /// Whether the flight stays over the pad (a vertical rail in still air): it is then the
-    /// vertical model's.
+    /// Whether the flight stays over the pad (a vertical rail in still air) and the rocket has
+    /// no shape: it is then the vertical model's.
     pub vertical: bool,
 }
 
@@ -79,7 +79,7 @@ impl Model {
             gravity: scenario.gravity,
             rail: scenario.launch.rail(),
             wind: scenario.wind.field(),
-            vertical: scenario.flies_vertically(),
+            vertical: scenario.flies_vertically() && scenario.rocket.is_none(),
         }
     }
 
@@ -395,13 +395,14 @@ impl crate::motion::Motion for State {
     }
 
     #[inline(always)]
-    fn followed(record: &Sample) -> [f64; 6] {
+    fn followed(record: &Sample) -> [f64; 7] {
         [
             record.velocity_m_s.abs(),
             record.acceleration_m_s2,
             -record.acceleration_m_s2,
             record.mach,
             record.dynamic_pressure_pa,
+            0.0,
             0.0,
         ]
     }

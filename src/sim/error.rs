@@ -185,6 +185,69 @@ pub enum Problem {
         /// A step that is stable there, with a margin, s.
         largest_step_s: f64,
     },
+    /// A fixed step too long for the rocket's swing about its centre of gravity: each step
+    /// would overcorrect the angle of attack, and the rocket tumble in the numbers alone.
+    #[error("the time step {} is too large for this rocket's fins: at t = {} s it swings into the wind and back in about {}; use a step below {}, or Dormand\u{2013}Prince", format_duration(*dt_s), format_number(*at_s), format_duration(*period_s), format_duration(*largest_step_s))]
+    SwingsTooFast {
+        /// The time step given, s.
+        dt_s: f64,
+        /// Simulated time of the first such step's end, s.
+        at_s: f64,
+        /// The period of its swing there, 2π/√k (k the restoring moment per radian over the
+        /// inertia), s.
+        period_s: f64,
+        /// A step that is stable there, with a margin, s.
+        largest_step_s: f64,
+    },
+    /// A fin count that is neither none nor three to eight.
+    #[error("must be 0, or 3 to 8 fins, not {found}: one or two fins cannot steer a rocket in every direction")]
+    FinCount {
+        /// The count given.
+        found: u32,
+    },
+    /// A nose as long as the body or longer.
+    #[error("must be less than the rocket's length, {} m, not {} m", format_number(*length_m), format_number(*nose_m))]
+    NoseTooLong {
+        /// The nose's length given, m.
+        nose_m: f64,
+        /// The rocket's length, m.
+        length_m: f64,
+    },
+    /// Fins that start on the nose.
+    #[error("must put the fins behind the nose, at least {} m from the tip, not {} m", format_number(*nose_m), format_number(*position_m))]
+    FinsOnNose {
+        /// The fins' position given, m.
+        position_m: f64,
+        /// The nose's length, m.
+        nose_m: f64,
+    },
+    /// Fins whose root runs past the body's end.
+    #[error("puts the fins' root from {} to {} m, past the rocket's end at {} m", format_number(*position_m), format_number(*end_m), format_number(*length_m))]
+    FinsPastBody {
+        /// The fins' position, m.
+        position_m: f64,
+        /// Where their root ends, m.
+        end_m: f64,
+        /// The rocket's length, m.
+        length_m: f64,
+    },
+    /// A centre of gravity outside the body.
+    #[error("must be within the rocket, between 0 and {} m from the nose tip, not {} m", format_number(*length_m), format_number(*cg_m))]
+    CgOutsideBody {
+        /// The CG given, m.
+        cg_m: f64,
+        /// The rocket's length, m.
+        length_m: f64,
+    },
+    /// A shape on a body without a cross-section.
+    #[error("must be more than 0 m\u{b2} for a rocket with a shape: its diameter sets how much its fins and nose lift")]
+    ShapeNeedsArea,
+    /// A shape on a stack of stages.
+    #[error("must hold one stage for a rocket with a shape, not {found}: the shape of a stack that drops its stages is not modelled")]
+    ShapeOneStage {
+        /// Stages given.
+        found: usize,
+    },
     /// The integration became unstable or could not meet its tolerance.
     #[error("the flight could not be integrated past t = {} s ({reason}); use a smaller time step, a higher-order method, or a looser tolerance", format_number(*at_s))]
     Diverged {
@@ -238,6 +301,7 @@ impl Problem {
                 | Problem::TooLong { .. }
                 | Problem::Diverged { .. }
                 | Problem::Unstable { .. }
+                | Problem::SwingsTooFast { .. }
         )
     }
 

@@ -98,6 +98,21 @@ impl Scenario {
         first.motor.loaded_mass_kg() + upper_kg
     }
 
+    /// The moments of inertia of the rocket's shape at liftoff and at burnout, kg m²: the
+    /// scenario's, or where it leaves one out the uniform rod m L²/12 the flight assumes
+    /// (`None` without a shape).
+    pub fn shape_inertias_kg_m2(&self) -> Option<[f64; 2]> {
+        let shape = self.rocket.as_ref()?;
+        let liftoff_kg = self.liftoff_mass_kg();
+        let propellant_kg =
+            self.stages.first()?.motor.figures().map_or(0.0, |f| f.propellant_mass_kg);
+        let rod = |mass_kg: f64| mass_kg * shape.length_m * shape.length_m / 12.0;
+        Some([
+            shape.inertia_kg_m2.unwrap_or_else(|| rod(liftoff_kg)),
+            shape.inertia_burnout_kg_m2.unwrap_or_else(|| rod(liftoff_kg - propellant_kg)),
+        ])
+    }
+
     /// The whole rocket's mass at liftoff, kg: the report's "initial mass".
     pub fn liftoff_mass_kg(&self) -> f64 {
         self.stages.first().map_or(0.0, |s| s.dry_mass_kg) + self.carried_by_first_stage_kg()

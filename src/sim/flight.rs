@@ -67,12 +67,23 @@ pub struct Track {
     pub north_m: f64,
     /// Speed along the path (magnitude of the velocity over the ground), m/s.
     pub speed_m_s: f64,
+    /// The angle between the rocket's axis and its velocity through the air, degrees (0 for
+    /// a rocket without a shape, which turns into the wind at once).
+    pub angle_of_attack_deg: f64,
+    /// The rocket's axis, nose-wards (east, north, up; a unit vector).
+    pub axis: [f64; 3],
 }
 
 impl Track {
     /// The track of a vertical flight's `sample`: over the pad, at its vertical speed.
     pub fn over_the_pad(sample: &Sample) -> Track {
-        Track { east_m: 0.0, north_m: 0.0, speed_m_s: sample.velocity_m_s.abs() }
+        Track {
+            east_m: 0.0,
+            north_m: 0.0,
+            speed_m_s: sample.velocity_m_s.abs(),
+            angle_of_attack_deg: 0.0,
+            axis: [0.0, 0.0, 1.0],
+        }
     }
 
     /// Horizontal distance from the pad, m.

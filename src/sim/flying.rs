@@ -1,5 +1,5 @@
-//! The motion the driver flies: the vertical flight or the flight in three dimensions, chosen
-//! per flight. One driver serves both, dispatching at its leaves (a state's arithmetic, a
+//! The motion the driver flies: the vertical flight, the flight in three dimensions of a rocket
+//! that turns into the wind at once, or of one that turns at its own rate, chosen per flight. One driver serves both, dispatching at its leaves (a state's arithmetic, a
 //! phase's equations) rather than being compiled once for each: a second copy of the driver
 //! cost the page's bundle 15 KB gzipped. The vertical flight's arithmetic is the vertical
 //! model's own, operation for operation, so its flights keep their bits; its hot loop runs
@@ -14,12 +14,14 @@ use crate::motion::Motion;
 use crate::ode::{OdeState, System};
 use crate::spatial::{Spatial, SpatialEquations, SpatialRate, SpatialRecord};
 use crate::state::{Rate, State};
+use crate::turning::{Swing, Turning, TurningEquations, TurningRate, TurningRecord};
 
 /// A flight's state, of either kind.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Flying {
     Vertical(State),
     Spatial(Spatial),
+    Turning(Turning),
 }
 
 /// Its rate of change.
@@ -27,6 +29,7 @@ pub(crate) enum Flying {
 pub(crate) enum FlyingRate {
     Vertical(Rate),
     Spatial(SpatialRate),
+    Turning(TurningRate),
 }
 
 /// What it records at an instant.
@@ -34,6 +37,7 @@ pub(crate) enum FlyingRate {
 pub(crate) enum FlyingRecord {
     Vertical(Sample),
     Spatial(SpatialRecord),
+    Turning(TurningRecord),
 }
 
 /// Its equations in one phase.
@@ -41,6 +45,7 @@ pub(crate) enum FlyingRecord {
 pub(crate) enum FlyingEquations<'m> {
     Vertical(Equations<AnyLaws<'m>>),
     Spatial(SpatialEquations<'m>),
+    Turning(TurningEquations<'m>),
 }
 
 /// A state and a rate of different kinds never meet (each phase's equations are of the
@@ -72,6 +77,7 @@ impl OdeState for Flying {
         match (self, rate) {
             (Flying::Vertical(y), FlyingRate::Vertical(r)) => Flying::Vertical(y.advanced(dt_s, r)),
             (Flying::Spatial(y), FlyingRate::Spatial(r)) => Flying::Spatial(y.advanced(dt_s, r)),
+            (Flying::Turning(y), FlyingRate::Turning(r)) => Flying::Turning(y.advanced(dt_s, r)),
             _ => NOT_A_STATE,
         }
     }
@@ -80,6 +86,7 @@ impl OdeState for Flying {
         match self {
             Flying::Vertical(y) => y.is_finite(),
             Flying::Spatial(y) => y.is_finite(),
+            Flying::Turning(y) => y.is_finite(),
         }
     }
 }
@@ -91,6 +98,7 @@ impl ErrorNorm for Flying {
         match self {
             Flying::Vertical(_) => Flying::Vertical(State::ZERO),
             Flying::Spatial(_) => Flying::Spatial(Spatial::ZERO),
+            Flying::Turning(_) => Flying::Turning(Turning::ZERO),
         }
     }
 
@@ -100,6 +108,9 @@ impl ErrorNorm for Flying {
                 y.error_norm(y1, e, tolerance)
             }
             (Flying::Spatial(y), Flying::Spatial(y1), Flying::Spatial(e)) => {
+                y.error_norm(y1, e, tolerance)
+            }
+            (Flying::Turning(y), Flying::Turning(y1), Flying::Turning(e)) => {
                 y.error_norm(y1, e, tolerance)
             }
             _ => f64::NAN,
@@ -117,8 +128,11 @@ impl System<Flying> for FlyingEquations<'_> {
             (FlyingEquations::Spatial(f), Flying::Spatial(y)) => {
                 FlyingRate::Spatial(f.rate(t_s, y))
             }
+            (FlyingEquations::Turning(f), Flying::Turning(y)) => {
+                FlyingRate::Turning(f.rate(t_s, y))
+            }
             // A NaN rate: see `NOT_A_STATE`.
-            (FlyingEquations::Vertical(_), _) | (FlyingEquations::Spatial(_), _) => NOT_A_RATE,
+            _ => NOT_A_RATE,
         }
     }
 }
@@ -129,6 +143,7 @@ macro_rules! either {
         match $state {
             Flying::Vertical($y) => $body,
             Flying::Spatial($y) => $body,
+            Flying::Turning($y) => $body,
         }
     };
 }
@@ -136,13 +151,13 @@ macro_rules! either {
 impl Motion for Flying {
     type Record = FlyingRecord;
     type Equations<'m> = FlyingEquations<'m>;
-    const FOLLOWED: usize = Spatial::FOLLOWED;
+    const FOLLOWED: usize = Turning::FOLLOWED;
 
     fn on_the_pad(model: &Model) -> Flying {
-        if model.vertical {
-            Flying::Vertical(State::default())
-        } else {
-            Flying::Spatial(Spatial::default())
+        match (model.vertical, &model.vehicle.body) {
+            (true, _) => Flying::Vertical(State::default()),
+            (false, None) => Flying::Spatial(Spatial::default()),
+            (false, Some(_)) => Flying::Turning(Turning::on_the_pad(model)),
         }
     }
 
@@ -168,6 +183,7 @@ impl Motion for Flying {
         match self {
             Flying::Vertical(y) => Flying::Vertical(y.at_apogee()),
             Flying::Spatial(y) => Flying::Spatial(y.at_apogee()),
+            Flying::Turning(y) => Flying::Turning(y.at_apogee()),
         }
     }
 
@@ -175,6 +191,7 @@ impl Motion for Flying {
         match self {
             Flying::Vertical(y) => Flying::Vertical(y.on_the_ground()),
             Flying::Spatial(y) => Flying::Spatial(y.on_the_ground()),
+            Flying::Turning(y) => Flying::Turning(y.on_the_ground()),
         }
     }
 
@@ -186,16 +203,19 @@ impl Motion for Flying {
             (Flying::Spatial(y), FlyingRate::Spatial(r), FlyingRecord::Spatial(e)) => {
                 y.step_unstable(r, e, dt_s, limit)
             }
+            (Flying::Turning(y), FlyingRate::Turning(r), FlyingRecord::Turning(e)) => {
+                y.step_unstable(r, e, dt_s, limit)
+            }
             _ => true,
         }
     }
 
     #[inline(always)]
     fn equations<'m>(model: &'m Model, phase: &Phase) -> FlyingEquations<'m> {
-        if model.vertical {
-            FlyingEquations::Vertical(State::equations(model, phase))
-        } else {
-            FlyingEquations::Spatial(Spatial::equations(model, phase))
+        match (model.vertical, &model.vehicle.body) {
+            (true, _) => FlyingEquations::Vertical(State::equations(model, phase)),
+            (false, None) => FlyingEquations::Spatial(Spatial::equations(model, phase)),
+            (false, Some(_)) => FlyingEquations::Turning(Turning::equations(model, phase)),
         }
     }
 
@@ -206,6 +226,9 @@ impl Motion for Flying {
             }
             (FlyingEquations::Spatial(f), Flying::Spatial(y)) => {
                 FlyingRecord::Spatial(Spatial::record(f, t_s, y))
+            }
+            (FlyingEquations::Turning(f), Flying::Turning(y)) => {
+                FlyingRecord::Turning(Turning::record(f, t_s, y))
             }
             _ => FlyingRecord::Vertical(Sample { t_s, altitude_m: f64::NAN, ..Sample::default() }),
         }
@@ -227,6 +250,9 @@ impl Motion for Flying {
             (FlyingEquations::Spatial(f), FlyingRecord::Spatial(r)) => {
                 FlyingRate::Spatial(Spatial::rate_from(f, r))
             }
+            (FlyingEquations::Turning(f), FlyingRecord::Turning(r)) => {
+                FlyingRate::Turning(Turning::rate_from(f, r))
+            }
             _ => NOT_A_RATE,
         }
     }
@@ -235,13 +261,22 @@ impl Motion for Flying {
         match record {
             FlyingRecord::Vertical(r) => State::sample(r),
             FlyingRecord::Spatial(r) => Spatial::sample(r),
+            FlyingRecord::Turning(r) => Turning::sample(r),
         }
     }
 
-    fn followed(record: &FlyingRecord) -> [f64; 6] {
+    fn followed(record: &FlyingRecord) -> [f64; 7] {
         match record {
             FlyingRecord::Vertical(r) => State::followed(r),
             FlyingRecord::Spatial(r) => Spatial::followed(r),
+            FlyingRecord::Turning(r) => Turning::followed(r),
+        }
+    }
+
+    fn swing(record: &FlyingRecord) -> Option<Swing> {
+        match record {
+            FlyingRecord::Turning(r) => Turning::swing(r),
+            _ => None,
         }
     }
 
@@ -249,6 +284,7 @@ impl Motion for Flying {
         match record {
             FlyingRecord::Vertical(r) => State::kept_track(r),
             FlyingRecord::Spatial(r) => Spatial::kept_track(r),
+            FlyingRecord::Turning(r) => Turning::kept_track(r),
         }
     }
 }

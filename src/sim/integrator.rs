@@ -70,6 +70,26 @@ impl Integrator {
         }
     }
 
+    /// |R(z)| of the method's fixed step for y' = λy at z = λ dt = re + i·im: how much one step
+    /// multiplies a mode of the linearised problem (R = 1 + z for Euler, 1 + z + z²/2 + z³/6 +
+    /// z⁴/24 for RK4; Hairer & Wanner, §IV.2). The adaptive method's steps are controlled by
+    /// its error estimate instead: 0.
+    pub fn amplification(self, re: f64, im: f64) -> f64 {
+        let terms: &[f64] = match self {
+            Integrator::Euler => &[1.0, 1.0],
+            Integrator::Rk4 => &[1.0, 1.0, 0.5, 1.0 / 6.0, 1.0 / 24.0],
+            Integrator::Dopri5 => return 0.0,
+        };
+        // Horner's rule in complex arithmetic, from the highest power down.
+        let (mut sum_re, mut sum_im) = (0.0, 0.0);
+        for &coefficient in terms.iter().rev() {
+            let product_re = sum_re * re - sum_im * im;
+            sum_im = sum_re * im + sum_im * re;
+            sum_re = product_re + coefficient;
+        }
+        (sum_re * sum_re + sum_im * sum_im).sqrt()
+    }
+
     /// Whether the step size is chosen by error control rather than given.
     pub fn is_adaptive(self) -> bool {
         self == Integrator::Dopri5

@@ -21,6 +21,7 @@ pub mod ode;
 pub mod recovery;
 pub mod report_algorithm;
 pub mod scenario;
+pub mod shape;
 
 mod constants;
 mod dynamics;
@@ -43,6 +44,7 @@ mod state;
 mod stepper;
 mod summary;
 mod tagged;
+mod turning;
 mod validate;
 mod vehicle;
 

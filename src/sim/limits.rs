@@ -107,6 +107,26 @@ pub const WIND_REFERENCE_HEIGHT: Range = Range::above(0.0, 1000.0, "m");
 /// A power law's exponent: from 0 (constant) to 1 (wind proportional to height); measured
 /// values lie between about 0.06 and 0.6 (Peterson & Hennessey 1978).
 pub const WIND_EXPONENT: Range = Range::closed(0.0, 1.0, "");
+/// A rocket's length: more than 0, up to 200 m (a Saturn V is
+/// 110.6 m, NASA MSFC-MAN-503).
+pub const ROCKET_LENGTH: Range = Range::above(0.0, 200.0, "m");
+/// A station along the rocket from the nose tip (fins, centre of gravity): up to 200 m.
+pub const STATION: Range = Range::closed(0.0, 200.0, "m");
+/// A nose's length: more than 0, up to 50 m.
+pub const NOSE_LENGTH: Range = Range::above(0.0, 50.0, "m");
+/// A fin's root chord or span: more than 0, up to 50 m.
+pub const FIN_SIZE: Range = Range::above(0.0, 50.0, "m");
+/// A fin's tip chord or its leading edge's sweep: none, up to 50 m.
+pub const FIN_OFFSET: Range = Range::closed(0.0, 50.0, "m");
+/// A moment of inertia about the CG: more than 0, up to 10¹⁰ kg m² (a Saturn V as a uniform
+/// rod, m L²/12, is about 3·10⁹).
+pub const INERTIA: Range = Range::above(0.0, 1e10, "kg m²");
+/// How many fins a shape may have besides none: fewer than three cannot steer a rocket in
+/// every plane, and eight is the most the scenario takes (the fins' slope is summed linearly
+/// in their number, as physics.md §7 writes Barrowman's; TR-11 gives small corrections for
+/// five, seven and eight, not applied).
+pub const FIN_COUNTS: std::ops::RangeInclusive<u32> = 3..=8;
+
 /// A dispersion's uncertainty, one standard deviation: up to 30 % (cut at three, a draw is then
 /// at most 90 % off, and still positive).
 pub const UNCERTAINTY: Range = Range::closed(0.0, 30.0, "%");

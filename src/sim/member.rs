@@ -26,6 +26,8 @@ pub enum Member {
     Wind(WindMember),
     /// A member of `integrator`.
     Integrator(IntegratorMember),
+    /// A member of `rocket`, the rocket's shape.
+    Rocket(RocketMember),
     /// `pinned`, the list itself (how many there are).
     Pinned,
     /// Pinned flight `index` (from 0) as a whole.
@@ -139,6 +141,35 @@ pub enum WindMember {
     Exponent,
 }
 
+/// A member of the rocket's shape.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum RocketMember {
+    /// `length_m`.
+    Length,
+    /// `nose.length_m`.
+    NoseLength,
+    /// `fins.count`.
+    FinCount,
+    /// `fins.root_chord_m`.
+    RootChord,
+    /// `fins.tip_chord_m`.
+    TipChord,
+    /// `fins.span_m`.
+    Span,
+    /// `fins.sweep_m`.
+    Sweep,
+    /// `fins.position_m`.
+    FinPosition,
+    /// `cg_m`.
+    Cg,
+    /// `cg_burnout_m`.
+    CgBurnout,
+    /// `inertia_kg_m2`.
+    Inertia,
+    /// `inertia_burnout_kg_m2`.
+    InertiaBurnout,
+}
+
 /// A member of the integrator settings.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum IntegratorMember {
@@ -162,6 +193,7 @@ impl fmt::Display for Member {
             Member::Launch(member) => write!(f, "launch.{member}"),
             Member::Wind(member) => write!(f, "wind.{member}"),
             Member::Integrator(member) => write!(f, "integrator.{member}"),
+            Member::Rocket(member) => write!(f, "rocket.{member}"),
             Member::Pinned => f.write_str("pinned"),
             Member::PinnedFlight(index) => write!(f, "pinned[{index}]"),
             Member::Dispersion(member) => write!(f, "dispersion.{member}"),
@@ -175,6 +207,25 @@ impl fmt::Display for LaunchMember {
             LaunchMember::RailLength => "rail_length_m",
             LaunchMember::Angle => "angle_deg",
             LaunchMember::Azimuth => "azimuth_deg",
+        })
+    }
+}
+
+impl fmt::Display for RocketMember {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            RocketMember::Length => "length_m",
+            RocketMember::NoseLength => "nose.length_m",
+            RocketMember::FinCount => "fins.count",
+            RocketMember::RootChord => "fins.root_chord_m",
+            RocketMember::TipChord => "fins.tip_chord_m",
+            RocketMember::Span => "fins.span_m",
+            RocketMember::Sweep => "fins.sweep_m",
+            RocketMember::FinPosition => "fins.position_m",
+            RocketMember::Cg => "cg_m",
+            RocketMember::CgBurnout => "cg_burnout_m",
+            RocketMember::Inertia => "inertia_kg_m2",
+            RocketMember::InertiaBurnout => "inertia_burnout_kg_m2",
         })
     }
 }
@@ -279,6 +330,8 @@ mod tests {
             (Member::PinnedFlight(2), "pinned[2]"),
             (Member::Launch(LaunchMember::Angle), "launch.angle_deg"),
             (Member::Wind(WindMember::Exponent), "wind.profile.exponent"),
+            (Member::Rocket(RocketMember::Span), "rocket.fins.span_m"),
+            (Member::Rocket(RocketMember::NoseLength), "rocket.nose.length_m"),
         ];
         for (member, path) in cases {
             assert_eq!(member.to_string(), path);

@@ -8,6 +8,7 @@ use crate::dynamics::{Model, Phase};
 use crate::flight::{Sample, Track};
 use crate::launch::Rail;
 use crate::ode::System;
+use crate::turning::Swing;
 use std::fmt::Debug;
 
 /// A kind of motion the driver can fly.
@@ -55,8 +56,14 @@ pub(crate) trait Motion: ErrorNorm<Rate: Default> + Default + PartialEq + Debug 
     /// has no horizontal distance to follow, and its hot loop no time to spend on it.
     const FOLLOWED: usize;
     /// The summary's followed quantities at a record (see `peaks.rs`): speed, acceleration,
-    /// deceleration, Mach number, dynamic pressure, horizontal distance from the pad.
-    fn followed(record: &Self::Record) -> [f64; 6];
+    /// deceleration, Mach number, dynamic pressure, horizontal distance from the pad, angle of
+    /// attack.
+    fn followed(record: &Self::Record) -> [f64; 7];
+    /// How the rocket swings about its centre of gravity at a record, for a motion that turns
+    /// (see `turning.rs`): none for one that turns into the wind at once.
+    fn swing(_record: &Self::Record) -> Option<Swing> {
+        None
+    }
     /// The track the flight keeps beside the record's sample: none for a vertical flight.
     fn kept_track(record: &Self::Record) -> Option<Track>;
 }

@@ -1,5 +1,5 @@
 //! The largest values the summary reports (speed, acceleration, deceleration, Mach number,
-//! dynamic pressure, horizontal distance), found over every integration step and located inside the step where
+//! dynamic pressure, horizontal distance, angle of attack), found over every integration step and located inside the step where
 //! they occur, not read off the kept samples (read off samples 0.1 s apart, an Estes C6's
 //! peak acceleration would come out 9 % low, at a time snapped to the output grid).
 //!
@@ -17,7 +17,7 @@ use crate::motion::Motion;
 
 /// How many quantities there are to follow: see [`Motion::followed`]. A kind of motion
 /// follows the first [`Motion::FOLLOWED`] of them.
-const COUNT: usize = 6;
+const COUNT: usize = 7;
 
 /// One integration step of the current phase, from `(t0_s, y0)` to `t1_s`: enough to take it
 /// again.
@@ -134,6 +134,8 @@ pub(crate) struct Located {
     pub dynamic_pressure_pa: Peak,
     /// Largest horizontal distance from the pad, m.
     pub horizontal_distance_m: Peak,
+    /// Largest angle of attack, degrees.
+    pub angle_of_attack_deg: Peak,
 }
 
 impl Located {
@@ -145,6 +147,7 @@ impl Located {
             &mut self.mach,
             &mut self.dynamic_pressure_pa,
             &mut self.horizontal_distance_m,
+            &mut self.angle_of_attack_deg,
         ]
     }
 }

@@ -63,7 +63,7 @@ impl Recorder {
     pub fn pin_last(&mut self) {
         let Some(last) = self.last else { return };
         match self.kept.last() {
-            Some(kept) if *kept == last.0 && self.tracks.last().copied() == last.1 => {
+            Some(kept) if *kept == last.0 && same_place(self.tracks.last(), last.1.as_ref()) => {
                 if let Some(flag) = self.pinned.last_mut() {
                     *flag = true;
                 }
@@ -75,6 +75,12 @@ impl Recorder {
     /// The last sample offered, and its track.
     pub fn last(&self) -> Option<(Sample, Option<Track>)> {
         self.last
+    }
+
+    /// Whether the last sample offered shows `sample` at the place of `track`.
+    pub fn last_shows(&self, sample: &Sample, track: Option<&Track>) -> bool {
+        matches!(&self.last, Some((last, last_track))
+            if last == sample && same_place(last_track.as_ref(), track))
     }
 
     /// Samples offered so far (kept or not).
@@ -172,6 +178,19 @@ impl Batch<'_> {
             recorder.last = Some((sample, None));
         }
         (recorder.skip, recorder.offered) = (self.skip, self.offered);
+    }
+}
+
+/// Whether two tracks (or their absence) put the rocket at the same point and speed: at an
+/// event that changes the equations, the axis the two phases give the same instant can differ
+/// (along the rail, then into the wind), but it is one instant of the flight.
+fn same_place(kept: Option<&Track>, offered: Option<&Track>) -> bool {
+    match (kept, offered) {
+        (Some(a), Some(b)) => {
+            (a.east_m, a.north_m, a.speed_m_s) == (b.east_m, b.north_m, b.speed_m_s)
+        }
+        (None, None) => true,
+        _ => false,
     }
 }
 

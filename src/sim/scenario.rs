@@ -1,7 +1,7 @@
 //! The scenario: every input of a simulation in one versioned, serde-(de)serialisable value.
 //!
 //! JSON layout (`docs/scenario-format.md`): `version`, `stages` (bottom first), `area_m2`,
-//! `drag`, `atmosphere`, `gravity`, `parachute`, `launch`, `wind`, `integrator`. Omitted
+//! `drag`, `atmosphere`, `gravity`, `parachute`, `launch`, `wind`, `rocket`, `integrator`. Omitted
 //! optional members take the report's model (constant drag, air and gravity; no parachute; a
 //! vertical rail of length 0 in still air; RK4 at 0.1 s).
 
@@ -14,6 +14,7 @@ use crate::integrator::Integrator;
 use crate::launch::{Launch, Wind};
 use crate::read::ReadError;
 use crate::recovery::Parachute;
+use crate::shape::RocketShape;
 use crate::tagged::{read_once, required, Tagged};
 use crate::vehicle::Vehicle;
 use serde::de::{Deserializer, MapAccess, Visitor};
@@ -82,6 +83,10 @@ pub struct Scenario {
     /// The wind (none when omitted).
     #[serde(default, skip_serializing_if = "Wind::is_default")]
     pub wind: Wind,
+    /// The rocket's shape (none when omitted: a point mass that turns into the wind at once,
+    /// physics.md §6; with one, a body that turns at its own rate, §7).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rocket: Option<RocketShape>,
     /// The integration method and its step or tolerances.
     #[serde(default)]
     pub integrator: IntegratorSettings,
@@ -389,6 +394,7 @@ impl From<&Inputs> for Scenario {
             parachute: None,
             launch: Launch::default(),
             wind: Wind::default(),
+            rocket: None,
             integrator: IntegratorSettings {
                 method: inputs.integrator,
                 dt_s: inputs.dt_s,
@@ -429,6 +435,7 @@ impl Scenario {
             parachute: self.parachute,
             launch: self.launch,
             wind: self.wind,
+            rocket: self.rocket,
             integrator: self.integrator,
             pinned: Vec::new(),
             units: Units::Si,

@@ -13,10 +13,11 @@ use crate::integrator::Integrator;
 use crate::member::{IntegratorMember, Member};
 use crate::motion::{Motion, OutOfLine};
 use crate::ode::System;
-use crate::peaks::Peaks;
+use crate::peaks::{Located, Peaks};
 use crate::recorder::Recorder;
 use crate::recovery::Deployment;
 use crate::scenario::{IntegratorSettings, Scenario};
+use crate::shape::MARGINAL_CAL;
 use crate::stepper::{Grid, Step, StepSize, Stepper};
 use crate::summary::{Summary, Warning, SAFE_RAIL_EXIT_SPEED_M_S};
 use crate::vehicle::Vehicle;
@@ -66,6 +67,15 @@ fn fly(
     Ok(flight)
 }
 
+/// The largest angle of attack of a flight of `scenario`, and when, if its rocket has a
+/// shape (without one it turns into the wind at once).
+fn angle_of_attack(scenario: &Scenario, located: &Located) -> (Option<f64>, Option<f64>) {
+    match scenario.rocket {
+        Some(_) => (Some(located.angle_of_attack_deg.value), Some(located.angle_of_attack_deg.t_s)),
+        None => (None, None),
+    }
+}
+
 /// Flies `model` as the motion `S`.
 fn fly_as<S: Quiet>(
     model: Model,
@@ -78,8 +88,11 @@ fn fly_as<S: Quiet>(
     run.settings.quiet_runs = stepping == Stepping::QuietRuns && !run.settings.method.is_adaptive();
     let outcome = run.fly()?;
     let peaks = &run.log.peaks;
-    let mut summary = Summary::new(&peaks.located(), &run.log.events, peaks.highest_sample());
+    let located = peaks.located();
+    let mut summary = Summary::new(&located, &run.log.events, peaks.highest_sample());
     summary.descent_rate_m_s = run.descent_rate_m_s();
+    (summary.max_angle_of_attack_deg, summary.max_angle_of_attack_time_s) =
+        angle_of_attack(scenario, &located);
     if !summary.is_finite() {
         return Err(run.diverged(Divergence::SummaryNotFinite));
     }
@@ -90,9 +103,20 @@ fn fly_as<S: Quiet>(
 /// The launch field's warnings about a flight of `scenario`.
 fn warnings(scenario: &Scenario, summary: &Summary) -> Vec<Warning> {
     let mut warnings = Vec::new();
+    if let Some(shape) = &scenario.rocket {
+        // The smaller of liftoff's and burnout's: the margin at its worst.
+        let stability = shape.stability(scenario.area_m2);
+        let margin_cal = stability.margin_cal.min(stability.margin_burnout_cal);
+        if margin_cal < 0.0 {
+            warnings.push(Warning::Unstable { margin_cal });
+        } else if margin_cal < MARGINAL_CAL {
+            warnings.push(Warning::Marginal { margin_cal });
+        }
+    }
+    let turns_at_once = scenario.rocket.is_none();
     match summary.rail_exit_speed_m_s {
         Some(speed_m_s) if speed_m_s < SAFE_RAIL_EXIT_SPEED_M_S => {
-            warnings.push(Warning::SlowRailExit { speed_m_s });
+            warnings.push(Warning::SlowRailExit { speed_m_s, turns_at_once });
         }
         None if scenario.launch.rail_length_m == 0.0 && !scenario.flies_vertically() => {
             warnings.push(Warning::NoRail);

@@ -17,17 +17,17 @@ use crate::ode::{OdeState, System};
 use crate::simulate::IMPLAUSIBLE_CHANGE;
 
 /// East, north, up.
-type Vector = [f64; 3];
+pub(crate) type Vector = [f64; 3];
 
-fn dot(a: &Vector, b: &Vector) -> f64 {
+pub(crate) fn dot(a: &Vector, b: &Vector) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-fn norm(a: &Vector) -> f64 {
+pub(crate) fn norm(a: &Vector) -> f64 {
     dot(a, a).sqrt()
 }
 
-fn plus_scaled(a: &Vector, scale: f64, b: &Vector) -> Vector {
+pub(crate) fn plus_scaled(a: &Vector, scale: f64, b: &Vector) -> Vector {
     [a[0] + scale * b[0], a[1] + scale * b[1], a[2] + scale * b[2]]
 }
 
@@ -162,6 +162,17 @@ impl SpatialEquations<'_> {
         }
     }
 
+    /// The rocket's axis at `y`, where its airspeed is `airspeed_m_s`: the rail's on it (and
+    /// at rest), into the relative wind off it.
+    fn axis(&self, y: &Spatial, airspeed_m_s: f64) -> Vector {
+        if self.laws.held || self.on_rail || airspeed_m_s == 0.0 {
+            return self.rail.axis;
+        }
+        let [wind_east, wind_north] = self.wind.velocity_at(y.position_m[2]);
+        let v = y.velocity_m_s;
+        [v[0] - wind_east, v[1] - wind_north, v[2]].map(|c| c / airspeed_m_s)
+    }
+
     /// The record at `(t_s, y)`.
     #[inline(never)]
     fn record(&self, t_s: f64, y: &Spatial) -> SpatialRecord {
@@ -180,7 +191,13 @@ impl SpatialEquations<'_> {
                 mach: forces.air.mach(forces.airspeed_m_s),
                 dynamic_pressure_pa: forces.air.dynamic_pressure_pa(forces.airspeed_m_s),
             },
-            track: Track { east_m: r[0], north_m: r[1], speed_m_s },
+            track: Track {
+                east_m: r[0],
+                north_m: r[1],
+                speed_m_s,
+                angle_of_attack_deg: 0.0,
+                axis: self.axis(y, forces.airspeed_m_s),
+            },
             velocity_m_s: v,
             acceleration_m_s2: a,
             airspeed_m_s: forces.airspeed_m_s,
@@ -281,7 +298,7 @@ impl Motion for Spatial {
         &record.sample
     }
 
-    fn followed(record: &SpatialRecord) -> [f64; 6] {
+    fn followed(record: &SpatialRecord) -> [f64; 7] {
         let (s, track) = (&record.sample, &record.track);
         [
             track.speed_m_s,
@@ -290,6 +307,7 @@ impl Motion for Spatial {
             s.mach,
             s.dynamic_pressure_pa,
             track.distance_m(),
+            0.0,
         ]
     }
 

@@ -90,6 +90,11 @@ pub struct Summary {
     pub max_horizontal_distance_time_s: f64,
     /// Flight-path angle at the first stage's burnout, degrees above the horizontal.
     pub burnout_path_angle_deg: Option<f64>,
+    /// Largest angle of attack, degrees (`None` for a rocket without a shape, which turns
+    /// into the wind at once).
+    pub max_angle_of_attack_deg: Option<f64>,
+    /// When it was reached, s.
+    pub max_angle_of_attack_time_s: Option<f64>,
     /// What a flyer should know before launching this rocket.
     pub warnings: Vec<Warning>,
 }
@@ -101,6 +106,18 @@ pub enum Warning {
     SlowRailExit {
         /// The rail exit speed, m/s.
         speed_m_s: f64,
+        /// Whether the model turns the rocket into the wind at once (it has no shape).
+        turns_at_once: bool,
+    },
+    /// Its centre of pressure is ahead of its centre of gravity: it tumbles.
+    Unstable {
+        /// The static margin, calibers (below 0).
+        margin_cal: f64,
+    },
+    /// Its static margin is under [`crate::shape::MARGINAL_CAL`].
+    Marginal {
+        /// The static margin, calibers.
+        margin_cal: f64,
     },
     /// It flies tilted or in wind with no rail to guide it.
     NoRail,
@@ -114,13 +131,36 @@ pub const SAFE_RAIL_EXIT_SPEED_M_S: f64 = 15.0;
 impl std::fmt::Display for Warning {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Warning::SlowRailExit { speed_m_s } => write!(
+            Warning::SlowRailExit { speed_m_s, turns_at_once } => {
+                write!(
+                    f,
+                    "It leaves the rail at {} m/s, under the {} m/s a stable flight needs: a \
+                     longer rail or a stronger motor helps.",
+                    crate::format::format_significant(*speed_m_s, 3),
+                    crate::format::format_number(SAFE_RAIL_EXIT_SPEED_M_S)
+                )?;
+                if *turns_at_once {
+                    f.write_str(
+                        " This model turns the rocket into the wind at once, so in wind a slow \
+                         rocket flies differently from what it shows: give it a shape to see \
+                         how it turns.",
+                    )?;
+                }
+                Ok(())
+            }
+            Warning::Unstable { margin_cal } => write!(
                 f,
-                "It leaves the rail at {} m/s, under the {} m/s a stable flight needs: a longer \
-                 rail or a stronger motor helps. This model turns the rocket into the wind at \
-                 once, so in wind a slow rocket flies differently from what it shows.",
-                crate::format::format_significant(*speed_m_s, 3),
-                crate::format::format_number(SAFE_RAIL_EXIT_SPEED_M_S)
+                "It is unstable: its centre of pressure is {} calibers ahead of its centre of \
+                 gravity, so it will tumble. Bigger fins, fins further back or weight in the \
+                 nose move them apart.",
+                crate::format::format_significant(-margin_cal, 2)
+            ),
+            Warning::Marginal { margin_cal } => write!(
+                f,
+                "Its static margin is only {} calibers, under the {} caliber a stable flight \
+                 needs (1 to 2 is the usual aim): bigger fins or weight in the nose help.",
+                crate::format::format_significant(*margin_cal, 2),
+                crate::format::format_number(crate::shape::MARGINAL_CAL)
             ),
             Warning::NoRail => f.write_str(
                 "There is no launch rail: tilted or in wind, nothing guides the rocket as it \
@@ -151,6 +191,8 @@ impl Summary {
             self.landing_bearing_deg,
             self.drift_m,
             self.burnout_path_angle_deg,
+            self.max_angle_of_attack_deg,
+            self.max_angle_of_attack_time_s,
         ];
         let always = [
             self.apogee_m,
@@ -230,7 +272,7 @@ impl Summary {
             let moved = Track {
                 east_m: down.east_m - open.east_m,
                 north_m: down.north_m - open.north_m,
-                speed_m_s: 0.0,
+                ..Track::default()
             };
             moved.distance_m()
         });

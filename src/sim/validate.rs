@@ -8,13 +8,14 @@ use crate::error::{check, Problem, ScenarioError};
 use crate::launch::{Launch, Wind, WindProfile};
 use crate::limits;
 use crate::member::{
-    DragMember, IntegratorMember, LaunchMember, Member, MotorMember, ParachuteMember, StageMember,
-    WindMember,
+    DragMember, IntegratorMember, LaunchMember, Member, MotorMember, ParachuteMember, RocketMember,
+    StageMember, WindMember,
 };
 use crate::recovery::{Deployment, Parachute};
 use crate::scenario::{
     IntegratorSettings, MotorSpec, Scenario, Stage, MAX_PINNED, MAX_STAGES, SCENARIO_VERSION,
 };
+use crate::shape::RocketShape;
 
 /// Checks the version, the number of stages and every number against its range.
 pub(crate) fn check_ranges(scenario: &Scenario) -> Result<(), ScenarioError> {
@@ -35,6 +36,9 @@ pub(crate) fn check_ranges(scenario: &Scenario) -> Result<(), ScenarioError> {
     }
     check_launch(&scenario.launch)?;
     check_wind(&scenario.wind)?;
+    if let Some(shape) = &scenario.rocket {
+        check_shape_ranges(shape)?;
+    }
     check_integrator(&scenario.integrator)?;
     check_pinned(&scenario.pinned)
 }
@@ -144,4 +148,71 @@ fn check_integrator(settings: &IntegratorSettings) -> Result<(), ScenarioError> 
     check(member(IntegratorMember::TimeStep), settings.dt_s, limits::TIME_STEP)?;
     check(member(IntegratorMember::RelativeTolerance), settings.rtol, limits::TOLERANCE)?;
     check(member(IntegratorMember::AbsoluteTolerance), settings.atol, limits::TOLERANCE)
+}
+
+fn check_shape_ranges(shape: &RocketShape) -> Result<(), ScenarioError> {
+    let member = Member::Rocket;
+    let fins = &shape.fins;
+    check(member(RocketMember::Length), shape.length_m, limits::ROCKET_LENGTH)?;
+    check(member(RocketMember::NoseLength), shape.nose.length_m, limits::NOSE_LENGTH)?;
+    if fins.count != 0 && !limits::FIN_COUNTS.contains(&fins.count) {
+        return Err(Problem::FinCount { found: fins.count }.at(member(RocketMember::FinCount)));
+    }
+    check(member(RocketMember::RootChord), fins.root_chord_m, limits::FIN_SIZE)?;
+    check(member(RocketMember::TipChord), fins.tip_chord_m, limits::FIN_OFFSET)?;
+    check(member(RocketMember::Span), fins.span_m, limits::FIN_SIZE)?;
+    check(member(RocketMember::Sweep), fins.sweep_m, limits::FIN_OFFSET)?;
+    check(member(RocketMember::FinPosition), fins.position_m, limits::STATION)?;
+    check(member(RocketMember::Cg), shape.cg_m, limits::STATION)?;
+    check(member(RocketMember::CgBurnout), shape.cg_burnout_m, limits::STATION)?;
+    let inertias = [
+        (RocketMember::Inertia, shape.inertia_kg_m2),
+        (RocketMember::InertiaBurnout, shape.inertia_burnout_kg_m2),
+    ];
+    for (which, inertia) in inertias {
+        if let Some(value) = inertia {
+            check(member(which), value, limits::INERTIA)?;
+        }
+    }
+    Ok(())
+}
+
+/// The relations of a rocket's shape to its scenario and between its members, once every
+/// number is in range: one stage with a cross-section; the nose shorter than the rocket, the
+/// fins' root behind the nose and within the body, the centre of gravity within the body.
+pub(crate) fn check_shape_relations(scenario: &Scenario) -> Result<(), ScenarioError> {
+    let Some(shape) = &scenario.rocket else {
+        return Ok(());
+    };
+    let stages = scenario.stages.len();
+    if stages != 1 {
+        return Err(Problem::ShapeOneStage { found: stages }.at(Member::Stages));
+    }
+    if scenario.area_m2 == 0.0 {
+        return Err(Problem::ShapeNeedsArea.at(Member::Area));
+    }
+    let member = Member::Rocket;
+    let (length_m, nose_m) = (shape.length_m, shape.nose.length_m);
+    if nose_m >= length_m {
+        return Err(Problem::NoseTooLong { nose_m, length_m }.at(member(RocketMember::NoseLength)));
+    }
+    let fins = &shape.fins;
+    let position_m = fins.position_m;
+    if fins.count > 0 && position_m < nose_m {
+        let problem = Problem::FinsOnNose { position_m, nose_m };
+        return Err(problem.at(member(RocketMember::FinPosition)));
+    }
+    let end_m = position_m + fins.root_chord_m;
+    if fins.count > 0 && end_m > length_m {
+        let problem = Problem::FinsPastBody { position_m, end_m, length_m };
+        return Err(problem.at(member(RocketMember::FinPosition)));
+    }
+    for (which, cg_m) in
+        [(RocketMember::Cg, shape.cg_m), (RocketMember::CgBurnout, shape.cg_burnout_m)]
+    {
+        if cg_m <= 0.0 || cg_m >= length_m {
+            return Err(Problem::CgOutsideBody { cg_m, length_m }.at(member(which)));
+        }
+    }
+    Ok(())
 }

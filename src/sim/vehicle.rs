@@ -11,7 +11,8 @@ use crate::member::{Member, MotorMember, StageMember};
 use crate::motor::{builtin_motor, parse_eng, Motor};
 use crate::recovery::Parachute;
 use crate::scenario::{MotorSpec, Scenario, Stage};
-use crate::validate::check_ranges;
+use crate::shape::Body;
+use crate::validate::{check_ranges, check_shape_relations};
 
 /// A stage's propulsion.
 #[derive(Clone, Debug)]
@@ -98,6 +99,8 @@ pub(crate) struct Vehicle {
     pub area_m2: f64,
     pub drag: DragModel,
     pub parachute: Option<Parachute>,
+    /// The rocket as a body that turns (§7), if the scenario gives its shape.
+    pub body: Option<Body>,
 }
 
 impl Vehicle {
@@ -112,9 +115,18 @@ impl Vehicle {
             area_m2: scenario.area_m2,
             drag: scenario.drag.clone(),
             parachute: scenario.parachute,
+            body: None,
         };
         vehicle.check_first_dry_mass()?;
-        Ok(vehicle)
+        check_shape_relations(scenario)?;
+        let body = scenario.rocket.as_ref().map(|shape| {
+            let liftoff_mass_kg =
+                vehicle.stack_mass_kg(0, vehicle.stages[0].propulsion.loaded_mass_kg());
+            let burnt_mass_kg =
+                vehicle.stack_mass_kg(0, vehicle.stages[0].propulsion.spent_mass_kg());
+            Body::new(shape, scenario.area_m2, liftoff_mass_kg, burnt_mass_kg)
+        });
+        Ok(Vehicle { body, ..vehicle })
     }
 
     /// The first stage's dry mass is what is left of the liftoff mass once its fuel or motor

@@ -85,6 +85,16 @@ struct Report<'a> {
     max_horizontal_distance_m: f64,
     max_horizontal_distance_time_s: f64,
     burnout_path_angle_deg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cp_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    static_margin_cal: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    static_margin_burnout_cal: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    max_angle_of_attack_deg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    max_angle_of_attack_time_s: Option<f64>,
     warnings: Vec<String>,
     sample_count: usize,
     events: Vec<EventJson>,
@@ -93,6 +103,7 @@ struct Report<'a> {
 /// The report of `flight`, simulated from `scenario` read from `source`, as pretty JSON.
 pub fn report(source: &str, scenario: &Scenario, flight: &Flight) -> String {
     let s = &flight.summary;
+    let stability = scenario.rocket.map(|shape| shape.stability(scenario.area_m2));
     let burnouts = flight.events.iter().filter(|e| e.kind == EventKind::Burnout);
     let report = Report {
         scenario_file: source,
@@ -129,6 +140,11 @@ pub fn report(source: &str, scenario: &Scenario, flight: &Flight) -> String {
         max_horizontal_distance_m: s.max_horizontal_distance_m,
         max_horizontal_distance_time_s: s.max_horizontal_distance_time_s,
         burnout_path_angle_deg: s.burnout_path_angle_deg,
+        cp_m: stability.map(|s| s.cp_m),
+        static_margin_cal: stability.map(|s| s.margin_cal),
+        static_margin_burnout_cal: stability.map(|s| s.margin_burnout_cal),
+        max_angle_of_attack_deg: s.max_angle_of_attack_deg,
+        max_angle_of_attack_time_s: s.max_angle_of_attack_time_s,
         warnings: s.warnings.iter().map(ToString::to_string).collect(),
         sample_count: flight.samples.len(),
         events: flight.events.iter().map(EventJson::from).collect(),

@@ -8,6 +8,7 @@ use crate::flight::Sample;
 use crate::member::{IntegratorMember, Member};
 use crate::motion::OutOfLine;
 use crate::stepper::Step;
+use crate::turning::Swing;
 
 impl<S: Quiet> Run<S> {
     /// The sample at the end of `step` and the earliest watched event inside it, or the
@@ -29,6 +30,13 @@ impl<S: Quiet> Run<S> {
         let fixed = !self.settings.method.is_adaptive();
         if fixed && step.y0.step_unstable(&self.at.rate, &end, step.t1_s - step.t0_s, limit) {
             return Err(self.unstable((step.t0_s, &step.y0), S::sample(&end), limit));
+        }
+        let dt_s = step.t1_s - step.t0_s;
+        match S::swing(&end) {
+            Some(swing) if fixed && swing.unstable(dt_s, self.settings.method) => {
+                return Err(self.swinging(&swing, S::sample(&end).t_s, dt_s));
+            }
+            _ => {}
         }
         let crossing = self.earliest_crossing(plan, &OutOfLine(f), step);
         if let Some(reason) = crossing.as_ref().and_then(|c| self.impossible(c)) {
@@ -90,6 +98,22 @@ impl<S: Quiet> Run<S> {
             at_s: end.t_s,
             drag_time_s,
             largest_step_s: STABILITY_MARGIN * limit * drag_time_s,
+        }
+        .at(Member::Integrator(IntegratorMember::TimeStep))
+    }
+}
+
+impl<S: Quiet> Run<S> {
+    /// The refusal of a fixed step of `dt_s` ending at `at_s`, whose rocket's `swing` there
+    /// it amplifies.
+    #[cold]
+    #[inline(never)]
+    fn swinging(&self, swing: &Swing, at_s: f64, dt_s: f64) -> ScenarioError {
+        Problem::SwingsTooFast {
+            dt_s: self.settings.dt_s,
+            at_s,
+            period_s: swing.period_s(),
+            largest_step_s: swing.largest_stable_step_s(dt_s, self.settings.method),
         }
         .at(Member::Integrator(IntegratorMember::TimeStep))
     }

@@ -158,7 +158,7 @@ impl<S: Quiet> Run<S> {
         self.at.rate = S::rate_from(&f, &record);
         self.log.peaks.sample(&record);
         let shown = (*S::sample(&record), S::kept_track(&record));
-        if self.log.recorder.last() != Some(shown) {
+        if !self.log.recorder.last_shows(&shown.0, shown.1.as_ref()) {
             self.log.recorder.record(shown.0, shown.1);
         }
     }

@@ -61,7 +61,7 @@ impl Quiet for Flying {
         let not_vertical = State { altitude_m: f64::NAN, velocity_m_s: f64::NAN };
         let mut peaks = log.peaks.map_states(|y| match y {
             Flying::Vertical(y) => y,
-            Flying::Spatial(_) => not_vertical,
+            Flying::Spatial(_) | Flying::Turning(_) => not_vertical,
         });
         vertical_quiet_steps(
             (model, phase, settings),

@@ -9,8 +9,11 @@ use crate::state::State;
 use crate::vehicle::Vehicle;
 use crate::{Integrator, Outcome, Scenario};
 
+/// An example file's scenario without its shape, if it has one: the quiet runs are the
+/// vertical model's, a point mass.
 fn example(text: &str) -> Scenario {
-    Scenario::from_json(text).expect("example scenario parses")
+    let scenario = Scenario::from_json(text).expect("example scenario parses");
+    Scenario { rocket: None, ..scenario }
 }
 
 /// Flights that pass every kind of event and phase: the report's example with each fixed

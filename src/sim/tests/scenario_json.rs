@@ -121,6 +121,7 @@ fn scenario_with<S: Strategy<Value = f64> + Clone + 'static>(
                 integrator,
                 pinned: Vec::new(),
                 units: Units::Si,
+                rocket: None,
                 dispersion: None,
             };
             // Pinned flights are scenarios too: here, copies of this one; and a dispersion

@@ -27,8 +27,8 @@ fn in_wind(scenario: Scenario, speed_m_s: f64, from_deg: f64, profile: WindProfi
     Scenario { wind: Wind { speed_m_s, from_deg, profile }, ..scenario }
 }
 
-/// The example rockets' files that fly vertically in still air (the launch field's examples
-/// do not).
+/// The example rockets' files that fly vertically in still air as point masses (the launch
+/// field's examples do not, and a rocket with a shape is the turning body's, `sim_turning.rs`).
 fn examples() -> Vec<(String, Scenario)> {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios");
     let mut files: Vec<_> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).collect();
@@ -40,7 +40,7 @@ fn examples() -> Vec<(String, Scenario)> {
             let name = path.file_name().unwrap().to_string_lossy().into_owned();
             (name, Scenario::from_json(&text).unwrap())
         })
-        .filter(|(_, scenario)| scenario.flies_vertically())
+        .filter(|(_, scenario)| scenario.flies_vertically() && scenario.rocket.is_none())
         .collect()
 }
 

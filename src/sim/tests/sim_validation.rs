@@ -736,3 +736,103 @@ fn an_eng_file_without_the_named_motor_says_which_it_has() {
         "stages[1].motor.motor: the file has no motor called \u{201c}C3\u{201d}; it has A1, B2"
     );
 }
+
+/// The reference rocket of physics.md §7 with `edit` made to its shape.
+fn shaped(edit: fn(&mut rocket_sim_core::shape::RocketShape)) -> Scenario {
+    let mut scenario = common::scenarios::reference_rocket(0.0);
+    edit(scenario.rocket.as_mut().unwrap());
+    scenario
+}
+
+#[test]
+fn every_member_of_the_shape_refuses_nonsense_naming_itself() {
+    use rocket_sim_core::member::RocketMember as R;
+    use rocket_sim_core::shape::RocketShape;
+    type Edit = fn(&mut RocketShape, f64);
+    let members: [(R, Edit); 11] = [
+        (R::Length, |s, v| s.length_m = v),
+        (R::NoseLength, |s, v| s.nose.length_m = v),
+        (R::RootChord, |s, v| s.fins.root_chord_m = v),
+        (R::TipChord, |s, v| s.fins.tip_chord_m = v),
+        (R::Span, |s, v| s.fins.span_m = v),
+        (R::Sweep, |s, v| s.fins.sweep_m = v),
+        (R::FinPosition, |s, v| s.fins.position_m = v),
+        (R::Cg, |s, v| s.cg_m = v),
+        (R::CgBurnout, |s, v| s.cg_burnout_m = v),
+        (R::Inertia, |s, v| s.inertia_kg_m2 = Some(v)),
+        (R::InertiaBurnout, |s, v| s.inertia_burnout_kg_m2 = Some(v)),
+    ];
+    for (member, edit) in members {
+        for value in [f64::NAN, -0.1, 1e12] {
+            let mut scenario = common::scenarios::reference_rocket(0.0);
+            edit(scenario.rocket.as_mut().unwrap(), value);
+            let error = refused(&scenario, &format!("{member} = {value}"));
+            assert_eq!(error.member, Member::Rocket(member), "{error}");
+            assert!(matches!(error.problem, Problem::OutOfRange { .. }), "{error}");
+        }
+    }
+    // Zero is no inertia, no span, no root: refused; a tip chord or a sweep of 0 is a shape.
+    for (member, edit) in
+        members.iter().filter(|(m, _)| matches!(m, R::Inertia | R::Span | R::RootChord))
+    {
+        let mut scenario = common::scenarios::reference_rocket(0.0);
+        edit(scenario.rocket.as_mut().unwrap(), 0.0);
+        assert_eq!(refused(&scenario, "zero").member, Member::Rocket(*member));
+    }
+}
+
+#[test]
+fn the_shapes_relations_are_refused_naming_the_member_to_change() {
+    use rocket_sim_core::member::RocketMember as R;
+    let cases: [(&str, Scenario, Member, &str); 8] = [
+        ("two fins", shaped(|s| s.fins.count = 2), Member::Rocket(R::FinCount), "3 to 8 fins"),
+        ("nine fins", shaped(|s| s.fins.count = 9), Member::Rocket(R::FinCount), "not 9"),
+        (
+            "a nose past the end",
+            shaped(|s| s.nose.length_m = 2.5),
+            Member::Rocket(R::NoseLength),
+            "less than the rocket's length",
+        ),
+        (
+            "fins on the nose",
+            shaped(|s| s.fins.position_m = 0.5),
+            Member::Rocket(R::FinPosition),
+            "behind the nose",
+        ),
+        (
+            "fins past the end",
+            shaped(|s| s.fins.root_chord_m = 0.5),
+            Member::Rocket(R::FinPosition),
+            "past the rocket's end at 2.5 m",
+        ),
+        (
+            "CG behind the body",
+            shaped(|s| s.cg_m = 2.6),
+            Member::Rocket(R::Cg),
+            "within the rocket",
+        ),
+        (
+            "CG at the tip",
+            shaped(|s| s.cg_burnout_m = 0.0),
+            Member::Rocket(R::CgBurnout),
+            "within the rocket",
+        ),
+        (
+            "no cross-section",
+            Scenario { area_m2: 0.0, ..shaped(|_| {}) },
+            Member::Area,
+            "more than 0 m²",
+        ),
+    ];
+    for (what, scenario, member, says) in cases {
+        let error = refused(&scenario, what);
+        assert_eq!(error.member, member, "{what}: {error}");
+        assert!(error.to_string().contains(says), "{what}: {error}");
+    }
+    let mut two_stages = shaped(|_| {});
+    two_stages.stages.push(two_stages.stages[0].clone());
+    two_stages.stages[1].ignition_delay_s = 1.0;
+    assert_eq!(refused(&two_stages, "two stages").member, Member::Stages);
+    // Without fins, where they would be does not matter: a bare body (it tumbles) flies.
+    assert!(shaped(|s| (s.fins.count, s.fins.position_m) = (0, 0.1)).validate().is_ok());
+}

@@ -125,3 +125,27 @@ pub fn analytic_liftoff_s(points: &[(f64, f64)], dry_kg: f64, loaded_kg: f64, pr
     }
     f64::NAN
 }
+
+/// physics.md §7's reference rocket as a scenario: RocketPy's kept one (a 5 in body of
+/// 14.426 kg on a Cesaroni M1670, von Kármán nose, four swept fins) on a 1 m rail, vertical, in
+/// a constant wind of `wind_m_s` from the west, US 1976 air, constant Cd 0.5, Dormand–Prince.
+pub fn reference_rocket(wind_m_s: f64) -> Scenario {
+    let text = format!(
+        r#"{{
+        "version": 1,
+        "stages": [{{"dry_mass_kg": 14.426, "motor": {{"kind": "builtin", "name": "M1670-BS"}}}}],
+        "area_m2": 0.012667686977437443,
+        "drag": {{"kind": "constant", "cd": 0.5}},
+        "atmosphere": "us1976",
+        "launch": {{"rail_length_m": 1.0, "angle_deg": 0.0, "azimuth_deg": 0.0}},
+        "wind": {{"speed_m_s": {wind_m_s}, "from_deg": 270.0}},
+        "rocket": {{"length_m": 2.5, "nose": {{"shape": "von_karman", "length_m": 0.6}},
+            "fins": {{"count": 4, "root_chord_m": 0.3, "tip_chord_m": 0.15, "span_m": 0.15,
+                "sweep_m": 0.15, "position_m": 2.2}},
+            "cg_m": 1.475, "cg_burnout_m": 1.3, "inertia_kg_m2": 11.22,
+            "inertia_burnout_kg_m2": 8.35}},
+        "integrator": {{"method": "dopri5", "dt_s": 0.05, "rtol": 1e-9, "atol": 1e-9}}
+    }}"#
+    );
+    Scenario::from_json(&text).expect("the reference rocket reads")
+}

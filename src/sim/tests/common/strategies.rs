@@ -233,6 +233,7 @@ pub fn scenario(nasty: &'static [f64]) -> impl Strategy<Value = Scenario> {
                 integrator,
                 pinned: Vec::new(),
                 units: Default::default(),
+                rocket: None,
                 dispersion: None,
             }
         },
