@@ -174,6 +174,8 @@ pub enum ComparedFigure {
     ImpactSpeed,
     /// Distance of the landing from the pad (a sweep's figure; not a column of the table).
     LandingDistance,
+    /// The static margin at liftoff, calibers (a sweep's figure, for a rocket with a shape).
+    StaticMargin,
 }
 
 impl ComparedFigure {
@@ -195,6 +197,7 @@ impl ComparedFigure {
             ComparedFigure::FlightTime => "Flight time",
             ComparedFigure::ImpactSpeed => "Impact speed",
             ComparedFigure::LandingDistance => "Landing distance",
+            ComparedFigure::StaticMargin => "Static margin (calibers)",
         }
     }
 
@@ -204,6 +207,7 @@ impl ComparedFigure {
             ComparedFigure::Apogee | ComparedFigure::LandingDistance => Dimension::Length,
             ComparedFigure::ApogeeTime | ComparedFigure::FlightTime => Dimension::Time,
             ComparedFigure::MaxSpeed | ComparedFigure::ImpactSpeed => Dimension::Speed,
+            ComparedFigure::StaticMargin => Dimension::Dimensionless,
         }
     }
 
@@ -216,6 +220,7 @@ impl ComparedFigure {
             ComparedFigure::FlightTime => summary.flight_time_s,
             ComparedFigure::ImpactSpeed => summary.impact_speed_m_s,
             ComparedFigure::LandingDistance => summary.landing_distance_m,
+            ComparedFigure::StaticMargin => summary.static_margin_cal,
         }
     }
 

@@ -18,7 +18,7 @@ const fn source(id: &'static str, text: &'static str) -> Source {
 }
 
 /// The example files, in the order the page lists them.
-const SOURCES: [Source; 8] = [
+const SOURCES: [Source; 10] = [
     source("report-example", include_str!("../scenarios/report-example.json")),
     source("estes-c6-parachute", include_str!("../scenarios/estes-c6-parachute.json")),
     source("model-rocket-breeze", include_str!("../scenarios/model-rocket-breeze.json")),
@@ -26,9 +26,14 @@ const SOURCES: [Source; 8] = [
         what_if: Some(SweepInput::RailTilt),
         ..source("tilted-launch", include_str!("../scenarios/tilted-launch.json"))
     },
+    Source {
+        what_if: Some(SweepInput::FinSpan),
+        ..source("unstable-small-fins", include_str!("../scenarios/unstable-small-fins.json"))
+    },
     source("two-stage", include_str!("../scenarios/two-stage.json")),
     source("transonic-h242", include_str!("../scenarios/transonic-h242.json")),
     source("sounding-m1670", include_str!("../scenarios/sounding-m1670.json")),
+    source("hpr-crosswind", include_str!("../scenarios/hpr-crosswind.json")),
     source("too-heavy", include_str!("../scenarios/too-heavy.json")),
 ];
 

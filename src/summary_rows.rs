@@ -108,6 +108,22 @@ pub fn summary_rows(summary: &Summary, units: Units) -> Vec<SummaryRow> {
         ));
     }
     rows.extend(launch_field_rows(summary, units));
+    if let (Some(margin_cal), Some(angle_deg), Some(t_s)) = (
+        summary.static_margin_cal,
+        summary.max_angle_of_attack_deg,
+        summary.max_angle_of_attack_time_s,
+    ) {
+        rows.push(row(
+            "static-margin",
+            "Static margin",
+            crate::page::stability::margin_words(margin_cal).1,
+        ));
+        rows.push(row(
+            "max-angle-of-attack",
+            "Max angle of attack (on the way up)",
+            with_time(angle_deg, Dimension::Angle, t_s),
+        ));
+    }
     for (stage, burnout) in summary.stage_burnouts.iter().enumerate().skip(1) {
         let altitude = Dimension::Length.format(burnout.altitude_m, units);
         let value = format!("{} s, {altitude}", format_number(burnout.t_s));

@@ -7,6 +7,7 @@
 
 use crate::compare::ComparedFigure;
 use crate::controls::{ControlId, Field};
+use crate::sim::member::RocketMember;
 use crate::sim::{simulate_scenario_keeping, Integrator, Scenario, Summary};
 
 /// Samples each swept flight keeps: a sweep needs only the summary.
@@ -34,11 +35,15 @@ pub enum SweepInput {
     RailTilt,
     /// The wind's speed.
     WindSpeed,
+    /// The fins' height (span), for a rocket with a shape.
+    FinSpan,
+    /// The balance point (CG) at liftoff, for a rocket with a shape.
+    BalancePoint,
 }
 
 impl SweepInput {
     /// Every input a sweep can vary, in the page's order.
-    pub const ALL: [SweepInput; 11] = [
+    pub const ALL: [SweepInput; 13] = [
         SweepInput::Field(Field::InitialMass),
         SweepInput::Field(Field::FuelMass),
         SweepInput::Field(Field::Thrust),
@@ -50,6 +55,8 @@ impl SweepInput {
         SweepInput::StageDelay,
         SweepInput::RailTilt,
         SweepInput::WindSpeed,
+        SweepInput::FinSpan,
+        SweepInput::BalancePoint,
     ];
 
     /// The control that sets it.
@@ -60,12 +67,15 @@ impl SweepInput {
             SweepInput::StageDelay => ControlId::StageDelay(1),
             SweepInput::RailTilt => ControlId::RailTilt,
             SweepInput::WindSpeed => ControlId::WindSpeed,
+            SweepInput::FinSpan => ControlId::Shape(RocketMember::Span),
+            SweepInput::BalancePoint => ControlId::Shape(RocketMember::Cg),
         }
     }
 
     /// A stable identifier (for files, links and the command line): "thrust", "time-step".
     pub fn id(self) -> String {
-        self.control().label().to_ascii_lowercase().replace(' ', "-")
+        let label = self.control().label().to_ascii_lowercase().replace(' ', "-");
+        label.replace(['(', ')'], "")
     }
 
     /// The input with identifier `id`.
@@ -84,6 +94,7 @@ impl SweepInput {
     pub fn asked_figure(self) -> ComparedFigure {
         match self {
             SweepInput::RailTilt | SweepInput::WindSpeed => ComparedFigure::LandingDistance,
+            SweepInput::FinSpan | SweepInput::BalancePoint => ComparedFigure::StaticMargin,
             _ => ComparedFigure::MaxSpeed,
         }
     }
@@ -104,6 +115,8 @@ impl SweepInput {
             SweepInput::RailTilt => return (0.0, 80.0),
             // Still air to a strong wind, or twice the wind set.
             SweepInput::WindSpeed => return (0.0, (2.0 * value).max(10.0)),
+            // "How big must the fins be?": from stubs to four times these.
+            SweepInput::FinSpan => return (0.1 * value, 4.0 * value),
             _ => {}
         }
         match (self.logarithmic(), value) {
@@ -124,6 +137,11 @@ impl SweepInput {
             }
             SweepInput::Field(Field::InitialMass) => {
                 (low.max(1.05 * scenario.carried_by_first_stage_kg()), high)
+            }
+            // Within the body: from a third of it to its last twentieth.
+            SweepInput::BalancePoint => {
+                let length_m = scenario.rocket.map_or(high, |r| r.length_m);
+                (low.max(length_m / 3.0), high.min(0.95 * length_m))
             }
             _ => (low, high),
         })

@@ -12,6 +12,7 @@ mod ground;
 mod labels;
 mod markers;
 mod report;
+mod rocket_drawing;
 mod series;
 
 pub use analysis::{
@@ -26,6 +27,7 @@ pub use ground::{draw_side_view, draw_top_view, GroundFlight, TopMarks};
 pub use labels::{place_labels, Label, LabelSpace, Labels};
 pub use markers::{markers, Marker, MarkerKind};
 pub use report::{draw_report, report_height_css, ReportContent, ReportFlight};
+pub use rocket_drawing::{body_outline, draw_rocket, fin_outline, nose_radius_m, Stations};
 pub use series::{
     path_speed_points, thinned_pairs, thinned_points, track_value_at, value_at, Quantity,
 };

@@ -18,3 +18,4 @@ pub mod editing;
 pub mod lift_advice;
 pub mod pinned;
 pub mod readout;
+pub mod stability;

@@ -64,6 +64,8 @@ fn fly(
     let model = Model::new(vehicle, scenario);
     let mut flight = fly_as::<Flying>(model, scenario, max_samples, stepping)?;
     flight.summary.warnings = warnings(scenario, &flight.summary);
+    flight.summary.static_margin_cal =
+        scenario.rocket.map(|shape| shape.stability(scenario.area_m2).margin_cal);
     Ok(flight)
 }
 

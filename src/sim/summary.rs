@@ -95,6 +95,8 @@ pub struct Summary {
     pub max_angle_of_attack_deg: Option<f64>,
     /// When it was reached, s.
     pub max_angle_of_attack_time_s: Option<f64>,
+    /// The static margin at liftoff, calibers (`None` without a shape).
+    pub static_margin_cal: Option<f64>,
     /// What a flyer should know before launching this rocket.
     pub warnings: Vec<Warning>,
 }
@@ -193,6 +195,7 @@ impl Summary {
             self.burnout_path_angle_deg,
             self.max_angle_of_attack_deg,
             self.max_angle_of_attack_time_s,
+            self.static_margin_cal,
         ];
         let always = [
             self.apogee_m,

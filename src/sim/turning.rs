@@ -64,7 +64,9 @@ pub(crate) struct TurningRate {
 impl OdeState for Turning {
     type Rate = TurningRate;
 
-    #[inline(always)]
+    /// Out of line: the driver's stages copy it for every method, and a turning flight's
+    /// forces cost far more than the call.
+    #[inline(never)]
     fn advanced(&self, dt_s: f64, rate: &TurningRate) -> Turning {
         Turning {
             position_m: plus_scaled(&self.position_m, dt_s, &rate.velocity_m_s),
@@ -74,6 +76,7 @@ impl OdeState for Turning {
         }
     }
 
+    #[inline(never)]
     fn is_finite(&self) -> bool {
         let parts = [self.position_m, self.velocity_m_s, self.axis, self.spin_rad_s];
         parts.iter().flatten().all(|v| v.is_finite())
@@ -90,6 +93,7 @@ impl ErrorNorm for Turning {
 
     /// §6's norm of the position's and the velocity's magnitudes, and likewise the axis's and
     /// the angular velocity's: the same whichever way the flight points.
+    #[inline(never)]
     fn error_norm(&self, y_new: &Turning, error: &Turning, tolerance: &Tolerance) -> f64 {
         let parts = |s: &Turning| {
             [norm(&s.position_m), norm(&s.velocity_m_s), norm(&s.axis), norm(&s.spin_rad_s)]

@@ -18,6 +18,7 @@ use super::persistence::{keep, Restored};
 use super::report_panel::ReportPanel;
 use super::result_actions::ResultActions;
 use super::samples_table::SamplesTable;
+use super::shape_panel::ShapePanel;
 use super::share_controls::ShareControls;
 use super::state::AppState;
 use super::summary_panel::SummaryPanel;
@@ -91,6 +92,7 @@ pub fn Page() -> impl IntoView {
                 <AboutModel />
                 {controls}
                 <IntegratorSelect />
+                <ShapePanel />
                 <details class="advanced" data-testid="advanced" on:toggle=move |ev| { advanced.toggled(&ev, advanced_content); }>
                     <summary>"Advanced models: atmosphere, gravity, drag, motor, stages, parachute, files"</summary>
                 </details>

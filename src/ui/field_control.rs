@@ -13,7 +13,7 @@ use leptos::prelude::*;
 /// The element id stem of a label ("Initial mass" → "initial-mass").
 pub fn field_id(label: &str) -> String {
     // The labels are ASCII: Unicode lower-casing would cost 3 KB of tables in the bundle.
-    label.to_ascii_lowercase().replace(' ', "-")
+    label.to_ascii_lowercase().replace(' ', "-").replace(['(', ')'], "")
 }
 
 /// What the motor sets in place of `field`, in words.

@@ -36,6 +36,7 @@ mod result_actions;
 mod samples_table;
 mod scenario_io;
 mod settled;
+mod shape_panel;
 mod share_controls;
 mod stages_editor;
 mod state;

@@ -22,7 +22,8 @@ pub fn Readout(
     let state = expect_context::<AppState>();
     let here = Memo::new(move |_| state.cursor.get().filter(|c| c.chart == chart).map(|c| c.t_s));
     let off_the_vertical = state.off_the_vertical;
-    let quantities = move || columns(state.flow_open.get(), off_the_vertical.get());
+    let shaped = Memo::new(move |_| state.scenario.with(|s| s.rocket.is_some()));
+    let quantities = move || columns(state.flow_open.get(), off_the_vertical.get(), shaped.get());
     let headings = move || {
         let (units, off) = (state.units.get(), off_the_vertical.get());
         quantities()

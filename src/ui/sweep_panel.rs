@@ -25,11 +25,12 @@ use plotters::prelude::DrawingArea;
 const SWEEP_BUDGET_MS: f64 = 12.0;
 
 /// The second figures a sweep can show under the apogee.
-const SECOND_FIGURES: [ComparedFigure; 4] = [
+const SECOND_FIGURES: [ComparedFigure; 5] = [
     ComparedFigure::MaxSpeed,
     ComparedFigure::FlightTime,
     ComparedFigure::ImpactSpeed,
     ComparedFigure::LandingDistance,
+    ComparedFigure::StaticMargin,
 ];
 
 /// A sweep's result: its points and how close its way of flying is to the full flight.
@@ -82,8 +83,25 @@ fn best_text(swept: &Swept, second: ComparedFigure, units: Units) -> String {
         ComparedFigure::LandingDistance => {
             format!("{apogee} {}", at(second, "It lands farthest").unwrap_or_default())
         }
+        ComparedFigure::StaticMargin => {
+            let curve = swept.sweep.curve(second);
+            let label = input.control().label().to_ascii_lowercase();
+            format!("{apogee} {}", stable_text(&curve, &label, |v| dimension.format(v, units)))
+        }
         _ => apogee,
     }
+}
+
+/// Where along a sweep the margin is at least one caliber: "Its margin is 1 caliber or more
+/// for fin height from 0.029 to 0.1 m." (`curve`: input, margin; in input order).
+fn stable_text(curve: &[(f64, f64)], input: &str, format: impl Fn(f64) -> String) -> String {
+    let stable = curve.iter().filter(|p| p.1 >= crate::sim::shape::MARGINAL_CAL);
+    let (low, high) =
+        stable.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p.0), hi.max(p.0)));
+    if low > high {
+        return "Its margin is under 1 caliber all along: it is not stable anywhere here.".into();
+    }
+    format!("Its margin is 1 caliber or more for {input} from {} to {}.", format(low), format(high))
 }
 
 /// "Each of the 101 points is flown by Dormand–Prince at tolerance 1e-6: within 0.000 02 % of

@@ -14,6 +14,7 @@ import { compare } from "./compare.mjs";
 import { classroom } from "./classroom.mjs";
 import { tools } from "./tools.mjs";
 import { offline } from "./offline.mjs";
+import { shape } from "./shape.mjs";
 
 const root = resolve(new URL("../..", import.meta.url).pathname);
 const screenshots = resolve(root, "target/screenshots");
@@ -35,6 +36,7 @@ try {
   await compare(browser, server.url, root, screenshots, consoleErrors);
   await classroom(browser, server.url, screenshots, consoleErrors);
   await tools(browser, server.url, root, screenshots, consoleErrors);
+  await shape(browser, server.url, screenshots, consoleErrors);
   await offline(browser, server, root, screenshots, consoleErrors);
   await check("no console errors", async () => {
     assert(consoleErrors.length === 0, consoleErrors.join("\n"));

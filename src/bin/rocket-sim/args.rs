@@ -75,7 +75,8 @@ pub struct Output {
 #[derive(Args, Debug, PartialEq)]
 pub struct SweepArgs {
     /// The input varied: initial-mass, fuel-mass, thrust, burn-rate, drag-coefficient,
-    /// cross-sectional-area, time-step, parachute-diameter or stage-2-ignition-delay.
+    /// cross-sectional-area, time-step, parachute-diameter, stage-2-ignition-delay,
+    /// rail-tilt-from-vertical, wind-speed, fin-height or balance-point.
     #[arg(long, value_parser = sweep_input)]
     pub input: String,
     /// The first value, in the input's SI unit (default: half the scenario's value).

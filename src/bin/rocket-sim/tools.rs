@@ -56,12 +56,13 @@ pub fn sweep_spec(args: &SweepArgs, scenario: &Scenario) -> Result<SweepSpec, St
             SweepInput::ChuteDiameter => "it has no parachute",
             SweepInput::StageDelay => "it has no second stage",
             SweepInput::Field(_) => "its motor is a thrust curve, which sets it",
+            SweepInput::FinSpan | SweepInput::BalancePoint => "it has no shape (its rocket member)",
             // Every rocket has a rail and a wind (of length and speed 0 at the least).
             SweepInput::RailTilt | SweepInput::WindSpeed => "",
         };
         return Err(format!("--input {}: this rocket has no {name} to vary: {why}", args.input));
     };
-    let (low, high) = input.default_range(value);
+    let (low, high) = input.default_range_in(scenario).unwrap_or(input.default_range(value));
     let (from, to) = (args.from.unwrap_or(low), args.to.unwrap_or(high));
     let accuracy = if args.fast { SweepAccuracy::Fast } else { SweepAccuracy::AsScenario };
     Ok(SweepSpec { input, from, to, points: args.points as usize, accuracy })
@@ -93,6 +94,7 @@ fn sweep_report(swept: &Sweep, scenario: &Scenario) -> Report {
         ComparedFigure::ImpactSpeed => "impact_speed_m_s",
         ComparedFigure::ApogeeTime => "apogee_time_s",
         ComparedFigure::LandingDistance => "landing_distance_m",
+        ComparedFigure::StaticMargin => "static_margin_cal",
     };
     let value_column = format!("{}{}", input.id().replace('-', "_"), unit_suffix(unit));
     let mut csv = format!("{value_column},{},refused\n", figures.map(column).join(","));

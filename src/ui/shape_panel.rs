@@ -1,0 +1,286 @@
+//! "The rocket's shape": the body, nose, fins and balance point, each a slider and a box; a
+//! drawing to scale with the CG and the CP, live; the margin in plain words; and the flight's
+//! angle of attack. Open when the rocket has a shape; built the first time it is opened.
+
+use super::choice_select::ChoiceSelect;
+use super::labeled_number::LabeledNumber;
+use super::state::AppState;
+use super::tool_canvas::ToolCanvas;
+use super::unfolded::Unfolded;
+use crate::chart::{draw_rocket, draw_sweep, Stations, SweepAxis, SweepCurve};
+use crate::controls::shape::FIN_COUNTS;
+use crate::controls::ControlId;
+use crate::page::stability::{margin_words, slider_range, starting_shape, Verdict};
+use crate::sim::barrowman::NoseShape;
+use crate::sim::member::RocketMember;
+use crate::sim::shape::diameter_of_area_m;
+use crate::units::Dimension;
+use leptos::prelude::*;
+
+/// The folded area.
+#[component]
+pub fn ShapePanel() -> impl IntoView {
+    let state = expect_context::<AppState>();
+    let shaped = Memo::new(move |_| state.scenario.with(|s| s.rocket.is_some()));
+    let unfolded = Unfolded::new();
+    view! {
+        <details
+            class="shape"
+            data-testid="shape"
+            prop:open=move || shaped.get()
+            on:toggle=move |ev| { unfolded.toggled(&ev, || view! { <ShapeContent /> }); }
+        >
+            <summary>"The rocket's shape: fins, nose and balance point"</summary>
+        </details>
+    }
+}
+
+/// The nose profiles' ids and names.
+const NOSES: [(&str, &str); 4] = [
+    ("cone", "Cone"),
+    ("ogive", "Ogive (curved)"),
+    ("parabolic", "Parabolic"),
+    ("von_karman", "Von Kármán"),
+];
+
+fn nose_id(shape: NoseShape) -> &'static str {
+    match shape {
+        NoseShape::Cone => "cone",
+        NoseShape::Ogive => "ogive",
+        NoseShape::Parabolic => "parabolic",
+        NoseShape::VonKarman => "von_karman",
+    }
+}
+
+/// The fin counts' ids (their numbers) and names.
+const FIN_NAMES: [(&str, &str); 7] =
+    [("0", "None"), ("3", "3"), ("4", "4"), ("5", "5"), ("6", "6"), ("7", "7"), ("8", "8")];
+
+fn fin_count_id(count: u32) -> &'static str {
+    let index = FIN_COUNTS.iter().position(|&c| c == count).unwrap_or(0);
+    FIN_NAMES[index].0
+}
+
+/// The fins' and the balance point's sliders, in the order a builder measures them.
+const FIN_ROWS: [(RocketMember, &str); 7] = [
+    (RocketMember::RootChord, "Fin length at the body "),
+    (RocketMember::TipChord, "Fin length at the tip "),
+    (RocketMember::Span, "Fin height "),
+    (RocketMember::Sweep, "Fin sweep (tip behind root) "),
+    (RocketMember::FinPosition, "Fins start, from the nose tip "),
+    (RocketMember::Cg, "Balance point (CG), from the nose tip "),
+    (RocketMember::CgBurnout, "Balance point after burnout "),
+];
+
+/// The inertias' boxes (no slider: few know them; the rod's are shown).
+const INERTIA_ROWS: [(RocketMember, &str); 2] = [
+    (RocketMember::Inertia, "Moment of inertia "),
+    (RocketMember::InertiaBurnout, "Moment of inertia after burnout "),
+];
+
+#[component]
+fn ShapeContent() -> impl IntoView {
+    let state = expect_context::<AppState>();
+    let shaped = Memo::new(move |_| state.scenario.with(|s| s.rocket.is_some()));
+    let give = move |_| {
+        state.edit(ControlId::Shape(RocketMember::Length), |s| {
+            s.rocket = Some(starting_shape(s.area_m2));
+        });
+    };
+    let take = move |_| state.edit(ControlId::Shape(RocketMember::Length), |s| s.rocket = None);
+    view! {
+        <div class="shape-content">
+            <p class="help-note" hidden=move || shaped.get()>
+                "Without a shape the rocket is a point that turns into the wind at once. Give it a body, a nose and fins to see where they put its centre of pressure, and how it really turns."
+            </p>
+            <button type="button" data-testid="give-shape" hidden=move || shaped.get() on:click=give>
+                "Give the rocket a shape"
+            </button>
+            <div hidden=move || !shaped.get()>
+                <Stability />
+                <div class="shape-controls">
+                    <ShapeNumber member=RocketMember::Length label="Rocket length " />
+                    <ChoiceSelect
+                        label="Nose"
+                        options=NOSES.to_vec()
+                        get=|s| s.rocket.map_or("ogive", |r| nose_id(r.nose.shape))
+                        set=|s, id| {
+                            let shape = match id {
+                                "cone" => NoseShape::Cone,
+                                "parabolic" => NoseShape::Parabolic,
+                                "von_karman" => NoseShape::VonKarman,
+                                _ => NoseShape::Ogive,
+                            };
+                            if let Some(rocket) = s.rocket.as_mut() { rocket.nose.shape = shape }
+                        }
+                    />
+                    <ShapeNumber member=RocketMember::NoseLength label="Nose length " />
+                    <ChoiceSelect
+                        label="Fins"
+                        options=FIN_NAMES.to_vec()
+                        get=|s| s.rocket.map_or("0", |r| fin_count_id(r.fins.count))
+                        set=|s, id| {
+                            if let (Some(rocket), Ok(count)) = (s.rocket.as_mut(), id.parse()) {
+                                rocket.fins.count = count;
+                            }
+                        }
+                    />
+                    {FIN_ROWS.map(|(member, label)| view! { <ShapeNumber member=member label=label /> }).collect_view()}
+                    <p class="help-note">"Find the balance point by balancing the rocket on your finger, motor in."</p>
+                    {INERTIA_ROWS.map(|(member, label)| view! { <LabeledNumber control=ControlId::Shape(member) label=label /> }).collect_view()}
+                    <p class="help-note">"Left as they come, the inertias are a uniform rod's, m L²/12."</p>
+                </div>
+                <AngleOfAttack />
+                <button type="button" class="small" data-testid="take-shape" on:click=take>
+                    "Take the shape away (a point that turns at once)"
+                </button>
+            </div>
+        </div>
+    }
+}
+
+/// The drawing, and the margin in words.
+#[component]
+fn Stability() -> impl IntoView {
+    let state = expect_context::<AppState>();
+    let figures = Memo::new(move |_| {
+        state.scenario.with(|s| s.rocket.map(|r| (r.stability(s.area_m2), r.cg_m)))
+    });
+    let words = Memo::new(move |_| {
+        figures.get().map(|(stability, _)| {
+            let (verdict, words) = margin_words(stability.margin_cal);
+            let after = crate::sim::format_significant(stability.margin_burnout_cal, 2);
+            (verdict, format!("{words}; {after} after burnout"))
+        })
+    });
+    let label = Signal::derive(move || {
+        let where_ = figures.get().map(|(s, cg_m)| {
+            format!(
+                "centre of gravity {} m and centre of pressure {} m from the nose tip",
+                crate::sim::format_significant(cg_m, 3),
+                crate::sim::format_significant(s.cp_m, 3)
+            )
+        });
+        format!("The rocket side on, to scale: {}", where_.unwrap_or_default())
+    });
+    let paint = move |area: &plotters::prelude::DrawingArea<
+        super::canvas_backend::Canvas2dBackend,
+        plotters::coord::Shift,
+    >,
+                      style: &crate::chart::ChartStyle| {
+        state.scenario.with(|s| {
+            let Some(shape) = s.rocket else { return Ok(()) };
+            let cp_m = shape.stability(s.area_m2).cp_m;
+            let radius_m = diameter_of_area_m(s.area_m2) / 2.0;
+            let stations = Stations { cg_m: shape.cg_m, cp_m };
+            draw_rocket(area, &shape, radius_m, stations, style).map_err(|e| e.to_string())
+        })
+    };
+    view! {
+        <div class="shape-drawing">
+            <ToolCanvas test_id="rocket-drawing" label=label paint=paint />
+        </div>
+        <p
+            class="margin"
+            data-testid="margin"
+            aria-live="polite"
+            class:unstable=move || matches!(words.get(), Some((Verdict::Unstable, _)))
+            class:marginal=move || matches!(words.get(), Some((Verdict::Marginal, _)))
+        >
+            "Static margin: "
+            {move || words.get().map(|(_, w)| w).unwrap_or_default()}
+        </p>
+    }
+}
+
+/// The flight's angle of attack against time, with its largest marked.
+#[component]
+fn AngleOfAttack() -> impl IntoView {
+    let state = expect_context::<AppState>();
+    let largest = Memo::new(move |_| {
+        state.shown.get().and_then(|f| {
+            let s = &f.flight.summary;
+            s.max_angle_of_attack_deg.zip(s.max_angle_of_attack_time_s)
+        })
+    });
+    let turned = move || largest.get().is_some_and(|(deg, _)| deg > 0.0);
+    let words = move || match largest.get() {
+        Some((0.0, _)) => {
+            "Its angle of attack stays 0° on the way up: nothing turns it from its path."
+                .to_string()
+        }
+        Some((deg, t_s)) => format!(
+            "Largest angle of attack on the way up: {}° at t = {} s",
+            crate::sim::format_significant(deg, 3),
+            crate::sim::format_significant(t_s, 3)
+        ),
+        None => String::new(),
+    };
+    let paint = move |area: &plotters::prelude::DrawingArea<
+        super::canvas_backend::Canvas2dBackend,
+        plotters::coord::Shift,
+    >,
+                      style: &crate::chart::ChartStyle| {
+        let Some(shown) = state.shown.get() else { return Ok(()) };
+        let flight = &shown.flight;
+        if flight.summary.max_angle_of_attack_deg.is_none() {
+            return Ok(());
+        }
+        let points: Vec<(f64, f64)> = flight
+            .samples
+            .iter()
+            .zip(&flight.track)
+            .map(|(s, t)| (s.t_s, t.angle_of_attack_deg))
+            .collect();
+        let best = flight.summary.max_angle_of_attack_time_s.and_then(|t_s| {
+            points.iter().map(|p| p.0).min_by(|a, b| (a - t_s).abs().total_cmp(&(b - t_s).abs()))
+        });
+        let curve =
+            SweepCurve { points: &points, label: "Angle of attack", dimension: Dimension::Angle };
+        let axis = SweepAxis { label: "Time", dimension: Dimension::Time, current: None, best };
+        draw_sweep(area, &[curve], &axis, style).map_err(|e| e.to_string())
+    };
+    view! {
+        <p class="angle-of-attack" data-testid="angle-of-attack">{words}</p>
+        <div class="attitude-chart" hidden=move || !turned()>
+            <ToolCanvas test_id="angle-of-attack-chart" label="The angle between the rocket's axis and its flight through the air, against time" paint=paint />
+        </div>
+    }
+}
+
+/// A slider and a box for `member` of the shape.
+#[component]
+fn ShapeNumber(member: RocketMember, label: &'static str) -> impl IntoView {
+    let state = expect_context::<AppState>();
+    let control = ControlId::Shape(member);
+    let range = move |part: usize| {
+        state.scenario.with(|s| {
+            let (min, max, step) =
+                s.rocket.map_or((0.0, 1.0, 0.01), |r| slider_range(member, &r, s.area_m2));
+            [min, max, step][part]
+        })
+    };
+    let value = move || state.scenario.with(|s| control.read(s)).unwrap_or(0.0);
+    let on_input = move |ev: leptos::ev::Event| {
+        if let Ok(value) = event_target_value(&ev).parse::<f64>() {
+            state.forget_draft(control);
+            state.set_number(control, value);
+        }
+    };
+    view! {
+        <div class="shape-number">
+            <LabeledNumber control=control label=label />
+            <input
+                type="range"
+                class="shape-slider"
+                data-testid=format!("{}-slider", crate::sim::member::Member::Rocket(member))
+                aria-label=format!("{} (slider)", control.label())
+                min=move || range(0)
+                max=move || range(1)
+                step=move || range(2)
+                prop:value=move || value().to_string()
+                on:input=on_input
+            />
+        </div>
+    }
+}
