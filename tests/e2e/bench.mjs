@@ -166,6 +166,14 @@ async function launchField(windy) {
   if (windy) await page.getByTestId("top-view").waitFor();
 }
 
+/** Gives the rocket the page's starting shape (the Alpha III's proportions at its diameter), or
+ * takes it away: a shaped rocket flies the turning body of physics.md §7. */
+async function shaped(on) {
+  const details = page.getByTestId("shape");
+  if (!(await details.evaluate((d) => d.open))) await details.locator("summary").click();
+  await page.getByTestId(on ? "give-shape" : "take-shape").click();
+}
+
 /** Opens or closes the What if… area (its sweep of 101 flights then follows every move). */
 async function sweepOpen(open) {
   const details = page.getByTestId("sweep-tool");
@@ -174,13 +182,15 @@ async function sweepOpen(open) {
 
 console.log(`| what is open (after ${WARMUP} moves not measured) | time step (s) | moves | median | p95 | max | core median | core p95 |`);
 console.log("|---|---|---|---|---|---|---|---|");
-// DTS=0.1 measures the default step only; SETUPS=plain,pins5,sweep,windy picks what is open.
-for (const setup of (process.env.SETUPS ?? "plain,pins5,sweep,windy").split(","))
+// DTS=0.1 measures the default step only; SETUPS=plain,pins5,sweep,windy,shaped picks what is
+// open.
+for (const setup of (process.env.SETUPS ?? "plain,pins5,sweep,windy,shaped").split(","))
 for (const dt of (process.env.DTS ?? "0.1,0.001").split(",")) {
   const pins = setup === "pins5" ? 5 : 0;
   await pinFlights(pins);
   await sweepOpen(setup === "sweep");
-  if (setup === "windy") await launchField(true);
+  if (setup === "windy" || setup === "shaped") await launchField(true);
+  if (setup === "shaped") await shaped(true);
   await page.getByTestId("time-step-number").fill(dt);
   await page.waitForTimeout(500);
   const shown = {
@@ -188,10 +198,12 @@ for (const dt of (process.env.DTS ?? "0.1,0.001").split(",")) {
     pins5: "5 pinned flights",
     sweep: "What if… (101 flights)",
     windy: "tilted 5°, 5 m/s wind, both views",
+    shaped: "the same with a shape (turning body)",
   }[setup];
   const coreMedian = report(shown, dt, `redraw_${setup}_${dt}`, await moveLatencies(page, MOVES, WARMUP));
   note(`page_core_${setup}_${dt}_median_ms`, coreMedian);
-  if (setup === "windy") await launchField(false);
+  if (setup === "shaped") await shaped(false);
+  if (setup === "windy" || setup === "shaped") await launchField(false);
 }
 if (WARMUP > 0) await firstMoves();
 await browser.close();
