@@ -79,9 +79,9 @@ if (LOADS > 0) await firstChart();
  * side, so the first moves after a load (or into a new setup) are slower (reported apart, in
  * `firstMoves`).
  */
-async function moveLatencies(page, moves, warmup) {
-  return page.evaluate(async ([moves, warmup, selector]) => {
-    const slider = document.querySelector('[data-testid="thrust-slider"]');
+async function moveLatencies(page, moves, warmup, shaped = false) {
+  return page.evaluate(async ([moves, warmup, selector, shaped]) => {
+    const slider = document.querySelector(shaped ? '[data-testid="rocket.fins.span_m-slider"]' : '[data-testid="thrust-slider"]');
     // Everything that redraws on a move: the three charts, the sweep's chart when open, and
     // the side and top views when the flight is off the vertical.
     const others = "[data-testid=sweep-chart], [data-testid=side-view], [data-testid=top-view]";
@@ -95,7 +95,9 @@ async function moveLatencies(page, moves, warmup) {
       // around the report's 20 kN (position 150), every one of them flies, one position a
       // move (a move to the same position changes nothing and redraws nothing). (The slider's
       // earlier scale of 100 positions a decade moved through 12.6 to 31.6 kN.)
-      const position = 142 + (i % 28 < 14 ? i % 28 : 28 - (i % 28));
+      const step = i % 28 < 14 ? i % 28 : 28 - (i % 28);
+      // The shaped rocket's fins from 0.10 to 0.17 m high (its own are 0.15 m): stable all along.
+      const position = shaped ? (0.1 + 0.005 * step).toFixed(3) : 142 + step;
       const before = counts();
       const t0 = performance.now();
       slider.value = String(position);
@@ -109,7 +111,7 @@ async function moveLatencies(page, moves, warmup) {
       simulate.push(Number(document.querySelector(selector).dataset.simulateMs));
     }
     return { latencies: result, simulate };
-  }, [moves, warmup, REPORT_CHARTS]);
+  }, [moves, warmup, REPORT_CHARTS, shaped]);
 }
 
 /** Prints a table row of `latencies` and `simulate` and notes them under `key`. */
@@ -166,12 +168,11 @@ async function launchField(windy) {
   if (windy) await page.getByTestId("top-view").waitFor();
 }
 
-/** Gives the rocket the page's starting shape (the Alpha III's proportions at its diameter), or
- * takes it away: a shaped rocket flies the turning body of physics.md §7. */
+/** Chooses the shaped high-power rocket in its crosswind (a turning body, physics.md §7, with
+ * both views), or goes back to the report's rocket. */
 async function shaped(on) {
-  const details = page.getByTestId("shape");
-  if (!(await details.evaluate((d) => d.open))) await details.locator("summary").click();
-  await page.getByTestId(on ? "give-shape" : "take-shape").click();
+  await page.getByTestId("examples").selectOption(on ? "hpr-crosswind" : "report-example");
+  if (on) await page.getByTestId("top-view").waitFor();
 }
 
 /** Opens or closes the What if… area (its sweep of 101 flights then follows every move). */
@@ -189,7 +190,7 @@ for (const dt of (process.env.DTS ?? "0.1,0.001").split(",")) {
   const pins = setup === "pins5" ? 5 : 0;
   await pinFlights(pins);
   await sweepOpen(setup === "sweep");
-  if (setup === "windy" || setup === "shaped") await launchField(true);
+  if (setup === "windy") await launchField(true);
   if (setup === "shaped") await shaped(true);
   await page.getByTestId("time-step-number").fill(dt);
   await page.waitForTimeout(500);
@@ -198,12 +199,13 @@ for (const dt of (process.env.DTS ?? "0.1,0.001").split(",")) {
     pins5: "5 pinned flights",
     sweep: "What if… (101 flights)",
     windy: "tilted 5°, 5 m/s wind, both views",
-    shaped: "the same with a shape (turning body)",
+    shaped: "a shaped rocket in a 10 m/s crosswind, both views, its fins' slider",
   }[setup];
-  const coreMedian = report(shown, dt, `redraw_${setup}_${dt}`, await moveLatencies(page, MOVES, WARMUP));
+  const latencies = await moveLatencies(page, MOVES, WARMUP, setup === "shaped");
+  const coreMedian = report(shown, dt, `redraw_${setup}_${dt}`, latencies);
   note(`page_core_${setup}_${dt}_median_ms`, coreMedian);
   if (setup === "shaped") await shaped(false);
-  if (setup === "windy" || setup === "shaped") await launchField(false);
+  if (setup === "windy") await launchField(false);
 }
 if (WARMUP > 0) await firstMoves();
 await browser.close();
