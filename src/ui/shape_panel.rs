@@ -143,25 +143,31 @@ fn ShapeContent() -> impl IntoView {
 #[component]
 fn Stability() -> impl IntoView {
     let state = expect_context::<AppState>();
-    let figures = Memo::new(move |_| {
-        state.scenario.with(|s| s.rocket.map(|r| (r.stability(s.area_m2), r.cg_m)))
-    });
+    // Memos of the types the page already has (a string, a flag): each new type of memo costs
+    // the bundle its own copy of the reactive machinery.
+    let verdict = move || {
+        state.scenario.with(|s| s.rocket.map(|r| margin_words(r.stability(s.area_m2).margin_cal).0))
+    };
+    let unstable = Memo::new(move |_| verdict() == Some(Verdict::Unstable));
+    let marginal = Memo::new(move |_| verdict() == Some(Verdict::Marginal));
     let words = Memo::new(move |_| {
-        figures.get().map(|(stability, _)| {
-            let (verdict, words) = margin_words(stability.margin_cal);
+        state.scenario.with(|s| {
+            let Some(shape) = s.rocket else { return String::new() };
+            let stability = shape.stability(s.area_m2);
             let after = crate::sim::format_significant(stability.margin_burnout_cal, 2);
-            (verdict, format!("{words}; {after} after burnout"))
+            format!("Static margin: {}; {after} after burnout", margin_words(stability.margin_cal).1)
         })
     });
-    let label = Signal::derive(move || {
-        let where_ = figures.get().map(|(s, cg_m)| {
+    let label = Memo::new(move |_| {
+        state.scenario.with(|s| {
+            let Some(shape) = s.rocket else { return String::new() };
+            let at = |x_m: f64| crate::sim::format_significant(x_m, 3);
             format!(
-                "centre of gravity {} m and centre of pressure {} m from the nose tip",
-                crate::sim::format_significant(cg_m, 3),
-                crate::sim::format_significant(s.cp_m, 3)
+                "The rocket side on, to scale: centre of gravity {} m and centre of pressure {} m from the nose tip",
+                at(shape.cg_m),
+                at(shape.stability(s.area_m2).cp_m)
             )
-        });
-        format!("The rocket side on, to scale: {}", where_.unwrap_or_default())
+        })
     });
     let paint = move |area: &plotters::prelude::DrawingArea<
         super::canvas_backend::Canvas2dBackend,
@@ -180,15 +186,8 @@ fn Stability() -> impl IntoView {
         <div class="shape-drawing">
             <ToolCanvas test_id="rocket-drawing" label=label paint=paint />
         </div>
-        <p
-            class="margin"
-            data-testid="margin"
-            aria-live="polite"
-            class:unstable=move || matches!(words.get(), Some((Verdict::Unstable, _)))
-            class:marginal=move || matches!(words.get(), Some((Verdict::Marginal, _)))
-        >
-            "Static margin: "
-            {move || words.get().map(|(_, w)| w).unwrap_or_default()}
+        <p class="margin" data-testid="margin" aria-live="polite" class:unstable=unstable class:marginal=marginal>
+            {words}
         </p>
     }
 }
@@ -197,17 +196,16 @@ fn Stability() -> impl IntoView {
 #[component]
 fn AngleOfAttack() -> impl IntoView {
     let state = expect_context::<AppState>();
-    let largest = Memo::new(move |_| {
-        state.shown.get().and_then(|f| {
-            let s = &f.flight.summary;
+    let largest = move || {
+        state.shown.with(|f| {
+            let s = &f.as_ref()?.flight.summary;
             s.max_angle_of_attack_deg.zip(s.max_angle_of_attack_time_s)
         })
-    });
-    let turned = move || largest.get().is_some_and(|(deg, _)| deg > 0.0);
-    let words = move || match largest.get() {
+    };
+    let turned = Memo::new(move |_| largest().is_some_and(|(deg, _)| deg > 0.0));
+    let words = Memo::new(move |_| match largest() {
         Some((0.0, _)) => {
-            "Its angle of attack stays 0° on the way up: nothing turns it from its path."
-                .to_string()
+            "Its angle of attack stays 0° on the way up: nothing turns it from its path.".to_string()
         }
         Some((deg, t_s)) => format!(
             "Largest angle of attack on the way up: {}° at t = {} s",
@@ -215,7 +213,7 @@ fn AngleOfAttack() -> impl IntoView {
             crate::sim::format_significant(t_s, 3)
         ),
         None => String::new(),
-    };
+    });
     let paint = move |area: &plotters::prelude::DrawingArea<
         super::canvas_backend::Canvas2dBackend,
         plotters::coord::Shift,
@@ -242,7 +240,7 @@ fn AngleOfAttack() -> impl IntoView {
     };
     view! {
         <p class="angle-of-attack" data-testid="angle-of-attack">{words}</p>
-        <div class="attitude-chart" hidden=move || !turned()>
+        <div class="attitude-chart" hidden=move || !turned.get()>
             <ToolCanvas test_id="angle-of-attack-chart" label="The angle between the rocket's axis and its flight through the air, against time" paint=paint />
         </div>
     }
