@@ -155,7 +155,10 @@ fn Stability() -> impl IntoView {
             let Some(shape) = s.rocket else { return String::new() };
             let stability = shape.stability(s.area_m2);
             let after = crate::sim::format_significant(stability.margin_burnout_cal, 2);
-            format!("Static margin: {}; {after} after burnout", margin_words(stability.margin_cal).1)
+            format!(
+                "Static margin: {}; {after} after burnout",
+                margin_words(stability.margin_cal).1
+            )
         })
     });
     let label = Memo::new(move |_| {
@@ -205,7 +208,8 @@ fn AngleOfAttack() -> impl IntoView {
     let turned = Memo::new(move |_| largest().is_some_and(|(deg, _)| deg > 0.0));
     let words = Memo::new(move |_| match largest() {
         Some((0.0, _)) => {
-            "Its angle of attack stays 0° on the way up: nothing turns it from its path.".to_string()
+            "Its angle of attack stays 0° on the way up: nothing turns it from its path."
+                .to_string()
         }
         Some((deg, t_s)) => format!(
             "Largest angle of attack on the way up: {}° at t = {} s",
