@@ -228,15 +228,19 @@ fn AngleOfAttack() -> impl IntoView {
         if flight.summary.max_angle_of_attack_deg.is_none() {
             return Ok(());
         }
+        // The way up, as the largest is taken: over the top it turns over or hangs from its
+        // parachute, and a long descent would squeeze the boost into the left edge.
+        let until_s = flight.summary.apogee_time_s.unwrap_or(f64::INFINITY);
         let points: Vec<(f64, f64)> = flight
             .samples
             .iter()
             .zip(&flight.track)
+            .filter(|(s, _)| s.t_s <= until_s)
             .map(|(s, t)| (s.t_s, t.angle_of_attack_deg))
             .collect();
-        let best = flight.summary.max_angle_of_attack_time_s.and_then(|t_s| {
-            points.iter().map(|p| p.0).min_by(|a, b| (a - t_s).abs().total_cmp(&(b - t_s).abs()))
-        });
+        // The largest of the samples drawn: the located largest is often at the rail's end,
+        // whose kept sample is the rail's own (0°).
+        let best = points.iter().max_by(|a, b| a.1.total_cmp(&b.1)).map(|p| p.0);
         let curve =
             SweepCurve { points: &points, label: "Angle of attack", dimension: Dimension::Angle };
         let axis = SweepAxis { label: "Time", dimension: Dimension::Time, current: None, best };
@@ -245,7 +249,7 @@ fn AngleOfAttack() -> impl IntoView {
     view! {
         <p class="angle-of-attack" data-testid="angle-of-attack">{words}</p>
         <div class="attitude-chart" hidden=move || !turned.get()>
-            <ToolCanvas test_id="angle-of-attack-chart" label="The angle between the rocket's axis and its flight through the air, against time" paint=paint />
+            <ToolCanvas test_id="angle-of-attack-chart" label="The angle between the rocket's axis and its flight through the air, against time, from liftoff to apogee" paint=paint />
         </div>
     }
 }
