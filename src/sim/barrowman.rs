@@ -127,14 +127,14 @@ pub fn static_margin_cal(cp_m: f64, cg_m: f64, diameter_m: f64) -> f64 {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     /// physics.md §7's reference rocket (kept with RocketPy 1.13's figures for it): 5 in
     /// (0.127 m) body, von Kármán nose 0.6 m, four fins c_r 0.3, c_t 0.15, s 0.15, x_t 0.15 at
     /// 2.2 m, CG 1.475 m at liftoff.
-    const NOSE: Nose = Nose { shape: NoseShape::VonKarman, length_m: 0.6 };
-    const FINS: Fins = Fins {
+    pub(crate) const NOSE: Nose = Nose { shape: NoseShape::VonKarman, length_m: 0.6 };
+    pub(crate) const FINS: Fins = Fins {
         count: 4,
         root_chord_m: 0.3,
         tip_chord_m: 0.15,

@@ -106,11 +106,7 @@ impl Scenario {
         let liftoff_kg = self.liftoff_mass_kg();
         let propellant_kg =
             self.stages.first()?.motor.figures().map_or(0.0, |f| f.propellant_mass_kg);
-        let rod = |mass_kg: f64| mass_kg * shape.length_m * shape.length_m / 12.0;
-        Some([
-            shape.inertia_kg_m2.unwrap_or_else(|| rod(liftoff_kg)),
-            shape.inertia_burnout_kg_m2.unwrap_or_else(|| rod(liftoff_kg - propellant_kg)),
-        ])
+        Some(shape.inertias_kg_m2(liftoff_kg, liftoff_kg - propellant_kg))
     }
 
     /// The whole rocket's mass at liftoff, kg: the report's "initial mass".

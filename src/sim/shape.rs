@@ -67,6 +67,17 @@ impl RocketShape {
         }
     }
 
+    /// The moments of inertia at liftoff and at burnout, kg m², for a rocket of
+    /// `liftoff_mass_kg` that weighs `burnt_mass_kg` with its propellant burnt: the shape's,
+    /// or where it leaves one out a uniform rod's, m L²/12.
+    pub fn inertias_kg_m2(&self, liftoff_mass_kg: f64, burnt_mass_kg: f64) -> [f64; 2] {
+        let rod = |mass_kg: f64| mass_kg * self.length_m * self.length_m / 12.0;
+        [
+            self.inertia_kg_m2.unwrap_or_else(|| rod(liftoff_mass_kg)),
+            self.inertia_burnout_kg_m2.unwrap_or_else(|| rod(burnt_mass_kg)),
+        ]
+    }
+
     /// Each lifting surface's normal-force slope (per radian) and station (m from the tip):
     /// the nose, then the fins (a slope of 0 without fins).
     pub(crate) fn surfaces(&self, diameter_m: f64) -> [Surface; 2] {
@@ -122,17 +133,13 @@ impl Body {
         liftoff_mass_kg: f64,
         burnt_mass_kg: f64,
     ) -> Body {
-        let rod = |mass_kg: f64| mass_kg * shape.length_m * shape.length_m / 12.0;
         Body {
             surfaces: shape.surfaces(diameter_of_area_m(area_m2)),
             area_m2,
             liftoff_mass_kg,
             burnt_mass_kg,
             cg_m: [shape.cg_m, shape.cg_burnout_m],
-            inertia_kg_m2: [
-                shape.inertia_kg_m2.unwrap_or_else(|| rod(liftoff_mass_kg)),
-                shape.inertia_burnout_kg_m2.unwrap_or_else(|| rod(burnt_mass_kg)),
-            ],
+            inertia_kg_m2: shape.inertias_kg_m2(liftoff_mass_kg, burnt_mass_kg),
         }
     }
 
@@ -165,21 +172,14 @@ impl Body {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::barrowman::NoseShape;
+    use crate::barrowman::tests::{FINS, NOSE};
 
-    /// physics.md §7's reference rocket.
+    /// physics.md §7's reference rocket (its nose and fins as Barrowman's tests have them).
     fn reference() -> RocketShape {
         RocketShape {
             length_m: 2.5,
-            nose: Nose { shape: NoseShape::VonKarman, length_m: 0.6 },
-            fins: Fins {
-                count: 4,
-                root_chord_m: 0.3,
-                tip_chord_m: 0.15,
-                span_m: 0.15,
-                sweep_m: 0.15,
-                position_m: 2.2,
-            },
+            nose: NOSE,
+            fins: FINS,
             cg_m: 1.475,
             cg_burnout_m: 1.3,
             inertia_kg_m2: Some(11.22),

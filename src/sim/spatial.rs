@@ -31,6 +31,24 @@ pub(crate) fn plus_scaled(a: &Vector, scale: f64, b: &Vector) -> Vector {
     [a[0] + scale * b[0], a[1] + scale * b[1], a[2] + scale * b[2]]
 }
 
+/// Whether a fixed step of `dt_s` ending at `end` (at airspeed `airspeed_m_s`) is beyond
+/// `limit`, the method's stability interval, in three dimensions: the drag's linearised rate
+/// ρ Cd A |v_a| / m = 2 D / (m |v_a|) times the step beyond it, or a change of velocity (from
+/// the step's start to its end) that no acceleration at its ends explains.
+#[inline(always)]
+pub(crate) fn step_unstable_in_space(
+    end: &Sample,
+    airspeed_m_s: f64,
+    (v0, v1): (&Vector, &Vector),
+    (a0, a1): (&Vector, &Vector),
+    (dt_s, limit): (f64, f64),
+) -> bool {
+    let drag_unstable = 2.0 * dt_s * end.drag_n > limit * end.mass_kg * airspeed_m_s;
+    let change = [0, 1, 2].map(|i| v1[i] - v0[i]);
+    let largest_m_s2 = norm(a0).max(norm(a1));
+    drag_unstable || norm(&change) > IMPLAUSIBLE_CHANGE * dt_s * largest_m_s2
+}
+
 /// The state of a rocket flying in three dimensions at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(crate) struct Spatial {
@@ -254,13 +272,15 @@ impl Motion for Spatial {
         dt_s: f64,
         limit: f64,
     ) -> bool {
-        // The drag's linearised rate ρ Cd A |v_a| / m = 2 D / (m |v_a|), times the step, beyond
-        // the method's stability limit; or a change of velocity no acceleration explains.
-        let drag_unstable =
-            2.0 * dt_s * end.sample.drag_n > limit * end.sample.mass_kg * end.airspeed_m_s;
-        let change = [0, 1, 2].map(|i| end.velocity_m_s[i] - self.velocity_m_s[i]);
-        let largest_m_s2 = norm(&rate.acceleration_m_s2).max(norm(&end.acceleration_m_s2));
-        drag_unstable || norm(&change) > IMPLAUSIBLE_CHANGE * dt_s * largest_m_s2
+        let velocities = (&self.velocity_m_s, &end.velocity_m_s);
+        let accelerations = (&rate.acceleration_m_s2, &end.acceleration_m_s2);
+        step_unstable_in_space(
+            &end.sample,
+            end.airspeed_m_s,
+            velocities,
+            accelerations,
+            (dt_s, limit),
+        )
     }
 
     fn equations<'m>(model: &'m Model, phase: &Phase) -> SpatialEquations<'m> {

@@ -23,8 +23,7 @@ use crate::laws::{AnyLaws, Laws};
 use crate::motion::Motion;
 use crate::ode::{OdeState, System};
 use crate::shape::Body;
-use crate::simulate::IMPLAUSIBLE_CHANGE;
-use crate::spatial::{dot, norm, plus_scaled, Vector};
+use crate::spatial::{dot, norm, plus_scaled, step_unstable_in_space, Vector};
 
 fn cross(a: &Vector, b: &Vector) -> Vector {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
@@ -377,12 +376,16 @@ impl Motion for Turning {
         dt_s: f64,
         limit: f64,
     ) -> bool {
-        // §6's tests: the drag's rate, or a change of velocity no acceleration explains.
-        let drag_unstable =
-            2.0 * dt_s * end.sample.drag_n > limit * end.sample.mass_kg * end.airspeed_m_s;
-        let change = [0, 1, 2].map(|i| end.rate.velocity_m_s[i] - self.velocity_m_s[i]);
-        let largest_m_s2 = norm(&rate.acceleration_m_s2).max(norm(&end.rate.acceleration_m_s2));
-        drag_unstable || norm(&change) > IMPLAUSIBLE_CHANGE * dt_s * largest_m_s2
+        // §6's tests (the swing's own is `Motion::swing`).
+        let velocities = (&self.velocity_m_s, &end.rate.velocity_m_s);
+        let accelerations = (&rate.acceleration_m_s2, &end.rate.acceleration_m_s2);
+        step_unstable_in_space(
+            &end.sample,
+            end.airspeed_m_s,
+            velocities,
+            accelerations,
+            (dt_s, limit),
+        )
     }
 
     fn swing(record: &TurningRecord) -> Option<Swing> {
