@@ -7,6 +7,7 @@
 use super::draw::{draw_chart, line_css, ChartLine, ChartStyle, LineLook, INK};
 use super::ground::{draw_side_view, draw_top_view, GroundFlight, TopMarks};
 use super::series::{path_speed_points, thinned_points, Quantity};
+use crate::sim::decimal::parse_f64;
 use crate::sim::Flight;
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
@@ -182,7 +183,7 @@ fn draw_legend_entry<DB: DrawingBackend>(
     let color = RGBColor(channel(1), channel(3), channel(5));
     let stroke = color.stroke_width(px(3.0).max(1) as u32);
     let segment = [(x, y), (x + px(36.0), y)];
-    let dashes: Vec<i32> = dash.split(' ').filter_map(|d| d.parse::<f64>().ok()).map(px).collect();
+    let dashes: Vec<i32> = dash.split(' ').filter_map(parse_f64).map(px).collect();
     match dashes[..] {
         [on, off] => area.draw(&DashedPathElement::new(
             segment,

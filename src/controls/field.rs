@@ -6,6 +6,7 @@
 //! the fuel. Fuel mass, thrust and burn rate are the first stage's constant motor; with a
 //! thrust-curve motor they are set by the motor ([`Reading::SetByMotor`]).
 
+use crate::sim::decimal::parse_f64;
 use crate::sim::drag::DragModel;
 use crate::sim::{MotorFigures, MotorSpec, Scenario, Units};
 use crate::units::Dimension;
@@ -155,7 +156,7 @@ pub fn same_value(a: f64, b: f64) -> bool {
 /// show in saved files as 0.040 000 000 000 002 27 kg; typed values have far fewer digits.
 pub fn tidy(value: f64) -> f64 {
     if value.is_finite() {
-        format!("{value:.11e}").parse().unwrap_or(value)
+        parse_f64(&format!("{value:.11e}")).unwrap_or(value)
     } else {
         value
     }

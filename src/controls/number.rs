@@ -4,6 +4,7 @@
 //!
 //! Only the syntax is checked here: whether the value is accepted is the scenario's validation.
 
+use crate::sim::decimal::parse_f64;
 use crate::sim::format_significant;
 use thiserror::Error;
 
@@ -67,7 +68,7 @@ pub fn parse_number(text: &str, unit: &str) -> Result<f64, NumberError> {
     if !is_decimal_syntax(&plain) {
         return Err(not_a_number());
     }
-    let value: f64 = plain.parse().map_err(|_| not_a_number())?;
+    let value = parse_f64(&plain).ok_or_else(not_a_number)?;
     if value.is_finite() {
         Ok(value)
     } else {

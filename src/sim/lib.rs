@@ -10,6 +10,7 @@
 pub mod angles;
 pub mod atmosphere;
 pub mod barrowman;
+pub mod decimal;
 pub mod dopri5;
 pub mod drag;
 pub mod gravity;

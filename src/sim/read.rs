@@ -215,7 +215,7 @@ fn first_unread_problem(text: &str) -> Option<ReadError> {
                 let literal = &text[i..end];
                 let mantissa = literal.split(['e', 'E']).next().unwrap_or("");
                 let nonzero = mantissa.bytes().any(|b| matches!(b, b'1'..=b'9'));
-                if nonzero && literal.parse::<f64>() == Ok(0.0) {
+                if nonzero && crate::decimal::parse_f64(literal) == Some(0.0) {
                     let column = place(i, line_start);
                     return Some(ReadError::TooSmall { line, column, text: literal.to_string() });
                 }

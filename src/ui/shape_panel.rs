@@ -12,6 +12,7 @@ use crate::controls::shape::FIN_COUNTS;
 use crate::controls::ControlId;
 use crate::page::stability::{margin_words, slider_range, starting_shape, Verdict};
 use crate::sim::barrowman::NoseShape;
+use crate::sim::decimal::parse_f64;
 use crate::sim::member::RocketMember;
 use crate::sim::shape::diameter_of_area_m;
 use crate::units::Dimension;
@@ -268,7 +269,7 @@ fn ShapeNumber(member: RocketMember, label: &'static str) -> impl IntoView {
     };
     let value = move || state.scenario.with(|s| control.read(s)).unwrap_or(0.0);
     let on_input = move |ev: leptos::ev::Event| {
-        if let Ok(value) = event_target_value(&ev).parse::<f64>() {
+        if let Some(value) = parse_f64(&event_target_value(&ev)) {
             state.forget_draft(control);
             state.set_number(control, value);
         }

@@ -16,6 +16,7 @@
 
 use super::curve::{check_point, num, CurveError, ThrustCurve};
 use super::Motor;
+use crate::decimal::parse_f64;
 use thiserror::Error;
 
 /// What to write for the seven header fields, quoted in error messages.
@@ -176,13 +177,13 @@ fn numbered_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
 /// Whether a non-empty line after a header begins the next motor rather than adding a point.
 fn starts_header(content: &str) -> bool {
     let mut fields = content.split_whitespace();
-    let first_is_number = fields.next().is_some_and(|f| f.parse::<f64>().is_ok());
+    let first_is_number = fields.next().is_some_and(|f| parse_f64(f).is_some());
     !first_is_number && fields.count() != 1
 }
 
 /// A finite number, or `None`.
 fn parse_finite(text: &str) -> Option<f64> {
-    text.parse::<f64>().ok().filter(|value| value.is_finite())
+    parse_f64(text).filter(|value| value.is_finite())
 }
 
 /// `text`, shortened to [`EXCERPT_CHARS`] characters for quoting in a message.
