@@ -106,6 +106,12 @@ pub trait ErrorNorm: OdeState {
     /// The norm of the displacement `error` of a step from `self` to `y_new`, scaled so that 1
     /// means "exactly at the tolerance" (e.g. [`scaled_rms_norm`]). NaN if anything is NaN.
     fn error_norm(&self, y_new: &Self, error: &Self, tolerance: &Tolerance) -> f64;
+
+    /// `self` + h Σ wᵢkᵢ as a chain of `advanced`, skipping zero weights (so θ = 0, 1 are
+    /// exact). A state of several kinds chooses its kind once here rather than at every term.
+    fn combined(&self, h_s: f64, weights: &[f64; 7], k: &[Self::Rate; 7]) -> Self {
+        combine(self, h_s, weights, k)
+    }
 }
 
 /// The Hairer–Wanner norm (eq. II.4.11): √(mean((eᵢ / (atol + rtol·max(|y0ᵢ|, |y1ᵢ|)))²))
@@ -188,7 +194,7 @@ pub struct AcceptedStep<S: OdeState> {
     k: [S::Rate; 7],
 }
 
-impl<S: OdeState> AcceptedStep<S> {
+impl<S: ErrorNorm> AcceptedStep<S> {
     /// The rate at `(t1_s, y1)`, already evaluated (FSAL): pass it to the next [`step`].
     pub fn rate_at_end(&self) -> S::Rate {
         self.k[6]
@@ -216,14 +222,19 @@ impl<S: OdeState> AcceptedStep<S> {
             let b = B[i];
             theta * (b + theta1 * (first - b + theta * (2.0 * b - first - last + theta1 * D[i])))
         });
-        combine(&self.y0, self.h_s, &weights, &self.k)
+        self.y0.combined(self.h_s, &weights, &self.k)
     }
 }
 
 /// y + h Σ wᵢkᵢ as a chain of `advanced`, skipping zero weights (so θ = 0, 1 are exact).
-fn combine<S: OdeState>(y: &S, h_s: f64, weights: &[f64; 7], k: &[S::Rate; 7]) -> S {
-    let terms = weights.iter().zip(k).filter(|(w, _)| **w != 0.0);
-    terms.fold(*y, |acc, (w, rate)| acc.advanced(h_s * w, rate))
+pub(crate) fn combine<S: OdeState>(y: &S, h_s: f64, weights: &[f64; 7], k: &[S::Rate; 7]) -> S {
+    let mut sum = *y;
+    for (w, rate) in weights.iter().zip(k) {
+        if *w != 0.0 {
+            sum = sum.advanced(h_s * w, rate);
+        }
+    }
+    sum
 }
 
 /// The step-size factor for error norm `err` (Hairer–Wanner eq. II.4.13 with q = 4).
@@ -266,7 +277,7 @@ where
     F: System<S>,
 {
     let (y1, k) = stages(f, t_s, y, rate, h_s, t1_s);
-    (y1, combine(&y.zero(), h_s, &E, &k), k)
+    (y1, y.zero().combined(h_s, &E, &k), k)
 }
 
 /// One fifth-order step of fixed size `dt_s`, without error control (for convergence tests

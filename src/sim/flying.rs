@@ -5,9 +5,10 @@
 //! model's own, operation for operation, so its flights keep their bits; its hot loop runs
 //! on the vertical state itself (`simulate/quiet.rs`).
 
-use crate::dopri5::{ErrorNorm, Tolerance};
+use crate::dopri5::{combine, ErrorNorm, Tolerance};
 use crate::dynamics::{Equations, Model, Phase};
 use crate::flight::{Sample, Track};
+use crate::integrator::rk4_step;
 use crate::launch::Rail;
 use crate::laws::AnyLaws;
 use crate::motion::Motion;
@@ -74,11 +75,19 @@ impl OdeState for Flying {
 
     #[inline(always)]
     fn advanced(&self, dt_s: f64, rate: &FlyingRate) -> Flying {
-        match (self, rate) {
-            (Flying::Vertical(y), FlyingRate::Vertical(r)) => Flying::Vertical(y.advanced(dt_s, r)),
-            (Flying::Spatial(y), FlyingRate::Spatial(r)) => Flying::Spatial(y.advanced(dt_s, r)),
-            (Flying::Turning(y), FlyingRate::Turning(r)) => Flying::Turning(y.advanced(dt_s, r)),
-            _ => NOT_A_STATE,
+        match self {
+            Flying::Spatial(y) => match rate {
+                FlyingRate::Spatial(r) => Flying::Spatial(y.advanced(dt_s, r)),
+                _ => NOT_A_STATE,
+            },
+            Flying::Turning(y) => match rate {
+                FlyingRate::Turning(r) => Flying::Turning(y.advanced(dt_s, r)),
+                _ => NOT_A_STATE,
+            },
+            Flying::Vertical(y) => match rate {
+                FlyingRate::Vertical(r) => Flying::Vertical(y.advanced(dt_s, r)),
+                _ => NOT_A_STATE,
+            },
         }
     }
 
@@ -102,6 +111,27 @@ impl ErrorNorm for Flying {
         }
     }
 
+    fn combined(&self, h_s: f64, weights: &[f64; 7], k: &[FlyingRate; 7]) -> Flying {
+        let sum = match self {
+            Flying::Spatial(y) => all_of(k, |r| match r {
+                FlyingRate::Spatial(r) => Some(*r),
+                _ => None,
+            })
+            .map(|k| Flying::Spatial(combine(y, h_s, weights, &k))),
+            Flying::Turning(y) => all_of(k, |r| match r {
+                FlyingRate::Turning(r) => Some(*r),
+                _ => None,
+            })
+            .map(|k| Flying::Turning(combine(y, h_s, weights, &k))),
+            Flying::Vertical(y) => all_of(k, |r| match r {
+                FlyingRate::Vertical(r) => Some(*r),
+                _ => None,
+            })
+            .map(|k| Flying::Vertical(combine(y, h_s, weights, &k))),
+        };
+        sum.unwrap_or(NOT_A_STATE)
+    }
+
     fn error_norm(&self, y_new: &Flying, error: &Flying, tolerance: &Tolerance) -> f64 {
         match (self, y_new, error) {
             (Flying::Vertical(y), Flying::Vertical(y1), Flying::Vertical(e)) => {
@@ -119,22 +149,51 @@ impl ErrorNorm for Flying {
 }
 
 impl System<Flying> for FlyingEquations<'_> {
-    #[inline(always)]
-    fn rate(&self, t_s: f64, y: &Flying) -> FlyingRate {
-        match (self, y) {
-            (FlyingEquations::Vertical(f), Flying::Vertical(y)) => {
-                FlyingRate::Vertical(f.rate(t_s, y))
+    fn rk4_step(&self, t_s: f64, y: &Flying, dt_s: f64, k1: &FlyingRate) -> Flying {
+        match (self, y, k1) {
+            (FlyingEquations::Spatial(f), Flying::Spatial(y), FlyingRate::Spatial(k1)) => {
+                Flying::Spatial(rk4_step(f, t_s, y, dt_s, k1))
             }
-            (FlyingEquations::Spatial(f), Flying::Spatial(y)) => {
-                FlyingRate::Spatial(f.rate(t_s, y))
+            (FlyingEquations::Turning(f), Flying::Turning(y), FlyingRate::Turning(k1)) => {
+                Flying::Turning(rk4_step(f, t_s, y, dt_s, k1))
             }
-            (FlyingEquations::Turning(f), Flying::Turning(y)) => {
-                FlyingRate::Turning(f.rate(t_s, y))
+            (FlyingEquations::Vertical(f), Flying::Vertical(y), FlyingRate::Vertical(k1)) => {
+                Flying::Vertical(rk4_step(f, t_s, y, dt_s, k1))
             }
-            // A NaN rate: see `NOT_A_STATE`.
-            _ => NOT_A_RATE,
+            _ => NOT_A_STATE,
         }
     }
+
+    #[inline(always)]
+    fn rate(&self, t_s: f64, y: &Flying) -> FlyingRate {
+        // A NaN rate where the kinds differ: see `NOT_A_STATE`.
+        match self {
+            FlyingEquations::Spatial(f) => match y {
+                Flying::Spatial(y) => FlyingRate::Spatial(f.rate(t_s, y)),
+                _ => NOT_A_RATE,
+            },
+            FlyingEquations::Turning(f) => match y {
+                Flying::Turning(y) => FlyingRate::Turning(f.rate(t_s, y)),
+                _ => NOT_A_RATE,
+            },
+            FlyingEquations::Vertical(f) => match y {
+                Flying::Vertical(y) => FlyingRate::Vertical(f.rate(t_s, y)),
+                _ => NOT_A_RATE,
+            },
+        }
+    }
+}
+
+/// The seven rates as rates of one kind, if all are of it (as `pick` finds them).
+fn all_of<R: Copy + Default>(
+    k: &[FlyingRate; 7],
+    pick: fn(&FlyingRate) -> Option<R>,
+) -> Option<[R; 7]> {
+    let mut rates = [R::default(); 7];
+    for (rate, k) in rates.iter_mut().zip(k) {
+        *rate = pick(k)?;
+    }
+    Some(rates)
 }
 
 /// `$body` with `$y` bound to the vertical or the spatial state inside `$state`.

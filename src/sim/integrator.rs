@@ -106,7 +106,7 @@ impl Integrator {
     {
         match self {
             Integrator::Euler => euler_step(f, t_s, y, dt_s, rate),
-            Integrator::Rk4 => rk4_step(f, t_s, y, dt_s, rate),
+            Integrator::Rk4 => f.rk4_step(t_s, y, dt_s, rate),
             Integrator::Dopri5 => crate::dopri5::fixed_step(f, t_s, y, dt_s, rate),
         }
     }
