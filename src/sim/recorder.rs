@@ -21,12 +21,16 @@ pub(crate) struct Recorder {
     tracks: Vec<Track>,
     /// Whether each kept sample is an event's (never thinned out).
     pinned: Vec<bool>,
-    last: Option<(Sample, Option<Track>)>,
+    /// The last sample offered, and its track: apart, each small enough to be stored
+    /// without a call to copy it.
+    last: Option<Sample>,
+    last_track: Option<Track>,
 }
 
 impl Recorder {
-    /// A recorder keeping about `max` samples (all when `None`), with room for `expected`.
-    pub fn new(max: Option<usize>, expected: usize) -> Recorder {
+    /// A recorder keeping about `max` samples (all when `None`), with room for `expected`, and
+    /// for as many tracks if the flight is `tracked`.
+    pub fn new(max: Option<usize>, expected: usize, tracked: bool) -> Recorder {
         let max = max.unwrap_or(usize::MAX).max(16);
         let capacity = expected.min(max.saturating_mul(2)) + 8;
         Recorder {
@@ -35,9 +39,10 @@ impl Recorder {
             skip: 0,
             offered: 0,
             kept: Vec::with_capacity(capacity),
-            tracks: Vec::new(),
+            tracks: Vec::with_capacity(if tracked { capacity } else { 0 }),
             pinned: Vec::with_capacity(if max == usize::MAX { 0 } else { capacity }),
             last: None,
+            last_track: None,
         }
     }
 
@@ -50,7 +55,7 @@ impl Recorder {
             self.skip -= 1;
         }
         self.offered += 1;
-        self.last = Some((sample, track));
+        (self.last, self.last_track) = (Some(sample), track);
     }
 
     /// Starts a run of samples without tracks offered in a loop: see [`Batch`].
@@ -61,7 +66,7 @@ impl Recorder {
 
     /// Makes sure the last sample offered is kept: an event happened there.
     pub fn pin_last(&mut self) {
-        let Some(last) = self.last else { return };
+        let Some(last) = self.last() else { return };
         match self.kept.last() {
             Some(kept) if *kept == last.0 && same_place(self.tracks.last(), last.1.as_ref()) => {
                 if let Some(flag) = self.pinned.last_mut() {
@@ -74,13 +79,13 @@ impl Recorder {
 
     /// The last sample offered, and its track.
     pub fn last(&self) -> Option<(Sample, Option<Track>)> {
-        self.last
+        self.last.map(|sample| (sample, self.last_track))
     }
 
     /// Whether the last sample offered shows `sample` at the place of `track`.
     pub fn last_shows(&self, sample: &Sample, track: Option<&Track>) -> bool {
-        matches!(&self.last, Some((last, last_track))
-            if last == sample && same_place(last_track.as_ref(), track))
+        matches!(&self.last, Some(last)
+            if last == sample && same_place(self.last_track.as_ref(), track))
     }
 
     /// Samples offered so far (kept or not).
@@ -175,7 +180,7 @@ impl Batch<'_> {
     pub fn finish(self, last: Option<Sample>) {
         let recorder = self.recorder;
         if let Some(sample) = last {
-            recorder.last = Some((sample, None));
+            (recorder.last, recorder.last_track) = (Some(sample), None);
         }
         (recorder.skip, recorder.offered) = (self.skip, self.offered);
     }

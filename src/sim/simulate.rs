@@ -264,6 +264,7 @@ impl<S: Quiet> Run<S> {
         let burn_s = model.vehicle.stages[0].propulsion.burn_time_s();
         // Room for a typical flight (about three burn times) without regrowing and copying.
         let expected_samples = (3.0 * burn_s / settings.dt_s).min(MAX_STEPS as f64) as usize;
+        let tracked = !model.vertical;
         let step = StepSize::new(settings.dt_s);
         Run {
             model,
@@ -291,7 +292,7 @@ impl<S: Quiet> Run<S> {
                 cut: false,
             },
             log: Log {
-                recorder: Recorder::new(max_samples, expected_samples),
+                recorder: Recorder::new(max_samples, expected_samples, tracked),
                 events: Vec::with_capacity(8),
                 peaks: Peaks::default(),
                 apogee_s: None,

@@ -128,7 +128,9 @@ fn ShapeContent() -> impl IntoView {
                     />
                     {FIN_ROWS.map(|(member, label)| view! { <ShapeNumber member=member label=label /> }).collect_view()}
                     <p class="help-note">"Find the balance point by balancing the rocket on your finger, motor in."</p>
-                    {INERTIA_ROWS.map(|(member, label)| view! { <LabeledNumber control=ControlId::Shape(member) label=label /> }).collect_view()}
+                    <div class="shape-inertias">
+                        {INERTIA_ROWS.map(|(member, label)| view! { <LabeledNumber control=ControlId::Shape(member) label=label /> }).collect_view()}
+                    </div>
                     <p class="help-note">"Left as they come, the inertias are a uniform rod's, m L²/12."</p>
                 </div>
                 <AngleOfAttack />
