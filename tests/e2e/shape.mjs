@@ -75,5 +75,28 @@ export async function shape(browser, url, screenshots, consoleErrors) {
     await page.waitForFunction(() => /Fin height: must be more than 0/.test(document.querySelector("[data-testid=fin-height-error]").innerText));
     await page.getByTestId("reset").click();
   });
+
+  await check("shape: a changed shape survives a reload and travels in the link to a fresh browser", async () => {
+    await page.getByTestId("examples").selectOption("estes-c6-parachute");
+    await page.waitForFunction(() => document.querySelector("[data-testid=shape]").open);
+    await slide(page, "rocket.fins.span_m-slider", 0.03);
+    await page.getByTestId("nose").selectOption("cone");
+    await page.waitForFunction(() => /#s=/.test(location.hash));
+    await page.waitForTimeout(600);
+    const margin = await text(page, "margin");
+    const apogee = await text(page, "summary-apogee");
+    await page.reload();
+    await page.waitForFunction((m) => document.querySelector("[data-testid=margin]")?.innerText === m, margin);
+    assert((await page.locator("#fin-height").inputValue()) === "0.03", "the fins' height after a reload");
+    const link = page.url();
+    const fresh = await browser.newContext();
+    const other = await fresh.newPage({ viewport: { width: 1366, height: 768 } });
+    await other.goto(link);
+    await other.waitForFunction((m) => document.querySelector("[data-testid=margin]")?.innerText === m, margin);
+    assert((await other.getByTestId("nose").inputValue()) === "cone", "the nose in the fresh browser");
+    assert((await text(other, "summary-apogee")) === apogee, "the apogee in the fresh browser");
+    await fresh.close();
+    await page.getByTestId("reset").click();
+  });
   await page.close();
 }
