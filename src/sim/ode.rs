@@ -22,8 +22,8 @@ pub trait System<S: OdeState> {
     /// dy/dt at `(t_s, y)`.
     fn rate(&self, t_s: f64, y: &S) -> S::Rate;
 
-    /// One classical Runge–Kutta step from `(t_s, y)` given `k1 = f(t_s, y)`: see
-    /// [`crate::integrator`]. A system of several kinds of state chooses its kind once here,
+    /// One classical Runge–Kutta step from `(t_s, y)` given `k1 = f(t_s, y)` (`integrator.rs`).
+    /// A system of several kinds of state chooses its kind once here,
     /// rather than at each of the step's eleven evaluations and sums.
     #[inline(always)]
     fn rk4_step(&self, t_s: f64, y: &S, dt_s: f64, k1: &S::Rate) -> S
