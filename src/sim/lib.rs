@@ -13,6 +13,7 @@ pub mod barrowman;
 pub mod decimal;
 pub mod dopri5;
 pub mod drag;
+pub mod ejection;
 pub mod gravity;
 pub mod launch;
 pub mod limits;

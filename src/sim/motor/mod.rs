@@ -10,6 +10,7 @@
 mod curve;
 #[cfg(test)]
 mod curve_tests;
+mod delays;
 mod eng;
 #[cfg(test)]
 mod eng_tests;
@@ -17,6 +18,7 @@ mod eng_tests;
 mod fuzz_tests;
 
 pub use curve::{CurveError, ThrustCurve};
+pub use delays::{designation, EjectionDelays};
 pub use eng::{parse_eng, to_eng_text, EngError, MAX_CURVE_POINTS};
 
 use std::sync::OnceLock;
