@@ -3,6 +3,8 @@
 //! with the command line. The page's summary and the downloaded image use the same rows.
 
 use crate::sim::drag::DragModel;
+use crate::sim::recovery::USUAL_DESCENT_RATE_M_S;
+use crate::sim::SAFE_DEPLOYMENT_SPEED_M_S;
 use crate::sim::{
     distinct_figures, format_number, format_significant, no_liftoff_sentence, MotorSpec, Outcome,
     Scenario, Summary, Units,
@@ -99,12 +101,12 @@ pub fn summary_rows(summary: &Summary, units: Units) -> Vec<SummaryRow> {
         rows.push(row(
             "deployment-speed",
             "Speed at deployment",
-            with_unit(summary.deployment_speed_m_s, Dimension::Speed),
+            deployment_words(summary.deployment_speed_m_s, units),
         ));
         rows.push(row(
             "descent-rate",
             "Descent rate under parachute",
-            with_unit(summary.descent_rate_m_s, Dimension::Speed),
+            descent_words(summary.descent_rate_m_s, units),
         ));
     }
     rows.extend(launch_field_rows(summary, units));
@@ -135,6 +137,37 @@ pub fn summary_rows(summary: &Summary, units: Units) -> Vec<SummaryRow> {
         });
     }
     rows
+}
+
+/// The speed at deployment, and whether it is too fast for a real parachute: "24.6 m/s: faster
+/// than the 20 m/s a parachute takes".
+fn deployment_words(speed_m_s: Option<f64>, units: Units) -> String {
+    let Some(speed_m_s) = speed_m_s else { return "—".to_string() };
+    let speed = Dimension::Speed.format(speed_m_s, units);
+    if speed_m_s > SAFE_DEPLOYMENT_SPEED_M_S {
+        let safe = Dimension::Speed.format(SAFE_DEPLOYMENT_SPEED_M_S, units);
+        format!("{speed}: faster than the {safe} a parachute takes")
+    } else {
+        speed
+    }
+}
+
+/// The descent rate against the usual model-rocket target: "6.1 m/s: faster than the usual
+/// 3.5–4.5 m/s".
+fn descent_words(rate_m_s: Option<f64>, units: Units) -> String {
+    let Some(rate_m_s) = rate_m_s else { return "—".to_string() };
+    let [low, high] = USUAL_DESCENT_RATE_M_S;
+    // A rule of thumb, to two digits in either unit: "3.5–4.5 m/s", "11–15 ft/s".
+    let shown = |v: f64| format_significant(Dimension::Speed.shown(v, units), 2);
+    let usual = format!("{}\u{2013}{} {}", shown(low), shown(high), Dimension::Speed.unit(units));
+    let rate = Dimension::Speed.format(rate_m_s, units);
+    if rate_m_s > high {
+        format!("{rate}: faster than the usual {usual}")
+    } else if rate_m_s < low {
+        format!("{rate}: slower than the usual {usual}, so it drifts further")
+    } else {
+        format!("{rate}: within the usual {usual}")
+    }
 }
 
 fn stage_label(stage: usize) -> &'static str {
@@ -327,6 +360,38 @@ mod tests {
         assert_eq!(time(&si).value, time(&us).value, "seconds in both");
         let speed = us.iter().find(|r| r.id == "max-speed").unwrap();
         assert!(speed.value.contains("ft/s at "), "{}", speed.value);
+    }
+
+    #[test]
+    fn the_parachute_rows_compare_with_what_a_real_parachute_takes() {
+        let summary = |deploy, descent| Summary {
+            deployment_speed_m_s: deploy,
+            descent_rate_m_s: descent,
+            ..Summary::default()
+        };
+        let value = |s: &Summary, id: &str, units| {
+            summary_rows(s, units).into_iter().find(|r| r.id == id).unwrap().value
+        };
+        let fast = summary(Some(24.6), Some(6.1));
+        assert_eq!(
+            value(&fast, "deployment-speed", Units::Si),
+            "24.6 m/s: faster than the 20 m/s a parachute takes"
+        );
+        assert_eq!(
+            value(&fast, "descent-rate", Units::Si),
+            "6.1 m/s: faster than the usual 3.5\u{2013}4.5 m/s"
+        );
+        let gentle = summary(Some(5.1), Some(3.9));
+        assert_eq!(value(&gentle, "deployment-speed", Units::Si), "5.1 m/s");
+        assert_eq!(
+            value(&gentle, "descent-rate", Units::Si),
+            "3.9 m/s: within the usual 3.5\u{2013}4.5 m/s"
+        );
+        let floating = summary(Some(5.1), Some(2.0));
+        let slow = value(&floating, "descent-rate", Units::Si);
+        assert_eq!(slow, "2 m/s: slower than the usual 3.5\u{2013}4.5 m/s, so it drifts further");
+        let us = value(&gentle, "descent-rate", Units::UsCustomary);
+        assert_eq!(us, "12.8 ft/s: within the usual 11\u{2013}15 ft/s");
     }
 
     #[test]

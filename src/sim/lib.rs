@@ -70,4 +70,6 @@ pub use scenario::{
     Spread, Stage, Units, MAX_PINNED,
 };
 pub use simulate::{simulate, simulate_scenario, simulate_scenario_keeping};
-pub use summary::{EventState, Summary, Warning, SAFE_RAIL_EXIT_SPEED_M_S};
+pub use summary::{
+    EventState, Summary, Warning, SAFE_DEPLOYMENT_SPEED_M_S, SAFE_RAIL_EXIT_SPEED_M_S,
+};

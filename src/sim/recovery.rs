@@ -9,6 +9,10 @@ use serde::de::{Deserializer, MapAccess, Visitor};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
+/// The descent rate usually aimed at for a model rocket under its parachute, m/s: slower, it
+/// drifts far; faster, it lands hard (`shared/reference/physics.md` §6).
+pub const USUAL_DESCENT_RATE_M_S: [f64; 2] = [3.5, 4.5];
+
 /// When the parachute opens.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[serde(tag = "at", rename_all = "snake_case")]

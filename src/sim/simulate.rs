@@ -19,7 +19,7 @@ use crate::recovery::Deployment;
 use crate::scenario::{IntegratorSettings, Scenario};
 use crate::shape::MARGINAL_CAL;
 use crate::stepper::{Grid, Step, StepSize, Stepper};
-use crate::summary::{Summary, Warning, SAFE_RAIL_EXIT_SPEED_M_S};
+use crate::summary::{Summary, Warning, SAFE_DEPLOYMENT_SPEED_M_S, SAFE_RAIL_EXIT_SPEED_M_S};
 use crate::vehicle::Vehicle;
 
 /// Simulates the report's rocket described by `inputs` (a shorthand for
@@ -124,6 +124,12 @@ fn warnings(scenario: &Scenario, summary: &Summary) -> Vec<Warning> {
             warnings.push(Warning::NoRail);
         }
         _ => {}
+    }
+    let fast_deployment = summary.deployment_speed_m_s.filter(|s| *s > SAFE_DEPLOYMENT_SPEED_M_S);
+    if let Some(speed_m_s) = fast_deployment {
+        let deploy = scenario.parachute.map(|p| p.deploy);
+        let after_burnout = matches!(deploy, Some(Deployment::Burnout { .. }));
+        warnings.push(Warning::FastDeployment { speed_m_s, after_burnout });
     }
     warnings
 }

@@ -123,7 +123,20 @@ pub enum Warning {
     },
     /// It flies tilted or in wind with no rail to guide it.
     NoRail,
+    /// Its parachute opens faster than [`SAFE_DEPLOYMENT_SPEED_M_S`].
+    FastDeployment {
+        /// The speed when it opens, m/s.
+        speed_m_s: f64,
+        /// Whether it opens at a delay after burnout (which another delay can move).
+        after_burnout: bool,
+    },
 }
+
+/// The fastest a parachute is opened without a warning: OpenRocket warns of a "recovery device
+/// deployment at high speed" above 20 m/s (`BasicEventSimulationEngine`, its check of the
+/// rocket's velocity at deployment): faster, the opening shock can tear a model rocket's
+/// canopy or shock cord, or the cord cut ("zipper") the body tube.
+pub const SAFE_DEPLOYMENT_SPEED_M_S: f64 = 20.0;
 
 /// The common guideline for the least rail exit speed of a stable flight: about 15 m/s
 /// (50 ft/s) (`shared/reference/physics.md` §6; the figure RockSim and OpenRocket users quote
@@ -164,6 +177,19 @@ impl std::fmt::Display for Warning {
                 crate::format::format_significant(*margin_cal, 2),
                 crate::format::format_number(crate::shape::MARGINAL_CAL)
             ),
+            Warning::FastDeployment { speed_m_s, after_burnout } => {
+                write!(
+                    f,
+                    "The parachute opens at {} m/s, faster than {} m/s: the shock can tear a \
+                     real parachute or its shock cord.",
+                    crate::format::format_significant(*speed_m_s, 3),
+                    crate::format::format_number(SAFE_DEPLOYMENT_SPEED_M_S)
+                )?;
+                if *after_burnout {
+                    f.write_str(" A delay that opens it nearer apogee helps.")?;
+                }
+                Ok(())
+            }
             Warning::NoRail => f.write_str(
                 "There is no launch rail: tilted or in wind, nothing guides the rocket as it \
                  lifts off, and unless its thrust is several times its weight it turns over or \

@@ -7,7 +7,9 @@ mod common;
 use common::scenarios::{constant_motor, fly, settings, single, stage};
 use rocket_sim_core::ejection::delay_advice;
 use rocket_sim_core::recovery::{Deployment, Parachute};
-use rocket_sim_core::{EventKind, Integrator, MotorSpec, Scenario, GRAVITY_M_S2};
+use rocket_sim_core::{
+    EventKind, Integrator, MotorSpec, Scenario, Warning, GRAVITY_M_S2, SAFE_DEPLOYMENT_SPEED_M_S,
+};
 
 /// An Estes C6 on a 35 g rocket with no drag, its parachute at burnout plus `delay_s`.
 fn c6_in_vacuum(delay_s: f64) -> Scenario {
@@ -93,4 +95,24 @@ fn only_a_deployment_at_burnout_has_delays_and_only_a_listed_motor_offers_them()
     let advice = delay_advice(&constant).unwrap().unwrap();
     assert!(advice.offered.is_empty() && advice.nearest.is_none(), "{advice:?}");
     assert_eq!(advice.chosen.delay_s, 2.0);
+}
+
+#[test]
+fn a_parachute_opened_fast_is_warned_of_and_one_opened_near_apogee_is_not() {
+    let example: Scenario =
+        serde_json::from_str(include_str!("../../../scenarios/estes-c6-parachute.json")).unwrap();
+    let with_delay = |delay_s| {
+        let mut scenario = example.clone();
+        scenario.parachute.as_mut().unwrap().deploy = Deployment::Burnout { delay_s };
+        fly(&scenario).summary
+    };
+    let early = with_delay(3.0);
+    let speed_m_s = early.deployment_speed_m_s.unwrap();
+    assert!(speed_m_s > SAFE_DEPLOYMENT_SPEED_M_S, "{speed_m_s}");
+    assert_eq!(early.warnings, [Warning::FastDeployment { speed_m_s, after_burnout: true }]);
+    let sentence = early.warnings[0].to_string();
+    assert!(sentence.contains("faster than 20 m/s") && sentence.contains("A delay"), "{sentence}");
+    let near_apogee = with_delay(7.0);
+    assert!(near_apogee.deployment_speed_m_s.unwrap() < SAFE_DEPLOYMENT_SPEED_M_S);
+    assert!(near_apogee.warnings.is_empty(), "{:?}", near_apogee.warnings);
 }
