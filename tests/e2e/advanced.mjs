@@ -74,8 +74,10 @@ export async function advanced(page) {
     await page.waitForFunction(() => /Deployment/.test(document.querySelector('[data-testid="events"]').innerText));
     const apogee = Number((await text(page, "summary-apogee")).replace(/[^0-9.]/g, ""));
     assert(apogee > 250 && apogee < 600, `C6 apogee ${apogee} m`);
-    const descent = Number((await text(page, "summary-descent-rate")).replace(/[^0-9.]/g, ""));
+    const descentText = await text(page, "summary-descent-rate");
+    const descent = Number(descentText.match(/^[0-9.]+/)[0]);
     assert(descent > 2 && descent < 8, `descent rate ${descent} m/s`);
+    assert(/: (within|faster than|slower than) the usual 3\.5\u20134\.5 m\/s/.test(descentText), descentText);
     assert((await page.getByTestId("thrust-slider").count()) === 0, "no thrust slider with a curve motor");
     assert((await text(page, "outcome")) === "Flew and landed", await text(page, "outcome"));
   });
@@ -249,5 +251,19 @@ export async function advanced(page) {
     assert(/Rail tilt from vertical: must be between 0 and 85°, not 86°/.test(message), message);
     await page.getByTestId("reset").click();
     await apogeeIs(page, "40 070 m");
+  });
+
+  await check("advanced: a parachute opened fast is warned of beside its speed, and not once it opens near apogee", async () => {
+    await page.getByTestId("examples").selectOption("estes-c6-parachute");
+    await page.waitForFunction(() => document.querySelector("#parachute-opening")?.value === "5");
+    await page.locator("#parachute-opening").fill("3");
+    await page.locator("#parachute-opening").press("Enter");
+    await page.waitForFunction(() => /faster than the 20 m\/s a parachute takes/.test(document.querySelector('[data-testid="summary-deployment-speed"]').innerText));
+    assert(/The parachute opens at 3\d\.\d m\/s, faster than 20 m\/s/.test(await text(page, "summary-warnings")), await text(page, "summary-warnings"));
+    await page.locator("#parachute-opening").fill("7");
+    await page.locator("#parachute-opening").press("Enter");
+    await page.waitForFunction(() => /^[0-9.]+ m\/s$/.test(document.querySelector('[data-testid="summary-deployment-speed"]').innerText));
+    assert(!/The parachute opens/.test(await text(page, "summary-warnings")), await text(page, "summary-warnings"));
+    await page.getByTestId("reset").click();
   });
 }
