@@ -10,11 +10,13 @@
 //! - [`accuracy`]: what "Is the time step small enough?" measures and says.
 //! - [`lift_advice`]: what a motor too weak for the rocket can lift, and its example rocket.
 //! - [`readout`]: the charts' readout's columns, with the horizontal figures off the vertical.
+//! - [`ejection`]: the parachute's opening against apogee in words, and the delay to suggest.
 
 pub mod accuracy;
 pub mod dispersion;
 pub mod dispersion_run;
 pub mod editing;
+pub mod ejection;
 pub mod lift_advice;
 pub mod pinned;
 pub mod readout;

@@ -6,6 +6,7 @@
 use crate::chart::LineLook;
 use crate::compare::legend_name;
 use crate::controls::error_message;
+use crate::sim::ejection::DelayAdvice;
 use crate::sim::{Flight, Scenario, ScenarioError, Summary, Units, MAX_PINNED};
 use std::sync::Arc;
 
@@ -17,6 +18,9 @@ pub struct SharedFlight {
     pub flight: Arc<Flight>,
     /// How long the simulation took where it ran, ms (the page shows it to the benchmark).
     pub simulate_ms: f64,
+    /// When its parachute opens against apogee, for the current flight of a parachute fired
+    /// at burnout plus a delay (none for a pinned flight).
+    pub delay_advice: Option<Arc<DelayAdvice>>,
 }
 
 impl PartialEq for SharedFlight {
@@ -135,7 +139,7 @@ mod tests {
 
     fn fly(scenario: &Scenario) -> Result<SharedFlight, ScenarioError> {
         let flight = simulate_scenario(scenario)?;
-        Ok(SharedFlight { flight: Arc::new(flight), simulate_ms: 0.0 })
+        Ok(SharedFlight { flight: Arc::new(flight), simulate_ms: 0.0, delay_advice: None })
     }
 
     fn with_thrust(thrust_n: f64) -> Scenario {

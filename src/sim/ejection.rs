@@ -5,7 +5,8 @@
 use crate::flight::{EventKind, Flight};
 use crate::motor::EjectionDelays;
 use crate::recovery::Deployment;
-use crate::{simulate_scenario_keeping, Scenario, ScenarioError};
+use crate::simulate::simulate_without_parachute;
+use crate::{Scenario, ScenarioError};
 
 /// Samples kept of the flight without a parachute: its speeds are read between them.
 const SAMPLES_KEPT: usize = 4_000;
@@ -33,6 +34,8 @@ pub struct DelayAdvice {
     pub offered: Vec<Opening>,
     /// The offered opening nearest to apogee, if any opens before landing.
     pub nearest: Option<Opening>,
+    /// The name of the motor whose delays are offered, as in its file ("C6").
+    pub motor_name: Option<String>,
 }
 
 /// The openings of `scenario`'s parachute, if it is deployed at burnout plus a delay (`None`
@@ -41,8 +44,7 @@ pub fn delay_advice(scenario: &Scenario) -> Result<Option<DelayAdvice>, Scenario
     let Some(Deployment::Burnout { delay_s }) = scenario.parachute.map(|p| p.deploy) else {
         return Ok(None);
     };
-    let without = Scenario { parachute: None, ..scenario.clone() };
-    let flight = simulate_scenario_keeping(&without, Some(SAMPLES_KEPT))?;
+    let flight = simulate_without_parachute(scenario, Some(SAMPLES_KEPT))?;
     let (Some(burnout), Some(apogee)) = (last_burnout_s(&flight), flight.event(EventKind::Apogee))
     else {
         return Ok(None);
@@ -53,7 +55,7 @@ pub fn delay_advice(scenario: &Scenario) -> Result<Option<DelayAdvice>, Scenario
         Opening { delay_s, at_s, after_apogee_s: at_s - apogee.at.t_s, speed_m_s }
     };
     let motor = scenario.stages.last().and_then(|stage| stage.motor.curve_motor());
-    let delays = motor.and_then(|m| EjectionDelays::read(&m.delays));
+    let delays = motor.as_ref().and_then(|m| EjectionDelays::read(&m.delays));
     let offered: Vec<Opening> =
         delays.map_or_else(Vec::new, |d| d.for_recovery_s()).into_iter().map(opening).collect();
     let nearest = offered
@@ -61,7 +63,8 @@ pub fn delay_advice(scenario: &Scenario) -> Result<Option<DelayAdvice>, Scenario
         .filter(|o| o.speed_m_s.is_some())
         .min_by(|a, b| a.after_apogee_s.abs().total_cmp(&b.after_apogee_s.abs()))
         .copied();
-    Ok(Some(DelayAdvice { chosen: opening(delay_s), offered, nearest }))
+    let motor_name = motor.map(|m| m.name);
+    Ok(Some(DelayAdvice { chosen: opening(delay_s), offered, nearest, motor_name }))
 }
 
 /// When the last stage burns out, s.

@@ -44,6 +44,17 @@ pub fn simulate_scenario_keeping(
     fly(scenario, max_samples, Stepping::QuietRuns)
 }
 
+/// As [`simulate_scenario_keeping`] with the parachute left stowed, without copying the
+/// scenario: until it opens, the flight with a parachute is this one.
+pub(crate) fn simulate_without_parachute(
+    scenario: &Scenario,
+    max_samples: Option<usize>,
+) -> Result<Flight, ScenarioError> {
+    let mut vehicle = Vehicle::resolve(scenario)?;
+    vehicle.parachute = None;
+    fly_as::<Flying>(Model::new(vehicle, scenario), scenario, max_samples, Stepping::QuietRuns)
+}
+
 /// How the driver takes the fixed steps in which nothing happens.
 #[derive(Clone, Copy, PartialEq)]
 enum Stepping {

@@ -9,6 +9,7 @@ use crate::controls::{message_at, owner, ControlId, Drafts, NumberError};
 use crate::page::dispersion_run::LastRun;
 use crate::page::editing::{edited, stale_draft, with_rocket, DragShape};
 use crate::page::pinned::{pinned_flights, same_list, PinnedFlight, SharedFlight};
+use crate::sim::ejection::delay_advice;
 use crate::sim::report_algorithm::ReportRun;
 use crate::sim::{simulate_scenario_keeping, Scenario, ScenarioError, Units, MAX_PINNED};
 use leptos::prelude::*;
@@ -38,7 +39,10 @@ fn timed_simulation(scenario: &Scenario) -> Result<SharedFlight, ScenarioError> 
     if result.is_err() {
         mark_refused(simulate_ms);
     }
-    Ok(SharedFlight { flight: Arc::new(result?), simulate_ms })
+    let flight = Arc::new(result?);
+    // The same scenario flies, so its errors are the flight's, already shown.
+    let delay_advice = delay_advice(scenario).ok().flatten().map(Arc::new);
+    Ok(SharedFlight { flight, simulate_ms, delay_advice })
 }
 
 /// Leaves the core's time for a refused simulation on the page's root element

@@ -1,6 +1,10 @@
 //! The figures of the flight on show, with their units.
 
+use super::state::AppState;
+use crate::controls::ControlId;
+use crate::page::ejection::{opening_words, suggestion};
 use crate::page::pinned::SharedFlight;
+use crate::sim::recovery::Deployment;
 use crate::sim::{Outcome, Units};
 use crate::summary_rows::{outcome_text, summary_rows, summary_warnings};
 use leptos::prelude::*;
@@ -56,6 +60,7 @@ pub fn SummaryPanel(
                 }}
             </p>
             <dl class="figures">{rows}</dl>
+            <DelayAdvicePanel flight=flight units=units />
             <ul class="warnings" data-testid="summary-warnings">
                 {move || {
                     flight
@@ -68,5 +73,42 @@ pub fn SummaryPanel(
                 }}
             </ul>
         </section>
+    }
+}
+
+/// When the parachute fired at burnout plus a delay opens against apogee, and the delay of the
+/// motor's list that opens it nearest apogee, offered in one click.
+#[component]
+fn DelayAdvicePanel(
+    /// The flight on show.
+    flight: Signal<Option<SharedFlight>>,
+    /// The units shown.
+    units: Signal<Units>,
+) -> impl IntoView {
+    let state = expect_context::<AppState>();
+    let advice = move || flight.get().and_then(|f| f.delay_advice);
+    let opens = move || {
+        advice().map(|a| format!("The parachute opens {}.", opening_words(&a.chosen, units.get())))
+    };
+    let offer = move || advice().and_then(|a| suggestion(&a, units.get()));
+    let choose = move |_| {
+        if let Some(offer) = offer() {
+            state.edit(ControlId::ChuteDeploy, |s| {
+                if let Some(parachute) = s.parachute.as_mut() {
+                    parachute.deploy = Deployment::Burnout { delay_s: offer.delay_s };
+                }
+            });
+        }
+    };
+    view! {
+        <div class="delay-advice" hidden=move || advice().is_none()>
+            <p data-testid="parachute-opens">{opens}</p>
+            <p data-testid="delay-suggestion" hidden=move || offer().is_none()>
+                {move || offer().map(|o| format!("{}. ", o.text))}
+                <button type="button" class="small" data-testid="choose-delay" on:click=choose>
+                    {move || offer().map(|o| format!("Choose {}", o.designation))}
+                </button>
+            </p>
+        </div>
     }
 }

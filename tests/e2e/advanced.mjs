@@ -253,15 +253,21 @@ export async function advanced(page) {
     await apogeeIs(page, "40 070 m");
   });
 
-  await check("advanced: a parachute opened fast is warned of beside its speed, and not once it opens near apogee", async () => {
+  await check("advanced: a parachute opened fast is warned of; the delay that opens it nearest apogee is offered and chosen in one click", async () => {
     await page.getByTestId("examples").selectOption("estes-c6-parachute");
     await page.waitForFunction(() => document.querySelector("#parachute-opening")?.value === "5");
     await page.locator("#parachute-opening").fill("3");
     await page.locator("#parachute-opening").press("Enter");
     await page.waitForFunction(() => /faster than the 20 m\/s a parachute takes/.test(document.querySelector('[data-testid="summary-deployment-speed"]').innerText));
     assert(/The parachute opens at 3\d\.\d m\/s, faster than 20 m\/s/.test(await text(page, "summary-warnings")), await text(page, "summary-warnings"));
-    await page.locator("#parachute-opening").fill("7");
-    await page.locator("#parachute-opening").press("Enter");
+    const opens = await text(page, "parachute-opens");
+    assert(/^The parachute opens 3\.\d\s+s before apogee, at 3\d\.\d+ m\/s\.$/.test(opens), opens);
+    const offer = await text(page, "delay-suggestion");
+    assert(/^C6-7 opens 0\.5\d\s+s after apogee, at 5\.\d+ m\/s\. Choose C6-7$/.test(offer), offer);
+    await page.getByTestId("choose-delay").click();
+    await page.waitForFunction(() => document.querySelector("#parachute-opening").value === "7");
+    await page.waitForFunction(() => document.querySelector('[data-testid="delay-suggestion"]').hidden);
+    assert(/after apogee, at 5\.\d+ m\/s/.test(await text(page, "parachute-opens")), await text(page, "parachute-opens"));
     await page.waitForFunction(() => /^[0-9.]+ m\/s$/.test(document.querySelector('[data-testid="summary-deployment-speed"]').innerText));
     assert(!/The parachute opens/.test(await text(page, "summary-warnings")), await text(page, "summary-warnings"));
     await page.getByTestId("reset").click();

@@ -22,13 +22,15 @@ impl EjectionDelays {
         if field.eq_ignore_ascii_case("p") {
             return Some(EjectionDelays::Plugged);
         }
-        let mut delays_s = Vec::new();
+        let mut delays_s: Vec<f64> = Vec::new();
         for part in field.split('-') {
             let delay_s = parse_f64(part).filter(|d| (0.0..=MAX_DELAY_S).contains(d))?;
-            delays_s.push(delay_s);
+            // Kept in order as they come: a sort would bring its own code for a few numbers.
+            let at = delays_s.partition_point(|d| *d < delay_s);
+            if delays_s.get(at) != Some(&delay_s) {
+                delays_s.insert(at, delay_s);
+            }
         }
-        delays_s.sort_by(f64::total_cmp);
-        delays_s.dedup();
         Some(EjectionDelays::Offered(delays_s))
     }
 
