@@ -176,6 +176,8 @@ pub enum ComparedFigure {
     LandingDistance,
     /// The static margin at liftoff, calibers (a sweep's figure, for a rocket with a shape).
     StaticMargin,
+    /// The speed when the parachute opens (a sweep's figure, for a rocket with a parachute).
+    DeploymentSpeed,
 }
 
 impl ComparedFigure {
@@ -198,6 +200,7 @@ impl ComparedFigure {
             ComparedFigure::ImpactSpeed => "Impact speed",
             ComparedFigure::LandingDistance => "Landing distance",
             ComparedFigure::StaticMargin => "Static margin (calibers)",
+            ComparedFigure::DeploymentSpeed => "Speed at deployment",
         }
     }
 
@@ -206,7 +209,9 @@ impl ComparedFigure {
         match self {
             ComparedFigure::Apogee | ComparedFigure::LandingDistance => Dimension::Length,
             ComparedFigure::ApogeeTime | ComparedFigure::FlightTime => Dimension::Time,
-            ComparedFigure::MaxSpeed | ComparedFigure::ImpactSpeed => Dimension::Speed,
+            ComparedFigure::MaxSpeed
+            | ComparedFigure::ImpactSpeed
+            | ComparedFigure::DeploymentSpeed => Dimension::Speed,
             ComparedFigure::StaticMargin => Dimension::Dimensionless,
         }
     }
@@ -221,6 +226,7 @@ impl ComparedFigure {
             ComparedFigure::ImpactSpeed => summary.impact_speed_m_s,
             ComparedFigure::LandingDistance => summary.landing_distance_m,
             ComparedFigure::StaticMargin => summary.static_margin_cal,
+            ComparedFigure::DeploymentSpeed => summary.deployment_speed_m_s,
         }
     }
 

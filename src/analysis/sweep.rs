@@ -39,11 +39,13 @@ pub enum SweepInput {
     FinSpan,
     /// The balance point (CG) at liftoff, for a rocket with a shape.
     BalancePoint,
+    /// When the parachute opens: its delay (after burnout or apogee) or its altitude.
+    ParachuteOpening,
 }
 
 impl SweepInput {
     /// Every input a sweep can vary, in the page's order.
-    pub const ALL: [SweepInput; 13] = [
+    pub const ALL: [SweepInput; 14] = [
         SweepInput::Field(Field::InitialMass),
         SweepInput::Field(Field::FuelMass),
         SweepInput::Field(Field::Thrust),
@@ -52,6 +54,7 @@ impl SweepInput {
         SweepInput::Field(Field::Area),
         SweepInput::Field(Field::TimeStep),
         SweepInput::ChuteDiameter,
+        SweepInput::ParachuteOpening,
         SweepInput::StageDelay,
         SweepInput::RailTilt,
         SweepInput::WindSpeed,
@@ -69,6 +72,7 @@ impl SweepInput {
             SweepInput::WindSpeed => ControlId::WindSpeed,
             SweepInput::FinSpan => ControlId::Shape(RocketMember::Span),
             SweepInput::BalancePoint => ControlId::Shape(RocketMember::Cg),
+            SweepInput::ParachuteOpening => ControlId::ChuteDeploy,
         }
     }
 
@@ -95,6 +99,8 @@ impl SweepInput {
         match self {
             SweepInput::RailTilt | SweepInput::WindSpeed => ComparedFigure::LandingDistance,
             SweepInput::FinSpan | SweepInput::BalancePoint => ComparedFigure::StaticMargin,
+            // "Which delay?": how fast it opens.
+            SweepInput::ParachuteOpening => ComparedFigure::DeploymentSpeed,
             _ => ComparedFigure::MaxSpeed,
         }
     }
@@ -362,6 +368,31 @@ mod tests {
         assert_eq!(swept.curve(ComparedFigure::LandingDistance)[0], (0.0, 0.0));
         assert_eq!(SweepInput::WindSpeed.default_range(0.0), (0.0, 10.0));
     }
+    #[test]
+    fn a_sweep_of_the_ejection_delay_opens_slowest_nearest_apogee() {
+        let scenario: Scenario =
+            serde_json::from_str(include_str!("../../scenarios/estes-c6-parachute.json")).unwrap();
+        let input = SweepInput::ParachuteOpening;
+        assert_eq!(SweepInput::from_id(&input.id()), Some(input));
+        assert_eq!(
+            (input.id().as_str(), input.asked_figure()),
+            ("parachute-opening", ComparedFigure::DeploymentSpeed)
+        );
+        assert_eq!(input.value(&scenario), Some(5.0), "the example's C6-5");
+        // The C6's delays, 3 to 7 s: its apogee comes 6.48 s after burnout (see
+        // `sim_ejection.rs`), so the delay nearest it opens slowest, and the speed falls to it.
+        let spec =
+            SweepSpec { input, from: 3.0, to: 7.0, points: 5, accuracy: SweepAccuracy::AsScenario };
+        let curve = sweep(&scenario, &spec).curve(ComparedFigure::DeploymentSpeed);
+        assert_eq!(curve.len(), 5, "{curve:?}");
+        let slowest = curve.iter().min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+        assert_eq!(slowest.0, 6.0, "{curve:?}");
+        assert!(curve[..4].windows(2).all(|w| w[1].1 < w[0].1), "slower up to apogee: {curve:?}");
+        assert!(curve[4].1 > curve[3].1, "faster again past apogee: {curve:?}");
+        let without = Scenario { parachute: None, ..scenario };
+        assert_eq!(input.value(&without), None, "no parachute, nothing to sweep");
+    }
+
     use crate::sim::simulate_scenario;
 
     fn thrust_sweep(accuracy: SweepAccuracy) -> SweepSpec {

@@ -25,12 +25,13 @@ use plotters::prelude::DrawingArea;
 const SWEEP_BUDGET_MS: f64 = 12.0;
 
 /// The second figures a sweep can show under the apogee.
-const SECOND_FIGURES: [ComparedFigure; 5] = [
+const SECOND_FIGURES: [ComparedFigure; 6] = [
     ComparedFigure::MaxSpeed,
     ComparedFigure::FlightTime,
     ComparedFigure::ImpactSpeed,
     ComparedFigure::LandingDistance,
     ComparedFigure::StaticMargin,
+    ComparedFigure::DeploymentSpeed,
 ];
 
 /// A sweep's result: its points and how close its way of flying is to the full flight.
@@ -87,6 +88,16 @@ fn best_text(swept: &Swept, second: ComparedFigure, units: Units) -> String {
             let curve = swept.sweep.curve(second);
             let label = input.control().label().to_ascii_lowercase();
             format!("{apogee} {}", stable_text(&curve, &label, |v| dimension.format(v, units)))
+        }
+        ComparedFigure::DeploymentSpeed => {
+            let curve = swept.sweep.curve(second);
+            let Some((value, speed)) = curve.into_iter().min_by(|a, b| a.1.total_cmp(&b.1)) else {
+                return apogee;
+            };
+            let label = input.control().label().to_ascii_lowercase();
+            let (value, speed) =
+                (dimension.format(value, units), second.dimension().format(speed, units));
+            format!("{apogee} It opens slowest at {label} {value} ({speed}).")
         }
         _ => apogee,
     }

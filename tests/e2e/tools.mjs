@@ -52,6 +52,21 @@ export async function tools(browser, url, root, screenshots, consoleErrors) {
     await tilted.close();
   });
 
+  await check("What if… sweeps when the parachute opens and shows how fast it opens", async () => {
+    const model = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+    model.on("pageerror", (error) => consoleErrors.push(String(error)));
+    await model.goto(url);
+    await waitForRenders(model, 1);
+    await model.getByTestId("examples").selectOption("estes-c6-parachute");
+    await model.getByTestId("sweep-tool").locator("summary").click();
+    await model.getByTestId("sweep-input").selectOption("parachute-opening");
+    await model.waitForFunction(() => document.querySelector("[data-testid=sweep-second]").value === "Speed at deployment");
+    assert((await model.getByTestId("sweep-from").inputValue()) === "2.5" && (await model.getByTestId("sweep-to").inputValue()) === "7.5", "the delay's span around 5 s");
+    await model.waitForFunction(() => /It opens slowest at parachute opening [\d.]+ s \([\d.]+ m\/s\)\./.test(document.querySelector("[data-testid=sweep-best]").innerText));
+    await model.waitForFunction(() => Number(document.querySelector("[data-testid=sweep-chart]").dataset.renderCount ?? 0) >= 1);
+    await model.close();
+  });
+
   await check("folded areas are built when first opened, and kept when closed", async () => {
     const built = () =>
       page.evaluate(() =>

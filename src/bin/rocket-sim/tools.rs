@@ -53,7 +53,7 @@ pub fn sweep_spec(args: &SweepArgs, scenario: &Scenario) -> Result<SweepSpec, St
     let Some(value) = input.value(scenario) else {
         let name = input.control().label().to_ascii_lowercase();
         let why = match input {
-            SweepInput::ChuteDiameter => "it has no parachute",
+            SweepInput::ChuteDiameter | SweepInput::ParachuteOpening => "it has no parachute",
             SweepInput::StageDelay => "it has no second stage",
             SweepInput::Field(_) => "its motor is a thrust curve, which sets it",
             SweepInput::FinSpan | SweepInput::BalancePoint => "it has no shape (its rocket member)",
@@ -95,6 +95,7 @@ fn sweep_report(swept: &Sweep, scenario: &Scenario) -> Report {
         ComparedFigure::ApogeeTime => "apogee_time_s",
         ComparedFigure::LandingDistance => "landing_distance_m",
         ComparedFigure::StaticMargin => "static_margin_cal",
+        ComparedFigure::DeploymentSpeed => "deployment_speed_m_s",
     };
     let value_column = format!("{}{}", input.id().replace('-', "_"), unit_suffix(unit));
     let mut csv = format!("{value_column},{},refused\n", figures.map(column).join(","));
