@@ -16,6 +16,7 @@ use crate::chart::{draw_sweep, ChartStyle, SweepAxis, SweepCurve};
 use crate::compare::ComparedFigure;
 use crate::controls::{format_for_box, parse_number};
 use crate::sim::{format_number, format_significant, Scenario, Summary, Units};
+use crate::units::Dimension;
 use leptos::prelude::*;
 use plotters::coord::Shift;
 use plotters::prelude::DrawingArea;
@@ -40,6 +41,9 @@ struct Swept {
     sweep: Sweep,
     check: Option<f64>,
     current: Option<f64>,
+    /// The input's dimension in the scenario swept (a parachute's opening is a delay or an
+    /// altitude).
+    dimension: Dimension,
 }
 
 fn run(
@@ -60,13 +64,14 @@ fn run(
         true => full.and_then(|full| check_against(scenario, &spec, ComparedFigure::Apogee, full)),
         false => check_converged(scenario, &spec, ComparedFigure::Apogee),
     };
-    Some(Swept { check, sweep: swept, current })
+    let dimension = input.control().dimension(scenario);
+    Some(Swept { check, sweep: swept, current, dimension })
 }
 
 /// "Apogee is highest at fuel mass 750 kg (64 235 m)".
 fn best_text(swept: &Swept, second: ComparedFigure, units: Units) -> String {
     let input = swept.sweep.spec.input;
-    let dimension = input.control().dimension(&Scenario::default());
+    let dimension = swept.dimension;
     let at = |figure: ComparedFigure, words: &str| {
         swept.sweep.best(figure).map(|(value, best)| {
             format!(
