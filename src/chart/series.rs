@@ -1,6 +1,6 @@
 //! The points of one chart: a quantity against time, thinned to at most a few points per pixel.
 
-use crate::sim::{Flight, Sample, Track, Units};
+use crate::sim::{interpolated, Flight, Sample, Track, Units};
 use crate::units::Dimension;
 
 /// A quantity plotted against time.
@@ -147,21 +147,6 @@ pub fn track_value_at(flight: &Flight, figure: fn(&Track) -> f64, t_s: f64) -> O
         true => interpolated(samples, t_s, |i| figure(&flight.track[i])),
         false => interpolated(samples, t_s, |i| figure(&Track::over_the_pad(&samples[i]))),
     }
-}
-
-/// The value `of` sample index at `t_s`: linear between the samples on either side.
-fn interpolated(samples: &[Sample], t_s: f64, of: impl Fn(usize) -> f64) -> Option<f64> {
-    let (first, last) = (samples.first()?, samples.last()?);
-    if !(first.t_s..=last.t_s).contains(&t_s) {
-        return None;
-    }
-    let after = samples.partition_point(|s| s.t_s <= t_s);
-    if after == samples.len() {
-        return Some(of(samples.len() - 1));
-    }
-    let (a, b) = (&samples[after - 1], &samples[after]);
-    let fraction = (t_s - a.t_s) / (b.t_s - a.t_s);
-    Some(of(after - 1) + fraction * (of(after) - of(after - 1)))
 }
 
 /// The (time, speed along the path) points of `flight` for the chart of `quantity`, thinned

@@ -2,7 +2,7 @@
 //! scenario's own delay and for each delay the motor is sold with, from one flight without the
 //! parachute (until it opens, a flight with one is that flight).
 
-use crate::flight::{EventKind, Flight};
+use crate::flight::{interpolated, EventKind, Flight};
 use crate::motor::EjectionDelays;
 use crate::recovery::Deployment;
 use crate::simulate::simulate_without_parachute;
@@ -44,7 +44,7 @@ pub fn delay_advice(scenario: &Scenario) -> Result<Option<DelayAdvice>, Scenario
     let Some(Deployment::Burnout { delay_s }) = scenario.parachute.map(|p| p.deploy) else {
         return Ok(None);
     };
-    let flight = simulate_without_parachute(scenario, Some(SAMPLES_KEPT))?;
+    let (flight, motor) = simulate_without_parachute(scenario, Some(SAMPLES_KEPT))?;
     let (Some(burnout), Some(apogee)) = (last_burnout_s(&flight), flight.event(EventKind::Apogee))
     else {
         return Ok(None);
@@ -54,7 +54,6 @@ pub fn delay_advice(scenario: &Scenario) -> Result<Option<DelayAdvice>, Scenario
         let speed_m_s = speed_at(&flight, at_s);
         Opening { delay_s, at_s, after_apogee_s: at_s - apogee.at.t_s, speed_m_s }
     };
-    let motor = scenario.stages.last().and_then(|stage| stage.motor.curve_motor());
     let delays = motor.as_ref().and_then(|m| EjectionDelays::read(&m.delays));
     let offered: Vec<Opening> =
         delays.map_or_else(Vec::new, |d| d.for_recovery_s()).into_iter().map(opening).collect();
@@ -76,16 +75,9 @@ fn last_burnout_s(flight: &Flight) -> Option<f64> {
 /// velocity's, for a vertical flight, so that it passes through zero at apogee); `None` after
 /// the flight's last sample (on the ground).
 fn speed_at(flight: &Flight, t_s: f64) -> Option<f64> {
-    let after = flight.samples.partition_point(|s| s.t_s <= t_s);
-    if after == flight.samples.len() {
-        return None;
+    let samples = &flight.samples;
+    match flight.track.len() == samples.len() {
+        true => interpolated(samples, t_s, |i| flight.track[i].speed_m_s),
+        false => interpolated(samples, t_s, |i| samples[i].velocity_m_s).map(f64::abs),
     }
-    let before = after.saturating_sub(1);
-    let (a, b) = (&flight.samples[before], &flight.samples[after]);
-    let fraction = if b.t_s > a.t_s { ((t_s - a.t_s) / (b.t_s - a.t_s)).max(0.0) } else { 0.0 };
-    let between = |x0: f64, x1: f64| x0 + fraction * (x1 - x0);
-    Some(match (flight.track.get(before), flight.track.get(after)) {
-        (Some(ta), Some(tb)) => between(ta.speed_m_s, tb.speed_m_s),
-        _ => between(a.velocity_m_s, b.velocity_m_s).abs(),
-    })
 }

@@ -261,6 +261,22 @@ impl Flight {
     }
 }
 
+/// The value `of` sample index at `t_s`: linear between the samples on either side (the later
+/// value at an event's jump, the last one at the last sample's time), `None` outside them.
+pub fn interpolated(samples: &[Sample], t_s: f64, of: impl Fn(usize) -> f64) -> Option<f64> {
+    let (first, last) = (samples.first()?, samples.last()?);
+    if !(first.t_s..=last.t_s).contains(&t_s) {
+        return None;
+    }
+    let after = samples.partition_point(|s| s.t_s <= t_s);
+    if after == samples.len() {
+        return Some(of(samples.len() - 1));
+    }
+    let (a, b) = (&samples[after - 1], &samples[after]);
+    let fraction = (t_s - a.t_s) / (b.t_s - a.t_s);
+    Some(of(after - 1) + fraction * (of(after) - of(after - 1)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -75,6 +75,8 @@ impl OdeState for Flying {
 
     #[inline(always)]
     fn advanced(&self, dt_s: f64, rate: &FlyingRate) -> Flying {
+        // The state's kind, then the rate's: matched as a pair, three kinds cost more
+        // (docs/performance.md).
         match self {
             Flying::Spatial(y) => match rate {
                 FlyingRate::Spatial(r) => Flying::Spatial(y.advanced(dt_s, r)),

@@ -55,8 +55,8 @@ pub use error::check;
 pub use error::{Carried, Divergence, Problem, ScenarioError};
 pub use figures::MotorFigures;
 pub use flight::{
-    distinct_figures, no_liftoff_sentence, no_liftoff_when, Compared, Event, EventKind, Flight,
-    Outcome, Sample, Track,
+    distinct_figures, interpolated, no_liftoff_sentence, no_liftoff_when, Compared, Event,
+    EventKind, Flight, Outcome, Sample, Track,
 };
 pub use format::{format_duration, format_number, format_significant, format_with_unit};
 pub use inputs::Inputs;

@@ -12,6 +12,7 @@ use crate::inputs::Inputs;
 use crate::integrator::Integrator;
 use crate::member::{IntegratorMember, Member};
 use crate::motion::{Motion, OutOfLine};
+use crate::motor::Motor;
 use crate::ode::System;
 use crate::peaks::{Located, Peaks};
 use crate::recorder::Recorder;
@@ -20,7 +21,7 @@ use crate::scenario::{IntegratorSettings, Scenario};
 use crate::shape::MARGINAL_CAL;
 use crate::stepper::{Grid, Step, StepSize, Stepper};
 use crate::summary::{Summary, Warning, SAFE_DEPLOYMENT_SPEED_M_S, SAFE_RAIL_EXIT_SPEED_M_S};
-use crate::vehicle::Vehicle;
+use crate::vehicle::{Propulsion, Vehicle};
 
 /// Simulates the report's rocket described by `inputs` (a shorthand for
 /// [`simulate_scenario`] of its scenario).
@@ -45,14 +46,22 @@ pub fn simulate_scenario_keeping(
 }
 
 /// As [`simulate_scenario_keeping`] with the parachute left stowed, without copying the
-/// scenario: until it opens, the flight with a parachute is this one.
+/// scenario: until it opens, the flight with a parachute is this one. With it, the last
+/// stage's motor as the flight resolved it (`None` for a constant one), so that it is not read
+/// again.
 pub(crate) fn simulate_without_parachute(
     scenario: &Scenario,
     max_samples: Option<usize>,
-) -> Result<Flight, ScenarioError> {
+) -> Result<(Flight, Option<Motor>), ScenarioError> {
     let mut vehicle = Vehicle::resolve(scenario)?;
     vehicle.parachute = None;
-    fly_as::<Flying>(Model::new(vehicle, scenario), scenario, max_samples, Stepping::QuietRuns)
+    let motor = vehicle.stages.last().and_then(|stage| match &stage.propulsion {
+        Propulsion::Curve(motor) => Some(Motor::clone(motor)),
+        Propulsion::Constant { .. } => None,
+    });
+    let model = Model::new(vehicle, scenario);
+    let flight = fly_as::<Flying>(model, scenario, max_samples, Stepping::QuietRuns)?;
+    Ok((flight, motor))
 }
 
 /// How the driver takes the fixed steps in which nothing happens.
